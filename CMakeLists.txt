@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.10)
+project(aabb_body_filter)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  message_generation std_msgs geometry_msgs sensor_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common filters)
+find_package(pybind11 REQUIRED)
+
+catkin_python_setup()
+add_message_files(FILES AABB.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES aabb_body_filter_core
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs)
+
+# ROS-free core: Eigen and PCL only.
+add_library(aabb_body_filter_core
+  src/core/cloud_layout.cpp
+  src/core/box.cpp
+  src/core/crop.cpp
+  src/core/pcl_reference.cpp)
+set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(aabb_body_filter_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_core ${PCL_LIBRARIES})
+
+# Python bindings, placed beside the generated messages so `aabb_body_filter._core` imports.
+pybind11_add_module(_core src/python/core_module.cpp)
+target_link_libraries(_core PRIVATE aabb_body_filter_core)
+set_target_properties(_core PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
+file(GLOB NODE_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*)
+catkin_install_python(PROGRAMS ${NODE_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS aabb_body_filter_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

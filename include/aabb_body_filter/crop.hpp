@@ -1,0 +1,41 @@
+// Removes the points of a PointCloud2-layout buffer that lie inside any of a set of boxes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "aabb_body_filter/box.hpp"
+#include "aabb_body_filter/cloud_layout.hpp"
+
+namespace aabb_body_filter
+{
+struct CropOptions
+{
+  bool invert = false;          // keep only the points inside a box instead of removing them
+  bool keep_organized = true;   // organized input (height > 1) keeps its shape: removed x, y, z become NaN
+};
+
+struct CropResult
+{
+  uint32_t width = 0;
+  uint32_t height = 0;
+  uint32_t row_step = 0;
+  bool is_dense = false;
+  std::size_t data_size = 0;          // bytes written to `out`
+  std::size_t removed_points = 0;
+  std::size_t removed_data_size = 0;  // bytes written to `removed_out` (compacted, height 1)
+};
+
+// A point is inside when x, y, z are all finite and, mapped into a box's frame, lie within
+// [min, max] on every axis (inclusive, as pcl::CropBox). Removed points are the inside ones,
+// or with `invert` the others. Every byte of every kept point is copied unchanged.
+//
+// `out` must hold layout.row_step * layout.height bytes; so must `removed_out` when given
+// (removed points, compacted). Neither may overlap `data`. The layout is validated first;
+// bad input throws std::invalid_argument and writes nothing.
+CropResult cropCloud(const uint8_t* data, std::size_t data_size, const CloudLayout& layout,
+                     const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out,
+                     uint8_t* removed_out = nullptr);
+
+}  // namespace aabb_body_filter

@@ -1,0 +1,149 @@
+// Python bindings of the ROS-free core: aabb_body_filter._core.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+
+#include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/pcl_reference.hpp"
+
+namespace py = pybind11;
+using namespace aabb_body_filter;
+
+namespace
+{
+using FieldTuple = std::tuple<std::string, uint32_t, uint8_t, uint32_t>;
+
+// A read-only, contiguous view of any buffer (bytes, bytearray, memoryview, numpy), no copy.
+class ByteView
+{
+public:
+  explicit ByteView(const py::object& obj)
+  {
+    if (PyObject_GetBuffer(obj.ptr(), &view_, PyBUF_SIMPLE) != 0)
+    {
+      PyErr_Clear();
+      throw py::value_error("data must be a contiguous bytes-like object (bytes, bytearray, memoryview, numpy)");
+    }
+  }
+  ~ByteView() { PyBuffer_Release(&view_); }
+  ByteView(const ByteView&) = delete;
+  ByteView& operator=(const ByteView&) = delete;
+  const uint8_t* data() const { return static_cast<const uint8_t*>(view_.buf); }
+  std::size_t size() const { return std::size_t(view_.len); }
+
+private:
+  Py_buffer view_{};
+};
+
+CloudLayout makeLayout(const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height, uint32_t point_step,
+                       uint32_t row_step, bool is_bigendian, bool is_dense)
+{
+  CloudLayout layout;
+  for (const auto& [name, offset, datatype, count] : fields)
+    layout.fields.push_back(PointField{name, offset, datatype, count});
+  layout.width = width;
+  layout.height = height;
+  layout.point_step = point_step;
+  layout.row_step = row_step;
+  layout.is_bigendian = is_bigendian;
+  layout.is_dense = is_dense;
+  return layout;
+}
+
+// A bytes object of `size` bytes whose contents the caller fills before Python sees it.
+py::object newBytes(std::size_t size)
+{
+  PyObject* raw = PyBytes_FromStringAndSize(nullptr, Py_ssize_t(size));
+  if (!raw)
+    throw py::error_already_set();
+  return py::reinterpret_steal<py::object>(raw);
+}
+
+// Shrinks a fresh bytes object in place (no copy of the kept bytes on glibc).
+py::bytes shrinkBytes(py::object bytes, std::size_t size)
+{
+  if (std::size_t(PyBytes_GET_SIZE(bytes.ptr())) == size)
+    return py::reinterpret_borrow<py::bytes>(bytes);
+  PyObject* raw = bytes.release().ptr();
+  if (_PyBytes_Resize(&raw, Py_ssize_t(size)) != 0)
+    throw py::error_already_set();
+  return py::reinterpret_steal<py::bytes>(raw);
+}
+
+uint8_t* bytesData(const py::object& bytes) { return reinterpret_cast<uint8_t*>(PyBytes_AS_STRING(bytes.ptr())); }
+
+py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height,
+              uint32_t point_step, uint32_t row_step, bool is_bigendian, bool is_dense, const std::vector<Box>& boxes,
+              bool invert, bool keep_organized, bool return_removed)
+{
+  const ByteView in(data);
+  const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, is_bigendian, is_dense);
+  validateLayout(layout, in.size());  // before allocating anything
+
+  py::object out = newBytes(in.size());
+  py::object removed = return_removed ? newBytes(in.size()) : py::none();
+  uint8_t* out_ptr = bytesData(out);
+  uint8_t* removed_ptr = return_removed ? bytesData(removed) : nullptr;
+  CropResult r;
+  {
+    py::gil_scoped_release release;
+    r = cropCloud(in.data(), in.size(), layout, boxes, CropOptions{invert, keep_organized}, out_ptr, removed_ptr);
+  }
+  py::dict result;
+  result["data"] = shrinkBytes(std::move(out), r.data_size);
+  result["width"] = r.width;
+  result["height"] = r.height;
+  result["row_step"] = r.row_step;
+  result["is_dense"] = r.is_dense;
+  result["removed_count"] = r.removed_points;
+  result["removed_data"] = return_removed ? py::object(shrinkBytes(std::move(removed), r.removed_data_size)) : py::none();
+  return result;
+}
+
+py::array_t<int> pclInside(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width,
+                           uint32_t height, uint32_t point_step, uint32_t row_step, bool is_dense, const Box& box)
+{
+  const ByteView in(data);
+  const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, false, is_dense);
+  const auto cloud = toPclCloud(in.data(), in.size(), layout);
+  const std::vector<int> indices = pclInsideIndices(cloud, box);
+  return py::array_t<int>(py::ssize_t(indices.size()), indices.data());
+}
+}  // namespace
+
+PYBIND11_MODULE(_core, m)
+{
+  m.doc() = "ROS-free core of aabb_body_filter: crops PointCloud2 buffers against boxes.";
+
+  py::class_<Box>(m, "Box", "An axis-aligned box in its own frame and the transform box <- cloud.")
+      .def(py::init(&makeBox), py::arg("min"), py::arg("max"), py::arg("box_from_cloud") = Eigen::Matrix4d::Identity(),
+           "min, max: inclusive corners in the box frame (metres). box_from_cloud: 4x4 rigid transform mapping\n"
+           "cloud-frame points into the box frame (as pcl::CropBox::setTransform). Raises ValueError for\n"
+           "non-finite or inverted corners or a non-rigid transform.")
+      .def_property_readonly("min", [](const Box& b) { return Eigen::Vector3d(b.min); })
+      .def_property_readonly("max", [](const Box& b) { return Eigen::Vector3d(b.max); })
+      .def_property_readonly("box_from_cloud", [](const Box& b) { return Eigen::Matrix4d(b.box_from_cloud.matrix()); })
+      .def("__repr__", [](const Box& b) {
+        return "Box(min=[" + std::to_string(b.min.x()) + ", " + std::to_string(b.min.y()) + ", " +
+               std::to_string(b.min.z()) + "], max=[" + std::to_string(b.max.x()) + ", " + std::to_string(b.max.y()) +
+               ", " + std::to_string(b.max.z()) + "])";
+      });
+
+  m.def("crop", &crop, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
+        py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false,
+        py::arg("boxes") = std::vector<Box>{}, py::arg("invert") = false, py::arg("keep_organized") = true,
+        py::arg("return_removed") = false,
+        "Removes the finite points inside any box (or, with invert, all others) from a PointCloud2 buffer.\n\n"
+        "fields: list of (name, offset, datatype, count) as sensor_msgs/PointField. data is read in place\n"
+        "(no copy) with the GIL released. Returns a dict: data (bytes), width, height, row_step, is_dense,\n"
+        "removed_count, removed_data (bytes of the removed points, compacted, or None).\n"
+        "Organized clouds (height > 1) stay organized with keep_organized: removed points get NaN x, y, z.\n"
+        "Raises ValueError naming the problem for a malformed cloud or box.");
+
+  m.def("pcl_inside_indices", &pclInside, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"),
+        py::arg("point_step"), py::arg("row_step"), py::arg("is_dense"), py::arg("box"),
+        "Indices of the points pcl::CropBox<pcl::PCLPointCloud2> finds inside box (a reference for tests).");
+}

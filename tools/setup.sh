@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Installs the Debian packages listed in tools/debian-packages.txt (only those missing),
+# then builds the package out of source in build/. Idempotent; safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+log() { echo "[setup] $*"; }
+
+if [ ! -f /etc/debian_version ]; then
+  echo "[setup] this set-up supports Debian 12 (bookworm) and 13 (trixie) only" >&2
+  exit 1
+fi
+log "Debian $(cat /etc/debian_version)"
+
+sudo_cmd=()
+[ "$(id -u)" = 0 ] || sudo_cmd=(sudo)
+
+mapfile -t wanted < <(grep -Ev '^\s*(#|$)' tools/debian-packages.txt)
+missing=()
+for pkg in "${wanted[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+  [ "$status" = "install ok installed" ] || missing+=("$pkg")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  log "installing ${#missing[@]} Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  unavailable=()
+  for pkg in "${missing[@]}"; do
+    candidate=$(apt-cache policy "$pkg" 2>/dev/null | awk '/Candidate:/ {print $2}')
+    if [ -z "$candidate" ] || [ "$candidate" = "(none)" ]; then unavailable+=("$pkg"); fi
+  done
+  if [ ${#unavailable[@]} -gt 0 ]; then
+    echo "[setup] these Debian packages cannot be installed from the configured sources: ${unavailable[*]}" >&2
+    echo "[setup] enable the 'main' component of Debian $(cut -d. -f1 /etc/debian_version) in /etc/apt/sources.list and retry" >&2
+    exit 1
+  fi
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  log "Debian packages installed"
+else
+  log "all ${#wanted[@]} Debian packages already installed"
+fi
+
+log "building in build/ (Release, /usr/bin/python3)"
+mkdir -p build
+if ! cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >build/cmake.log 2>&1; then
+  tail -n 40 build/cmake.log >&2; echo "[setup] cmake failed: see build/cmake.log" >&2; exit 1
+fi
+if ! make -C build -j"$(nproc)" >build/make.log 2>&1; then
+  grep -E 'error|Error' build/make.log | head -n 40 >&2; echo "[setup] build failed: see build/make.log" >&2; exit 1
+fi
+grep -E 'warning:' build/make.log | head -n 20 || true
+log "built: 'source build/devel/setup.bash' puts aabb_body_filter on ROS_PACKAGE_PATH"
