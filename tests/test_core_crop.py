@@ -1,0 +1,189 @@
+"""The C++ core through its bindings: every real layout, organized or not, against a numpy reference."""
+import numpy as np
+import pytest
+
+from aabb_body_filter import _core
+from clouds import LAYOUTS, Cloud, inside_reference, rigid
+
+UNORGANIZED = ["velodyne", "livox", "hesai", "ouster", "xyz_float64"]
+TRANSFORMS = {
+    "identity": np.eye(4),
+    "tilted_offset": rigid(yaw=0.4, pitch=np.radians(30), roll=-0.2, t=(0.3, -0.1, 0.5)),
+}
+
+
+def expected_compacted(cloud, remove):
+    return cloud.points()[~remove].tobytes()
+
+
+def expected_organized(cloud, remove):
+    """Input bytes with the removed points' x, y, z set to NaN, row padding kept."""
+    out = Cloud.__new__(Cloud)
+    out.__dict__.update(cloud.__dict__)
+    out.buffer = cloud.buffer.copy()
+    xyz = out.xyz()
+    xyz[remove] = np.nan
+    out.set_xyz(xyz)
+    return out.buffer.tobytes()
+
+
+def box(lo, hi, m=np.eye(4)):
+    return _core.Box(min=lo, max=hi, box_from_cloud=m)
+
+
+@pytest.mark.parametrize("layout", UNORGANIZED)
+@pytest.mark.parametrize("transform", TRANSFORMS)
+def test_unorganized_cloud_is_compacted_and_bytes_kept(layout, transform):
+    rng = np.random.default_rng(1)
+    cloud = Cloud(layout, 4000, 1, rng)
+    boxes = [box([-0.5, -0.7, -0.4], [0.9, 0.6, 0.8], TRANSFORMS[transform])]
+    remove = inside_reference(cloud.xyz(), boxes)
+    assert 0 < remove.sum() < len(remove)
+
+    r = _core.crop(**cloud.kwargs(is_dense=True), boxes=boxes)
+    assert r["removed_count"] == remove.sum()
+    assert (r["width"], r["height"]) == (len(remove) - remove.sum(), 1)
+    assert r["row_step"] == r["width"] * cloud.point_step
+    assert r["data"] == expected_compacted(cloud, remove)
+    assert r["is_dense"] is True
+
+
+@pytest.mark.parametrize("layout", ["ouster", "velodyne", "xyz_float64"])
+@pytest.mark.parametrize("transform", TRANSFORMS)
+def test_organized_cloud_stays_organized_with_nan(layout, transform):
+    rng = np.random.default_rng(2)
+    cloud = Cloud(layout, 256, 16, rng, row_padding=5)
+    boxes = [box([-0.5, -0.7, -0.4], [0.9, 0.6, 0.8], TRANSFORMS[transform])]
+    remove = inside_reference(cloud.xyz(), boxes)
+
+    r = _core.crop(**cloud.kwargs(is_dense=True), boxes=boxes)
+    assert (r["width"], r["height"], r["row_step"]) == (256, 16, cloud.row_step)
+    assert r["removed_count"] == remove.sum() > 0
+    assert r["data"] == expected_organized(cloud, remove)
+    assert r["is_dense"] is False
+
+
+def test_organized_cloud_compacted_on_request():
+    rng = np.random.default_rng(3)
+    cloud = Cloud("ouster", 64, 8, rng, row_padding=3)
+    boxes = [box([-1, -1, -1], [1, 1, 1])]
+    remove = inside_reference(cloud.xyz(), boxes)
+    r = _core.crop(**cloud.kwargs(), boxes=boxes, keep_organized=False)
+    assert r["height"] == 1 and r["width"] == (~remove).sum()
+    assert r["data"] == expected_compacted(cloud, remove)
+
+
+def test_several_boxes_remove_their_union():
+    rng = np.random.default_rng(4)
+    cloud = Cloud("velodyne", 5000, 1, rng)
+    boxes = [box([-2, -2, -2], [-1, 0, 0]), box([0.5, 0.5, -2], [2, 2, 2], rigid(yaw=0.3)),
+             box([-0.2, -0.2, -0.2], [0.2, 0.2, 0.2])]
+    remove = inside_reference(cloud.xyz(), boxes)
+    for single in boxes:
+        assert inside_reference(cloud.xyz(), [single]).sum() < remove.sum()
+    r = _core.crop(**cloud.kwargs(), boxes=boxes)
+    assert r["data"] == expected_compacted(cloud, remove)
+
+
+@pytest.mark.parametrize("height", [1, 10])
+def test_invert_keeps_only_inside(height):
+    rng = np.random.default_rng(5)
+    cloud = Cloud("hesai", 300, height, rng)
+    boxes = [box([-1, -1, -1], [1, 0.5, 1], rigid(roll=0.5, t=(0.1, 0, 0)))]
+    inside = inside_reference(cloud.xyz(), boxes)
+    r = _core.crop(**cloud.kwargs(), boxes=boxes, invert=True)
+    assert r["removed_count"] == (~inside).sum()
+    if height == 1:
+        assert r["data"] == expected_compacted(cloud, ~inside)
+    else:
+        assert r["data"] == expected_organized(cloud, ~inside)
+
+
+def test_non_finite_points_pass_through():
+    rng = np.random.default_rng(6)
+    xyz = rng.uniform(-0.5, 0.5, (6, 3))
+    xyz[1, 0] = np.nan
+    xyz[2, 1] = np.inf
+    xyz[3, 2] = -np.inf
+    xyz[4] = np.nan
+    cloud = Cloud("ouster", 6, 1, rng, xyz=xyz)
+    for m in TRANSFORMS.values():
+        r = _core.crop(**cloud.kwargs(), boxes=[box([-10] * 3, [10] * 3, m)])
+        assert r["removed_count"] == 2  # points 0 and 5
+        assert r["data"] == cloud.points()[1:5].tobytes()
+
+
+def test_bounds_are_inclusive():
+    rng = np.random.default_rng(7)
+    xyz = np.array([[1.0, 0.5, 0.0], [1.0000001, 0.5, 0.0], [-1.0, -0.5, -0.25], [0.0, 0.0, 0.25]])
+    cloud = Cloud("xyz_float64", 4, 1, rng, xyz=xyz)
+    r = _core.crop(**cloud.kwargs(), boxes=[box([-1, -0.5, -0.25], [1, 0.5, 0.25])])
+    assert r["removed_count"] == 3
+    assert r["data"] == cloud.points()[[1]].tobytes()
+
+
+def test_transform_moves_points_not_box():
+    """box_from_cloud maps cloud points into the box frame, as pcl::CropBox::setTransform."""
+    rng = np.random.default_rng(8)
+    # The box frame sits at x = +5 in the cloud frame: box_from_cloud translates by -5.
+    m = rigid(t=(-5, 0, 0))
+    cloud = Cloud("velodyne", 2, 1, rng, xyz=[[5.0, 0, 0], [-5.0, 0, 0]])
+    r = _core.crop(**cloud.kwargs(), boxes=[box([-1] * 3, [1] * 3, m)])
+    assert r["data"] == cloud.points()[[1]].tobytes()
+
+
+def test_empty_cloud_and_no_boxes():
+    rng = np.random.default_rng(9)
+    empty = Cloud("ouster", 0, 1, rng)
+    r = _core.crop(**empty.kwargs(), boxes=[box([-1] * 3, [1] * 3)])
+    assert (r["data"], r["width"], r["removed_count"]) == (b"", 0, 0)
+    cloud = Cloud("ouster", 50, 1, rng)
+    assert _core.crop(**cloud.kwargs(), boxes=[])["data"] == cloud.buffer.tobytes()
+    assert _core.crop(**cloud.kwargs(), boxes=[], invert=True)["width"] == 0
+
+
+def test_box_with_nothing_or_everything():
+    rng = np.random.default_rng(10)
+    cloud = Cloud("livox", 400, 1, rng)
+    nothing = _core.crop(**cloud.kwargs(), boxes=[box([10] * 3, [11] * 3)])
+    assert nothing["removed_count"] == 0 and nothing["data"] == cloud.buffer.tobytes()
+    everything = _core.crop(**cloud.kwargs(), boxes=[box([-10] * 3, [10] * 3)])
+    assert everything["removed_count"] == 400 and everything["data"] == b"" and everything["width"] == 0
+
+
+def test_removed_points_returned_compacted():
+    rng = np.random.default_rng(11)
+    cloud = Cloud("ouster", 128, 4, rng)
+    boxes = [box([-1, -1, -1], [1, 1, 1], TRANSFORMS["tilted_offset"])]
+    remove = inside_reference(cloud.xyz(), boxes)
+    r = _core.crop(**cloud.kwargs(), boxes=boxes, return_removed=True)
+    assert r["removed_data"] == cloud.points()[remove].tobytes()
+    assert _core.crop(**cloud.kwargs(), boxes=boxes)["removed_data"] is None
+
+
+def test_accepts_any_buffer_without_changing_it():
+    rng = np.random.default_rng(12)
+    cloud = Cloud("velodyne", 1000, 1, rng)
+    kw = cloud.kwargs()
+    raw = kw.pop("data")
+    boxes = [box([-1] * 3, [1] * 3)]
+    want = _core.crop(data=raw, **kw, boxes=boxes)["data"]
+    array = np.frombuffer(raw, dtype=np.uint8).copy()
+    for data in (bytearray(raw), memoryview(raw), array):
+        assert _core.crop(data=data, **kw, boxes=boxes)["data"] == want
+    assert array.tobytes() == raw
+    with pytest.raises(ValueError, match="contiguous"):
+        _core.crop(data=array[::2], **dict(kw, width=500, row_step=500 * 22), boxes=boxes)
+
+
+def test_matches_pcl_cropbox():
+    rng = np.random.default_rng(13)
+    cloud = Cloud("ouster", 3000, 1, rng)
+    b = box([-0.8, -1.1, -0.5], [0.7, 0.9, 1.2], TRANSFORMS["tilted_offset"])
+    kw = cloud.kwargs()
+    pcl = _core.pcl_inside_indices(**kw, box=b)
+    ours = np.flatnonzero(inside_reference(cloud.xyz(), [b]))
+    assert len(pcl) > 100
+    np.testing.assert_array_equal(np.sort(pcl), ours)
+    r = _core.crop(**kw, boxes=[b], return_removed=True)
+    assert r["removed_data"] == cloud.points()[np.sort(pcl)].tobytes()

@@ -1,0 +1,87 @@
+"""Property-based: random clouds and random rigid transforms against the numpy reference and pcl::CropBox."""
+import numpy as np
+from hypothesis import given, settings, strategies as st
+
+from aabb_body_filter import _core
+from clouds import Cloud, inside_reference, rigid
+
+angles = st.floats(-np.pi, np.pi)
+offsets = st.tuples(*[st.floats(-3, 3)] * 3)
+corners = st.tuples(*[st.floats(-2, 2)] * 3)
+
+
+@st.composite
+def boxes(draw):
+    a, b = np.array(draw(corners)), np.array(draw(corners))
+    m = rigid(draw(angles), draw(angles), draw(angles), draw(offsets))
+    return _core.Box(min=np.minimum(a, b), max=np.maximum(a, b), box_from_cloud=m)
+
+
+def face_distance(xyz, box):
+    """Distance of each point to the nearest face plane of the box, in the box frame (float64)."""
+    m = np.asarray(box.box_from_cloud)
+    q = xyz.astype(np.float64) @ m[:3, :3].T + m[:3, 3]
+    return np.minimum(np.abs(q - box.min), np.abs(q - box.max)).min(axis=1)
+
+
+@settings(max_examples=60, deadline=None)
+@given(layout=st.sampled_from(["ouster", "velodyne", "livox", "hesai", "xyz_float64"]),
+       width=st.integers(0, 300), height=st.integers(1, 4), padding=st.integers(0, 7),
+       box_list=st.lists(boxes(), min_size=0, max_size=3), invert=st.booleans(),
+       keep_organized=st.booleans(), nan_share=st.floats(0, 0.3), seed=st.integers(0, 2**32 - 1))
+def test_matches_numpy_reference(layout, width, height, padding, box_list, invert, keep_organized, nan_share, seed):
+    rng = np.random.default_rng(seed)
+    cloud = Cloud(layout, width, height, rng, row_padding=padding, spread=3.0)
+    xyz = cloud.xyz()
+    xyz[rng.random(len(xyz)) < nan_share, rng.integers(0, 3)] = np.nan
+    cloud.set_xyz(xyz)
+    xyz = cloud.xyz()
+
+    remove = inside_reference(xyz, box_list) != invert
+    r = _core.crop(**cloud.kwargs(), boxes=box_list, invert=invert, keep_organized=keep_organized,
+                   return_removed=True)
+    assert r["removed_count"] == remove.sum()
+    assert r["removed_data"] == cloud.points()[remove].tobytes()
+    if height > 1 and keep_organized:
+        rows = np.frombuffer(r["data"], dtype=np.uint8).reshape(height, cloud.row_step)
+        assert rows[:, width * cloud.point_step:].tobytes() == \
+            cloud.buffer.reshape(height, cloud.row_step)[:, width * cloud.point_step:].tobytes()
+        out = Cloud.__new__(Cloud)
+        out.__dict__.update(cloud.__dict__)
+        out.buffer = rows.reshape(-1).copy()
+        out_xyz = out.xyz()
+        assert np.isnan(out_xyz[remove]).all()
+        np.testing.assert_array_equal(out_xyz[~remove], xyz[~remove])
+        other = [i for i in range(cloud.point_step) if i not in _xyz_bytes(cloud)]
+        assert out.points()[:, other].tobytes() == cloud.points()[:, other].tobytes()
+    else:
+        assert r["data"] == cloud.points()[~remove].tobytes()
+        assert (r["width"], r["height"]) == ((~remove).sum(), 1)
+
+
+def _xyz_bytes(cloud):
+    size = np.dtype(cloud.xyz_dtype).itemsize
+    return {o + k for _, o, _, _ in cloud.fields[:3] for k in range(size)}
+
+
+@settings(max_examples=40, deadline=None)
+@given(layout=st.sampled_from(["ouster", "velodyne", "livox", "hesai"]), box=boxes(),
+       seed=st.integers(0, 2**32 - 1))
+def test_matches_pcl_cropbox(layout, box, seed):
+    rng = np.random.default_rng(seed)
+    cloud = Cloud(layout, 500, 1, rng, spread=3.0)
+    xyz = cloud.xyz()
+    kw = cloud.kwargs()
+    pcl_inside = np.zeros(len(xyz), dtype=bool)
+    pcl_inside[_core.pcl_inside_indices(**kw, box=box)] = True
+    ours = np.zeros(len(xyz), dtype=bool)
+    r = _core.crop(**kw, boxes=[box], invert=True)
+    kept = np.frombuffer(r["data"], dtype=np.uint8).reshape(-1, cloud.point_step)
+    ours_bytes = cloud.points()[pcl_inside].tobytes()
+    # float32 rounding may differ in the last bit on a face: compare away from the faces.
+    clear = face_distance(xyz, box) > 1e-4
+    if clear.all():
+        assert kept.tobytes() == ours_bytes
+    ours[inside_reference(xyz, [box])] = True
+    np.testing.assert_array_equal(ours[clear], pcl_inside[clear])
+    assert r["removed_count"] == (~ours).sum()
