@@ -3,6 +3,5 @@
 # end-to-end check: an AABB through a real roscore.
 set -eo pipefail
 cd "$(dirname "$0")/.."
-source build/devel/setup.bash
-export ROS_HOME="$PWD/build/ros_home"
+source tools/ros_env.sh
 rostest tests/aabb_topic.test

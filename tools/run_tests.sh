@@ -4,9 +4,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 # shellcheck disable=SC1091
-set +u; source build/devel/setup.bash; set -u
-export ROS_HOME="$PWD/build/ros_home"
-mkdir -p "$ROS_HOME" build/test_results
+source tools/ros_env.sh
+mkdir -p build/test_results
 
 status=0
 echo "=== pytest ==="

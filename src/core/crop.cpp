@@ -11,21 +11,29 @@ namespace
 // Points tested before their bytes are copied: small enough that the copy reads from cache.
 constexpr uint32_t kChunkPoints = 512;
 
+// One box as plain scalars: rows of box <- cloud, then the bounds, for a tight inner loop.
 template <typename Scalar>
 struct BoxTest
 {
-  Eigen::Matrix<Scalar, 3, 3> rotation;
-  Eigen::Matrix<Scalar, 3, 1> translation, min, max;
+  Scalar r[3][3], t[3], lo[3], hi[3];
 };
 
 template <typename Scalar>
 std::vector<BoxTest<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
 {
-  std::vector<BoxTest<Scalar>> tests;
-  tests.reserve(boxes.size());
-  for (const Box& b : boxes)
-    tests.push_back({b.box_from_cloud.linear().cast<Scalar>(), b.box_from_cloud.translation().cast<Scalar>(),
-                     b.min.cast<Scalar>(), b.max.cast<Scalar>()});
+  std::vector<BoxTest<Scalar>> tests(boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+  {
+    const auto& m = boxes[k].box_from_cloud.matrix();
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+        tests[k].r[i][j] = Scalar(m(i, j));
+      tests[k].t[i] = Scalar(m(i, 3));
+      tests[k].lo[i] = Scalar(boxes[k].min[i]);
+      tests[k].hi[i] = Scalar(boxes[k].max[i]);
+    }
+  }
   return tests;
 }
 
@@ -37,20 +45,25 @@ inline Scalar load(const uint8_t* p)
   return v;
 }
 
+// Sets inside[i] for the points of a chunk that lie in box `b`. Branch-free so that the compiler
+// vectorizes it (AVX2 where the CPU has it). No explicit finiteness check is needed: with finite
+// bounds, a NaN or infinite coordinate makes every transformed coordinate NaN or infinite, and
+// every comparison fails (IEEE 754; never build this file with -ffast-math).
 template <typename Scalar>
-inline bool insideAny(const uint8_t* point, const XyzAccess& xyz, const std::vector<BoxTest<Scalar>>& boxes)
+__attribute__((target_clones("avx2", "default"))) void markInside(const uint8_t* chunk, uint32_t n,
+                                                                   std::size_t step, const XyzAccess xyz,
+                                                                   const BoxTest<Scalar> b, uint8_t* inside)
 {
-  const Eigen::Matrix<Scalar, 3, 1> p(load<Scalar>(point + xyz.x), load<Scalar>(point + xyz.y),
-                                      load<Scalar>(point + xyz.z));
-  if (!p.allFinite())
-    return false;
-  for (const auto& b : boxes)
+  for (uint32_t i = 0; i < n; ++i)
   {
-    const Eigen::Matrix<Scalar, 3, 1> q = b.rotation * p + b.translation;
-    if ((q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all())
-      return true;
+    const uint8_t* p = chunk + i * step;
+    const Scalar x = load<Scalar>(p + xyz.x), y = load<Scalar>(p + xyz.y), z = load<Scalar>(p + xyz.z);
+    const Scalar qx = b.r[0][0] * x + b.r[0][1] * y + b.r[0][2] * z + b.t[0];
+    const Scalar qy = b.r[1][0] * x + b.r[1][1] * y + b.r[1][2] * z + b.t[1];
+    const Scalar qz = b.r[2][0] * x + b.r[2][1] * y + b.r[2][2] * z + b.t[2];
+    inside[i] |= (qx >= b.lo[0]) & (qx <= b.hi[0]) & (qy >= b.lo[1]) & (qy <= b.hi[1]) & (qz >= b.lo[2]) &
+                 (qz <= b.hi[2]);
   }
-  return false;
 }
 
 template <typename Scalar>
@@ -69,7 +82,8 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   const auto tests = prepareBoxes<Scalar>(boxes);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
-  bool remove[kChunkPoints];
+  uint8_t inside[kChunkPoints];
+  uint32_t removed_index[kChunkPoints];  // indices within the chunk, ascending
 
   uint8_t* out_cursor = out;
   uint8_t* removed_cursor = removed_out;
@@ -82,43 +96,41 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
     {
       const uint32_t n = std::min(kChunkPoints, layout.width - first);
       const uint8_t* chunk = row_in + std::size_t(first) * step;
-      for (uint32_t i = 0; i < n; ++i)
-        remove[i] = insideAny(chunk + i * step, xyz, tests) != options.invert;
+      std::memset(inside, 0, n);
+      for (const auto& box : tests)
+        markInside<Scalar>(chunk, n, step, xyz, box, inside);
+      uint32_t m = 0;
+      for (uint32_t i = 0; i < n; ++i)  // branch-free append
+      {
+        removed_index[m] = i;
+        m += inside[i] ^ uint8_t(options.invert);
+      }
+      removed += m;
 
       if (organized)
       {
         uint8_t* chunk_out = out + std::size_t(row) * layout.row_step + std::size_t(first) * step;
         std::memcpy(chunk_out, chunk, n * step);
-        for (uint32_t i = 0; i < n; ++i)
-          if (remove[i])
-            setXyzNaN<Scalar>(chunk_out + i * step, xyz);
+        for (uint32_t k = 0; k < m; ++k)
+          setXyzNaN<Scalar>(chunk_out + removed_index[k] * step, xyz);
       }
       else
       {
-        // Copy runs of kept points in one memcpy each: a box removes few, contiguous points.
+        // Copy the runs of kept points between removed ones, one memcpy each.
         uint32_t run_start = 0;
-        for (uint32_t i = 0; i <= n; ++i)
+        for (uint32_t k = 0; k <= m; ++k)
         {
-          if (i < n && !remove[i])
-            continue;
-          const std::size_t run_bytes = std::size_t(i - run_start) * step;
+          const uint32_t run_end = k < m ? removed_index[k] : n;
+          const std::size_t run_bytes = std::size_t(run_end - run_start) * step;
           std::memcpy(out_cursor, chunk + run_start * step, run_bytes);
           out_cursor += run_bytes;
-          run_start = i + 1;
+          run_start = run_end + 1;
         }
       }
 
-      for (uint32_t i = 0; i < n; ++i)
-      {
-        if (!remove[i])
-          continue;
-        ++removed;
-        if (removed_cursor)
-        {
-          std::memcpy(removed_cursor, chunk + i * step, step);
-          removed_cursor += step;
-        }
-      }
+      if (removed_cursor)
+        for (uint32_t k = 0; k < m; ++k, removed_cursor += step)
+          std::memcpy(removed_cursor, chunk + removed_index[k] * step, step);
     }
     if (organized)  // bytes between width * point_step and row_step
     {

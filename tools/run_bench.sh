@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Runs the benchmarks; figures are ratios against baselines timed in the same run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source tools/ros_env.sh
+out=build/bench/results
+mkdir -p "$out"
+echo "=== core (C++): cropCloud vs memcpy vs pcl::CropBox<PCLPointCloud2> ==="
+build/bench/bench_core "$out"
+echo "=== core through Python (pybind11) ==="
+/usr/bin/python3 bench/bench_binding.py "$out"
