@@ -1,0 +1,64 @@
+"""Axis-aligned bounds of posed collision shapes and the tolerance rule (ROS-free, numpy).
+
+Every URDF shape reduces to a `ShapeExtent`: a centre frame in its link, half-extents of a box
+in that frame, a disc radius in its x-y plane (a cylinder's round part) and a ball radius
+(a sphere, or padding). Posed by R, t in the base frame, its exact AABB half-size on base axis i is
+
+    sum_j |R_ij| * half_j  +  disc * sqrt(1 - R_i2^2)  +  ball
+
+which is exact for a box (its corners), a cylinder (two discs and a segment) and a sphere.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ShapeExtent:
+    link: str
+    link_from_shape: np.ndarray  # 4x4, the shape's centre and axes in its link frame
+    half: np.ndarray  # box half-extents along the shape axes, metres
+    disc: float = 0.0  # radius of a disc in the shape's x-y plane, metres
+    ball: float = 0.0  # radius of a ball, metres
+
+
+class ShapeSet:
+    """Shapes stacked into arrays so the bounds of all of them take a few numpy calls."""
+
+    def __init__(self, shapes):
+        self.links = sorted({s.link for s in shapes})
+        index = {name: i for i, name in enumerate(self.links)}
+        self.link_index = np.array([index[s.link] for s in shapes], dtype=int)
+        self.link_from_shape = np.array([s.link_from_shape for s in shapes]).reshape(-1, 4, 4)
+        self.half = np.array([s.half for s in shapes], dtype=float).reshape(-1, 3)
+        self.disc = np.array([s.disc for s in shapes], dtype=float)
+        self.ball = np.array([s.ball for s in shapes], dtype=float)
+
+    def __len__(self):
+        return len(self.link_index)
+
+    def bounds(self, base_from_links):
+        """(min, max) corners in the base frame; base_from_links: (len(self.links), 4, 4) in self.links order."""
+        if len(self) == 0:
+            raise ValueError("no collision shapes to bound")
+        poses = np.asarray(base_from_links)[self.link_index] @ self.link_from_shape
+        rot = poses[:, :3, :3]
+        centre = poses[:, :3, 3]
+        half = np.einsum("nij,nj->ni", np.abs(rot), self.half)
+        half += self.disc[:, None] * np.sqrt(np.clip(1.0 - rot[:, :, 2] ** 2, 0.0, 1.0))
+        half += self.ball[:, None]
+        return (centre - half).min(axis=0), (centre + half).max(axis=0)
+
+
+def points_bounds(points):
+    """(min, max) over a set of points, shape (N, 3)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    if len(points) == 0:
+        raise ValueError("no points to bound")
+    return points.min(axis=0), points.max(axis=0)
+
+
+def apply_tolerance(lo, hi, tolerance):
+    """The seed's rule: aabb_min = min - TOLERANCE / 2, aabb_size = (max - min) + TOLERANCE."""
+    lo, hi, tol = (np.asarray(v, dtype=float) for v in (lo, hi, tolerance))
+    return lo - tol / 2.0, (hi - lo) + tol

@@ -1,0 +1,160 @@
+"""aabb_publisher: the robot's AABB from its URDF and tf2, published at a fixed rate."""
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+import rospkg
+import rospy
+import tf2_ros
+from visualization_msgs.msg import Marker
+
+from aabb_body_filter.msg import AABB
+
+from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
+from .ros_conversions import make_aabb, transform_matrix
+from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
+
+
+@dataclass
+class Config:
+    base_frame: str = "base_link"
+    rate: float = 20.0
+    mode: str = "geometry"
+    frames: list = field(default_factory=list)
+    links: list = field(default_factory=list)
+    ignore_links: list = field(default_factory=list)
+    tolerance: list = field(default_factory=lambda: [0.05, 0.05, 0.05])
+    padding: dict = field(default_factory=dict)
+    publish_marker: bool = True
+
+    @classmethod
+    def from_params(cls):
+        c = cls()
+        for name in c.__dataclass_fields__:
+            setattr(c, name, rospy.get_param("~" + name, getattr(c, name)))
+        if c.mode not in ("geometry", "points"):
+            raise ValueError("~mode must be 'geometry' or 'points', got '%s'" % c.mode)
+        if len(c.tolerance) != 3 or any(not np.isfinite(v) or v < 0 for v in c.tolerance):
+            raise ValueError("~tolerance must be three non-negative numbers [x, y, z] in metres")
+        if not c.rate > 0:
+            raise ValueError("~rate must be positive (Hz)")
+        if c.mode == "points" and not c.frames:
+            raise ValueError("~mode 'points' needs ~frames (the frames whose origins the box encloses)")
+        return c
+
+
+class BodyModel:
+    """What the box encloses: collision shapes of links (geometry) or frame origins (points)."""
+
+    def __init__(self, config, urdf_xml, package_path):
+        root = parse_urdf(urdf_xml)
+        if config.mode == "points":
+            self.shapes = None
+            self.frames = list(config.frames)
+            return
+        known = set(link_names(root))
+        unknown = [l for l in list(config.links) + list(config.ignore_links) if l not in known]
+        if unknown:
+            raise UrdfError("~links/~ignore_links name links not in the URDF: %s" % ", ".join(unknown))
+        links = config.links or links_with_collision(root)
+        links = [l for l in links if l not in set(config.ignore_links)]
+        self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding))
+        if len(self.shapes) == 0:
+            raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
+        self.frames = self.shapes.links
+
+    def bounds(self, base_from_frames):
+        if self.shapes is None:
+            return points_bounds(base_from_frames[:, :3, 3])
+        return self.shapes.bounds(base_from_frames)
+
+
+class AabbPublisher:
+    def __init__(self, config, model, tf_buffer):
+        self.config = config
+        self.model = model
+        self.buffer = tf_buffer
+        self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
+        self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
+        self.last_stamp = None
+        self.published = 0
+
+    def lookup_all(self):
+        """base <- frame for every frame at one common time, and that time; None if some are missing."""
+        base = self.config.base_frame
+        found, missing = [], []
+        for frame in self.model.frames:
+            try:
+                found.append(self.buffer.lookup_transform(base, frame, rospy.Time(0)))
+            except tf2_ros.TransformException:
+                missing.append(frame)
+        if missing:
+            rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB "
+                                   "that would leave them out" % (base, ", ".join(missing)))
+            return None
+        moving = [t.header.stamp for t in found if not t.header.stamp.is_zero()]
+        if not moving:  # every frame static: the box holds now
+            return [transform_matrix(t.transform) for t in found], rospy.Time.now()
+        stamp = min(moving)
+        matrices = []
+        for frame, t in zip(self.model.frames, found):
+            if not t.header.stamp.is_zero() and t.header.stamp != stamp:
+                try:
+                    t = self.buffer.lookup_transform(base, frame, stamp)
+                except tf2_ros.TransformException as exc:
+                    rospy.logwarn_throttle(5.0, "aabb_publisher: %s <- %s at %.3f: %s" % (base, frame, stamp.to_sec(), exc))
+                    return None
+            matrices.append(transform_matrix(t.transform))
+        return matrices, stamp
+
+    def compute(self):
+        looked_up = self.lookup_all()
+        if looked_up is None:
+            return None
+        matrices, stamp = looked_up
+        lo, hi = self.model.bounds(np.array(matrices))
+        aabb_min, aabb_size = apply_tolerance(lo, hi, self.config.tolerance)
+        return make_aabb(AABB, self.config.base_frame, stamp, aabb_min, aabb_size)
+
+    def on_timer(self, _event):
+        msg = self.compute()
+        if msg is None or msg.header.stamp == self.last_stamp:
+            return  # no new robot state since the last box
+        self.last_stamp = msg.header.stamp
+        self.pub.publish(msg)
+        self.published += 1
+        if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
+            self.marker_pub.publish(box_marker(msg))
+
+
+def box_marker(aabb):
+    m = Marker()
+    m.header = aabb.header
+    m.ns, m.id, m.type, m.action = "aabb", 0, Marker.CUBE, Marker.ADD
+    m.pose.position.x = aabb.aabb_min.x + aabb.aabb_size.x / 2
+    m.pose.position.y = aabb.aabb_min.y + aabb.aabb_size.y / 2
+    m.pose.position.z = aabb.aabb_min.z + aabb.aabb_size.z / 2
+    m.pose.orientation.w = 1.0
+    m.scale = aabb.aabb_size
+    m.color.r, m.color.g, m.color.b, m.color.a = 1.0, 0.5, 0.0, 0.3
+    return m
+
+
+def main():
+    rospy.init_node("aabb_publisher")
+    try:
+        config = Config.from_params()
+        if not rospy.has_param("robot_description"):
+            raise UrdfError("no robot_description parameter (the robot's URDF) is set")
+        model = BodyModel(config, rospy.get_param("robot_description"), rospkg.RosPack().get_path)
+    except (UrdfError, ValueError) as exc:
+        rospy.logfatal("aabb_publisher: %s" % exc)
+        sys.exit(1)
+    rospy.loginfo("aabb_publisher: mode %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, %d frames%s"
+                  % (config.mode, config.base_frame, config.rate, *config.tolerance, len(model.frames),
+                     "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
+    tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
+    tf2_ros.TransformListener(tf_buffer)
+    node = AabbPublisher(config, model, tf_buffer)
+    rospy.Timer(rospy.Duration(1.0 / config.rate), node.on_timer)
+    rospy.spin()

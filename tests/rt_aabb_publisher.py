@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""rostest node: robot_state_publisher + aabb_publisher follow a moving joint; bad URDFs exit non-zero."""
+import math
+import subprocess
+import threading
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import JointState
+
+from aabb_body_filter.msg import AABB
+
+TOLERANCE = (0.02, 0.04, 0.06)  # as in aabb_publisher.test
+
+
+def expected_max_x(hip):
+    """one_leg.urdf by hand: the cylinder's centre and half-extent along x, or the body's edge."""
+    axis_x = math.sin(hip)
+    centre_x = 0.2 - 0.15 * math.sin(hip)
+    half_x = abs(axis_x) * 0.15 + 0.02 * math.sqrt(1 - axis_x ** 2)
+    return max(0.2, centre_x + half_x)
+
+
+class AabbPublisherTest(unittest.TestCase):
+    def setUp(self):
+        self.boxes = []
+        self.lock = threading.Lock()
+        rospy.Subscriber("aabb", AABB, self.on_aabb)
+        self.joints = rospy.Publisher("joint_states", JointState, queue_size=50)
+
+    def on_aabb(self, msg):
+        with self.lock:
+            self.boxes.append(msg)
+
+    def publish_hip(self, angle, seconds, sent):
+        rate = rospy.Rate(50)
+        end = rospy.Time.now() + rospy.Duration(seconds)
+        while rospy.Time.now() < end and not rospy.is_shutdown():
+            js = JointState(name=["hip"], position=[angle])
+            js.header.stamp = rospy.Time.now()
+            sent[js.header.stamp] = angle
+            self.joints.publish(js)
+            rate.sleep()
+
+    def test_box_follows_the_joint_with_its_stamp(self):
+        sent = {}
+        self.publish_hip(0.0, 2.0, sent)
+        self.publish_hip(-math.pi / 2, 2.0, sent)
+        rospy.sleep(0.5)
+        with self.lock:
+            boxes = list(self.boxes)
+        self.assertGreater(len(boxes), 20, "too few AABBs published")
+        seen, max_x = set(), {}
+        for box in boxes:
+            self.assertEqual(box.header.frame_id, "base_link")
+            # tf2 carries stamps through a double: allow its rounding, far below one joint-state period.
+            nearest = min(sent, key=lambda t: abs((t - box.header.stamp).to_nsec()))
+            self.assertLess(abs((nearest - box.header.stamp).to_nsec()), 1000,
+                            "AABB stamp %s is not the time of a joint state" % box.header.stamp)
+            hip = sent[nearest]
+            seen.add(hip)
+            self.assertAlmostEqual(box.aabb_min.x + box.aabb_size.x, expected_max_x(hip) + TOLERANCE[0] / 2, 6)
+            self.assertAlmostEqual(box.aabb_min.x, -0.2 - TOLERANCE[0] / 2, 6)
+            self.assertAlmostEqual(box.aabb_size.y, 0.2 + TOLERANCE[1], 6)
+            low_z = -0.3 if hip == 0.0 else -0.05
+            self.assertAlmostEqual(box.aabb_min.z, low_z - TOLERANCE[2] / 2, 6)
+            max_x.setdefault(hip, box.aabb_min.x + box.aabb_size.x)
+        self.assertEqual(seen, {0.0, -math.pi / 2}, "the box did not follow both leg poses")
+        self.assertAlmostEqual(max_x[-math.pi / 2] - max_x[0.0], 0.5 - 0.22, 6)  # grew by the stretched leg
+
+    def run_publisher(self, ns, urdf):
+        if urdf is None:
+            rospy.delete_param("/%s/robot_description" % ns) if rospy.has_param("/%s/robot_description" % ns) else None
+        else:
+            rospy.set_param("/%s/robot_description" % ns, urdf)
+        proc = subprocess.run(["rosrun", "aabb_body_filter", "aabb_publisher", "__ns:=" + ns, "__name:=pub"],
+                              capture_output=True, text=True, timeout=30)
+        return proc.returncode, proc.stdout + proc.stderr
+
+    def test_broken_urdf_exits_with_a_clear_error(self):
+        code, out = self.run_publisher("broken", "<robot><link")
+        self.assertNotEqual(code, 0)
+        self.assertIn("not valid XML", out)
+
+    def test_missing_robot_description_exits_with_a_clear_error(self):
+        code, out = self.run_publisher("empty", None)
+        self.assertNotEqual(code, 0)
+        self.assertIn("no robot_description", out)
+
+    def test_missing_mesh_names_the_link(self):
+        urdf = ('<robot name="r"><link name="base_link"><collision><geometry>'
+                '<mesh filename="package://aabb_body_filter/no/such.stl"/></geometry></collision></link></robot>')
+        code, out = self.run_publisher("mesh", urdf)
+        self.assertNotEqual(code, 0)
+        self.assertIn("link 'base_link'", out)
+        self.assertIn("no/such.stl", out)
+
+
+if __name__ == "__main__":
+    rospy.init_node("aabb_publisher_test")
+    rostest.rosrun("aabb_body_filter", "aabb_publisher", AabbPublisherTest)
