@@ -42,6 +42,13 @@ else
   log "all ${#wanted[@]} Debian packages already installed"
 fi
 
+# roslaunch (and so rostest) resolves "localhost"; every Debian install maps it in /etc/hosts,
+# but minimal roots and some containers have no /etc/hosts at all.
+if ! getent hosts localhost >/dev/null 2>&1; then
+  log "'localhost' does not resolve: adding the standard '127.0.0.1 localhost' line to /etc/hosts"
+  echo "127.0.0.1 localhost" | "${sudo_cmd[@]}" tee -a /etc/hosts >/dev/null
+fi
+
 log "building in build/ (Release, /usr/bin/python3)"
 mkdir -p build
 if ! cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >build/cmake.log 2>&1; then

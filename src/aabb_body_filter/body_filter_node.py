@@ -1,0 +1,184 @@
+"""body_filter: removes the points inside the robot's AABB(s) from each cloud."""
+import sys
+import threading
+import time
+from dataclasses import dataclass
+
+import diagnostic_msgs.msg
+import diagnostic_updater
+import rospy
+import tf2_ros
+from sensor_msgs.msg import PointCloud2
+
+from aabb_body_filter import _core
+from aabb_body_filter.msg import AABB
+
+from .box_history import BoxHistory
+from .filter_stats import FilterStats
+from .ros_conversions import aabb_corners, aabb_problem, cloud_layout, cloud_like, transform_matrix
+
+
+LOG_PERIOD = 5.0  # seconds between two warnings of the same kind
+
+
+@dataclass
+class Config:
+    scan_duration: float = 0.1
+    sweep_stamp: str = "start"
+    tf_timeout: float = 0.1
+    max_aabb_age: float = 1.0
+    aabb_history: float = 5.0
+    on_missing_aabb: str = "drop"
+    invert: bool = False
+    keep_organized: bool = True
+    publish_removed: bool = False
+    queue_size: int = 1
+
+    @classmethod
+    def from_params(cls):
+        c = cls()
+        for name in c.__dataclass_fields__:
+            setattr(c, name, type(getattr(c, name))(rospy.get_param("~" + name, getattr(c, name))))
+        if c.sweep_stamp not in ("start", "end"):
+            raise ValueError("~sweep_stamp must be 'start' or 'end', got '%s'" % c.sweep_stamp)
+        if c.on_missing_aabb not in ("drop", "pass"):
+            raise ValueError("~on_missing_aabb must be 'drop' or 'pass', got '%s'" % c.on_missing_aabb)
+        for name in ("scan_duration", "tf_timeout", "max_aabb_age", "aabb_history"):
+            if not getattr(c, name) >= 0:
+                raise ValueError("~%s must be >= 0 seconds" % name)
+        if c.queue_size < 1:
+            raise ValueError("~queue_size must be >= 1")
+        return c
+
+    def describe(self):
+        return ("scan_duration %.3f s (stamp at sweep %s), tf_timeout %.3f s, max_aabb_age %.3f s, "
+                "aabb_history %.1f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
+                "queue_size %d" % (self.scan_duration, self.sweep_stamp, self.tf_timeout, self.max_aabb_age,
+                                   self.aabb_history, self.on_missing_aabb, self.invert, self.keep_organized,
+                                   self.publish_removed, self.queue_size))
+
+
+class BodyFilter:
+    def __init__(self, config, tf_buffer):
+        self.config = config
+        self.buffer = tf_buffer
+        self.stats = FilterStats()
+        self.last_warning = {}
+        self.history = BoxHistory(keep_ns=int(config.aabb_history * 1e9))
+        self.history_lock = threading.Lock()
+        self.pub = rospy.Publisher("cloud_out", PointCloud2, queue_size=2)
+        self.removed_pub = rospy.Publisher("cloud_removed", PointCloud2, queue_size=2) \
+            if config.publish_removed else None
+        rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=100)
+        # buff_size above the largest cloud, or rospy cannot drop old clouds (queue_size) in time.
+        rospy.Subscriber("cloud_in", PointCloud2, self.on_cloud, queue_size=config.queue_size, buff_size=2 ** 26)
+
+    def on_aabb(self, msg):
+        problem = aabb_problem(msg)
+        if problem:
+            self.stats.dropped("invalid_aabb")
+            self.warn("invalid_aabb", "body_filter: ignoring invalid AABB: %s" % problem)
+            return
+        with self.history_lock:
+            self.history.add(msg.header.stamp.to_nsec(), msg)
+
+    def sweep_span_ns(self, stamp):
+        duration = int(self.config.scan_duration * 1e9)
+        t = stamp.to_nsec()
+        return (t, t + duration) if self.config.sweep_stamp == "start" else (t - duration, t)
+
+    def boxes_for(self, cloud):
+        """Core boxes (box <- cloud) for the cloud's sweep, or (None, drop reason, message)."""
+        start, end = self.sweep_span_ns(cloud.header.stamp)
+        with self.history_lock:
+            selection = self.history.select(start, end, int(self.config.max_aabb_age * 1e9))
+        if selection.problem:
+            what = "no AABB received yet" if selection.problem == "no_aabb" else \
+                "no AABB within %.3f s of the cloud's sweep" % self.config.max_aabb_age
+            return None, selection.problem, what
+        boxes, transforms = [], {}
+        for aabb in selection.boxes:
+            frame = aabb.header.frame_id
+            if frame not in transforms:
+                try:
+                    t = self.buffer.lookup_transform(frame, cloud.header.frame_id, cloud.header.stamp,
+                                                     rospy.Duration(self.config.tf_timeout))
+                except tf2_ros.TransformException as exc:
+                    return None, "tf", "no transform %s <- %s at %.3f: %s" % (
+                        frame, cloud.header.frame_id, cloud.header.stamp.to_sec(), exc)
+                transforms[frame] = transform_matrix(t.transform)
+            lo, hi = aabb_corners(aabb)
+            boxes.append(_core.Box(min=lo, max=hi, box_from_cloud=transforms[frame]))
+        return boxes, None, None
+
+    def on_cloud(self, cloud):
+        self.stats.cloud_in()
+        started = time.perf_counter()
+        boxes, reason, why = self.boxes_for(cloud)
+        if boxes is None:
+            if reason in ("no_aabb", "stale_aabb") and self.config.on_missing_aabb == "pass":
+                self.warn("passed", "body_filter: %s; passing the cloud through UNFILTERED "
+                          "(~on_missing_aabb: pass)" % why)
+                self.stats.passed()
+                self.pub.publish(cloud)
+                return
+            self.drop(reason, why)
+            return
+        try:
+            result = _core.crop(data=cloud.data, **cloud_layout(cloud), boxes=boxes, invert=self.config.invert,
+                                keep_organized=self.config.keep_organized,
+                                return_removed=self.removed_pub is not None)
+        except ValueError as exc:
+            self.drop("malformed_cloud", "malformed cloud: %s" % exc)
+            return
+        self.pub.publish(cloud_like(cloud, PointCloud2, result["data"], result["width"], result["height"],
+                                    result["row_step"], result["is_dense"]))
+        if self.removed_pub is not None:
+            removed = result["removed_count"]
+            self.removed_pub.publish(cloud_like(cloud, PointCloud2, result["removed_data"], removed, 1,
+                                                removed * cloud.point_step, False))
+        points_in = cloud.width * cloud.height
+        points_out = points_in - result["removed_count"] if result["height"] > 1 else result["width"]
+        self.stats.filtered(points_in, points_out, time.perf_counter() - started)
+
+    def drop(self, reason, why):
+        self.stats.dropped(reason)
+        self.warn(reason, "body_filter: dropping cloud (%s): %s" % (reason, why))
+
+    def warn(self, reason, text):
+        """At most one warning per reason every LOG_PERIOD seconds, so no fault hides another."""
+        now = time.monotonic()
+        if now - self.last_warning.get(reason, -LOG_PERIOD) >= LOG_PERIOD:
+            self.last_warning[reason] = now
+            rospy.logwarn(text)
+
+    def diagnose(self, status):
+        values = self.stats.report()
+        drops = sum(v for k, v in values.items() if k.startswith("dropped"))
+        if values["clouds passed unfiltered"]:
+            status.summary(diagnostic_msgs.msg.DiagnosticStatus.WARN, "clouds passed through unfiltered")
+        elif drops:
+            status.summary(diagnostic_msgs.msg.DiagnosticStatus.WARN, "%d clouds dropped" % drops)
+        else:
+            status.summary(diagnostic_msgs.msg.DiagnosticStatus.OK, "filtering")
+        for key, value in values.items():
+            status.add(key, "%.3f" % value if isinstance(value, float) else str(value))
+        return status
+
+
+def main():
+    rospy.init_node("body_filter")
+    try:
+        config = Config.from_params()
+    except (ValueError, TypeError) as exc:
+        rospy.logfatal("body_filter: %s" % exc)
+        sys.exit(1)
+    rospy.loginfo("body_filter: %s" % config.describe())
+    tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
+    tf2_ros.TransformListener(tf_buffer)
+    node = BodyFilter(config, tf_buffer)
+    updater = diagnostic_updater.Updater()
+    updater.setHardwareID("aabb_body_filter")
+    updater.add("body_filter", node.diagnose)
+    rospy.Timer(rospy.Duration(1.0), lambda _event: updater.update())
+    rospy.spin()

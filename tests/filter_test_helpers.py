@@ -1,0 +1,82 @@
+"""Shared by the body_filter rostest nodes: clouds as messages, AABBs, waiting for output."""
+import threading
+
+import numpy as np
+import rospy
+from diagnostic_msgs.msg import DiagnosticArray
+from sensor_msgs.msg import PointCloud2, PointField
+
+from aabb_body_filter.msg import AABB
+from clouds import LAYOUTS, Cloud
+
+
+def cloud_message(cloud, frame, stamp, is_dense=True):
+    msg = PointCloud2()
+    msg.header.frame_id, msg.header.stamp = frame, stamp
+    msg.fields = [PointField(name=n, offset=o, datatype=d, count=c) for n, o, d, c in cloud.fields]
+    msg.width, msg.height, msg.point_step, msg.row_step = cloud.width, cloud.height, cloud.point_step, cloud.row_step
+    msg.is_dense, msg.is_bigendian = is_dense, False
+    msg.data = cloud.buffer.tobytes()
+    return msg
+
+
+def make_cloud(layout, xyz, height=1, seed=0):
+    xyz = np.asarray(xyz, dtype=float)
+    return Cloud(layout, len(xyz) // height, height, np.random.default_rng(seed), xyz=xyz)
+
+
+def aabb(lo, hi, stamp, frame="base_link"):
+    msg = AABB()
+    msg.header.frame_id, msg.header.stamp = frame, stamp
+    msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z = lo
+    msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z = np.subtract(hi, lo)
+    return msg
+
+
+class Topic:
+    """Collects messages of one topic; wait_for returns the first one matching a stamp."""
+
+    def __init__(self, name, cls):
+        self.messages = []
+        self.cond = threading.Condition()
+        rospy.Subscriber(name, cls, self._on)
+
+    def _on(self, msg):
+        with self.cond:
+            self.messages.append(msg)
+            self.cond.notify_all()
+
+    def wait_for(self, stamp, timeout=5.0):
+        def match():
+            return next((m for m in self.messages if m.header.stamp == stamp), None)
+        with self.cond:
+            self.cond.wait_for(lambda: match() is not None, timeout)
+            return match()
+
+
+class Diagnostics:
+    """The latest values of one node's body_filter diagnostic status."""
+
+    def __init__(self, node_prefix):
+        self.prefix = node_prefix
+        self.values = {}
+        self.cond = threading.Condition()
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self._on)
+
+    def _on(self, msg):
+        for status in msg.status:
+            if status.name.startswith(self.prefix):
+                with self.cond:
+                    self.values = {kv.key: kv.value for kv in status.values}
+                    self.cond.notify_all()
+
+    def wait_until(self, key, predicate, timeout=5.0):
+        with self.cond:
+            self.cond.wait_for(lambda: key in self.values and predicate(float(self.values[key])), timeout)
+            return float(self.values.get(key, "nan"))
+
+
+def wait_for_subscribers(pub, timeout=10.0):
+    end = rospy.Time.now() + rospy.Duration(timeout)
+    while pub.get_num_connections() == 0 and rospy.Time.now() < end:
+        rospy.sleep(0.05)

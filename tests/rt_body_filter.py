@@ -1,0 +1,129 @@
+#!/usr/bin/python3
+"""rostest node: body_filter with a tilted, offset lidar (real tf2): exact output, and moving boxes."""
+import itertools
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+import tf2_ros
+from geometry_msgs.msg import TransformStamped
+from sensor_msgs.msg import PointCloud2
+
+from aabb_body_filter.msg import AABB
+from clouds import Cloud
+from filter_test_helpers import Topic, aabb, cloud_message, make_cloud, wait_for_subscribers
+
+PITCH = np.radians(30.0)
+OFFSET = np.array([0.2, 0.1, 0.5])
+BOX = (np.array([-0.3, -0.2, -0.1]), np.array([0.3, 0.2, 0.4]))
+
+
+def base_from_lidar():
+    c, s = np.cos(PITCH), np.sin(PITCH)
+    m = np.eye(4)
+    m[:3, :3] = [[c, 0, s], [0, 1, 0], [-s, 0, c]]
+    m[:3, 3] = OFFSET
+    return m
+
+
+def apply(m, pts):
+    return pts @ m[:3, :3].T + m[:3, 3]
+
+
+def inside(pts, lo, hi):
+    return np.all((pts >= lo) & (pts <= hi), axis=1)
+
+
+def designed_points(rng):
+    """Points in the lidar frame: inside the box, just outside its faces and corners, and far away."""
+    lo, hi = BOX
+    centre, half = (lo + hi) / 2, (hi - lo) / 2
+    inner = rng.uniform(lo + 0.01, hi - 0.01, (40, 3))
+    directions = rng.normal(size=(60, 3))
+    directions /= np.abs(directions).max(axis=1, keepdims=True)  # on the unit cube's surface
+    near_out = centre + directions * (half + 0.03)  # 3 cm beyond a face, many near corners
+    far = rng.uniform(-3, 3, (40, 3))
+    base_pts = np.concatenate([inner, near_out, far])
+    return apply(np.linalg.inv(base_from_lidar()), base_pts)
+
+
+class BodyFilterTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
+        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = OFFSET
+        t.transform.rotation.y, t.transform.rotation.w = np.sin(PITCH / 2), np.cos(PITCH / 2)
+        cls.tf.sendTransform(t)
+        cls.out = Topic("cloud_out", PointCloud2)
+        cls.removed = Topic("cloud_removed", PointCloud2)
+        cls.clouds = rospy.Publisher("cloud_in", PointCloud2, queue_size=10)
+        cls.boxes = rospy.Publisher("aabb", AABB, queue_size=10)
+        wait_for_subscribers(cls.clouds)
+        wait_for_subscribers(cls.boxes)
+
+    def filter(self, cloud, stamp, boxes):
+        for box in boxes:
+            self.boxes.publish(box)
+        rospy.sleep(0.3)
+        self.clouds.publish(cloud_message(cloud, "lidar_link", stamp))
+        out = self.out.wait_for(stamp)
+        self.assertIsNotNone(out, "no filtered cloud")
+        return out
+
+    def check_tilted(self, layout, height, stamp):
+        pts = designed_points(np.random.default_rng(height))
+        cloud = make_cloud(layout, pts, height=height)
+        truth = inside(apply(base_from_lidar(), pts), *BOX)
+        # The cloud must tell the right test from the two classic wrong ones.
+        wrong_direction = inside(apply(np.linalg.inv(base_from_lidar()), pts), *BOX)
+        corners = np.array(list(itertools.product(*zip(*BOX))))
+        lidar_corners = apply(np.linalg.inv(base_from_lidar()), corners)
+        reboxed = inside(pts, lidar_corners.min(axis=0), lidar_corners.max(axis=0))
+        self.assertTrue((wrong_direction != truth).any() and (reboxed != truth).any())
+        self.assertTrue(truth.sum() >= 40)
+
+        out = self.filter(cloud, stamp, [aabb(*BOX, stamp)])
+        self.assertEqual(out.header.frame_id, "lidar_link")
+        self.assertEqual([f.name for f in out.fields], [f[0] for f in cloud.fields])
+        if height > 1:
+            self.assertEqual((out.width, out.height, out.row_step), (cloud.width, height, cloud.row_step))
+            expected = Cloud.__new__(Cloud)
+            expected.__dict__.update(cloud.__dict__)
+            expected.buffer = cloud.buffer.copy()
+            xyz = expected.xyz()
+            xyz[truth] = np.nan
+            expected.set_xyz(xyz)
+            self.assertEqual(out.data, expected.buffer.tobytes())
+            self.assertFalse(out.is_dense)
+        else:
+            self.assertEqual((out.width, out.height), ((~truth).sum(), 1))
+            self.assertEqual(out.data, cloud.points()[~truth].tobytes())
+        removed = self.removed.wait_for(stamp)
+        self.assertEqual(removed.data, cloud.points()[truth].tobytes())
+
+    def test_tilted_lidar_unorganized(self):
+        self.check_tilted("velodyne", 1, rospy.Time.now())
+
+    def test_tilted_lidar_organized_stays_organized(self):
+        self.check_tilted("ouster", 4, rospy.Time.now())
+
+    def test_moving_box_uses_last_before_and_those_in_the_sweep(self):
+        t = rospy.Time.now()
+        size = np.array([0.2, 0.2, 0.2])
+        centres = {"older": -0.2, "before": -0.05, "during": 0.05, "after": 0.3}  # seconds from the stamp
+        positions = {name: np.array([1.0 + i, 0.0, 0.0]) for i, name in enumerate(centres)}
+        boxes = [aabb(positions[n] - size / 2, positions[n] + size / 2, t + rospy.Duration(dt))
+                 for n, dt in centres.items()]
+        base_pts = np.array([positions[n] for n in centres])
+        cloud = make_cloud("velodyne", apply(np.linalg.inv(base_from_lidar()), base_pts))
+        out = self.filter(cloud, t, boxes)
+        self.assertEqual(out.width, 2)
+        self.assertEqual(out.data, cloud.points()[[0, 3]].tobytes(), "expected only 'older' and 'after' kept")
+
+
+if __name__ == "__main__":
+    rospy.init_node("body_filter_test")
+    rostest.rosrun("aabb_body_filter", "body_filter_geometry", BodyFilterTest)

@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""rostest node: each fault makes body_filter drop the cloud, log and count it, and go on filtering."""
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+import tf2_ros
+from geometry_msgs.msg import TransformStamped
+from sensor_msgs.msg import PointCloud2
+
+from aabb_body_filter.msg import AABB
+from filter_test_helpers import Diagnostics, Topic, aabb, cloud_message, make_cloud, wait_for_subscribers
+
+BOX = ([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])
+POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]  # the second one is outside
+
+
+class FaultTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
+        t.transform.rotation.w = 1.0
+        cls.tf.sendTransform(t)
+        cls.cloud = make_cloud("velodyne", POINTS)
+
+    def connect(self, ns):
+        """Talk to the body_filter in namespace ns."""
+        self.out = Topic(ns + "/cloud_out", PointCloud2)
+        self.clouds = rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10)
+        self.boxes = rospy.Publisher(ns + "/aabb", AABB, queue_size=10)
+        self.diagnostics = Diagnostics(ns.strip("/") + "/body_filter")
+        wait_for_subscribers(self.clouds)
+        wait_for_subscribers(self.boxes)
+
+    def send(self, stamp, frame="lidar_link", cloud=None, mangle=None):
+        msg = cloud_message(cloud or self.cloud, frame, stamp)
+        if mangle:
+            mangle(msg)
+        self.clouds.publish(msg)
+        return self.out.wait_for(stamp, timeout=1.5)
+
+    def assert_counted(self, key, at_least=1):
+        self.assertGreaterEqual(self.diagnostics.wait_until(key, lambda v: v >= at_least), at_least, key)
+
+    def assert_filters_good_cloud(self, stamp):
+        out = self.send(stamp)
+        self.assertIsNotNone(out, "a good cloud after a fault was not filtered")
+        self.assertEqual(out.data, self.cloud.points()[[1]].tobytes())
+
+    def test_every_fault_drops_counts_and_recovers(self):
+        self.connect("/dropping")
+        now = rospy.Time.now()
+        self.assertIsNone(self.send(now), "cloud published before any AABB")
+        self.assert_counted("dropped: no_aabb")
+
+        self.boxes.publish(aabb(*BOX, now))
+        rospy.sleep(0.3)
+        self.assert_filters_good_cloud(now + rospy.Duration(0.01))
+
+        stale = now + rospy.Duration(3.0)  # the newest box is 3 s older than this sweep
+        self.assertIsNone(self.send(stale), "cloud filtered with a stale AABB")
+        self.assert_counted("dropped: stale_aabb")
+
+        t = now + rospy.Duration(4.0)
+        self.boxes.publish(aabb(*BOX, t))
+        bad = aabb(*BOX, t + rospy.Duration(0.02))
+        bad.aabb_size.x = float("nan")
+        self.boxes.publish(bad)
+        negative = aabb(*BOX, t + rospy.Duration(0.03))
+        negative.aabb_size.y = -1.0
+        self.boxes.publish(negative)
+        empty_frame = aabb(*BOX, t + rospy.Duration(0.04), frame="")
+        self.boxes.publish(empty_frame)
+        self.assert_counted("dropped: invalid_aabb", 3)
+        self.assert_filters_good_cloud(t + rospy.Duration(0.05))
+
+        self.assertIsNone(self.send(t + rospy.Duration(0.06), frame="nowhere"), "cloud without transform published")
+        self.assert_counted("dropped: tf")
+        self.assert_filters_good_cloud(t + rospy.Duration(0.07))
+
+        def truncate(msg):
+            msg.data = msg.data[:-1]
+        self.assertIsNone(self.send(t + rospy.Duration(0.08), mangle=truncate), "malformed cloud published")
+        self.assert_counted("dropped: malformed_cloud")
+
+        def no_z(msg):
+            msg.fields = [f for f in msg.fields if f.name != "z"]
+        self.assertIsNone(self.send(t + rospy.Duration(0.09), mangle=no_z), "cloud without z published")
+        self.assert_counted("dropped: malformed_cloud", 2)
+        self.assert_filters_good_cloud(t + rospy.Duration(0.10))
+        self.assertEqual(self.diagnostics.wait_until("clouds passed unfiltered", lambda v: True), 0)
+
+    def test_missing_aabb_passes_the_cloud_when_asked_and_says_so(self):
+        self.connect("/passing")
+        now = rospy.Time.now()
+        out = self.send(now)
+        self.assertIsNotNone(out, "on_missing_aabb: pass did not pass the cloud")
+        self.assertEqual(out.data, self.cloud.buffer.tobytes())
+        self.assert_counted("clouds passed unfiltered")
+        self.boxes.publish(aabb(*BOX, now))
+        rospy.sleep(0.3)
+        self.assert_filters_good_cloud(now + rospy.Duration(0.01))
+
+
+if __name__ == "__main__":
+    rospy.init_node("body_filter_fault_test")
+    rostest.rosrun("aabb_body_filter", "body_filter_faults", FaultTest)
