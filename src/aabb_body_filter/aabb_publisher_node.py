@@ -77,7 +77,6 @@ class AabbPublisher:
         self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.last_stamp = None
-        self.published = 0
 
     def lookup_all(self):
         """base <- frame for every frame at one common time, and that time; None if some are missing."""
@@ -121,10 +120,13 @@ class AabbPublisher:
         if msg is None or msg.header.stamp == self.last_stamp:
             return  # no new robot state since the last box
         self.last_stamp = msg.header.stamp
-        self.pub.publish(msg)
-        self.published += 1
-        if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
-            self.marker_pub.publish(box_marker(msg))
+        try:
+            self.pub.publish(msg)
+            if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
+                self.marker_pub.publish(box_marker(msg))
+        except rospy.ROSException:
+            if not rospy.is_shutdown():
+                raise  # topics close during shutdown; anything else is a real fault
 
 
 def box_marker(aabb):

@@ -98,17 +98,20 @@ class BodyFilter:
             return None, selection.problem, what
         boxes, transforms = [], {}
         for aabb in selection.boxes:
-            frame = aabb.header.frame_id
-            if frame not in transforms:
+            # The lidar may move during the sweep too: pose each box at its own time within the
+            # sweep (the last box before the sweep at its start).
+            when = rospy.Time(*divmod(min(max(aabb.header.stamp.to_nsec(), start), end), 10 ** 9))
+            key = (aabb.header.frame_id, when)
+            if key not in transforms:
                 try:
-                    t = self.buffer.lookup_transform(frame, cloud.header.frame_id, cloud.header.stamp,
+                    t = self.buffer.lookup_transform(aabb.header.frame_id, cloud.header.frame_id, when,
                                                      rospy.Duration(self.config.tf_timeout))
                 except tf2_ros.TransformException as exc:
                     return None, "tf", "no transform %s <- %s at %.3f: %s" % (
-                        frame, cloud.header.frame_id, cloud.header.stamp.to_sec(), exc)
-                transforms[frame] = transform_matrix(t.transform)
+                        aabb.header.frame_id, cloud.header.frame_id, when.to_sec(), exc)
+                transforms[key] = transform_matrix(t.transform)
             lo, hi = aabb_corners(aabb)
-            boxes.append(_core.Box(min=lo, max=hi, box_from_cloud=transforms[frame]))
+            boxes.append(_core.Box(min=lo, max=hi, box_from_cloud=transforms[key]))
         return boxes, None, None
 
     def on_cloud(self, cloud):

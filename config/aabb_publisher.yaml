@@ -1,0 +1,10 @@
+# aabb_publisher defaults (see README, "aabb_publisher parameters").
+base_frame: base_link
+rate: 20.0                       # Hz
+mode: geometry                   # geometry: URDF collision shapes; points: origins of ~frames
+frames: []                       # points mode only
+links: []                        # empty: every link with <collision>
+ignore_links: []                 # e.g. the lidar's own link
+tolerance: [0.05, 0.05, 0.05]    # metres, added in total along x, y, z (half on each side)
+padding: {}                      # {link: metres} added on every side of that link's shapes
+publish_marker: true

@@ -1,0 +1,11 @@
+# body_filter defaults (see README, "body_filter parameters").
+scan_duration: 0.1       # s, the sweep's length
+sweep_stamp: start       # start (ouster-ros) or end (velodyne_pointcloud) of the sweep
+tf_timeout: 0.1          # s
+max_aabb_age: 1.0        # s
+aabb_history: 5.0        # s
+on_missing_aabb: drop    # drop or pass
+invert: false
+keep_organized: true
+publish_removed: false
+queue_size: 1

@@ -1,0 +1,3 @@
+# aabb_publisher settings for the demo hexapod, over config/aabb_publisher.yaml.
+ignore_links: [lidar_link]   # the lidar never sees its own housing
+rate: 50.0                   # Hz, close to the gait's joint states

@@ -1,0 +1,37 @@
+<!-- The demo: a walking hexapod with a head-mounted simulated lidar, filtered end to end.
+     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] -->
+<launch>
+  <arg name="duration" default="20" doc="seconds of filtered clouds before the report"/>
+  <arg name="output_dir" default="/tmp/aabb_body_filter_demo" doc="where report.txt, report.json and demo.png go"/>
+  <arg name="rviz" default="false" doc="also open rviz with rviz/demo.rviz"/>
+  <arg name="width" default="1024"/>
+  <arg name="height" default="64"/>
+  <arg name="report_required" default="true" doc="end the launch when the report is written"/>
+
+  <param name="robot_description" textfile="$(find aabb_body_filter)/urdf/hexapod.urdf"/>
+  <node pkg="aabb_body_filter" type="hexapod_gait" name="hexapod_gait"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+  <node pkg="aabb_body_filter" type="simulated_lidar" name="simulated_lidar">
+    <rosparam command="load" file="$(find aabb_body_filter)/config/demo_scene.yaml"/>
+    <param name="width" value="$(arg width)"/>
+    <param name="height" value="$(arg height)"/>
+    <remap from="points" to="lidar/points"/>
+  </node>
+
+  <include file="$(find aabb_body_filter)/launch/body_filter.launch">
+    <arg name="cloud_in" value="lidar/points"/>
+    <arg name="cloud_out" value="lidar/points_filtered"/>
+  </include>
+  <rosparam command="load" ns="aabb_publisher" file="$(find aabb_body_filter)/config/hexapod.yaml"/>
+
+  <node pkg="aabb_body_filter" type="demo_report" name="demo_report" output="screen" required="$(arg report_required)">
+    <param name="duration" value="$(arg duration)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <remap from="points" to="lidar/points"/>
+    <remap from="robot_hits" to="simulated_lidar/robot_hits"/>
+    <remap from="points_filtered" to="lidar/points_filtered"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find aabb_body_filter)/rviz/demo.rviz"/>
+</launch>

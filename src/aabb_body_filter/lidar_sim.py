@@ -1,0 +1,105 @@
+"""A spinning lidar cast against a scene and the robot's own collision shapes (ROS-free, numpy).
+
+It produces Ouster-layout points (48 bytes, organized: one row per beam) and, beside them,
+which returns hit the robot: the truth a demo scores a body filter against."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import raycast
+from .transforms import homogeneous, rpy_matrix
+
+OUSTER_DTYPE = np.dtype({
+    "names": ["x", "y", "z", "intensity", "t", "reflectivity", "ring", "ambient", "range"],
+    "formats": ["<f4", "<f4", "<f4", "<f4", "<u4", "<u2", "<u2", "<u2", "<u4"],
+    "offsets": [0, 4, 8, 16, 20, 24, 26, 28, 32],
+    "itemsize": 48,
+})
+# (name, offset, datatype) as sensor_msgs/PointField, for OUSTER_DTYPE
+OUSTER_FIELDS = [("x", 0, 7), ("y", 4, 7), ("z", 8, 7), ("intensity", 16, 7), ("t", 20, 6),
+                 ("reflectivity", 24, 4), ("ring", 26, 4), ("ambient", 28, 4), ("range", 32, 6)]
+
+
+def beam_directions(width, height, vertical_fov):
+    """Unit directions (height, width, 3) in the lidar frame: row 0 the highest beam, column 0 along +x."""
+    elevation = np.linspace(vertical_fov / 2, -vertical_fov / 2, height)[:, None]
+    azimuth = 2 * np.pi * np.arange(width)[None, :] / width
+    return np.stack(np.broadcast_arrays(np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
+                                        np.sin(elevation) * np.ones_like(azimuth)), axis=-1)
+
+
+@dataclass
+class Solid:
+    """One shape to cast against: kind 'box' (half), 'cylinder' (radius, half_length along z), 'sphere'."""
+    kind: str
+    pose: np.ndarray  # 4x4, base <- shape centre
+    half: np.ndarray = None
+    radius: float = 0.0
+    half_length: float = 0.0
+
+    def distance(self, o, d):
+        if self.kind == "box":
+            return raycast.box(o, d, self.pose, self.half)
+        if self.kind == "cylinder":
+            return raycast.cylinder(o, d, self.pose, self.radius, self.half_length)
+        return raycast.sphere(o, d, self.pose[:3, 3], self.radius)
+
+
+def solids_of_shapes(shapes, base_from_links):
+    """Solids of ShapeExtents (box, cylinder, sphere; meshes as their bounding box) posed in base."""
+    out = []
+    for shape in shapes:
+        pose = base_from_links[shape.link] @ shape.link_from_shape
+        if shape.disc > 0:
+            out.append(Solid("cylinder", pose, radius=shape.disc, half_length=shape.half[2]))
+        elif shape.ball > 0 and not np.any(shape.half):
+            out.append(Solid("sphere", pose, radius=shape.ball))
+        else:
+            out.append(Solid("box", pose, half=np.asarray(shape.half)))
+    return out
+
+
+def scene_from_config(items):
+    """The static scene: planes {point, normal} and boxes {centre, size, yaw}."""
+    planes, solids = [], []
+    for item in items:
+        if item["type"] == "plane":
+            planes.append((np.asarray(item["point"], float), np.asarray(item["normal"], float)))
+        elif item["type"] == "box":
+            pose = homogeneous(rpy_matrix(0, 0, float(item.get("yaw", 0.0))), item["centre"])
+            solids.append(Solid("box", pose, half=np.asarray(item["size"], float) / 2))
+        else:
+            raise ValueError("unknown scene item type '%s'" % item["type"])
+    return planes, solids
+
+
+def cast(origin, directions, robot, scene, max_range):
+    """Distances (N,) along directions (N, 3) from origin, all in base, and which rays hit the robot."""
+    planes, scene_solids = scene
+    env = np.full(len(directions), np.inf)
+    for point, normal in planes:
+        env = np.minimum(env, raycast.plane(origin, directions, point, normal))
+    for solid in scene_solids:
+        env = np.minimum(env, solid.distance(origin, directions))
+    body = np.full(len(directions), np.inf)
+    for solid in robot:
+        body = np.minimum(body, solid.distance(origin, directions))
+    distance = np.minimum(env, body)
+    distance[distance > max_range] = np.inf
+    return distance, np.isfinite(distance) & (body <= env)
+
+
+def ouster_points(directions_lidar, distance, column_time_ns):
+    """Structured Ouster points (height, width) from lidar-frame directions and distances; misses are NaN."""
+    height, width = distance.shape
+    pts = np.zeros((height, width), dtype=OUSTER_DTYPE)
+    hit = np.isfinite(distance)
+    xyz = np.where(hit[..., None], directions_lidar * np.where(hit, distance, 0.0)[..., None], np.nan)
+    pts["x"], pts["y"], pts["z"] = xyz[..., 0], xyz[..., 1], xyz[..., 2]
+    pts["range"] = np.where(hit, distance * 1000.0, 0).astype(np.uint32)
+    pts["intensity"] = np.where(hit, 100.0 / np.maximum(distance, 0.1), 0.0)
+    pts["reflectivity"] = np.where(hit, 50, 0)
+    pts["ring"] = np.arange(height)[:, None]
+    pts["ambient"] = 10
+    pts["t"] = np.broadcast_to(column_time_ns[None, :], (height, width))
+    return pts

@@ -1,0 +1,94 @@
+"""simulated_lidar: a head-mounted spinning lidar in the demo scene, posed by real tf2.
+
+Each sweep is cast in `~substeps` slices of columns, each with the robot and the lidar posed at
+that slice's time, so the cloud carries the motion of the sweep as a real one does. The cloud is
+stamped at the start of the sweep (as ouster-ros does; per-point `t` in ns after the stamp).
+Which returns hit the robot is published apart, on `~robot_hits` (one UINT8 per point)."""
+import sys
+
+import numpy as np
+import rospkg
+import rospy
+import tf2_ros
+from sensor_msgs.msg import PointCloud2, PointField
+
+from .lidar_sim import OUSTER_FIELDS, beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
+from .ros_conversions import transform_matrix
+from .urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
+
+
+class SimulatedLidar:
+    def __init__(self):
+        self.frame = rospy.get_param("~frame", "lidar_link")
+        self.base = rospy.get_param("~base_frame", "base_link")
+        self.width = int(rospy.get_param("~width", 1024))
+        self.height = int(rospy.get_param("~height", 64))
+        self.rate = float(rospy.get_param("~rate", 10.0))
+        self.substeps = int(rospy.get_param("~substeps", 8))
+        self.latency = float(rospy.get_param("~latency", 0.05))
+        self.max_range = float(rospy.get_param("~max_range", 50.0))
+        fov = np.radians(float(rospy.get_param("~vertical_fov", 45.0)))
+        root = parse_urdf(rospy.get_param("robot_description"))
+        ignore = set(rospy.get_param("~ignore_links", [self.frame]))
+        links = [l for l in links_with_collision(root) if l not in ignore]
+        self.shapes = collision_shapes(root, links, rospkg.RosPack().get_path)
+        self.links = sorted({s.link for s in self.shapes})
+        self.scene = scene_from_config(rospy.get_param("~scene"))
+        self.directions = beam_directions(self.width, self.height, fov)
+        self.buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
+        tf2_ros.TransformListener(self.buffer)
+        self.pub = rospy.Publisher("points", PointCloud2, queue_size=2)
+        self.truth_pub = rospy.Publisher("~robot_hits", PointCloud2, queue_size=2)
+        rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps"
+                      % (self.width, self.height, self.rate, self.frame, len(self.shapes), self.substeps))
+
+    def lookup(self, frame, stamp):
+        return transform_matrix(self.buffer.lookup_transform(self.base, frame, stamp,
+                                                             rospy.Duration(0.1)).transform)
+
+    def sweep(self, start):
+        """Distances (height, width), robot-hit mask and column times (ns after start)."""
+        period = 1.0 / self.rate
+        distance = np.empty((self.height, self.width))
+        robot_hit = np.empty((self.height, self.width), dtype=bool)
+        column_ns = (np.arange(self.width) * period * 1e9 / self.width).astype(np.uint32)
+        for k, columns in enumerate(np.array_split(np.arange(self.width), self.substeps)):
+            when = start + rospy.Duration((k + 0.5) * period / self.substeps)
+            lidar = self.lookup(self.frame, when)
+            robot = solids_of_shapes(self.shapes, {l: self.lookup(l, when) for l in self.links})
+            dirs = self.directions[:, columns].reshape(-1, 3) @ lidar[:3, :3].T
+            d, hit = cast(lidar[:3, 3], dirs, robot, self.scene, self.max_range)
+            distance[:, columns] = d.reshape(self.height, -1)
+            robot_hit[:, columns] = hit.reshape(self.height, -1)
+        return distance, robot_hit, column_ns
+
+    def on_timer(self, _event):
+        start = rospy.Time.now() - rospy.Duration(1.0 / self.rate + self.latency)
+        try:
+            distance, robot_hit, column_ns = self.sweep(start)
+        except tf2_ros.TransformException as exc:
+            rospy.logwarn_throttle(5.0, "simulated_lidar: robot pose not available yet: %s" % exc)
+            return
+        pts = ouster_points(self.directions, distance, column_ns)
+        self.pub.publish(self.message(start, pts.tobytes(), [(n, o, d) for n, o, d in OUSTER_FIELDS], 48, False))
+        self.truth_pub.publish(self.message(start, robot_hit.astype(np.uint8).tobytes(), [("robot", 0, 2)], 1, True))
+
+    def message(self, stamp, data, fields, point_step, is_dense):
+        msg = PointCloud2()
+        msg.header.stamp, msg.header.frame_id = stamp, self.frame
+        msg.fields = [PointField(name=n, offset=o, datatype=d, count=1) for n, o, d in fields]
+        msg.width, msg.height, msg.point_step = self.width, self.height, point_step
+        msg.row_step = self.width * point_step
+        msg.is_dense, msg.is_bigendian, msg.data = is_dense, False, data
+        return msg
+
+
+def main():
+    rospy.init_node("simulated_lidar")
+    try:
+        lidar = SimulatedLidar()
+    except (UrdfError, KeyError, ValueError) as exc:
+        rospy.logfatal("simulated_lidar: %s" % exc)
+        sys.exit(1)
+    rospy.Timer(rospy.Duration(1.0 / lidar.rate), lidar.on_timer)
+    rospy.spin()

@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""rostest node: the demo runs end to end and its report says the robot is gone from the clouds."""
+import json
+import os
+import time
+import unittest
+
+import rospy
+import rostest
+
+# The only environment inside the hexapod's box (0.8 x 0.8 x 0.35 m with tolerance) is the ground
+# right under it: every crate and wall is outside. The lidar sits about 0.3 m above that ground and
+# its lowest beam points at most 40 degrees down (22.5 of field of view plus 17 of head tilt), so
+# ground inside the footprint is seen only by the lowest few beams over part of the sweep, and the
+# body hides most of it: far below 2% of all environment returns.
+ENV_REMOVED_BOUND_PERCENT = 2.0
+
+
+class DemoTest(unittest.TestCase):
+    def test_report(self):
+        folder = rospy.get_param("~output_dir")
+        path = os.path.join(folder, "report.json")
+        deadline = time.monotonic() + float(rospy.get_param("~timeout", 120))
+        while not os.path.exists(path) and time.monotonic() < deadline and not rospy.is_shutdown():
+            time.sleep(0.5)
+        self.assertTrue(os.path.exists(path), "the demo wrote no report")
+        time.sleep(1.0)  # the picture is written right after the report
+        with open(path) as f:
+            report = json.load(f)
+        self.assertGreaterEqual(report["clouds filtered"], 5)
+        self.assertGreater(report["robot returns in input"], 1000, "the lidar should see the robot")
+        self.assertEqual(report["robot returns left in output"], 0)
+        self.assertLess(report["environment removed (%)"], ENV_REMOVED_BOUND_PERCENT)
+        self.assertGreater(report["points out"], 0.8 * report["points in"])
+        for reason in ("no_aabb", "stale_aabb", "tf", "malformed_cloud", "invalid_aabb"):
+            self.assertIn("dropped: " + reason, report)
+        with open(os.path.join(folder, "demo.png"), "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        self.assertGreater(os.path.getsize(os.path.join(folder, "demo.png")), 20000)
+
+
+if __name__ == "__main__":
+    rospy.init_node("demo_test")
+    rostest.rosrun("aabb_body_filter", "demo", DemoTest)

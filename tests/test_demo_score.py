@@ -1,0 +1,22 @@
+"""The demo's scoring of a filtered cloud against the truth."""
+import numpy as np
+
+from aabb_body_filter.demo_score import Score
+
+
+def test_score_counts_robot_left_and_environment_removed():
+    raw = np.zeros((2, 3, 3))
+    raw[0, 0] = np.nan  # no return
+    robot = np.array([[False, True, True], [False, False, False]])
+    out = raw.copy()
+    out[0, 1] = np.nan  # robot return removed
+    out[1, 2] = np.nan  # environment return removed
+    score = Score()
+    score.add(raw, robot, out)
+    score.latencies += [0.010, 0.020, 0.030]
+    s = score.summary()
+    assert (s["points in"], s["points out"]) == (5, 3)
+    assert (s["robot returns in input"], s["robot returns left in output"]) == (2, 1)
+    assert (s["environment returns"], s["environment returns removed"]) == (3, 1)
+    assert abs(s["environment removed (%)"] - 100 / 3) < 1e-9
+    assert s["filter latency median (ms)"] == 20.0

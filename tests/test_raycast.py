@@ -1,0 +1,50 @@
+"""The simulator's ray geometry against distances worked out by hand."""
+import numpy as np
+import pytest
+
+from aabb_body_filter import raycast
+from aabb_body_filter.transforms import homogeneous, rpy_matrix
+
+O = np.zeros(3)
+
+
+def unit(*v):
+    v = np.array(v, dtype=float)
+    return (v / np.linalg.norm(v))[None, :]
+
+
+def test_plane():
+    assert raycast.plane(O, unit(0, 0, -1), [0, 0, -2], [0, 0, 1])[0] == pytest.approx(2.0)
+    assert raycast.plane(O, unit(1, 0, -1), [0, 0, -2], [0, 0, 1])[0] == pytest.approx(2 * np.sqrt(2))
+    assert np.isinf(raycast.plane(O, unit(0, 0, 1), [0, 0, -2], [0, 0, 1])[0])  # behind
+    assert np.isinf(raycast.plane(O, unit(1, 0, 0), [0, 0, -2], [0, 0, 1])[0])  # parallel
+
+
+def test_box_axis_aligned_and_rotated():
+    pose = homogeneous(translation=(3, 0, 0))
+    assert raycast.box(O, unit(1, 0, 0), pose, [0.5, 0.5, 0.5])[0] == pytest.approx(2.5)
+    assert np.isinf(raycast.box(O, unit(0, 1, 0), pose, [0.5, 0.5, 0.5])[0])
+    turned = homogeneous(rpy_matrix(0, 0, np.pi / 4), (3, 0, 0))  # a corner faces the origin
+    assert raycast.box(O, unit(1, 0, 0), turned, [0.5, 0.5, 0.5])[0] == pytest.approx(3 - 0.5 * np.sqrt(2))
+    assert np.isinf(raycast.box(O, unit(1, 0, 0), homogeneous(), [1, 1, 1])[0])  # origin inside
+
+
+def test_cylinder_side_and_cap():
+    upright = homogeneous(translation=(2, 0, 0))
+    assert raycast.cylinder(O, unit(1, 0, 0), upright, 0.25, 1.0)[0] == pytest.approx(1.75)
+    lying = homogeneous(rpy_matrix(0, np.pi / 2, 0), (2, 0, 0))  # axis along x: the ray meets a cap
+    assert raycast.cylinder(O, unit(1, 0, 0), lying, 0.25, 0.5)[0] == pytest.approx(1.5)
+    assert np.isinf(raycast.cylinder(O, unit(0, 0, 1), upright, 0.25, 1.0)[0])
+
+
+def test_sphere():
+    assert raycast.sphere(O, unit(0, 1, 0), [0, 4, 0], 1.0)[0] == pytest.approx(3.0)
+    grazing = raycast.sphere(O, unit(1, 0.25, 0), [4, 0, 0], 1.0)[0]
+    assert np.isfinite(grazing) and grazing > 3.0
+    assert np.isinf(raycast.sphere(O, unit(0, -1, 0), [0, 4, 0], 1.0)[0])
+
+
+def test_many_rays_at_once():
+    d = np.array([[1, 0, 0], [0, 1, 0], [-1, 0, 0]], dtype=float)
+    t = raycast.box(O, d, homogeneous(translation=(2, 0, 0)), [0.5, 3, 0.5])
+    assert t[0] == pytest.approx(1.5) and np.isinf(t[1]) and np.isinf(t[2])
