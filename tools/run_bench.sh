@@ -9,3 +9,5 @@ echo "=== core (C++): cropCloud vs memcpy vs pcl::CropBox<PCLPointCloud2> ==="
 build/bench/bench_core "$out"
 echo "=== core through Python (pybind11) ==="
 /usr/bin/python3 bench/bench_binding.py "$out"
+echo "=== aabb_publisher at 100 Hz (real roscore, robot_state_publisher) ==="
+(cd bench && /usr/bin/python3 bench_aabb_publisher.py ../urdf/hexapod.urdf)

@@ -11,7 +11,7 @@ from visualization_msgs.msg import Marker
 from aabb_body_filter.msg import AABB
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
-from .ros_conversions import make_aabb, transform_matrix
+from .ros_conversions import make_aabb, transform_matrices
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
 
@@ -77,9 +77,19 @@ class AabbPublisher:
         self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.last_stamp = None
+        self.probe = None  # a frame that moves: its newest transform tells whether the robot moved
+
+    def moving_frame(self, stamp):
+        for frame in self.model.frames:
+            try:
+                if self.buffer.get_latest_common_time(self.config.base_frame, frame) == stamp:
+                    return frame
+            except tf2_ros.TransformException:
+                pass
+        return None
 
     def lookup_all(self):
-        """base <- frame for every frame at one common time, and that time; None if some are missing."""
+        """base <- frame (N, 4, 4) for every frame at one common time, and that time; None if some are missing."""
         base = self.config.base_frame
         found, missing = [], []
         for frame in self.model.frames:
@@ -93,33 +103,45 @@ class AabbPublisher:
             return None
         moving = [t.header.stamp for t in found if not t.header.stamp.is_zero()]
         if not moving:  # every frame static: the box holds now
-            return [transform_matrix(t.transform) for t in found], rospy.Time.now()
+            return transform_matrices([t.transform for t in found]), rospy.Time.now()
         stamp = min(moving)
-        matrices = []
-        for frame, t in zip(self.model.frames, found):
+        for i, t in enumerate(found):  # frames updated later than the others: back to the common time
             if not t.header.stamp.is_zero() and t.header.stamp != stamp:
                 try:
-                    t = self.buffer.lookup_transform(base, frame, stamp)
+                    found[i] = self.buffer.lookup_transform(base, self.model.frames[i], stamp)
                 except tf2_ros.TransformException as exc:
-                    rospy.logwarn_throttle(5.0, "aabb_publisher: %s <- %s at %.3f: %s" % (base, frame, stamp.to_sec(), exc))
+                    rospy.logwarn_throttle(5.0, "aabb_publisher: %s <- %s at %.3f: %s"
+                                           % (base, self.model.frames[i], stamp.to_sec(), exc))
                     return None
-            matrices.append(transform_matrix(t.transform))
-        return matrices, stamp
+        return transform_matrices([t.transform for t in found]), stamp
+
+    def has_new_state(self):
+        """False when the newest transform of a moving frame is the one the last box used."""
+        if self.last_stamp is None or self.probe is None:
+            return True
+        try:
+            return self.buffer.get_latest_common_time(self.config.base_frame, self.probe) != self.last_stamp
+        except tf2_ros.TransformException:
+            return True
 
     def compute(self):
         looked_up = self.lookup_all()
         if looked_up is None:
             return None
         matrices, stamp = looked_up
-        lo, hi = self.model.bounds(np.array(matrices))
+        lo, hi = self.model.bounds(matrices)
         aabb_min, aabb_size = apply_tolerance(lo, hi, self.config.tolerance)
         return make_aabb(AABB, self.config.base_frame, stamp, aabb_min, aabb_size)
 
     def on_timer(self, _event):
+        if not self.has_new_state():
+            return
         msg = self.compute()
         if msg is None or msg.header.stamp == self.last_stamp:
             return  # no new robot state since the last box
         self.last_stamp = msg.header.stamp
+        if self.probe is None:
+            self.probe = self.moving_frame(msg.header.stamp)
         try:
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:

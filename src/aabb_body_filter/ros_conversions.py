@@ -3,13 +3,22 @@ import math
 
 import numpy as np
 
-from .transforms import homogeneous, quaternion_matrix
+from .transforms import quaternion_matrices
+
+
+def transform_matrices(transforms):
+    """(N, 4, 4) matrices of geometry_msgs/Transforms (target <- source, as tf2 gives them), in one pass."""
+    q = [(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w) for t in transforms]
+    m = np.zeros((len(q), 4, 4))
+    m[:, :3, :3] = quaternion_matrices(q)
+    m[:, :3, 3] = [(t.translation.x, t.translation.y, t.translation.z) for t in transforms]
+    m[:, 3, 3] = 1.0
+    return m
 
 
 def transform_matrix(transform):
-    """4x4 matrix of a geometry_msgs/Transform (target <- source, as tf2 gives it)."""
-    r, t = transform.rotation, transform.translation
-    return homogeneous(quaternion_matrix(r.x, r.y, r.z, r.w), (t.x, t.y, t.z))
+    """4x4 matrix of one geometry_msgs/Transform."""
+    return transform_matrices([transform])[0]
 
 
 def make_aabb(aabb_cls, frame_id, stamp, aabb_min, aabb_size):

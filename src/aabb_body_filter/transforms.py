@@ -3,17 +3,22 @@ import numpy as np
 
 
 def quaternion_matrix(x, y, z, w):
-    """Rotation matrix of a unit quaternion (normalized here, as tf2 does)."""
-    q = np.array([x, y, z, w], dtype=float)
-    n = np.dot(q, q)
-    if not np.isfinite(n) or n < 1e-12:
-        raise ValueError("quaternion (%g, %g, %g, %g) has no direction" % (x, y, z, w))
-    x, y, z, w = q * np.sqrt(2.0 / n)
-    return np.array([
-        [1.0 - y * y - z * z, x * y - z * w, x * z + y * w],
-        [x * y + z * w, 1.0 - x * x - z * z, y * z - x * w],
-        [x * z - y * w, y * z + x * w, 1.0 - x * x - y * y],
-    ])
+    """Rotation matrix of one quaternion (normalized here, as tf2 does)."""
+    return quaternion_matrices([x, y, z, w])[0]
+
+
+def quaternion_matrices(q):
+    """Rotation matrices (N, 3, 3) of quaternions (N, 4) as x, y, z, w (normalized here)."""
+    q = np.asarray(q, dtype=float).reshape(-1, 4)
+    n = np.einsum("ij,ij->i", q, q)
+    if not np.all(np.isfinite(n)) or np.any(n < 1e-12):
+        raise ValueError("a quaternion has no direction")
+    x, y, z, w = (q * np.sqrt(2.0 / n)[:, None]).T
+    return np.stack([
+        1.0 - y * y - z * z, x * y - z * w, x * z + y * w,
+        x * y + z * w, 1.0 - x * x - z * z, y * z - x * w,
+        x * z - y * w, y * z + x * w, 1.0 - x * x - y * y,
+    ], axis=1).reshape(-1, 3, 3)
 
 
 def rpy_matrix(roll, pitch, yaw):
