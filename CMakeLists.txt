@@ -12,6 +12,12 @@ find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)
+# pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
+# Debian 13): find the interpreter and its module headers first, so both Debian 12 and 13 work.
+if(PYTHON_EXECUTABLE)
+  set(Python_EXECUTABLE ${PYTHON_EXECUTABLE})
+endif()
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 REQUIRED)
 
 catkin_python_setup()

@@ -11,3 +11,5 @@ echo "=== core through Python (pybind11) ==="
 /usr/bin/python3 bench/bench_binding.py "$out"
 echo "=== aabb_publisher at 100 Hz (real roscore, robot_state_publisher) ==="
 (cd bench && /usr/bin/python3 bench_aabb_publisher.py ../urdf/hexapod.urdf)
+echo "=== body_filter vs a rospy relay, 2048x128 Ouster cloud at 10 Hz (real roscore) ==="
+(cd bench && /usr/bin/python3 bench_body_filter.py ../"$out")

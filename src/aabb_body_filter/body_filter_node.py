@@ -15,6 +15,7 @@ from aabb_body_filter.msg import AABB
 
 from .box_history import BoxHistory
 from .filter_stats import FilterStats
+from .malloc_tuning import keep_freed_memory
 from .ros_conversions import aabb_corners, aabb_problem, cloud_layout, cloud_like, transform_matrix
 
 
@@ -134,15 +135,16 @@ class BodyFilter:
         except ValueError as exc:
             self.drop("malformed_cloud", "malformed cloud: %s" % exc)
             return
-        self.pub.publish(cloud_like(cloud, PointCloud2, result["data"], result["width"], result["height"],
-                                    result["row_step"], result["is_dense"]))
+        out = cloud_like(cloud, PointCloud2, result["data"], result["width"], result["height"], result["row_step"],
+                         result["is_dense"])
+        points_in = cloud.width * cloud.height
+        points_out = points_in - result["removed_count"] if result["height"] > 1 else result["width"]
+        self.stats.filtered(points_in, points_out, time.perf_counter() - started)
+        self.pub.publish(out)
         if self.removed_pub is not None:
             removed = result["removed_count"]
             self.removed_pub.publish(cloud_like(cloud, PointCloud2, result["removed_data"], removed, 1,
                                                 removed * cloud.point_step, False))
-        points_in = cloud.width * cloud.height
-        points_out = points_in - result["removed_count"] if result["height"] > 1 else result["width"]
-        self.stats.filtered(points_in, points_out, time.perf_counter() - started)
 
     def drop(self, reason, why):
         self.stats.dropped(reason)
@@ -177,6 +179,7 @@ def main():
         rospy.logfatal("body_filter: %s" % exc)
         sys.exit(1)
     rospy.loginfo("body_filter: %s" % config.describe())
+    keep_freed_memory()
     tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
     tf2_ros.TransformListener(tf_buffer)
     node = BodyFilter(config, tf_buffer)

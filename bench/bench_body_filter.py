@@ -1,0 +1,148 @@
+#!/usr/bin/python3
+"""body_filter against a plain rospy relay, in the same run on one roscore: the 2048x128 Ouster
+cloud (12.6 MB) at 10 Hz through each. Reports the latency each adds per cloud, what body_filter
+adds over the relay as a ratio of the core's own time on that cloud, and the CPU share of each."""
+import json
+import statistics
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import rospy
+import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import TransformStamped
+from sensor_msgs.msg import PointCloud2, PointField
+
+from aabb_body_filter import _core
+from aabb_body_filter.msg import AABB
+from ros_processes import Processes, cpu_seconds, node_pid
+
+CLOUDS = 60
+RATE = 10.0
+
+
+def load_cloud(folder):
+    figures = json.loads((folder / "core.json").read_text())
+    name = "ouster_os1_128_2048x128_organized"
+    layout, box = figures[name]["layout"], figures["box"]
+    msg = PointCloud2()
+    msg.header.frame_id = "lidar_link"
+    msg.fields = [PointField(name=n, offset=o, datatype=d, count=c) for n, o, d, c in layout["fields"]]
+    msg.width, msg.height = layout["width"], layout["height"]
+    msg.point_step, msg.row_step = layout["point_step"], layout["row_step"]
+    msg.is_dense = True
+    msg.data = (folder / (name + ".bin")).read_bytes()
+    return msg, box
+
+
+def static_transform(box):
+    """lidar_link in base_link such that the benchmark box (given box <- lidar) sits in base_link."""
+    m = np.array(box["box_from_cloud"]).reshape(4, 4)
+    t = TransformStamped()
+    t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
+    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = m[:3, 3]
+    r = m[:3, :3]
+    w = np.sqrt(max(0.0, 1 + r[0, 0] + r[1, 1] + r[2, 2])) / 2
+    t.transform.rotation.x = (r[2, 1] - r[1, 2]) / (4 * w)
+    t.transform.rotation.y = (r[0, 2] - r[2, 0]) / (4 * w)
+    t.transform.rotation.z = (r[1, 0] - r[0, 1]) / (4 * w)
+    t.transform.rotation.w = w
+    return t
+
+
+class Probe:
+    """Publishes the cloud and records when each stamp comes back on each output topic."""
+
+    def __init__(self, outputs):
+        self.sent, self.got = {}, {name: {} for name in outputs}
+        self.lock = threading.Lock()
+        for name in outputs:
+            rospy.Subscriber(name, PointCloud2, self.on_out, callback_args=name, queue_size=5, buff_size=2 ** 26)
+
+    def on_out(self, msg, name):
+        now = time.monotonic()
+        with self.lock:
+            self.got[name][msg.header.stamp] = now
+
+    def latencies(self, name):
+        with self.lock:
+            return [self.got[name][s] - t for s, t in self.sent.items() if s in self.got[name]]
+
+
+def main():
+    cloud, box = load_cloud(Path(sys.argv[1]))
+    core_s = statistics.median(timeit_core(cloud, box) for _ in range(20))
+    procs = Processes()
+    try:
+        procs.start("roscore", "-p", "11311")
+        time.sleep(3.0)
+        procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=filter_bench",
+                    "cloud_in:=/bench/to_filter", "cloud_out:=/bench/filtered")
+        procs.start("/usr/bin/python3", str(Path(__file__).parent / "relay.py"), "__name:=relay_bench",
+                    "cloud_in:=/bench/to_relay", "cloud_out:=/bench/relayed")
+        rospy.init_node("body_filter_bench", disable_signals=True)
+        tf = tf2_ros.StaticTransformBroadcaster()
+        tf.sendTransform(static_transform(box))
+        probe = Probe(["/bench/filtered", "/bench/relayed"])
+        diagnostics = {}
+        rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: diagnostics.update(
+            {kv.key: kv.value for st in m.status if "filter_bench" in st.name for kv in st.values}))
+        inputs = {"relay": rospy.Publisher("/bench/to_relay", PointCloud2, queue_size=1),
+                  "body_filter": rospy.Publisher("/bench/to_filter", PointCloud2, queue_size=1)}
+        boxes = rospy.Publisher("/aabb", AABB, queue_size=10)
+        pids = {"body_filter": node_pid("filter_bench"), "relay": node_pid("relay_bench")}
+        while any(p.get_num_connections() < 1 for p in inputs.values()) or boxes.get_num_connections() < 1:
+            time.sleep(0.1)
+        time.sleep(1.0)
+        aabb = AABB()
+        aabb.header.frame_id = "base_link"
+        aabb.aabb_min.x, aabb.aabb_min.y, aabb.aabb_min.z = box["min"]
+        aabb.aabb_size.x, aabb.aabb_size.y, aabb.aabb_size.z = np.subtract(box["max"], box["min"])
+        # One node at a time, so that neither takes the other's core.
+        results = {name: run_phase(topic, pids[name], probe, inputs[name], boxes, aabb, cloud)
+                   for name, topic in (("relay", "/bench/relayed"), ("body_filter", "/bench/filtered"))}
+        print("cloud 2048x128 Ouster (12.6 MB) at %.0f Hz, %d per node: core alone %.2f ms"
+              % (RATE, CLOUDS, core_s * 1e3))
+        for name, (received, median, cpu) in results.items():
+            print("  %-12s: %d received, median latency %.1f ms, CPU %.0f%% of one core"
+                  % (name, received, median * 1e3, 100 * cpu))
+        print("  body_filter's own callback (diagnostics): mean %s ms, max %s ms"
+              % (diagnostics.get("mean processing time (ms)"), diagnostics.get("max processing time (ms)")))
+        extra = results["body_filter"][1] - results["relay"][1]
+        print("  body_filter adds %.1f ms over the relay = %.2fx the core's own time" % (extra * 1e3, extra / core_s))
+    finally:
+        procs.stop()
+
+
+def run_phase(topic, pid, probe, clouds, boxes, aabb, cloud):
+    """Publishes CLOUDS clouds at RATE; returns (received, median latency s, CPU share) for one node."""
+    probe.sent.clear()
+    cpu0, t0 = cpu_seconds(pid), time.monotonic()
+    for i in range(CLOUDS):
+        stamp = rospy.Time.now()
+        aabb.header.stamp = stamp
+        boxes.publish(aabb)
+        cloud.header.stamp = stamp
+        probe.sent[stamp] = time.monotonic()
+        clouds.publish(cloud)
+        time.sleep(max(0.0, t0 + (i + 1) / RATE - time.monotonic()))
+    time.sleep(1.0)
+    cpu = (cpu_seconds(pid) - cpu0) / (time.monotonic() - t0)
+    latencies = probe.latencies(topic)
+    return len(latencies), statistics.median(latencies), cpu
+
+
+def timeit_core(cloud, box):
+    b = _core.Box(min=box["min"], max=box["max"], box_from_cloud=np.array(box["box_from_cloud"]).reshape(4, 4))
+    fields = [(f.name, f.offset, f.datatype, f.count) for f in cloud.fields]
+    start = time.perf_counter()
+    _core.crop(data=cloud.data, fields=fields, width=cloud.width, height=cloud.height, point_step=cloud.point_step,
+               row_step=cloud.row_step, boxes=[b])
+    return time.perf_counter() - start
+
+
+if __name__ == "__main__":
+    main()
