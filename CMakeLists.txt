@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  message_generation std_msgs geometry_msgs sensor_msgs)
+  message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)
 # pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
@@ -45,15 +45,28 @@ target_link_libraries(_core PRIVATE aabb_body_filter_core)
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
+# rviz display (Qt 5, OGRE).
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+add_library(aabb_body_filter_rviz
+  rviz_plugin/aabb_display.h rviz_plugin/aabb_display.cpp
+  rviz_plugin/aabb_visual.h rviz_plugin/aabb_visual.cpp)
+target_include_directories(aabb_body_filter_rviz PRIVATE include)
+target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_rviz ${catkin_LIBRARIES} Qt5::Widgets)
+add_dependencies(aabb_body_filter_rviz ${PROJECT_NAME}_generate_messages_cpp)
+set(CMAKE_AUTOMOC OFF)
+
 file(GLOB NODE_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*)
 catkin_install_python(PROGRAMS ${NODE_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS aabb_body_filter_core
+install(TARGETS aabb_body_filter_core aabb_body_filter_rviz
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES rviz_plugin/plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/rviz_plugin)
 
 # Benchmarks (make bench).
 add_executable(bench_core bench/bench_core.cpp)

@@ -39,5 +39,6 @@
   <test_depend>python3-hypothesis</test_depend>
 
   <export>
+    <rviz plugin="${prefix}/rviz_plugin/plugin_description.xml"/>
   </export>
 </package>

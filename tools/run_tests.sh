@@ -7,6 +7,19 @@ cd "$(dirname "$0")/.."
 source tools/ros_env.sh
 mkdir -p build/test_results
 
+# rviz needs a display: a virtual one unless there is one already.
+xvfb_pid=""
+if [ -z "${DISPLAY:-}" ]; then
+  rm -f build/test_results/xvfb.display
+  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>build/test_results/xvfb.display \
+    >build/test_results/xvfb.log 2>&1 &
+  xvfb_pid=$!
+  trap '[ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null' EXIT
+  for _ in $(seq 50); do [ -s build/test_results/xvfb.display ] && break; sleep 0.1; done
+  export DISPLAY=":$(cat build/test_results/xvfb.display)"
+  echo "Xvfb on $DISPLAY"
+fi
+
 status=0
 echo "=== pytest ==="
 /usr/bin/python3 -m pytest -q -p no:cacheprovider --junitxml=build/test_results/pytest.xml tests || status=1

@@ -51,7 +51,7 @@ fi
 
 log "building in build/ (Release, /usr/bin/python3)"
 mkdir -p build
-if ! cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >build/cmake.log 2>&1; then
+if ! cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DPython_EXECUTABLE=/usr/bin/python3 >build/cmake.log 2>&1; then
   tail -n 40 build/cmake.log >&2; echo "[setup] cmake failed: see build/cmake.log" >&2; exit 1
 fi
 if ! make -C build -j"$(nproc)" >build/make.log 2>&1; then

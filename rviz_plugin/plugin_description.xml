@@ -1,0 +1,6 @@
+<library path="lib/libaabb_body_filter_rviz">
+  <class name="aabb_body_filter/AABB" type="aabb_body_filter::AabbDisplay" base_class_type="rviz::Display">
+    <description>Draws an aabb_body_filter/AABB as a transparent cuboid with its edges.</description>
+    <message_type>aabb_body_filter/AABB</message_type>
+  </class>
+</library>

@@ -1,0 +1,103 @@
+#!/usr/bin/python3
+"""rostest node: rviz (under Xvfb) draws the AABB display where tf puts the box, and nothing for an
+invalid AABB or a box without transform. Screenshots are kept as PNG in ~screenshot_dir."""
+import os
+import subprocess
+import time
+import unittest
+
+import matplotlib.image
+import numpy as np
+import rospy
+import rostest
+import tf2_ros
+from geometry_msgs.msg import TransformStamped
+
+from aabb_body_filter.msg import AABB
+
+BACKGROUND = np.array([48, 48, 48]) / 255.0
+PIXELS_PER_METRE = 100  # TopDownOrtho scale in tests/rviz/aabb_test.rviz
+
+
+def screenshot(path):
+    xwd = subprocess.run(["xwd", "-root", "-silent", "-display", os.environ["DISPLAY"]], capture_output=True,
+                         check=True).stdout
+    subprocess.run(["/usr/bin/convert", "xwd:-", "png:" + path], input=xwd, check=True)
+    return matplotlib.image.imread(path)[..., :3]
+
+
+def render_centre(image):
+    """Centre (row, col) of the render panel: the rows and columns mostly of the background colour."""
+    background = np.abs(image - BACKGROUND).max(axis=2) < 3 / 255.0
+    rows = np.nonzero(background.sum(axis=1) > 0.3 * image.shape[1])[0]
+    cols = np.nonzero(background.sum(axis=0) > 0.3 * image.shape[0])[0]
+    if len(rows) < 100 or len(cols) < 100:
+        return None
+    return (rows.min() + rows.max()) // 2, (cols.min() + cols.max()) // 2
+
+
+def greenness(image, centre, dx_m, dy_m, half=20):
+    """Mean of G - max(R, B) over a square patch around a point given in metres from the view centre."""
+    r = int(centre[0] - dy_m * PIXELS_PER_METRE)  # y up in the top-down view
+    c = int(centre[1] + dx_m * PIXELS_PER_METRE)
+    patch = image[r - half:r + half, c - half:c + half]
+    return float(np.mean(patch[..., 1] - np.maximum(patch[..., 0], patch[..., 2])))
+
+
+class RvizDisplayTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = rospy.get_param("~screenshot_dir")
+        os.makedirs(cls.folder, exist_ok=True)
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.frame_id, t.child_frame_id = "map", "base_link"
+        t.transform.translation.x = 1.0  # the box frame sits 1 m along x of the fixed frame
+        t.transform.rotation.w = 1.0
+        cls.tf.sendTransform(t)
+        cls.pub = rospy.Publisher("/aabb_test", AABB, queue_size=1, latch=True)
+
+    def show(self, aabb, name, want_box, timeout=60.0):
+        """Publishes until the screenshot shows (or still lacks) the box; returns the greenness values."""
+        path = os.path.join(self.folder, "rviz_%s.png" % name)
+        end = time.monotonic() + timeout
+        while True:
+            aabb.header.stamp = rospy.Time.now()
+            self.pub.publish(aabb)
+            time.sleep(1.0)
+            image = screenshot(path)
+            centre = render_centre(image)
+            if centre is not None:
+                values = {"inside": greenness(image, centre, 1.0, 0.0), "origin": greenness(image, centre, 0.0, 0.0),
+                          "beside": greenness(image, centre, 1.0, 1.2)}
+                if (values["inside"] > 0.2) == want_box or time.monotonic() > end:
+                    return values
+            elif time.monotonic() > end:
+                self.fail("no rviz render panel in the screenshot %s" % path)
+
+    def aabb(self, frame="base_link"):
+        msg = AABB()
+        msg.header.frame_id = frame
+        msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z = -0.5, -0.5, -0.5
+        msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z = 1.0, 1.0, 1.0
+        return msg
+
+    def test_box_drawn_where_tf_puts_it_and_nothing_for_bad_input(self):
+        shown = self.show(self.aabb(), "valid", want_box=True)
+        self.assertGreater(shown["inside"], 0.2, "the box's colour is missing where the box must be")
+        self.assertLess(shown["origin"], 0.05, "box drawn at the fixed frame's origin: tf not applied")
+        self.assertLess(shown["beside"], 0.05, "box colour beside the box")
+
+        invalid = self.aabb()
+        invalid.aabb_size.y = float("nan")
+        hidden = self.show(invalid, "invalid", want_box=False)
+        self.assertLess(hidden["inside"], 0.05, "an invalid AABB was drawn")
+
+        self.show(self.aabb(), "valid_again", want_box=True)
+        lost = self.show(self.aabb(frame="nowhere"), "no_transform", want_box=False)
+        self.assertLess(lost["inside"], 0.05, "a box without transform was drawn")
+
+
+if __name__ == "__main__":
+    rospy.init_node("rviz_display_test")
+    rostest.rosrun("aabb_body_filter", "rviz_display", RvizDisplayTest)
