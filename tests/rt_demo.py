@@ -24,7 +24,6 @@ class DemoTest(unittest.TestCase):
         while not os.path.exists(path) and time.monotonic() < deadline and not rospy.is_shutdown():
             time.sleep(0.5)
         self.assertTrue(os.path.exists(path), "the demo wrote no report")
-        time.sleep(1.0)  # the picture is written right after the report
         with open(path) as f:
             report = json.load(f)
         self.assertGreaterEqual(report["clouds filtered"], 5)

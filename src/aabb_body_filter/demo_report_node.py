@@ -95,17 +95,18 @@ class DemoReport:
         os.makedirs(self.output_dir, exist_ok=True)
         lines = ["aabb_body_filter demo: %.0f s of simulated lidar on the walking hexapod" % self.duration]
         lines += ["  %-34s %s" % (k, ("%.2f" % v) if isinstance(v, float) else v) for k, v in summary.items()]
-        text = "\n".join(lines)
-        with open(os.path.join(self.output_dir, "report.txt"), "w") as f:
-            f.write(text + "\n")
-        with open(os.path.join(self.output_dir, "report.json"), "w") as f:
-            json.dump(summary, f, indent=2)
         picture = os.path.join(self.output_dir, "demo.png")
         try:
             self.draw(picture)
-            text += "\n  picture: %s" % picture
+            lines.append("  picture: %s" % picture)
         except Exception as exc:  # a picture must not cost the report
             rospy.logerr("demo_report: could not draw %s: %s" % (picture, exc))
+        text = "\n".join(lines)
+        with open(os.path.join(self.output_dir, "report.txt"), "w") as f:
+            f.write(text + "\n")
+        # report.json last: its presence says the run is complete
+        with open(os.path.join(self.output_dir, "report.json"), "w") as f:
+            json.dump(summary, f, indent=2)
         print(text, flush=True)
         rospy.signal_shutdown("demo finished")
 

@@ -46,10 +46,11 @@ def _stl_vertices(data):
 def _dae_vertices(path):
     try:
         import collada
+        from collada.common import DaeBrokenRefError, DaeUnsupportedError
     except ImportError:
         raise MeshError("reading DAE meshes needs pycollada (Debian package python3-collada)") from None
     try:
-        doc = collada.Collada(path, ignore=[collada.DaeUnsupportedError, collada.DaeBrokenRefError])
+        doc = collada.Collada(path, ignore=[DaeUnsupportedError, DaeBrokenRefError])
     except Exception as exc:
         raise MeshError("cannot parse COLLADA file: %s" % exc) from None
     unit = float(getattr(doc.assetInfo, "unitmeter", None) or 1.0)
