@@ -33,6 +33,7 @@ catkin_package(
 add_library(aabb_body_filter_core
   src/core/cloud_layout.cpp
   src/core/box.cpp
+  src/core/box_history.cpp
   src/core/crop.cpp
   src/core/pcl_reference.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -13,7 +13,6 @@ from sensor_msgs.msg import PointCloud2
 from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
-from .box_history import BoxHistory
 from .filter_stats import FilterStats
 from .malloc_tuning import keep_freed_memory
 from .ros_conversions import aabb_corners, aabb_problem, cloud_layout, cloud_like, transform_matrix
@@ -65,7 +64,7 @@ class BodyFilter:
         self.buffer = tf_buffer
         self.stats = FilterStats()
         self.last_warning = {}
-        self.history = BoxHistory(keep_ns=int(config.aabb_history * 1e9))
+        self.history = _core.BoxHistory(keep_ns=int(config.aabb_history * 1e9))
         self.history_lock = threading.Lock()
         self.pub = rospy.Publisher("cloud_out", PointCloud2, queue_size=2)
         self.removed_pub = rospy.Publisher("cloud_removed", PointCloud2, queue_size=2) \
@@ -80,8 +79,10 @@ class BodyFilter:
             self.stats.dropped("invalid_aabb")
             self.warn("invalid_aabb", "body_filter: ignoring invalid AABB: %s" % problem)
             return
+        lo, hi = aabb_corners(msg)
         with self.history_lock:
-            self.history.add(msg.header.stamp.to_nsec(), msg)
+            self.history.add(_core.StampedBox(stamp_ns=msg.header.stamp.to_nsec(), frame_id=msg.header.frame_id,
+                                              min=lo, max=hi))
 
     def sweep_span_ns(self, stamp):
         duration = int(self.config.scan_duration * 1e9)
@@ -92,27 +93,26 @@ class BodyFilter:
         """Core boxes (box <- cloud) for the cloud's sweep, or (None, drop reason, message)."""
         start, end = self.sweep_span_ns(cloud.header.stamp)
         with self.history_lock:
-            selection = self.history.select(start, end, int(self.config.max_aabb_age * 1e9))
-        if selection.problem:
-            what = "no AABB received yet" if selection.problem == "no_aabb" else \
+            selected, problem = self.history.select(start, end, int(self.config.max_aabb_age * 1e9))
+        if problem:
+            what = "no AABB received yet" if problem == "no_aabb" else \
                 "no AABB within %.3f s of the cloud's sweep" % self.config.max_aabb_age
-            return None, selection.problem, what
+            return None, problem, what
         boxes, transforms = [], {}
-        for aabb in selection.boxes:
+        for aabb in selected:
             # The lidar may move during the sweep too: pose each box at its own time within the
             # sweep (the last box before the sweep at its start).
-            when = rospy.Time(*divmod(min(max(aabb.header.stamp.to_nsec(), start), end), 10 ** 9))
-            key = (aabb.header.frame_id, when)
+            when = rospy.Time(*divmod(min(max(aabb.stamp_ns, start), end), 10 ** 9))
+            key = (aabb.frame_id, when)
             if key not in transforms:
                 try:
-                    t = self.buffer.lookup_transform(aabb.header.frame_id, cloud.header.frame_id, when,
+                    t = self.buffer.lookup_transform(aabb.frame_id, cloud.header.frame_id, when,
                                                      rospy.Duration(self.config.tf_timeout))
                 except tf2_ros.TransformException as exc:
                     return None, "tf", "no transform %s <- %s at %.3f: %s" % (
-                        aabb.header.frame_id, cloud.header.frame_id, when.to_sec(), exc)
+                        aabb.frame_id, cloud.header.frame_id, when.to_sec(), exc)
                 transforms[key] = transform_matrix(t.transform)
-            lo, hi = aabb_corners(aabb)
-            boxes.append(_core.Box(min=lo, max=hi, box_from_cloud=transforms[key]))
+            boxes.append(_core.Box(min=aabb.min, max=aabb.max, box_from_cloud=transforms[key]))
         return boxes, None, None
 
     def on_cloud(self, cloud):

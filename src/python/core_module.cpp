@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 
+#include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/pcl_reference.hpp"
 
@@ -131,6 +132,35 @@ PYBIND11_MODULE(_core, m)
                std::to_string(b.min.z()) + "], max=[" + std::to_string(b.max.x()) + ", " + std::to_string(b.max.y()) +
                ", " + std::to_string(b.max.z()) + "])";
       });
+
+  py::class_<StampedBox>(m, "StampedBox", "An AABB as the history keeps it: stamp (ns), frame, corners (m).")
+      .def(py::init([](int64_t stamp_ns, std::string frame_id, Eigen::Vector3d min, Eigen::Vector3d max) {
+             return StampedBox{stamp_ns, std::move(frame_id), min, max};
+           }),
+           py::arg("stamp_ns"), py::arg("frame_id"), py::arg("min"), py::arg("max"))
+      .def_readonly("stamp_ns", &StampedBox::stamp_ns)
+      .def_readonly("frame_id", &StampedBox::frame_id)
+      .def_property_readonly("min", [](const StampedBox& b) { return Eigen::Vector3d(b.min); })
+      .def_property_readonly("max", [](const StampedBox& b) { return Eigen::Vector3d(b.max); });
+
+  py::class_<BoxHistory>(m, "BoxHistory",
+                         "Recent AABBs and the rule choosing those that cover a sweep [start, end]: every box\n"
+                         "stamped inside it plus the last one at or before its start (unless older than max_age);\n"
+                         "else the first box after it within max_age.")
+      .def(py::init<int64_t>(), py::arg("keep_ns"), "keep_ns: how long boxes are kept before the newest, ns.")
+      .def("add", &BoxHistory::add, py::arg("box"))
+      .def("__len__", &BoxHistory::size)
+      .def(
+          "select",
+          [](const BoxHistory& h, int64_t start_ns, int64_t end_ns, int64_t max_age_ns) {
+            const BoxSelection s = h.select(start_ns, end_ns, max_age_ns);
+            const char* problem = s.problem == SelectionProblem::NoBox      ? "no_aabb"
+                                  : s.problem == SelectionProblem::StaleBox ? "stale_aabb"
+                                                                            : nullptr;
+            return py::make_tuple(s.boxes, problem ? py::object(py::str(problem)) : py::none());
+          },
+          py::arg("start_ns"), py::arg("end_ns"), py::arg("max_age_ns"),
+          "Returns (boxes, problem): problem is None, 'no_aabb' or 'stale_aabb'.");
 
   m.def("crop", &crop, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
         py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false,
