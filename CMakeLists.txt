@@ -9,7 +9,8 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib)
+  message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
+  nodelet tf2 tf2_ros tf2_eigen diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)
 # pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
@@ -46,6 +47,14 @@ target_link_libraries(_core PRIVATE aabb_body_filter_core)
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
+# Nodelet: ROS glue around the same core.
+add_library(aabb_body_filter_nodelet
+  src/nodelet/body_filter_nodelet.cpp src/nodelet/filter_config.cpp src/nodelet/filter_stats.cpp)
+target_include_directories(aabb_body_filter_nodelet PRIVATE include)
+target_include_directories(aabb_body_filter_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_nodelet aabb_body_filter_core ${catkin_LIBRARIES})
+add_dependencies(aabb_body_filter_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+
 # rviz display (Qt 5, OGRE).
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
@@ -61,13 +70,14 @@ set(CMAKE_AUTOMOC OFF)
 file(GLOB NODE_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*)
 catkin_install_python(PROGRAMS ${NODE_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS aabb_body_filter_core aabb_body_filter_rviz
+install(TARGETS aabb_body_filter_core aabb_body_filter_rviz aabb_body_filter_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES rviz_plugin/plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/rviz_plugin)
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # Benchmarks (make bench).
 add_executable(bench_core bench/bench_core.cpp)

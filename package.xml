@@ -28,9 +28,9 @@
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>rviz</depend>
+  <depend>diagnostic_updater</depend>
 
   <exec_depend>rospy</exec_depend>
-  <exec_depend>diagnostic_updater</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
 
@@ -40,5 +40,6 @@
 
   <export>
     <rviz plugin="${prefix}/rviz_plugin/plugin_description.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
 </package>

@@ -55,17 +55,17 @@ class Topic:
 
 
 class Diagnostics:
-    """The latest values of one node's body_filter diagnostic status."""
+    """The latest values of one node's body_filter diagnostic status ("<node>: body_filter")."""
 
-    def __init__(self, node_prefix):
-        self.prefix = node_prefix
+    def __init__(self, node):
+        self.name = node.strip("/") + ": body_filter"
         self.values = {}
         self.cond = threading.Condition()
         rospy.Subscriber("/diagnostics", DiagnosticArray, self._on)
 
     def _on(self, msg):
         for status in msg.status:
-            if status.name.startswith(self.prefix):
+            if status.name.strip("/") == self.name:
                 with self.cond:
                     self.values = {kv.key: kv.value for kv in status.values}
                     self.cond.notify_all()

@@ -1,0 +1,36 @@
+// Between sensor_msgs/PointCloud2 and the core's types (ROS glue, no copies of the data).
+#pragma once
+
+#include <sensor_msgs/PointCloud2.h>
+
+#include "aabb_body_filter/cloud_layout.hpp"
+
+namespace aabb_body_filter
+{
+inline CloudLayout layoutOf(const sensor_msgs::PointCloud2& cloud)
+{
+  CloudLayout layout;
+  for (const auto& f : cloud.fields)
+    layout.fields.push_back(PointField{f.name, f.offset, f.datatype, f.count});
+  layout.width = cloud.width;
+  layout.height = cloud.height;
+  layout.point_step = cloud.point_step;
+  layout.row_step = cloud.row_step;
+  layout.is_bigendian = cloud.is_bigendian;
+  layout.is_dense = cloud.is_dense;
+  return layout;
+}
+
+// A cloud with the template's header and fields; data sized `capacity`, to be filled and shrunk.
+inline sensor_msgs::PointCloud2Ptr cloudLike(const sensor_msgs::PointCloud2& tmpl, std::size_t capacity)
+{
+  auto out = boost::make_shared<sensor_msgs::PointCloud2>();
+  out->header = tmpl.header;
+  out->fields = tmpl.fields;
+  out->is_bigendian = tmpl.is_bigendian;
+  out->point_step = tmpl.point_step;
+  out->data.resize(capacity);
+  return out;
+}
+
+}  // namespace aabb_body_filter

@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""rostest node: the nodelet and the rospy node publish byte-for-byte the same clouds for the same
+inputs (tilted lidar, organized and not, moving boxes) and drop and count the same faults."""
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+import tf2_ros
+from geometry_msgs.msg import TransformStamped
+from sensor_msgs.msg import PointCloud2
+
+from aabb_body_filter.msg import AABB
+from filter_test_helpers import Diagnostics, Topic, aabb, cloud_message, make_cloud, wait_for_subscribers
+from rt_body_filter import BOX, OFFSET, PITCH, apply, base_from_lidar, designed_points
+
+FILTERS = ("/py", "/cpp")  # namespaces of the rospy node and the nodelet
+REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud")
+
+
+class EquivalenceTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
+        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = OFFSET
+        t.transform.rotation.y, t.transform.rotation.w = np.sin(PITCH / 2), np.cos(PITCH / 2)
+        cls.tf.sendTransform(t)
+        cls.out = {ns: Topic(ns + "/cloud_out", PointCloud2) for ns in FILTERS}
+        cls.removed = {ns: Topic(ns + "/cloud_removed", PointCloud2) for ns in FILTERS}
+        cls.diagnostics = {ns: Diagnostics(ns + "/body_filter") for ns in FILTERS}
+        cls.clouds = {ns: rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10) for ns in FILTERS}
+        cls.boxes = {ns: rospy.Publisher(ns + "/aabb", AABB, queue_size=10) for ns in FILTERS}
+        for pub in list(cls.clouds.values()) + list(cls.boxes.values()):
+            wait_for_subscribers(pub)
+
+    def send(self, boxes, msg):
+        for ns in FILTERS:
+            for box in boxes:
+                self.boxes[ns].publish(box)
+        rospy.sleep(0.3)
+        for ns in FILTERS:
+            self.clouds[ns].publish(msg)
+        return {ns: self.out[ns].wait_for(msg.header.stamp, timeout=2.0) for ns in FILTERS}
+
+    def assert_same(self, outs, stamp, expect_output=True):
+        py, cpp = outs["/py"], outs["/cpp"]
+        if not expect_output:
+            self.assertIsNone(py, "the rospy node published a cloud it should drop")
+            self.assertIsNone(cpp, "the nodelet published a cloud it should drop")
+            return
+        self.assertIsNotNone(py, "no output from the rospy node")
+        self.assertIsNotNone(cpp, "no output from the nodelet")
+        for field in ("width", "height", "row_step", "point_step", "is_dense", "is_bigendian", "fields", "data"):
+            self.assertEqual(getattr(py, field), getattr(cpp, field), field)
+        self.assertEqual((py.header.frame_id, py.header.stamp), (cpp.header.frame_id, cpp.header.stamp))
+        removed = [self.removed[ns].wait_for(stamp) for ns in FILTERS]
+        self.assertEqual(removed[0].data, removed[1].data)
+        self.assertEqual(removed[0].width, removed[1].width)
+
+    def test_same_clouds_and_same_fault_handling(self):
+        now = rospy.Time.now()
+        pts = designed_points(np.random.default_rng(3))
+        cloud = make_cloud("velodyne", pts)
+        organized = make_cloud("ouster", pts, height=4)
+
+        self.assert_same(self.send([], cloud_message(cloud, "lidar_link", now)), now, expect_output=False)
+
+        for i, c in enumerate((cloud, organized)):
+            t = now + rospy.Duration(0.5 + i)
+            outs = self.send([aabb(*BOX, t)], cloud_message(c, "lidar_link", t))
+            self.assert_same(outs, t)
+            truth = np.all((apply(base_from_lidar(), pts) >= BOX[0]) & (apply(base_from_lidar(), pts) <= BOX[1]), axis=1)
+            self.assertGreater(truth.sum(), 0)
+
+        t = now + rospy.Duration(3.0)  # moving boxes across the sweep
+        size = np.array([0.2, 0.2, 0.2])
+        offsets = [-0.2, -0.05, 0.05, 0.3]
+        centres = [np.array([1.0 + i, 0, 0]) for i in range(4)]
+        boxes = [aabb(c - size / 2, c + size / 2, t + rospy.Duration(dt)) for c, dt in zip(centres, offsets)]
+        moving = make_cloud("velodyne", apply(np.linalg.inv(base_from_lidar()), np.array(centres)))
+        self.assert_same(self.send(boxes, cloud_message(moving, "lidar_link", t)), t)
+
+        stale = t + rospy.Duration(5.0)
+        self.assert_same(self.send([], cloud_message(cloud, "lidar_link", stale)), stale, expect_output=False)
+
+        t = stale + rospy.Duration(1.0)
+        bad = aabb(*BOX, t + rospy.Duration(0.02))
+        bad.aabb_size.z = float("nan")
+        self.assert_same(self.send([aabb(*BOX, t), bad], cloud_message(cloud, "lidar_link", t)), t)
+        self.assert_same(self.send([], cloud_message(cloud, "nowhere", t + rospy.Duration(0.03))), None,
+                         expect_output=False)
+        broken = cloud_message(cloud, "lidar_link", t + rospy.Duration(0.04))
+        broken.fields = [f for f in broken.fields if f.name != "y"]
+        self.assert_same(self.send([], broken), None, expect_output=False)
+        good = t + rospy.Duration(0.05)
+        self.assert_same(self.send([], cloud_message(organized, "lidar_link", good)), good)
+
+        for reason in REASONS:
+            key = "dropped: " + reason
+            counts = [self.diagnostics[ns].wait_until(key, lambda v: v >= 1) for ns in FILTERS]
+            self.assertEqual(counts[0], counts[1], key)
+            self.assertGreaterEqual(counts[0], 1, key)
+
+
+if __name__ == "__main__":
+    rospy.init_node("nodelet_equivalence_test")
+    rostest.rosrun("aabb_body_filter", "nodelet_equivalence", EquivalenceTest)
