@@ -22,8 +22,10 @@ PIXELS_PER_METRE = 100  # TopDownOrtho scale in tests/rviz/aabb_test.rviz
 def screenshot(path):
     xwd = subprocess.run(["xwd", "-root", "-silent", "-display", os.environ["DISPLAY"]], capture_output=True,
                          check=True).stdout
-    subprocess.run(["/usr/bin/convert", "xwd:-", "png:" + path], input=xwd, check=True)
-    return matplotlib.image.imread(path)[..., :3]
+    # PNG24: ImageMagick would write a grey-only screen as a one-channel PNG
+    subprocess.run(["/usr/bin/convert", "xwd:-", "png24:" + path], input=xwd, check=True)
+    image = matplotlib.image.imread(path)
+    return np.dstack([image] * 3) if image.ndim == 2 else image[..., :3]
 
 
 def render_centre(image):
