@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
-  nodelet tf2 tf2_ros tf2_eigen diagnostic_updater)
+  nodelet tf2 tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)
 # pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
@@ -83,3 +83,8 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 add_executable(bench_core bench/bench_core.cpp)
 target_link_libraries(bench_core aabb_body_filter_core)
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+add_library(aabb_body_filter_bench_nodelets bench/bench_nodelets.cpp)
+target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_core ${catkin_LIBRARIES})
+add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messages_cpp)

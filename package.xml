@@ -29,6 +29,7 @@
   <depend>tf2_eigen</depend>
   <depend>rviz</depend>
   <depend>diagnostic_updater</depend>
+  <depend>pcl_conversions</depend>
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
@@ -41,5 +42,6 @@
   <export>
     <rviz plugin="${prefix}/rviz_plugin/plugin_description.xml"/>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/bench/nodelet_plugins.xml"/>
   </export>
 </package>

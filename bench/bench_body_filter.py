@@ -50,6 +50,9 @@ def static_transform(box):
     t.transform.rotation.y = (r[0, 2] - r[2, 0]) / (4 * w)
     t.transform.rotation.z = (r[1, 0] - r[0, 1]) / (4 * w)
     t.transform.rotation.w = w
+    q = t.transform.rotation
+    n = np.sqrt(q.x ** 2 + q.y ** 2 + q.z ** 2 + q.w ** 2)  # the matrix was rounded when written
+    q.x, q.y, q.z, q.w = q.x / n, q.y / n, q.z / n, q.w / n
     return t
 
 

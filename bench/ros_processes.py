@@ -9,8 +9,9 @@ class Processes:
     def __init__(self):
         self.procs = []
 
-    def start(self, *args):
-        proc = subprocess.Popen(list(args), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    def start(self, *args, log=None):
+        out = open(log, "w") if log else subprocess.DEVNULL
+        proc = subprocess.Popen(list(args), stdout=out, stderr=subprocess.STDOUT if log else subprocess.DEVNULL,
                                 start_new_session=True)
         self.procs.append(proc)
         return proc

@@ -13,3 +13,5 @@ echo "=== aabb_publisher at 100 Hz (real roscore, robot_state_publisher) ==="
 (cd bench && /usr/bin/python3 bench_aabb_publisher.py ../urdf/hexapod.urdf)
 echo "=== body_filter vs a rospy relay, 2048x128 Ouster cloud at 10 Hz (real roscore) ==="
 (cd bench && /usr/bin/python3 bench_body_filter.py ../"$out")
+echo "=== BodyFilterNodelet vs a pcl_ros-style CropBox nodelet vs the rospy node (one manager) ==="
+(cd bench && /usr/bin/python3 bench_nodelet.py ../"$out" ../"$out"/nodelet_manager.log)

@@ -112,7 +112,10 @@ class BodyFilter:
                     return None, "tf", "no transform %s <- %s at %.3f: %s" % (
                         aabb.frame_id, cloud.header.frame_id, when.to_sec(), exc)
                 transforms[key] = transform_matrix(t.transform)
-            boxes.append(_core.Box(min=aabb.min, max=aabb.max, box_from_cloud=transforms[key]))
+            try:
+                boxes.append(_core.Box(min=aabb.min, max=aabb.max, box_from_cloud=transforms[key]))
+            except ValueError as exc:  # a transform tf2 accepted but that is no rigid motion
+                return None, "tf", "transform %s <- %s: %s" % (aabb.frame_id, cloud.header.frame_id, exc)
         return boxes, None, None
 
     def on_cloud(self, cloud):

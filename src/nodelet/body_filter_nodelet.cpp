@@ -11,7 +11,6 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -28,6 +27,15 @@ namespace aabb_body_filter
 namespace
 {
 constexpr double kLogPeriod = 5.0;  // seconds between two warnings of the same kind
+
+// As tf2 and the rospy node do, a quaternion is taken as the rotation it points to (normalized).
+Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t)
+{
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
+  m.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  return m;
+}
 }
 
 class BodyFilterNodelet : public nodelet::Nodelet
@@ -116,7 +124,7 @@ private:
         {
           const auto tf = tf_buffer_->lookupTransform(stamped.frame_id, cloud.header.frame_id, when,
                                                       ros::Duration(config_.tf_timeout));
-          it = transforms.emplace(key, tf2::transformToEigen(tf.transform)).first;
+          it = transforms.emplace(key, toIsometry(tf.transform)).first;
         }
         catch (const tf2::TransformException& e)
         {
@@ -156,8 +164,8 @@ private:
       return;
     }
     const std::size_t size = cloud->data.size();
-    auto out = cloudLike(*cloud, size);
-    sensor_msgs::PointCloud2Ptr removed = config_.publish_removed ? cloudLike(*cloud, size) : nullptr;
+    auto out = out_pool_.take(*cloud, size);
+    sensor_msgs::PointCloud2Ptr removed = config_.publish_removed ? removed_pool_.take(*cloud, size) : nullptr;
     CropResult r;
     try
     {
@@ -212,6 +220,7 @@ private:
 
   FilterConfig config_;
   FilterStats stats_;
+  CloudPool out_pool_, removed_pool_;
   std::unique_ptr<BoxHistory> history_;
   std::mutex history_mutex_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

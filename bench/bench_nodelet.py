@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""BodyFilterNodelet against a pcl_ros-style CropBox nodelet and the rospy body_filter, in one run:
+the 2048x128 Ouster cloud (12.6 MB) at 10 Hz, published by pointer inside one nodelet manager, one
+filter at a time. Reports each filter's latency (stamp to arrival at a sink nodelet in the same
+manager) and CPU share of one core (the manager's CPU over that of a phase with no filter)."""
+import re
+import statistics
+import sys
+import threading
+import time
+from pathlib import Path
+
+import rospy
+import tf2_ros
+
+from bench_body_filter import load_cloud, static_transform
+from ros_processes import Processes, cpu_seconds, node_pid
+
+SECONDS = 8.0
+PHASES = {"idle": "/bench/in_idle", "nodelet": "/bench/in_nodelet", "pcl_ros-style": "/bench/in_pcl",
+          "rospy node": "/bench/in_rospy"}
+OUTPUTS = {"nodelet": "/bench/out_nodelet", "pcl_ros-style": "/bench/out_pcl", "rospy node": "/bench/out_rospy"}
+
+
+class CpuSampler(threading.Thread):
+    def __init__(self, pids):
+        super().__init__(daemon=True)
+        self.pids, self.samples, self.running = pids, [], True
+
+    def run(self):
+        while self.running:
+            self.samples.append((time.time(), {k: cpu_seconds(p) for k, p in self.pids.items()}))
+            time.sleep(0.25)
+
+    def share(self, name, start, end):
+        inside = [(t, c[name]) for t, c in self.samples if start + 1.0 <= t <= end]  # skip the first second
+        return (inside[-1][1] - inside[0][1]) / (inside[-1][0] - inside[0][0])
+
+
+def main(results, log):
+    _, box = load_cloud(Path(results))
+    procs = Processes()
+    try:
+        procs.start("roscore", "-p", "11311")
+        time.sleep(3.0)
+        rospy.init_node("nodelet_bench", disable_signals=True)
+        tf = tf2_ros.StaticTransformBroadcaster()
+        tf.sendTransform(static_transform(box))
+        rospy.set_param("/source/phases", list(PHASES.values()))
+        rospy.set_param("/source/seconds", SECONDS)
+        rospy.set_param("/sink/topics", list(OUTPUTS.values()))
+        procs.start("rosrun", "nodelet", "nodelet", "manager", "__name:=bench_manager", log=log)
+        procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=rospy_filter",
+                    "cloud_in:=/bench/in_rospy", "cloud_out:=/bench/out_rospy")
+        load = ["rosrun", "nodelet", "nodelet", "load"]
+        procs.start(*load, "aabb_body_filter/BodyFilterNodelet", "bench_manager", "__name:=filter",
+                    "cloud_in:=/bench/in_nodelet", "cloud_out:=/bench/out_nodelet")
+        procs.start(*load, "aabb_body_filter/bench/PclCropBox", "bench_manager", "__name:=pcl_crop",
+                    "cloud_in:=/bench/in_pcl", "cloud_out:=/bench/out_pcl")
+        procs.start(*load, "aabb_body_filter/bench/LatencySink", "bench_manager", "__name:=sink")
+        time.sleep(2.0)
+        procs.start(*load, "aabb_body_filter/bench/CloudSource", "bench_manager", "__name:=source")
+        pids = {"manager": node_pid("bench_manager"), "rospy": node_pid("rospy_filter")}
+        sampler = CpuSampler(pids)
+        sampler.start()
+        time.sleep(3.0 + SECONDS * len(PHASES) + 4.0)  # the sink reports a phase 2 s after its last cloud
+        sampler.running = False
+    finally:
+        procs.stop()
+    text = Path(log).read_text()  # complete once the manager has exited
+    spans = {}
+    for topic, edge, t in re.findall(r"BENCH_PHASE (\S+) (start|end) ([0-9.]+)", text):
+        spans.setdefault(topic, {})[edge] = float(t)
+    latency = {topic: (int(n), float(med), float(p95))
+               for topic, n, med, p95 in re.findall(r"BENCH_LATENCY (\S+) count (\d+) median_ms ([0-9.]+) p95_ms ([0-9.]+)", text)}
+
+    def cpu(name, proc="manager"):
+        span = spans[PHASES[name]]
+        return sampler.share(proc, span["start"], span["end"])
+
+    idle = cpu("idle")
+    print("cloud 2048x128 Ouster (12.6 MB) at 10 Hz inside one nodelet manager, %.0f s per filter" % SECONDS)
+    figures = {}
+    for name, topic in OUTPUTS.items():
+        n, med, p95 = latency.get(topic, (0, float("nan"), float("nan")))
+        share = cpu(name) - idle + (cpu(name, "rospy") if name == "rospy node" else 0.0)
+        figures[name] = med
+        print("  %-14s: %3d clouds, latency median %6.2f ms, p95 %6.2f ms, CPU %4.1f%% of one core"
+              % (name, n, med, p95, 100 * share))
+    print("  nodelet latency / pcl_ros-style latency = %.2f" % (figures["nodelet"] / figures["pcl_ros-style"]))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
