@@ -9,3 +9,4 @@ invert: false
 keep_organized: true
 publish_removed: false
 queue_size: 1
+scan_removed_value: nan   # nan or inf: the range given to removed LaserScan beams

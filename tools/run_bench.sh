@@ -15,3 +15,5 @@ echo "=== body_filter vs a rospy relay, 2048x128 Ouster cloud at 10 Hz (real ros
 (cd bench && /usr/bin/python3 bench_body_filter.py ../"$out")
 echo "=== BodyFilterNodelet vs a pcl_ros-style CropBox nodelet vs the rospy node (one manager) ==="
 (cd bench && /usr/bin/python3 bench_nodelet.py ../"$out" ../"$out"/nodelet_manager.log)
+echo "=== LaserScan: 1081 beams at 40 Hz, 2880 beams at 20 Hz (rospy node and nodelet) ==="
+(cd bench && /usr/bin/python3 bench_scan.py)

@@ -8,14 +8,15 @@ import diagnostic_msgs.msg
 import diagnostic_updater
 import rospy
 import tf2_ros
-from sensor_msgs.msg import PointCloud2
+from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
 from .filter_stats import FilterStats
 from .malloc_tuning import keep_freed_memory
-from .ros_conversions import aabb_corners, aabb_problem, cloud_layout, cloud_like, transform_matrix
+from .ros_conversions import (aabb_corners, aabb_problem, cloud_layout, cloud_like, scan_like, scan_problem,
+                              transform_matrix)
 
 
 LOG_PERIOD = 5.0  # seconds between two warnings of the same kind
@@ -33,6 +34,7 @@ class Config:
     keep_organized: bool = True
     publish_removed: bool = False
     queue_size: int = 1
+    scan_removed_value: str = "nan"
 
     @classmethod
     def from_params(cls):
@@ -48,14 +50,17 @@ class Config:
                 raise ValueError("~%s must be >= 0 seconds" % name)
         if c.queue_size < 1:
             raise ValueError("~queue_size must be >= 1")
+        if c.scan_removed_value not in ("nan", "inf"):
+            raise ValueError("~scan_removed_value must be 'nan' or 'inf', got '%s'" % c.scan_removed_value)
         return c
 
     def describe(self):
         return ("scan_duration %.3f s (stamp at sweep %s), tf_timeout %.3f s, max_aabb_age %.3f s, "
                 "aabb_history %.1f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
-                "queue_size %d" % (self.scan_duration, self.sweep_stamp, self.tf_timeout, self.max_aabb_age,
-                                   self.aabb_history, self.on_missing_aabb, self.invert, self.keep_organized,
-                                   self.publish_removed, self.queue_size))
+                "queue_size %d, scan_removed_value %s"
+                % (self.scan_duration, self.sweep_stamp, self.tf_timeout, self.max_aabb_age, self.aabb_history,
+                   self.on_missing_aabb, self.invert, self.keep_organized, self.publish_removed, self.queue_size,
+                   self.scan_removed_value))
 
 
 class BodyFilter:
@@ -72,6 +77,10 @@ class BodyFilter:
         rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=100)
         # buff_size above the largest cloud, or rospy cannot drop old clouds (queue_size) in time.
         rospy.Subscriber("cloud_in", PointCloud2, self.on_cloud, queue_size=config.queue_size, buff_size=2 ** 26)
+        self.scan_pub = rospy.Publisher("scan_out", LaserScan, queue_size=2)
+        self.scan_removed_pub = rospy.Publisher("scan_removed", LaserScan, queue_size=2) \
+            if config.publish_removed else None
+        rospy.Subscriber("scan_in", LaserScan, self.on_scan, queue_size=config.queue_size)
 
     def on_aabb(self, msg):
         problem = aabb_problem(msg)
@@ -92,30 +101,22 @@ class BodyFilter:
     def boxes_for(self, cloud):
         """Core boxes (box <- cloud) for the cloud's sweep, or (None, drop reason, message)."""
         start, end = self.sweep_span_ns(cloud.header.stamp)
-        with self.history_lock:
-            selected, problem = self.history.select(start, end, int(self.config.max_aabb_age * 1e9))
-        if problem:
-            what = "no AABB received yet" if problem == "no_aabb" else \
-                "no AABB within %.3f s of the cloud's sweep" % self.config.max_aabb_age
-            return None, problem, what
+        selected, reason, why = self.select(start, end)
+        if selected is None:
+            return None, reason, why
         boxes, transforms = [], {}
         for aabb in selected:
             # The lidar may move during the sweep too: pose each box at its own time within the
             # sweep (the last box before the sweep at its start).
-            when = rospy.Time(*divmod(min(max(aabb.stamp_ns, start), end), 10 ** 9))
+            when = min(max(aabb.stamp_ns, start), end)
             key = (aabb.frame_id, when)
-            if key not in transforms:
-                try:
-                    t = self.buffer.lookup_transform(aabb.frame_id, cloud.header.frame_id, when,
-                                                     rospy.Duration(self.config.tf_timeout))
-                except tf2_ros.TransformException as exc:
-                    return None, "tf", "no transform %s <- %s at %.3f: %s" % (
-                        aabb.frame_id, cloud.header.frame_id, when.to_sec(), exc)
-                transforms[key] = transform_matrix(t.transform)
             try:
+                if key not in transforms:
+                    transforms[key] = self.lookup(aabb.frame_id, cloud.header.frame_id, when)
                 boxes.append(_core.Box(min=aabb.min, max=aabb.max, box_from_cloud=transforms[key]))
-            except ValueError as exc:  # a transform tf2 accepted but that is no rigid motion
-                return None, "tf", "transform %s <- %s: %s" % (aabb.frame_id, cloud.header.frame_id, exc)
+            except (tf2_ros.TransformException, ValueError) as exc:  # ValueError: not a rigid motion
+                return None, "tf", "no usable transform %s <- %s at %.3f: %s" % (
+                    aabb.frame_id, cloud.header.frame_id, when * 1e-9, exc)
         return boxes, None, None
 
     def on_cloud(self, cloud):
@@ -149,9 +150,72 @@ class BodyFilter:
             self.removed_pub.publish(cloud_like(cloud, PointCloud2, result["removed_data"], removed, 1,
                                                 removed * cloud.point_step, False))
 
-    def drop(self, reason, why):
+    def select(self, start, end):
+        """The stored boxes for [start, end] ns, or (None, reason, why)."""
+        with self.history_lock:
+            selected, problem = self.history.select(start, end, int(self.config.max_aabb_age * 1e9))
+        if problem:
+            what = "no AABB received yet" if problem == "no_aabb" else \
+                "no AABB within %.3f s of the sweep" % self.config.max_aabb_age
+            return None, problem, what
+        return selected, None, None
+
+    def lookup(self, box_frame, sensor_frame, ns):
+        """box <- sensor at a time in ns as a 4x4 matrix; raises tf2_ros.TransformException."""
+        when = rospy.Time(*divmod(ns, 10 ** 9))
+        t = self.buffer.lookup_transform(box_frame, sensor_frame, when, rospy.Duration(self.config.tf_timeout))
+        return transform_matrix(t.transform)
+
+    def on_scan(self, scan):
+        self.stats.cloud_in()
+        started = time.perf_counter()
+        problem = scan_problem(scan)
+        if problem:
+            self.drop("malformed_scan", "malformed scan: %s" % problem, "scan")
+            return
+        n = len(scan.ranges)
+        first = scan.header.stamp.to_nsec()
+        last = first + int(round(max(n - 1, 0) * scan.time_increment * 1e9))
+        selected, reason, why = self.select(min(first, last), max(first, last))
+        if selected is None:
+            if self.config.on_missing_aabb == "pass":
+                self.warn("passed", "body_filter: %s; passing the scan through UNFILTERED "
+                          "(~on_missing_aabb: pass)" % why)
+                self.stats.passed()
+                self.scan_pub.publish(scan)
+            else:
+                self.drop(reason, why, "scan")
+            return
+        boxes, transforms = [], {}
+        try:
+            for aabb in selected:
+                if aabb.frame_id not in transforms:
+                    at_first = self.lookup(aabb.frame_id, scan.header.frame_id, first)
+                    at_last = at_first if last == first else self.lookup(aabb.frame_id, scan.header.frame_id, last)
+                    transforms[aabb.frame_id] = at_first, at_last
+                at_first, at_last = transforms[aabb.frame_id]
+                boxes.append(_core.ScanBox(min=aabb.min, max=aabb.max, box_from_scan_first=at_first,
+                                           box_from_scan_last=at_last))
+        except (tf2_ros.TransformException, ValueError) as exc:
+            self.drop("tf", "no usable transform for the scan in %s: %s" % (scan.header.frame_id, exc), "scan")
+            return
+        removed_value = float(self.config.scan_removed_value)
+        try:
+            ranges, removed, count = _core.filter_scan(
+                ranges=scan.ranges, angle_min=scan.angle_min, angle_increment=scan.angle_increment,
+                range_min=scan.range_min, range_max=scan.range_max, boxes=boxes, removed_value=removed_value)
+        except ValueError as exc:
+            self.drop("malformed_scan", "malformed scan: %s" % exc, "scan")
+            return
+        self.stats.filtered(n, n - count, time.perf_counter() - started)
+        self.scan_pub.publish(scan_like(scan, LaserScan, ranges.tolist()))
+        if self.scan_removed_pub is not None:
+            kept_out = [r if gone else float("nan") for r, gone in zip(scan.ranges, removed)]
+            self.scan_removed_pub.publish(scan_like(scan, LaserScan, kept_out))
+
+    def drop(self, reason, why, kind="cloud"):
         self.stats.dropped(reason)
-        self.warn(reason, "body_filter: dropping cloud (%s): %s" % (reason, why))
+        self.warn(reason, "body_filter: dropping %s (%s): %s" % (kind, reason, why))
 
     def warn(self, reason, text):
         """At most one warning per reason every LOG_PERIOD seconds, so no fault hides another."""

@@ -3,7 +3,7 @@ import threading
 import time
 from collections import Counter
 
-DROP_REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud")
+DROP_REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud", "malformed_scan")
 
 
 class FilterStats:

@@ -66,3 +66,22 @@ def cloud_like(template, cloud_cls, data, width, height, row_step, is_dense):
     out.width, out.height, out.row_step, out.is_dense = width, height, row_step, is_dense
     out.data = data
     return out
+
+
+def scan_problem(scan):
+    """Why a sensor_msgs/LaserScan cannot be filtered, or None when it can."""
+    if scan.intensities and len(scan.intensities) != len(scan.ranges):
+        return "ranges and intensities have different lengths (%d, %d)" % (len(scan.ranges), len(scan.intensities))
+    for name in ("angle_min", "angle_increment", "time_increment"):
+        if not math.isfinite(getattr(scan, name)):
+            return "non-finite %s" % name
+    return None
+
+
+def scan_like(template, scan_cls, ranges):
+    """A LaserScan equal to the template but for its ranges."""
+    out = scan_cls()
+    for slot in template.__slots__:
+        setattr(out, slot, getattr(template, slot))
+    out.ranges = ranges
+    return out

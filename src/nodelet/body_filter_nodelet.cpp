@@ -1,6 +1,8 @@
 // aabb_body_filter/BodyFilterNodelet: body_filter for a nodelet manager, on the same core, with the
 // same topics, parameters, box selection, faults and diagnostics as the rospy node.
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -10,6 +12,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -18,7 +21,9 @@
 #include "aabb_body_filter/aabb_msg_check.h"
 #include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/scan_filter.hpp"
 #include "cloud_msg.h"
+#include "scan_msg.h"
 #include "filter_config.h"
 #include "filter_stats.h"
 
@@ -63,6 +68,10 @@ private:
       removed_pub_ = nh.advertise<sensor_msgs::PointCloud2>("cloud_removed", 2);
     aabb_sub_ = nh.subscribe("aabb", 100, &BodyFilterNodelet::onAabb, this);
     cloud_sub_ = nh.subscribe("cloud_in", config_.queue_size, &BodyFilterNodelet::onCloud, this);
+    scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_out", 2);
+    if (config_.publish_removed)
+      scan_removed_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_removed", 2);
+    scan_sub_ = nh.subscribe("scan_in", config_.queue_size, &BodyFilterNodelet::onScan, this);
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     updater_->setHardwareID("aabb_body_filter");
     updater_->add("body_filter", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { stats_.report(s); });
@@ -89,6 +98,35 @@ private:
     history_->add(box);
   }
 
+  // The stored boxes for [start, end] ns; on failure the drop reason and why.
+  bool select(int64_t start, int64_t end, std::vector<StampedBox>& boxes, std::string& reason, std::string& why)
+  {
+    BoxSelection selection;
+    {
+      std::lock_guard<std::mutex> lock(history_mutex_);
+      selection = history_->select(start, end, int64_t(config_.max_aabb_age * 1e9));
+    }
+    if (selection.problem == SelectionProblem::None)
+    {
+      boxes = std::move(selection.boxes);
+      return true;
+    }
+    reason = selection.problem == SelectionProblem::NoBox ? "no_aabb" : "stale_aabb";
+    char text[128];
+    std::snprintf(text, sizeof text, "no AABB within %.3f s of the sweep", config_.max_aabb_age);
+    why = selection.problem == SelectionProblem::NoBox ? "no AABB received yet" : text;
+    return false;
+  }
+
+  // box <- sensor at a time in ns; throws tf2::TransformException.
+  Eigen::Isometry3d lookup(const std::string& box_frame, const std::string& sensor_frame, int64_t ns)
+  {
+    ros::Time when;
+    when.fromNSec(uint64_t(ns));
+    return toIsometry(
+        tf_buffer_->lookupTransform(box_frame, sensor_frame, when, ros::Duration(config_.tf_timeout)).transform);
+  }
+
   // Boxes (box <- cloud) for the cloud's sweep; on failure the drop reason and why.
   bool boxesFor(const sensor_msgs::PointCloud2& cloud, std::vector<Box>& boxes, std::string& reason, std::string& why)
   {
@@ -96,42 +134,28 @@ private:
     const int64_t duration = int64_t(config_.scan_duration * 1e9);
     const int64_t start = config_.sweep_stamp == "start" ? t : t - duration;
     const int64_t end = start + duration;
-    BoxSelection selection;
-    {
-      std::lock_guard<std::mutex> lock(history_mutex_);
-      selection = history_->select(start, end, int64_t(config_.max_aabb_age * 1e9));
-    }
-    if (selection.problem != SelectionProblem::None)
-    {
-      reason = selection.problem == SelectionProblem::NoBox ? "no_aabb" : "stale_aabb";
-      char text[128];
-      std::snprintf(text, sizeof text, "no AABB within %.3f s of the cloud's sweep", config_.max_aabb_age);
-      why = selection.problem == SelectionProblem::NoBox ? "no AABB received yet" : text;
+    std::vector<StampedBox> selected;
+    if (!select(start, end, selected, reason, why))
       return false;
-    }
     std::map<std::pair<std::string, int64_t>, Eigen::Isometry3d> transforms;
-    for (const StampedBox& stamped : selection.boxes)
+    for (const StampedBox& stamped : selected)
     {
       // The lidar may move during the sweep too: each box at its own time within the sweep.
-      const int64_t when_ns = std::min(std::max(stamped.stamp_ns, start), end);
-      const auto key = std::make_pair(stamped.frame_id, when_ns);
+      const int64_t when = std::min(std::max(stamped.stamp_ns, start), end);
+      const auto key = std::make_pair(stamped.frame_id, when);
       auto it = transforms.find(key);
       if (it == transforms.end())
       {
-        ros::Time when;
-        when.fromNSec(uint64_t(when_ns));
         try
         {
-          const auto tf = tf_buffer_->lookupTransform(stamped.frame_id, cloud.header.frame_id, when,
-                                                      ros::Duration(config_.tf_timeout));
-          it = transforms.emplace(key, toIsometry(tf.transform)).first;
+          it = transforms.emplace(key, lookup(stamped.frame_id, cloud.header.frame_id, when)).first;
         }
         catch (const tf2::TransformException& e)
         {
           reason = "tf";
           char text[256];
-          std::snprintf(text, sizeof text, "no transform %s <- %s at %.3f: ", stamped.frame_id.c_str(),
-                        cloud.header.frame_id.c_str(), when.toSec());
+          std::snprintf(text, sizeof text, "no usable transform %s <- %s at %.3f: ", stamped.frame_id.c_str(),
+                        cloud.header.frame_id.c_str(), when * 1e-9);
           why = text + std::string(e.what());
           return false;
         }
@@ -143,6 +167,88 @@ private:
       boxes.push_back(box);
     }
     return true;
+  }
+
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan)
+  {
+    stats_.cloudIn();
+    const ros::WallTime started = ros::WallTime::now();
+    const std::string problem = scanProblem(*scan);
+    if (!problem.empty())
+    {
+      drop("malformed_scan", "malformed scan: " + problem, "scan");
+      return;
+    }
+    const std::size_t n = scan->ranges.size();
+    const int64_t first = int64_t(scan->header.stamp.toNSec());
+    const int64_t last = first + int64_t(std::llround(double(n > 0 ? n - 1 : 0) * scan->time_increment * 1e9));
+    std::vector<StampedBox> selected;
+    std::string reason, why;
+    if (!select(std::min(first, last), std::max(first, last), selected, reason, why))
+    {
+      if (config_.on_missing_aabb == "pass")
+      {
+        warn("passed", "body_filter: " + why + "; passing the scan through UNFILTERED (~on_missing_aabb: pass)");
+        stats_.passed();
+        scan_pub_.publish(scan);
+      }
+      else
+        drop(reason, why, "scan");
+      return;
+    }
+    std::vector<ScanBox> boxes;
+    std::map<std::string, std::pair<Eigen::Isometry3d, Eigen::Isometry3d>> transforms;
+    try
+    {
+      for (const StampedBox& stamped : selected)
+      {
+        auto it = transforms.find(stamped.frame_id);
+        if (it == transforms.end())
+        {
+          const Eigen::Isometry3d at_first = lookup(stamped.frame_id, scan->header.frame_id, first);
+          const Eigen::Isometry3d at_last =
+              last == first ? at_first : lookup(stamped.frame_id, scan->header.frame_id, last);
+          it = transforms.emplace(stamped.frame_id, std::make_pair(at_first, at_last)).first;
+        }
+        ScanBox box;
+        box.min = stamped.min;
+        box.max = stamped.max;
+        box.box_from_scan_first = it->second.first;
+        box.box_from_scan_last = it->second.second;
+        boxes.push_back(box);
+      }
+    }
+    catch (const tf2::TransformException& e)
+    {
+      drop("tf", "no usable transform for the scan in " + scan->header.frame_id + ": " + e.what(), "scan");
+      return;
+    }
+    auto out = boost::make_shared<sensor_msgs::LaserScan>(*scan);
+    std::vector<uint8_t> removed(n);
+    const float removed_value = config_.scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
+                                                                    : std::numeric_limits<float>::quiet_NaN();
+    std::size_t count;
+    try
+    {
+      count = filterScan(scan->ranges.data(), n,
+                         ScanLayout{scan->angle_min, scan->angle_increment, scan->range_min, scan->range_max}, boxes,
+                         removed_value, out->ranges.data(), removed.data());
+    }
+    catch (const std::invalid_argument& e)
+    {
+      drop("malformed_scan", std::string("malformed scan: ") + e.what(), "scan");
+      return;
+    }
+    stats_.filtered(n, n - count, (ros::WallTime::now() - started).toSec());
+    scan_pub_.publish(sensor_msgs::LaserScanConstPtr(out));
+    if (config_.publish_removed)
+    {
+      auto gone = boost::make_shared<sensor_msgs::LaserScan>(*scan);
+      for (std::size_t i = 0; i < n; ++i)
+        if (!removed[i])
+          gone->ranges[i] = std::numeric_limits<float>::quiet_NaN();
+      scan_removed_pub_.publish(sensor_msgs::LaserScanConstPtr(gone));
+    }
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud)
@@ -198,10 +304,10 @@ private:
     }
   }
 
-  void drop(const std::string& reason, const std::string& why)
+  void drop(const std::string& reason, const std::string& why, const std::string& kind = "cloud")
   {
     stats_.dropped(reason);
-    warn(reason, "body_filter: dropping cloud (" + reason + "): " + why);
+    warn(reason, "body_filter: dropping " + kind + " (" + reason + "): " + why);
   }
 
   // At most one warning per reason every kLogPeriod seconds, so no fault hides another.
@@ -225,8 +331,8 @@ private:
   std::mutex history_mutex_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher pub_, removed_pub_;
-  ros::Subscriber aabb_sub_, cloud_sub_;
+  ros::Publisher pub_, removed_pub_, scan_pub_, scan_removed_pub_;
+  ros::Subscriber aabb_sub_, cloud_sub_, scan_sub_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   ros::WallTimer diagnostics_timer_;
   std::map<std::string, ros::WallTime> last_warning_;

@@ -18,6 +18,7 @@ FilterConfig FilterConfig::load(const ros::NodeHandle& pnh)
   pnh.param("keep_organized", c.keep_organized, c.keep_organized);
   pnh.param("publish_removed", c.publish_removed, c.publish_removed);
   pnh.param("queue_size", c.queue_size, c.queue_size);
+  pnh.param("scan_removed_value", c.scan_removed_value, c.scan_removed_value);
   if (c.sweep_stamp != "start" && c.sweep_stamp != "end")
     throw std::invalid_argument("~sweep_stamp must be 'start' or 'end', got '" + c.sweep_stamp + "'");
   if (c.on_missing_aabb != "drop" && c.on_missing_aabb != "pass")
@@ -30,6 +31,8 @@ FilterConfig FilterConfig::load(const ros::NodeHandle& pnh)
       throw std::invalid_argument(std::string("~") + name + " must be >= 0 seconds");
   if (c.queue_size < 1)
     throw std::invalid_argument("~queue_size must be >= 1");
+  if (c.scan_removed_value != "nan" && c.scan_removed_value != "inf")
+    throw std::invalid_argument("~scan_removed_value must be 'nan' or 'inf', got '" + c.scan_removed_value + "'");
   return c;
 }
 
@@ -39,10 +42,10 @@ std::string FilterConfig::describe() const
   std::snprintf(text, sizeof text,
                 "scan_duration %.3f s (stamp at sweep %s), tf_timeout %.3f s, max_aabb_age %.3f s, "
                 "aabb_history %.1f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
-                "queue_size %d",
+                "queue_size %d, scan_removed_value %s",
                 scan_duration, sweep_stamp.c_str(), tf_timeout, max_aabb_age, aabb_history, on_missing_aabb.c_str(),
                 invert ? "True" : "False", keep_organized ? "True" : "False", publish_removed ? "True" : "False",
-                queue_size);
+                queue_size, scan_removed_value.c_str());
   return text;
 }
 

@@ -19,6 +19,7 @@ struct FilterConfig
   bool keep_organized = true;
   bool publish_removed = false;
   int queue_size = 1;
+  std::string scan_removed_value = "nan";
 
   // Reads ~parameters; throws std::invalid_argument for a bad value.
   static FilterConfig load(const ros::NodeHandle& private_nh);

@@ -8,7 +8,7 @@ namespace aabb_body_filter
 {
 FilterStats::FilterStats() : last_report_(ros::WallTime::now())
 {
-  for (const char* reason : {"no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud"})
+  for (const char* reason : {"no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud", "malformed_scan"})
     drops_[reason] = 0;
 }
 

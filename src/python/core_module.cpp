@@ -4,11 +4,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/pcl_reference.hpp"
+#include "aabb_body_filter/scan_filter.hpp"
 
 namespace py = pybind11;
 using namespace aabb_body_filter;
@@ -104,6 +106,25 @@ py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uin
   return result;
 }
 
+py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges, double angle_min,
+                       double angle_increment, double range_min, double range_max,
+                       const std::vector<ScanBox>& boxes, float removed_value)
+{
+  const std::size_t n = std::size_t(ranges.size());
+  py::array_t<float> out{py::ssize_t(n)};
+  py::array_t<uint8_t> removed{py::ssize_t(n)};
+  const float* in = ranges.data();
+  float* out_ptr = out.mutable_data();
+  uint8_t* removed_ptr = removed.mutable_data();
+  std::size_t count;
+  {
+    py::gil_scoped_release release;
+    count = filterScan(in, n, ScanLayout{angle_min, angle_increment, range_min, range_max}, boxes, removed_value,
+                       out_ptr, removed_ptr);
+  }
+  return py::make_tuple(out, removed.attr("astype")("bool"), count);
+}
+
 py::array_t<int> pclInside(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width,
                            uint32_t height, uint32_t point_step, uint32_t row_step, bool is_dense, const Box& box)
 {
@@ -161,6 +182,27 @@ PYBIND11_MODULE(_core, m)
           },
           py::arg("start_ns"), py::arg("end_ns"), py::arg("max_age_ns"),
           "Returns (boxes, problem): problem is None, 'no_aabb' or 'stale_aabb'.");
+
+  py::class_<ScanBox>(m, "ScanBox",
+                      "A box (corners in its frame, m) and box <- scan when the first and the last beam were measured.")
+      .def(py::init([](Eigen::Vector3d min, Eigen::Vector3d max, Eigen::Matrix4d first, Eigen::Matrix4d last) {
+             ScanBox b;
+             b.min = min;
+             b.max = max;
+             b.box_from_scan_first = makeBox(min, max, first).box_from_cloud;
+             b.box_from_scan_last = makeBox(min, max, last).box_from_cloud;
+             return b;
+           }),
+           py::arg("min"), py::arg("max"), py::arg("box_from_scan_first") = Eigen::Matrix4d::Identity(),
+           py::arg("box_from_scan_last") = Eigen::Matrix4d::Identity(),
+           "Raises ValueError for non-finite or inverted corners or a non-rigid transform.");
+
+  m.def("filter_scan", &filterScanPy, py::arg("ranges"), py::arg("angle_min"), py::arg("angle_increment"),
+        py::arg("range_min"), py::arg("range_max"), py::arg("boxes"),
+        py::arg("removed_value") = std::numeric_limits<float>::quiet_NaN(),
+        "Replaces by removed_value the ranges of beams whose return lies inside a box; beams without a\n"
+        "return (NaN, inf, outside [range_min, range_max]) are left as they are. The transforms of each box\n"
+        "are interpolated over the scan. Returns (ranges float32 array, removed bool array, removed count).");
 
   m.def("crop", &crop, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
         py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false,

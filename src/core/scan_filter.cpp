@@ -1,0 +1,75 @@
+#include "aabb_body_filter/scan_filter.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "aabb_body_filter/box.hpp"
+
+namespace aabb_body_filter
+{
+namespace
+{
+void validate(const ScanLayout& layout, const std::vector<ScanBox>& boxes)
+{
+  if (!std::isfinite(layout.angle_min) || !std::isfinite(layout.angle_increment))
+    throw std::invalid_argument("scan angle_min and angle_increment must be finite");
+  if (!std::isfinite(layout.range_min) || std::isnan(layout.range_max) || layout.range_min > layout.range_max)
+    throw std::invalid_argument("scan range_min must be finite and not above range_max");
+  for (const ScanBox& b : boxes)
+  {
+    Box first{b.min, b.max, b.box_from_scan_first};
+    Box last{b.min, b.max, b.box_from_scan_last};
+    validateBox(first);
+    validateBox(last);
+  }
+}
+
+// box <- scan at fraction f of the scan: translation linear, rotation slerp.
+Eigen::Isometry3d interpolate(const ScanBox& b, double f)
+{
+  const Eigen::Quaterniond q0(b.box_from_scan_first.linear()), q1(b.box_from_scan_last.linear());
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = q0.slerp(f, q1).toRotationMatrix();
+  m.translation() = (1 - f) * b.box_from_scan_first.translation() + f * b.box_from_scan_last.translation();
+  return m;
+}
+}  // namespace
+
+std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& layout, const std::vector<ScanBox>& boxes,
+                       float removed_value, float* out, uint8_t* removed)
+{
+  validate(layout, boxes);
+  std::vector<bool> moving(boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    moving[k] = !boxes[k].box_from_scan_first.isApprox(boxes[k].box_from_scan_last, 1e-12);
+
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float r = ranges[i];
+    out[i] = r;
+    if (removed)
+      removed[i] = 0;
+    if (!std::isfinite(r) || r < layout.range_min || r > layout.range_max)
+      continue;  // no return: left as it is
+    const double angle = layout.angle_min + double(i) * layout.angle_increment;
+    const Eigen::Vector3d p(r * std::cos(angle), r * std::sin(angle), 0.0);
+    const double f = n > 1 ? double(i) / double(n - 1) : 0.0;
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+    {
+      const ScanBox& b = boxes[k];
+      const Eigen::Vector3d q = (moving[k] ? interpolate(b, f) : b.box_from_scan_first) * p;
+      if ((q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all())
+      {
+        out[i] = removed_value;
+        if (removed)
+          removed[i] = 1;
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace aabb_body_filter
