@@ -60,6 +60,17 @@ class Cloud:
                     point_step=self.point_step, row_step=self.row_step, is_dense=is_dense)
 
 
+def with_xyz_nan(cloud, mask):
+    """The cloud's bytes with the x, y, z of the masked points set to NaN (what keep_organized gives)."""
+    out = Cloud.__new__(Cloud)
+    out.__dict__.update(cloud.__dict__)
+    out.buffer = cloud.buffer.copy()
+    xyz = out.xyz()
+    xyz[mask] = np.nan
+    out.set_xyz(xyz)
+    return out.buffer.tobytes()
+
+
 def inside_reference(xyz, boxes):
     """Which points are inside any box, in the cloud's own precision and the core's operation order."""
     dtype = xyz.dtype

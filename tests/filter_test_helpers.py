@@ -3,7 +3,9 @@ import threading
 
 import numpy as np
 import rospy
+import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB
@@ -80,3 +82,14 @@ def wait_for_subscribers(pub, timeout=10.0):
     end = rospy.Time.now() + rospy.Duration(timeout)
     while pub.get_num_connections() == 0 and rospy.Time.now() < end:
         rospy.sleep(0.05)
+
+
+def broadcast_lidar_pose(offset=(0.0, 0.0, 0.0), pitch=0.0):
+    """Publishes base_link -> lidar_link (static); keep the returned broadcaster alive."""
+    broadcaster = tf2_ros.StaticTransformBroadcaster()
+    t = TransformStamped()
+    t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
+    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = offset
+    t.transform.rotation.y, t.transform.rotation.w = np.sin(pitch / 2), np.cos(pitch / 2)
+    broadcaster.sendTransform(t)
+    return broadcaster

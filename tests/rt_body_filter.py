@@ -6,13 +6,12 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter.msg import AABB
-from clouds import Cloud
-from filter_test_helpers import Topic, aabb, cloud_message, make_cloud, wait_for_subscribers
+from clouds import with_xyz_nan
+from filter_test_helpers import (
+    aabb, broadcast_lidar_pose, cloud_message, make_cloud, Topic, wait_for_subscribers)
 
 PITCH = np.radians(30.0)
 OFFSET = np.array([0.2, 0.1, 0.5])
@@ -51,12 +50,7 @@ def designed_points(rng):
 class BodyFilterTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
-        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = OFFSET
-        t.transform.rotation.y, t.transform.rotation.w = np.sin(PITCH / 2), np.cos(PITCH / 2)
-        cls.tf.sendTransform(t)
+        cls.tf = broadcast_lidar_pose(OFFSET, PITCH)
         cls.out = Topic("cloud_out", PointCloud2)
         cls.removed = Topic("cloud_removed", PointCloud2)
         cls.clouds = rospy.Publisher("cloud_in", PointCloud2, queue_size=10)
@@ -90,13 +84,7 @@ class BodyFilterTest(unittest.TestCase):
         self.assertEqual([f.name for f in out.fields], [f[0] for f in cloud.fields])
         if height > 1:
             self.assertEqual((out.width, out.height, out.row_step), (cloud.width, height, cloud.row_step))
-            expected = Cloud.__new__(Cloud)
-            expected.__dict__.update(cloud.__dict__)
-            expected.buffer = cloud.buffer.copy()
-            xyz = expected.xyz()
-            xyz[truth] = np.nan
-            expected.set_xyz(xyz)
-            self.assertEqual(out.data, expected.buffer.tobytes())
+            self.assertEqual(out.data, with_xyz_nan(cloud, truth))
             self.assertFalse(out.is_dense)
         else:
             self.assertEqual((out.width, out.height), ((~truth).sum(), 1))

@@ -5,12 +5,11 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter.msg import AABB
-from filter_test_helpers import Diagnostics, Topic, aabb, cloud_message, make_cloud, wait_for_subscribers
+from filter_test_helpers import (
+    aabb, broadcast_lidar_pose, cloud_message, Diagnostics, make_cloud, Topic, wait_for_subscribers)
 
 BOX = ([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])
 POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]  # the second one is outside
@@ -19,11 +18,7 @@ POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]  # the second one i
 class FaultTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
-        t.transform.rotation.w = 1.0
-        cls.tf.sendTransform(t)
+        cls.tf = broadcast_lidar_pose()
         cls.cloud = make_cloud("velodyne", POINTS)
 
     def connect(self, ns):

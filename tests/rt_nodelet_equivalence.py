@@ -6,12 +6,11 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter.msg import AABB
-from filter_test_helpers import Diagnostics, Topic, aabb, cloud_message, make_cloud, wait_for_subscribers
+from filter_test_helpers import (
+    aabb, broadcast_lidar_pose, cloud_message, Diagnostics, make_cloud, Topic, wait_for_subscribers)
 from rt_body_filter import BOX, OFFSET, PITCH, apply, base_from_lidar, designed_points
 
 FILTERS = ("/py", "/cpp")  # namespaces of the rospy node and the nodelet
@@ -21,12 +20,7 @@ REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud")
 class EquivalenceTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
-        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = OFFSET
-        t.transform.rotation.y, t.transform.rotation.w = np.sin(PITCH / 2), np.cos(PITCH / 2)
-        cls.tf.sendTransform(t)
+        cls.tf = broadcast_lidar_pose(OFFSET, PITCH)
         cls.out = {ns: Topic(ns + "/cloud_out", PointCloud2) for ns in FILTERS}
         cls.removed = {ns: Topic(ns + "/cloud_removed", PointCloud2) for ns in FILTERS}
         cls.diagnostics = {ns: Diagnostics(ns + "/body_filter") for ns in FILTERS}

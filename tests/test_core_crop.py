@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from aabb_body_filter import _core
-from clouds import LAYOUTS, Cloud, inside_reference, rigid
+from clouds import Cloud, inside_reference, rigid, with_xyz_nan
 
 UNORGANIZED = ["velodyne", "livox", "hesai", "ouster", "xyz_float64"]
 TRANSFORMS = {
@@ -16,15 +16,7 @@ def expected_compacted(cloud, remove):
     return cloud.points()[~remove].tobytes()
 
 
-def expected_organized(cloud, remove):
-    """Input bytes with the removed points' x, y, z set to NaN, row padding kept."""
-    out = Cloud.__new__(Cloud)
-    out.__dict__.update(cloud.__dict__)
-    out.buffer = cloud.buffer.copy()
-    xyz = out.xyz()
-    xyz[remove] = np.nan
-    out.set_xyz(xyz)
-    return out.buffer.tobytes()
+expected_organized = with_xyz_nan  # input bytes with the removed x, y, z NaN, row padding kept
 
 
 def box(lo, hi, m=np.eye(4)):
