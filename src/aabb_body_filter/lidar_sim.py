@@ -37,7 +37,25 @@ class Solid:
     radius: float = 0.0
     half_length: float = 0.0
 
+    def bounding_radius(self):
+        if self.kind == "box":
+            return float(np.linalg.norm(self.half))
+        if self.kind == "cylinder":
+            return float(np.hypot(self.radius, self.half_length))
+        return self.radius
+
     def distance(self, o, d):
+        """Distances along d from o; rays that miss the bounding sphere are not cast (most of them)."""
+        oc = self.pose[:3, 3] - o
+        along = d @ oc
+        r = self.bounding_radius()
+        near = np.nonzero((oc @ oc - along ** 2 <= r * r) & (along >= -r))[0]
+        out = np.full(len(d), np.inf)
+        if len(near):
+            out[near] = self.exact_distance(o, d[near])
+        return out
+
+    def exact_distance(self, o, d):
         if self.kind == "box":
             return raycast.box(o, d, self.pose, self.half)
         if self.kind == "cylinder":

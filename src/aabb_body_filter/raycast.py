@@ -39,8 +39,11 @@ def box(o, d, pose, half):
     with np.errstate(divide="ignore", invalid="ignore"):
         t1 = (-half - lo) / ld
         t2 = (half - lo) / ld
-    near = np.nanmax(np.minimum(t1, t2), axis=1)
-    far = np.nanmin(np.maximum(t1, t2), axis=1)
+    # fmin/fmax skip the NaN of a ray parallel to a slab and on its face (0 / 0); column by
+    # column, as a reduction over axis 1 of length 3 is slow in numpy
+    lo_t, hi_t = np.fmin(t1, t2), np.fmax(t1, t2)
+    near = np.fmax(np.fmax(lo_t[:, 0], lo_t[:, 1]), lo_t[:, 2])
+    far = np.fmin(np.fmin(hi_t[:, 0], hi_t[:, 1]), hi_t[:, 2])
     return _nearest(np.where(far >= np.maximum(near, 0.0), near, np.inf))
 
 
