@@ -56,15 +56,21 @@ target_include_directories(aabb_body_filter_nodelet SYSTEM PRIVATE ${catkin_INCL
 target_link_libraries(aabb_body_filter_nodelet aabb_body_filter_core ${catkin_LIBRARIES})
 add_dependencies(aabb_body_filter_nodelet ${PROJECT_NAME}_generate_messages_cpp)
 
-# rviz display (Qt 5, OGRE).
-find_package(Qt5 REQUIRED COMPONENTS Widgets)
+# rviz display (OGRE, and the Qt that rviz itself was built with: Qt 5 on Debian 12, Qt 6 on 13).
+if(rviz_QT_VERSION VERSION_GREATER_EQUAL 6)
+  find_package(Qt6 REQUIRED COMPONENTS Widgets)
+  set(QT_WIDGETS Qt6::Widgets)
+else()
+  find_package(Qt5 REQUIRED COMPONENTS Widgets)
+  set(QT_WIDGETS Qt5::Widgets)
+endif()
 set(CMAKE_AUTOMOC ON)
 add_library(aabb_body_filter_rviz
   rviz_plugin/aabb_display.h rviz_plugin/aabb_display.cpp
   rviz_plugin/aabb_visual.h rviz_plugin/aabb_visual.cpp)
 target_include_directories(aabb_body_filter_rviz PRIVATE include)
 target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(aabb_body_filter_rviz ${catkin_LIBRARIES} Qt5::Widgets)
+target_link_libraries(aabb_body_filter_rviz ${catkin_LIBRARIES} ${QT_WIDGETS})
 add_dependencies(aabb_body_filter_rviz ${PROJECT_NAME}_generate_messages_cpp)
 set(CMAKE_AUTOMOC OFF)
 

@@ -18,9 +18,9 @@ from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
-from ros_processes import Processes, cpu_seconds, node_pid
+from ros_processes import Processes, cpu_seconds, node_pid, resident_mb
 
-CLOUDS = 60
+CLOUDS = 100
 RATE = 10.0
 
 
@@ -109,9 +109,10 @@ def main():
                    for name, topic in (("relay", "/bench/relayed"), ("body_filter", "/bench/filtered"))}
         print("cloud 2048x128 Ouster (12.6 MB) at %.0f Hz, %d per node: core alone %.2f ms"
               % (RATE, CLOUDS, core_s * 1e3))
-        for name, (received, median, cpu) in results.items():
-            print("  %-12s: %d received, median latency %.1f ms, CPU %.0f%% of one core"
-                  % (name, received, median * 1e3, 100 * cpu))
+        for name, (received, median, cpu, rss) in results.items():
+            print("  %-12s: %d received, median latency %.1f ms, CPU %.0f%% of one core, resident memory "
+                  "%.0f MB after 10 clouds, %.0f MB after %d" % (name, received, median * 1e3, 100 * cpu, rss[0],
+                                                                rss[1], CLOUDS))
         print("  body_filter's own callback (diagnostics): mean %s ms, max %s ms"
               % (diagnostics.get("mean processing time (ms)"), diagnostics.get("max processing time (ms)")))
         extra = results["body_filter"][1] - results["relay"][1]
@@ -121,10 +122,14 @@ def main():
 
 
 def run_phase(topic, pid, probe, clouds, boxes, aabb, cloud):
-    """Publishes CLOUDS clouds at RATE; returns (received, median latency s, CPU share) for one node."""
+    """Publishes CLOUDS clouds at RATE; returns (received, median latency s, CPU share, [RSS MB after 10
+    clouds, after all]) for one node."""
     probe.sent.clear()
     cpu0, t0 = cpu_seconds(pid), time.monotonic()
+    rss = []
     for i in range(CLOUDS):
+        if i == 10:
+            rss.append(resident_mb(pid))
         stamp = rospy.Time.now()
         aabb.header.stamp = stamp
         boxes.publish(aabb)
@@ -134,8 +139,9 @@ def run_phase(topic, pid, probe, clouds, boxes, aabb, cloud):
         time.sleep(max(0.0, t0 + (i + 1) / RATE - time.monotonic()))
     time.sleep(1.0)
     cpu = (cpu_seconds(pid) - cpu0) / (time.monotonic() - t0)
+    rss.append(resident_mb(pid))
     latencies = probe.latencies(topic)
-    return len(latencies), statistics.median(latencies), cpu
+    return len(latencies), statistics.median(latencies), cpu, rss
 
 
 def timeit_core(cloud, box):

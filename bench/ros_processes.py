@@ -44,3 +44,12 @@ def node_pid(name, timeout=20.0):
             return int(out[0])
         time.sleep(0.2)
     raise RuntimeError("node %s did not start" % name)
+
+
+def resident_mb(pid):
+    """Resident memory of a process, MB."""
+    with open("/proc/%d/status" % pid) as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages listed in tools/debian-packages.txt (only those missing),
+# Installs the Debian packages listed in tools/debian-packages.txt and, for this Debian release,
+# tools/debian-packages-<major>.txt (only those missing),
 # then builds the package out of source in build/. Idempotent; safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +16,10 @@ log "Debian $(cat /etc/debian_version)"
 sudo_cmd=()
 [ "$(id -u)" = 0 ] || sudo_cmd=(sudo)
 
-mapfile -t wanted < <(grep -Ev '^\s*(#|$)' tools/debian-packages.txt)
+release=$(cut -d. -f1 /etc/debian_version)
+lists=(tools/debian-packages.txt)
+[ -f "tools/debian-packages-$release.txt" ] && lists+=("tools/debian-packages-$release.txt")
+mapfile -t wanted < <(grep -hEv '^\s*(#|$)' "${lists[@]}")
 missing=()
 for pkg in "${wanted[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
