@@ -11,7 +11,7 @@ mkdir -p build/test_results
 xvfb_pid=""
 if [ -z "${DISPLAY:-}" ]; then
   rm -f build/test_results/xvfb.display
-  # +extension GLX: Debian 13's Xvfb does not offer GLX by default, and rviz (OGRE) waits for it
+  # rviz (OGRE) renders through GLX: ask for it explicitly
   Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp +extension GLX 3>build/test_results/xvfb.display \
     >build/test_results/xvfb.log 2>&1 &
   xvfb_pid=$!
