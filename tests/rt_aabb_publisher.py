@@ -7,6 +7,7 @@ import unittest
 
 import rospy
 import rostest
+from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import JointState
 
 from aabb_body_filter.msg import AABB
@@ -68,6 +69,16 @@ class AabbPublisherTest(unittest.TestCase):
             max_x.setdefault(hip, box.aabb_min.x + box.aabb_size.x)
         self.assertEqual(seen, {0.0, -math.pi / 2}, "the box did not follow both leg poses")
         self.assertAlmostEqual(max_x[-math.pi / 2] - max_x[0.0], 0.5 - 0.22, 6)  # grew by the stretched leg
+
+    def test_missing_transform_warns_naming_links_and_publishes_nothing(self):
+        lost, logs = [], []
+        rospy.Subscriber("/lost/aabb", AABB, lost.append)
+        rospy.Subscriber("/rosout", Log, logs.append)  # what the node itself publishes
+        rospy.sleep(6.0)  # longer than the warning's 5 s throttle
+        self.assertEqual(lost, [], "an AABB was published without every link's transform")
+        warnings = [m.msg for m in logs if m.name == "/lost/lost_aabb_publisher" and m.level == Log.WARN]
+        self.assertTrue(any("no transform nowhere <- " in w and "leg" in w and "base_link" in w for w in warnings),
+                        "no warning naming the missing links: %s" % warnings)
 
     def run_publisher(self, ns, urdf):
         if urdf is None:

@@ -88,6 +88,23 @@ class FaultTest(unittest.TestCase):
         self.assert_filters_good_cloud(t + rospy.Duration(0.10))
         self.assertEqual(self.diagnostics.wait_until("clouds passed unfiltered", lambda v: True), 0)
 
+    def test_queue_drops_old_clouds_in_a_burst(self):
+        self.connect("/dropping")
+        big = make_cloud("ouster", np.random.default_rng(0).uniform(-5, 5, (2048 * 64, 3)), height=64)
+        start = rospy.Time.now() + rospy.Duration(100.0)  # away from the other test's boxes
+        self.boxes.publish(aabb(*BOX, start))
+        rospy.sleep(0.3)
+        stamps = [start + rospy.Duration(0.001 * i) for i in range(40)]
+        for stamp in stamps:  # as fast as rospy can serialize 6 MB clouds
+            self.clouds.publish(cloud_message(big, "lidar_link", stamp))
+        sent_all = rospy.Time.now()
+        last = self.out.wait_for(stamps[-1], timeout=5.0)
+        self.assertIsNotNone(last, "the newest cloud of the burst was not filtered")
+        got = [m for m in self.out.messages if m.header.stamp in set(stamps)]
+        self.assertLess(len(got), len(stamps), "every cloud of the burst was queued and filtered")
+        lag = (rospy.Time.now() - sent_all).to_sec()
+        self.assertLess(lag, 3.0, "the filter worked through a backlog for %.1f s" % lag)
+
     def test_missing_aabb_passes_the_cloud_when_asked_and_says_so(self):
         self.connect("/passing")
         now = rospy.Time.now()

@@ -13,7 +13,7 @@ from filter_test_helpers import (
     aabb, broadcast_lidar_pose, cloud_message, Diagnostics, make_cloud, Topic, wait_for_subscribers)
 from rt_body_filter import BOX, OFFSET, PITCH, apply, base_from_lidar, designed_points
 
-FILTERS = ("/py", "/cpp")  # namespaces of the rospy node and the nodelet
+FILTERS = ("/py", "/cpp", "/cpp2")  # the rospy node, and two nodelets in one manager
 REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud")
 
 
@@ -39,19 +39,21 @@ class EquivalenceTest(unittest.TestCase):
         return {ns: self.out[ns].wait_for(msg.header.stamp, timeout=2.0) for ns in FILTERS}
 
     def assert_same(self, outs, stamp, expect_output=True):
-        py, cpp = outs["/py"], outs["/cpp"]
         if not expect_output:
-            self.assertIsNone(py, "the rospy node published a cloud it should drop")
-            self.assertIsNone(cpp, "the nodelet published a cloud it should drop")
+            for ns in FILTERS:
+                self.assertIsNone(outs[ns], "%s published a cloud it should drop" % ns)
             return
+        py = outs["/py"]
         self.assertIsNotNone(py, "no output from the rospy node")
-        self.assertIsNotNone(cpp, "no output from the nodelet")
-        for field in ("width", "height", "row_step", "point_step", "is_dense", "is_bigendian", "fields", "data"):
-            self.assertEqual(getattr(py, field), getattr(cpp, field), field)
-        self.assertEqual((py.header.frame_id, py.header.stamp), (cpp.header.frame_id, cpp.header.stamp))
-        removed = [self.removed[ns].wait_for(stamp) for ns in FILTERS]
-        self.assertEqual(removed[0].data, removed[1].data)
-        self.assertEqual(removed[0].width, removed[1].width)
+        removed_py = self.removed["/py"].wait_for(stamp)
+        for ns in FILTERS[1:]:
+            cpp = outs[ns]
+            self.assertIsNotNone(cpp, "no output from the nodelet in " + ns)
+            for field in ("width", "height", "row_step", "point_step", "is_dense", "is_bigendian", "fields", "data"):
+                self.assertEqual(getattr(py, field), getattr(cpp, field), "%s: %s" % (ns, field))
+            self.assertEqual((py.header.frame_id, py.header.stamp), (cpp.header.frame_id, cpp.header.stamp))
+            removed = self.removed[ns].wait_for(stamp)
+            self.assertEqual((removed_py.data, removed_py.width), (removed.data, removed.width), ns)
 
     def test_same_clouds_and_same_fault_handling(self):
         now = rospy.Time.now()
@@ -94,7 +96,7 @@ class EquivalenceTest(unittest.TestCase):
         for reason in REASONS:
             key = "dropped: " + reason
             counts = [self.diagnostics[ns].wait_until(key, lambda v: v >= 1) for ns in FILTERS]
-            self.assertEqual(counts[0], counts[1], key)
+            self.assertEqual(len(set(counts)), 1, "%s: %s" % (key, counts))
             self.assertGreaterEqual(counts[0], 1, key)
 
 

@@ -1,0 +1,37 @@
+"""The rviz display and the nodelet are exported so that pluginlib (and rviz's "By topic") finds them."""
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def exports():
+    export = ET.parse(ROOT / "package.xml").getroot().find("export")
+    return {child.tag: child.get("plugin").replace("${prefix}", str(ROOT)) for child in export
+            if child.get("plugin") and "bench" not in child.get("plugin")}
+
+
+def classes(path):
+    return {c.get("name"): c for c in ET.parse(path).getroot().iter("class")}
+
+
+def test_rviz_display_is_exported_with_its_message_type():
+    display = classes(exports()["rviz"])["aabb_body_filter/AABB"]
+    assert display.get("base_class_type") == "rviz::Display"
+    assert display.get("type") == "aabb_body_filter::AabbDisplay"
+    assert display.findtext("message_type") == "aabb_body_filter/AABB"
+    assert "PLUGINLIB_EXPORT_CLASS(aabb_body_filter::AabbDisplay, rviz::Display)" in \
+        (ROOT / "rviz_plugin" / "aabb_display.cpp").read_text()
+
+
+def test_nodelet_is_exported():
+    nodelet = classes(exports()["nodelet"])["aabb_body_filter/BodyFilterNodelet"]
+    assert nodelet.get("base_class_type") == "nodelet::Nodelet"
+    assert "PLUGINLIB_EXPORT_CLASS(aabb_body_filter::BodyFilterNodelet, nodelet::Nodelet)" in \
+        (ROOT / "src" / "nodelet" / "body_filter_nodelet.cpp").read_text()
+
+
+def test_plugin_libraries_are_built():
+    for xml in exports().values():
+        library = ET.parse(xml).getroot().get("path")
+        assert (ROOT / "build" / "devel" / (library + ".so")).is_file(), library
