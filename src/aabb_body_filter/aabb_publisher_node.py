@@ -146,8 +146,8 @@ class AabbPublisher:
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
                 self.marker_pub.publish(box_marker(msg))
-        except rospy.ROSException:
-            if not rospy.is_shutdown():
+        except rospy.ROSException as exc:
+            if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
 
 
