@@ -4,7 +4,6 @@ the 2048x128 Ouster cloud (12.6 MB) at 10 Hz, published by pointer inside one no
 filter at a time. Reports each filter's latency (stamp to arrival at a sink nodelet in the same
 manager) and CPU share of one core (the manager's CPU over that of a phase with no filter)."""
 import re
-import statistics
 import sys
 import threading
 import time

@@ -9,7 +9,7 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB
-from clouds import LAYOUTS, Cloud
+from clouds import Cloud
 
 
 def cloud_message(cloud, frame, stamp, is_dense=True):
