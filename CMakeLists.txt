@@ -36,6 +36,7 @@ add_library(aabb_body_filter_core
   src/core/box.cpp
   src/core/box_history.cpp
   src/core/crop.cpp
+  src/core/field_range.cpp
   src/core/scan_filter.cpp
   src/core/pcl_reference.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,7 @@
 # body_filter defaults (see README, "body_filter parameters").
 scan_duration: 0.1       # s, the sweep's length
 sweep_stamp: start       # start (ouster-ros) or end (velodyne_pointcloud) of the sweep
+time_field: ""           # per-point time field for the span instead (ouster-ros: t, velodyne: time)
 tf_timeout: 0.1          # s
 max_aabb_age: 1.0        # s
 aabb_history: 5.0        # s

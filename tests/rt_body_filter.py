@@ -111,6 +111,35 @@ class BodyFilterTest(unittest.TestCase):
         self.assertEqual(out.width, 2)
         self.assertEqual(out.data, cloud.points()[[0, 3]].tobytes(), "expected only 'older' and 'after' kept")
 
+    def test_sweep_span_from_per_point_time(self):
+        """With ~time_field: t the span is the points' own times (here 0 to 300 ms), not scan_duration;
+        the rospy node (/timed) and the nodelet (/timed_cpp) alike."""
+        for ns in ("/timed", "/timed_cpp"):
+            self.check_per_point_time(ns)
+
+    def check_per_point_time(self, ns):
+        timed_out = Topic(ns + "/cloud_out", PointCloud2)
+        clouds = rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10)
+        boxes = rospy.Publisher(ns + "/aabb", AABB, queue_size=10)
+        wait_for_subscribers(clouds)
+        wait_for_subscribers(boxes)
+        t = rospy.Time.now()
+        size = np.array([0.2, 0.2, 0.2])
+        early, late = np.array([1.0, 0.0, 0.0]), np.array([2.0, 0.0, 0.0])
+        for centre, dt in ((early, -0.05), (late, 0.25)):  # 0.25 s: beyond a 0.1 s sweep, within the points' times
+            boxes.publish(aabb(centre - size / 2, centre + size / 2, t + rospy.Duration(dt)))
+        base_pts = np.array([early, late, [3.0, 0.0, 0.0], [4.0, 0.0, 0.0]])
+        cloud = make_cloud("ouster", apply(np.linalg.inv(base_from_lidar()), base_pts), height=2)
+        offsets_ns = np.array([0, 100, 200, 300], dtype="<u4") * 1_000_000
+        pts = cloud.points().copy()
+        pts[:, 20:24] = offsets_ns.view(np.uint8).reshape(-1, 4)
+        cloud.buffer.reshape(cloud.height, cloud.row_step)[:, : cloud.width * 48] = pts.reshape(cloud.height, -1)
+        rospy.sleep(0.3)
+        clouds.publish(cloud_message(cloud, "lidar_link", t))
+        out = timed_out.wait_for(t)
+        self.assertIsNotNone(out, "no filtered cloud from %s with ~time_field" % ns)
+        self.assertEqual(out.data, with_xyz_nan(cloud, np.array([True, True, False, False])))
+
 
 if __name__ == "__main__":
     rospy.init_node("body_filter_test")

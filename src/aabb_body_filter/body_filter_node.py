@@ -52,14 +52,27 @@ class BodyFilter:
             self.history.add(_core.StampedBox(stamp_ns=msg.header.stamp.to_nsec(), frame_id=msg.header.frame_id,
                                               min=lo, max=hi))
 
-    def sweep_span_ns(self, stamp):
+    def sweep_span_ns(self, cloud):
+        """The sweep's [start, end] in ns: from ~time_field when the cloud has it, else ~scan_duration."""
+        t = cloud.header.stamp.to_nsec()
+        field = self.config.time_field
+        if field and any(f.name == field for f in cloud.fields):
+            kind = next(f.datatype for f in cloud.fields if f.name == field)
+            span = _core.field_range(data=cloud.data, **cloud_layout(cloud), name=field)
+            if span is not None:
+                scale = 1.0 if kind <= 6 else 1e9  # integer offsets are ns, floating ones s
+                return t + int(round(span[0] * scale)), t + int(round(span[1] * scale))
+        elif field:
+            self.warn("time_field", "body_filter: the cloud has no '%s' field; using ~scan_duration" % field)
         duration = int(self.config.scan_duration * 1e9)
-        t = stamp.to_nsec()
         return (t, t + duration) if self.config.sweep_stamp == "start" else (t - duration, t)
 
     def boxes_for(self, cloud):
         """Core boxes (box <- cloud) for the cloud's sweep, or (None, drop reason, message)."""
-        start, end = self.sweep_span_ns(cloud.header.stamp)
+        try:
+            start, end = self.sweep_span_ns(cloud)
+        except ValueError as exc:
+            return None, "malformed_cloud", "malformed cloud: %s" % exc
         selected, reason, why = self.select(start, end)
         if selected is None:
             return None, reason, why

@@ -17,6 +17,7 @@ class Config:
     publish_removed: bool = False
     queue_size: int = 1
     scan_removed_value: str = "nan"
+    time_field: str = ""
 
     @classmethod
     def from_params(cls):
@@ -39,7 +40,7 @@ class Config:
     def describe(self):
         return ("scan_duration %.3f s (stamp at sweep %s), tf_timeout %.3f s, max_aabb_age %.3f s, "
                 "aabb_history %.1f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
-                "queue_size %d, scan_removed_value %s"
+                "queue_size %d, scan_removed_value %s, time_field '%s'"
                 % (self.scan_duration, self.sweep_stamp, self.tf_timeout, self.max_aabb_age, self.aabb_history,
                    self.on_missing_aabb, self.invert, self.keep_organized, self.publish_removed, self.queue_size,
-                   self.scan_removed_value))
+                   self.scan_removed_value, self.time_field))

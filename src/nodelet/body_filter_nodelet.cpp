@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <tuple>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
@@ -21,6 +22,7 @@
 #include "aabb_body_filter/aabb_msg_check.h"
 #include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/field_range.hpp"
 #include "aabb_body_filter/scan_filter.hpp"
 #include "cloud_msg.h"
 #include "scan_msg.h"
@@ -127,13 +129,46 @@ private:
         tf_buffer_->lookupTransform(box_frame, sensor_frame, when, ros::Duration(config_.tf_timeout)).transform);
   }
 
+  // The sweep's [start, end] in ns: from ~time_field when the cloud has it, else ~scan_duration.
+  // Throws std::invalid_argument for a malformed cloud.
+  std::pair<int64_t, int64_t> sweepSpan(const sensor_msgs::PointCloud2& cloud)
+  {
+    const int64_t t = int64_t(cloud.header.stamp.toNSec());
+    if (!config_.time_field.empty())
+    {
+      const auto f = std::find_if(cloud.fields.begin(), cloud.fields.end(),
+                                  [&](const sensor_msgs::PointField& p) { return p.name == config_.time_field; });
+      if (f == cloud.fields.end())
+        warn("time_field", "body_filter: the cloud has no '" + config_.time_field + "' field; using ~scan_duration");
+      else
+      {
+        const FieldRange r = fieldRange(cloud.data.data(), cloud.data.size(), layoutOf(cloud), config_.time_field);
+        if (r.valid)
+        {
+          const double scale = f->datatype <= sensor_msgs::PointField::UINT32 ? 1.0 : 1e9;  // ns or s
+          return {t + std::llround(r.min * scale), t + std::llround(r.max * scale)};
+        }
+      }
+    }
+    const int64_t duration = int64_t(config_.scan_duration * 1e9);
+    const int64_t start = config_.sweep_stamp == "start" ? t : t - duration;
+    return {start, start + duration};
+  }
+
   // Boxes (box <- cloud) for the cloud's sweep; on failure the drop reason and why.
   bool boxesFor(const sensor_msgs::PointCloud2& cloud, std::vector<Box>& boxes, std::string& reason, std::string& why)
   {
-    const int64_t t = int64_t(cloud.header.stamp.toNSec());
-    const int64_t duration = int64_t(config_.scan_duration * 1e9);
-    const int64_t start = config_.sweep_stamp == "start" ? t : t - duration;
-    const int64_t end = start + duration;
+    int64_t start, end;
+    try
+    {
+      std::tie(start, end) = sweepSpan(cloud);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      reason = "malformed_cloud";
+      why = std::string("malformed cloud: ") + e.what();
+      return false;
+    }
     std::vector<StampedBox> selected;
     if (!select(start, end, selected, reason, why))
       return false;

@@ -19,6 +19,7 @@ FilterConfig FilterConfig::load(const ros::NodeHandle& pnh)
   pnh.param("publish_removed", c.publish_removed, c.publish_removed);
   pnh.param("queue_size", c.queue_size, c.queue_size);
   pnh.param("scan_removed_value", c.scan_removed_value, c.scan_removed_value);
+  pnh.param("time_field", c.time_field, c.time_field);
   if (c.sweep_stamp != "start" && c.sweep_stamp != "end")
     throw std::invalid_argument("~sweep_stamp must be 'start' or 'end', got '" + c.sweep_stamp + "'");
   if (c.on_missing_aabb != "drop" && c.on_missing_aabb != "pass")
@@ -38,14 +39,14 @@ FilterConfig FilterConfig::load(const ros::NodeHandle& pnh)
 
 std::string FilterConfig::describe() const
 {
-  char text[512];
+  char text[640];
   std::snprintf(text, sizeof text,
                 "scan_duration %.3f s (stamp at sweep %s), tf_timeout %.3f s, max_aabb_age %.3f s, "
                 "aabb_history %.1f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
-                "queue_size %d, scan_removed_value %s",
+                "queue_size %d, scan_removed_value %s, time_field '%s'",
                 scan_duration, sweep_stamp.c_str(), tf_timeout, max_aabb_age, aabb_history, on_missing_aabb.c_str(),
                 invert ? "True" : "False", keep_organized ? "True" : "False", publish_removed ? "True" : "False",
-                queue_size, scan_removed_value.c_str());
+                queue_size, scan_removed_value.c_str(), time_field.c_str());
   return text;
 }
 

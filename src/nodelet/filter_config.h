@@ -20,6 +20,7 @@ struct FilterConfig
   bool publish_removed = false;
   int queue_size = 1;
   std::string scan_removed_value = "nan";
+  std::string time_field;  // per-point time field giving the sweep's span; empty: scan_duration
 
   // Reads ~parameters; throws std::invalid_argument for a bad value.
   static FilterConfig load(const ros::NodeHandle& private_nh);

@@ -9,6 +9,7 @@
 
 #include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/field_range.hpp"
 #include "aabb_body_filter/pcl_reference.hpp"
 #include "aabb_body_filter/scan_filter.hpp"
 
@@ -125,6 +126,20 @@ py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::
   return py::make_tuple(out, removed.attr("astype")("bool"), count);
 }
 
+py::object fieldRangePy(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width,
+                        uint32_t height, uint32_t point_step, uint32_t row_step, bool is_bigendian, bool is_dense,
+                        const std::string& name)
+{
+  const ByteView in(data);
+  const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, is_bigendian, is_dense);
+  FieldRange r;
+  {
+    py::gil_scoped_release release;
+    r = fieldRange(in.data(), in.size(), layout, name);
+  }
+  return r.valid ? py::object(py::make_tuple(r.min, r.max)) : py::none();
+}
+
 py::array_t<int> pclInside(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width,
                            uint32_t height, uint32_t point_step, uint32_t row_step, bool is_dense, const Box& box)
 {
@@ -214,6 +229,12 @@ PYBIND11_MODULE(_core, m)
         "removed_count, removed_data (bytes of the removed points, compacted, or None).\n"
         "Organized clouds (height > 1) stay organized with keep_organized: removed points get NaN x, y, z.\n"
         "Raises ValueError naming the problem for a malformed cloud or box.");
+
+  m.def("field_range", &fieldRangePy, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"),
+        py::arg("point_step"), py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false,
+        py::arg("name"),
+        "(min, max) of one scalar field over the cloud's finite values, or None when there is none.\n"
+        "Raises ValueError for a malformed cloud or a missing or non-scalar field.");
 
   m.def("pcl_inside_indices", &pclInside, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"),
         py::arg("point_step"), py::arg("row_step"), py::arg("is_dense"), py::arg("box"),
