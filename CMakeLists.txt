@@ -96,3 +96,13 @@ add_library(aabb_body_filter_bench_nodelets bench/bench_nodelets.cpp)
 target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_core ${catkin_LIBRARIES})
 add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+
+# `catkin_make run_tests` in a workspace runs the rostests that need no display (make test runs all).
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest QUIET)
+  if(rostest_FOUND)
+    foreach(test_file aabb_topic aabb_publisher body_filter body_filter_faults body_filter_scan nodelet_equivalence demo)
+      add_rostest(tests/${test_file}.test)
+    endforeach()
+  endif()
+endif()
