@@ -63,12 +63,11 @@ class EquivalenceTest(unittest.TestCase):
 
         self.assert_same(self.send([], cloud_message(cloud, "lidar_link", now)), now, expect_output=False)
 
+        in_base = apply(base_from_lidar(), pts)
+        self.assertGreater(np.all((in_base >= BOX[0]) & (in_base <= BOX[1]), axis=1).sum(), 0, "nothing to remove")
         for i, c in enumerate((cloud, organized)):
             t = now + rospy.Duration(0.5 + i)
-            outs = self.send([aabb(*BOX, t)], cloud_message(c, "lidar_link", t))
-            self.assert_same(outs, t)
-            truth = np.all((apply(base_from_lidar(), pts) >= BOX[0]) & (apply(base_from_lidar(), pts) <= BOX[1]), axis=1)
-            self.assertGreater(truth.sum(), 0)
+            self.assert_same(self.send([aabb(*BOX, t)], cloud_message(c, "lidar_link", t)), t)
 
         t = now + rospy.Duration(3.0)  # moving boxes across the sweep
         size = np.array([0.2, 0.2, 0.2])

@@ -79,15 +79,6 @@ class AabbPublisher:
         self.last_stamp = None
         self.probe = None  # a frame that moves: its newest transform tells whether the robot moved
 
-    def moving_frame(self, stamp):
-        for frame in self.model.frames:
-            try:
-                if self.buffer.get_latest_common_time(self.config.base_frame, frame) == stamp:
-                    return frame
-            except tf2_ros.TransformException:
-                pass
-        return None
-
     def lookup_all(self):
         """base <- frame (N, 4, 4) for every frame at one common time, and that time; None if some are missing."""
         base = self.config.base_frame
@@ -105,6 +96,7 @@ class AabbPublisher:
         if not moving:  # every frame static: the box holds now
             return transform_matrices([t.transform for t in found]), rospy.Time.now()
         stamp = min(moving)
+        self.probe = next(f for f, t in zip(self.model.frames, found) if t.header.stamp == stamp)
         for i, t in enumerate(found):  # frames updated later than the others: back to the common time
             if not t.header.stamp.is_zero() and t.header.stamp != stamp:
                 try:
@@ -140,8 +132,6 @@ class AabbPublisher:
         if msg is None or msg.header.stamp == self.last_stamp:
             return  # no new robot state since the last box
         self.last_stamp = msg.header.stamp
-        if self.probe is None:
-            self.probe = self.moving_frame(msg.header.stamp)
         try:
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:

@@ -5,9 +5,10 @@ import time
 
 import diagnostic_msgs.msg
 import diagnostic_updater
+import numpy as np
 import rospy
 import tf2_ros
-from sensor_msgs.msg import LaserScan, PointCloud2
+from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
 from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
@@ -52,25 +53,25 @@ class BodyFilter:
             self.history.add(_core.StampedBox(stamp_ns=msg.header.stamp.to_nsec(), frame_id=msg.header.frame_id,
                                               min=lo, max=hi))
 
-    def sweep_span_ns(self, cloud):
+    def sweep_span_ns(self, cloud, layout):
         """The sweep's [start, end] in ns: from ~time_field when the cloud has it, else ~scan_duration."""
         t = cloud.header.stamp.to_nsec()
         field = self.config.time_field
-        if field and any(f.name == field for f in cloud.fields):
-            kind = next(f.datatype for f in cloud.fields if f.name == field)
-            span = _core.field_range(data=cloud.data, **cloud_layout(cloud), name=field)
+        datatype = next((f.datatype for f in cloud.fields if f.name == field), None) if field else None
+        if datatype is not None:
+            span = _core.field_range(data=cloud.data, **layout, name=field)
             if span is not None:
-                scale = 1.0 if kind <= 6 else 1e9  # integer offsets are ns, floating ones s
+                scale = 1.0 if datatype <= PointField.UINT32 else 1e9  # integer offsets are ns, floating ones s
                 return t + int(round(span[0] * scale)), t + int(round(span[1] * scale))
         elif field:
             self.warn("time_field", "body_filter: the cloud has no '%s' field; using ~scan_duration" % field)
         duration = int(self.config.scan_duration * 1e9)
         return (t, t + duration) if self.config.sweep_stamp == "start" else (t - duration, t)
 
-    def boxes_for(self, cloud):
+    def boxes_for(self, cloud, layout):
         """Core boxes (box <- cloud) for the cloud's sweep, or (None, drop reason, message)."""
         try:
-            start, end = self.sweep_span_ns(cloud)
+            start, end = self.sweep_span_ns(cloud, layout)
         except ValueError as exc:
             return None, "malformed_cloud", "malformed cloud: %s" % exc
         selected, reason, why = self.select(start, end)
@@ -94,18 +95,13 @@ class BodyFilter:
     def on_cloud(self, cloud):
         self.stats.cloud_in()
         started = time.perf_counter()
-        boxes, reason, why = self.boxes_for(cloud)
+        layout = cloud_layout(cloud)
+        boxes, reason, why = self.boxes_for(cloud, layout)
         if boxes is None:
-            if reason in ("no_aabb", "stale_aabb") and self.config.on_missing_aabb == "pass":
-                self.warn("passed", "body_filter: %s; passing the cloud through UNFILTERED "
-                          "(~on_missing_aabb: pass)" % why)
-                self.stats.passed()
-                self.pub.publish(cloud)
-                return
-            self.drop(reason, why)
+            self.no_boxes(reason, why, "cloud", lambda: self.pub.publish(cloud))
             return
         try:
-            result = _core.crop(data=cloud.data, **cloud_layout(cloud), boxes=boxes, invert=self.config.invert,
+            result = _core.crop(data=cloud.data, **layout, boxes=boxes, invert=self.config.invert,
                                 keep_organized=self.config.keep_organized,
                                 return_removed=self.removed_pub is not None)
         except ValueError as exc:
@@ -150,13 +146,7 @@ class BodyFilter:
         last = first + int(round(max(n - 1, 0) * scan.time_increment * 1e9))
         selected, reason, why = self.select(min(first, last), max(first, last))
         if selected is None:
-            if self.config.on_missing_aabb == "pass":
-                self.warn("passed", "body_filter: %s; passing the scan through UNFILTERED "
-                          "(~on_missing_aabb: pass)" % why)
-                self.stats.passed()
-                self.scan_pub.publish(scan)
-            else:
-                self.drop(reason, why, "scan")
+            self.no_boxes(reason, why, "scan", lambda: self.scan_pub.publish(scan))
             return
         boxes, transforms = [], {}
         try:
@@ -182,8 +172,18 @@ class BodyFilter:
         self.stats.filtered(n, n - count, time.perf_counter() - started)
         self.scan_pub.publish(scan_like(scan, LaserScan, ranges.tolist()))
         if self.scan_removed_pub is not None:
-            kept_out = [r if gone else float("nan") for r, gone in zip(scan.ranges, removed)]
-            self.scan_removed_pub.publish(scan_like(scan, LaserScan, kept_out))
+            only_removed = np.where(removed, np.asarray(scan.ranges, np.float32), np.float32("nan"))
+            self.scan_removed_pub.publish(scan_like(scan, LaserScan, only_removed.tolist()))
+
+    def no_boxes(self, reason, why, kind, pass_through):
+        """No usable box: pass the message on unfiltered if the user chose so (and say it), else drop it."""
+        if reason in ("no_aabb", "stale_aabb") and self.config.on_missing_aabb == "pass":
+            self.warn("passed", "body_filter: %s; passing the %s through UNFILTERED (~on_missing_aabb: pass)"
+                      % (why, kind))
+            self.stats.passed()
+            pass_through()
+        else:
+            self.drop(reason, why, kind)
 
     def drop(self, reason, why, kind="cloud"):
         self.stats.dropped(reason)

@@ -2,13 +2,8 @@
 import numpy as np
 
 
-def quaternion_matrix(x, y, z, w):
-    """Rotation matrix of one quaternion (normalized here, as tf2 does)."""
-    return quaternion_matrices([x, y, z, w])[0]
-
-
 def quaternion_matrices(q):
-    """Rotation matrices (N, 3, 3) of quaternions (N, 4) as x, y, z, w (normalized here)."""
+    """Rotation matrices (N, 3, 3) of quaternions (N, 4) as x, y, z, w (normalized here, as tf2 does)."""
     q = np.asarray(q, dtype=float).reshape(-1, 4)
     n = np.einsum("ij,ij->i", q, q)
     if not np.all(np.isfinite(n)) or np.any(n < 1e-12):
@@ -38,10 +33,3 @@ def homogeneous(rotation=None, translation=(0.0, 0.0, 0.0)):
     m[:3, 3] = translation
     return m
 
-
-def invert(m):
-    """Inverse of a rigid 4x4 transform."""
-    out = np.eye(4)
-    out[:3, :3] = m[:3, :3].T
-    out[:3, 3] = -m[:3, :3].T @ m[:3, 3]
-    return out

@@ -2,6 +2,7 @@
 // same topics, parameters, box selection, faults and diagnostics as the rospy node.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -131,7 +132,7 @@ private:
 
   // The sweep's [start, end] in ns: from ~time_field when the cloud has it, else ~scan_duration.
   // Throws std::invalid_argument for a malformed cloud.
-  std::pair<int64_t, int64_t> sweepSpan(const sensor_msgs::PointCloud2& cloud)
+  std::pair<int64_t, int64_t> sweepSpan(const sensor_msgs::PointCloud2& cloud, const CloudLayout& layout)
   {
     const int64_t t = int64_t(cloud.header.stamp.toNSec());
     if (!config_.time_field.empty())
@@ -142,7 +143,7 @@ private:
         warn("time_field", "body_filter: the cloud has no '" + config_.time_field + "' field; using ~scan_duration");
       else
       {
-        const FieldRange r = fieldRange(cloud.data.data(), cloud.data.size(), layoutOf(cloud), config_.time_field);
+        const FieldRange r = fieldRange(cloud.data.data(), cloud.data.size(), layout, config_.time_field);
         if (r.valid)
         {
           const double scale = f->datatype <= sensor_msgs::PointField::UINT32 ? 1.0 : 1e9;  // ns or s
@@ -156,12 +157,13 @@ private:
   }
 
   // Boxes (box <- cloud) for the cloud's sweep; on failure the drop reason and why.
-  bool boxesFor(const sensor_msgs::PointCloud2& cloud, std::vector<Box>& boxes, std::string& reason, std::string& why)
+  bool boxesFor(const sensor_msgs::PointCloud2& cloud, const CloudLayout& layout, std::vector<Box>& boxes,
+                std::string& reason, std::string& why)
   {
     int64_t start, end;
     try
     {
-      std::tie(start, end) = sweepSpan(cloud);
+      std::tie(start, end) = sweepSpan(cloud, layout);
     }
     catch (const std::invalid_argument& e)
     {
@@ -221,14 +223,7 @@ private:
     std::string reason, why;
     if (!select(std::min(first, last), std::max(first, last), selected, reason, why))
     {
-      if (config_.on_missing_aabb == "pass")
-      {
-        warn("passed", "body_filter: " + why + "; passing the scan through UNFILTERED (~on_missing_aabb: pass)");
-        stats_.passed();
-        scan_pub_.publish(scan);
-      }
-      else
-        drop(reason, why, "scan");
+      noBoxes(reason, why, "scan", [&] { scan_pub_.publish(scan); });
       return;
     }
     std::vector<ScanBox> boxes;
@@ -290,18 +285,12 @@ private:
   {
     stats_.cloudIn();
     const ros::WallTime started = ros::WallTime::now();
+    const CloudLayout layout = layoutOf(*cloud);
     std::vector<Box> boxes;
     std::string reason, why;
-    if (!boxesFor(*cloud, boxes, reason, why))
+    if (!boxesFor(*cloud, layout, boxes, reason, why))
     {
-      if ((reason == "no_aabb" || reason == "stale_aabb") && config_.on_missing_aabb == "pass")
-      {
-        warn("passed", "body_filter: " + why + "; passing the cloud through UNFILTERED (~on_missing_aabb: pass)");
-        stats_.passed();
-        pub_.publish(cloud);
-        return;
-      }
-      drop(reason, why);
+      noBoxes(reason, why, "cloud", [&] { pub_.publish(cloud); });
       return;
     }
     const std::size_t size = cloud->data.size();
@@ -310,7 +299,7 @@ private:
     CropResult r;
     try
     {
-      r = cropCloud(cloud->data.data(), size, layoutOf(*cloud), boxes,
+      r = cropCloud(cloud->data.data(), size, layout, boxes,
                     CropOptions{config_.invert, config_.keep_organized}, out->data.data(),
                     removed ? removed->data.data() : nullptr);
     }
@@ -337,6 +326,20 @@ private:
       removed->is_dense = false;
       removed_pub_.publish(removed);
     }
+  }
+
+  // No usable box: pass the message on unfiltered if the user chose so (and say it), else drop it.
+  void noBoxes(const std::string& reason, const std::string& why, const std::string& kind,
+               const std::function<void()>& pass_through)
+  {
+    if ((reason == "no_aabb" || reason == "stale_aabb") && config_.on_missing_aabb == "pass")
+    {
+      warn("passed", "body_filter: " + why + "; passing the " + kind + " through UNFILTERED (~on_missing_aabb: pass)");
+      stats_.passed();
+      pass_through();
+    }
+    else
+      drop(reason, why, kind);
   }
 
   void drop(const std::string& reason, const std::string& why, const std::string& kind = "cloud")

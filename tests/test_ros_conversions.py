@@ -1,0 +1,76 @@
+"""The converter between ROS messages and the core's types: transforms, AABBs, clouds, scans."""
+import math
+
+import numpy as np
+import pytest
+from geometry_msgs.msg import Transform
+from sensor_msgs.msg import LaserScan, PointCloud2, PointField
+
+from aabb_body_filter.msg import AABB
+from aabb_body_filter.ros_conversions import (aabb_corners, aabb_problem, cloud_layout, cloud_like, make_aabb,
+                                              scan_like, scan_problem, transform_matrices, transform_matrix)
+from aabb_body_filter.transforms import rpy_matrix
+
+
+def transform(q, t):
+    msg = Transform()
+    msg.rotation.x, msg.rotation.y, msg.rotation.z, msg.rotation.w = q
+    msg.translation.x, msg.translation.y, msg.translation.z = t
+    return msg
+
+
+def test_quaternions_become_the_same_rotations_as_rpy():
+    yaw, pitch = 0.7, -0.3
+    # q = Rz(yaw) * Ry(pitch)
+    cz, sz, cy, sy = math.cos(yaw / 2), math.sin(yaw / 2), math.cos(pitch / 2), math.sin(pitch / 2)
+    q = (-sz * sy, cz * sy, sz * cy, cz * cy)
+    m = transform_matrix(transform(q, (1, 2, 3)))
+    np.testing.assert_allclose(m[:3, :3], rpy_matrix(0, pitch, yaw), atol=1e-12)
+    np.testing.assert_array_equal(m[:3, 3], [1, 2, 3])
+    np.testing.assert_array_equal(m[3], [0, 0, 0, 1])
+
+
+def test_quaternions_are_normalized_and_batched():
+    ms = transform_matrices([transform((0, 0, 0, 2.0), (0, 0, 0)), transform((0, 0, 3.0, 3.0), (1, 0, 0))])
+    np.testing.assert_allclose(ms[0], np.eye(4), atol=1e-12)
+    np.testing.assert_allclose(ms[1][:3, :3], rpy_matrix(0, 0, math.pi / 2), atol=1e-12)
+    with pytest.raises(ValueError, match="no direction"):
+        transform_matrix(transform((0, 0, 0, 0), (0, 0, 0)))
+
+
+def test_aabb_messages():
+    msg = make_aabb(AABB, "base_link", None, (-1, -2, -3), (2, 4, 6))
+    lo, hi = aabb_corners(msg)
+    np.testing.assert_array_equal(lo, [-1, -2, -3])
+    np.testing.assert_array_equal(hi, [1, 2, 3])
+    assert aabb_problem(msg) is None
+    msg.aabb_size.y = -1
+    assert "negative" in aabb_problem(msg)
+    msg.aabb_size.y, msg.aabb_min.z = 1, float("nan")
+    assert "non-finite" in aabb_problem(msg)
+    msg.aabb_min.z, msg.header.frame_id = 0, ""
+    assert "frame_id" in aabb_problem(msg)
+
+
+def test_cloud_layout_and_copy_keep_everything_but_the_data():
+    cloud = PointCloud2(width=2, height=1, point_step=12, row_step=24, is_dense=True, is_bigendian=False,
+                        fields=[PointField(name=n, offset=o, datatype=7, count=1) for n, o in (("x", 0), ("y", 4), ("z", 8))])
+    cloud.header.frame_id = "lidar"
+    layout = cloud_layout(cloud)
+    assert layout["fields"] == [("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)]
+    assert (layout["width"], layout["row_step"], layout["is_dense"]) == (2, 24, True)
+    out = cloud_like(cloud, PointCloud2, b"\0" * 12, 1, 1, 12, False)
+    assert (out.header.frame_id, out.fields, out.point_step, out.width, out.is_dense) == \
+        ("lidar", cloud.fields, 12, 1, False)
+
+
+def test_scan_checks_and_copy():
+    scan = LaserScan(angle_min=-1.0, angle_increment=0.1, time_increment=0.001, ranges=[1.0] * 3,
+                     intensities=[5.0] * 3, range_max=10.0)
+    assert scan_problem(scan) is None
+    copy = scan_like(scan, LaserScan, [2.0, 2.0, 2.0])
+    assert (copy.ranges, copy.intensities, copy.range_max) == ([2.0] * 3, [5.0] * 3, 10.0)
+    scan.intensities = [5.0]
+    assert "different lengths" in scan_problem(scan)
+    scan.intensities, scan.angle_increment = [], float("inf")
+    assert "angle_increment" in scan_problem(scan)
