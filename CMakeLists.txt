@@ -12,7 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
   nodelet tf2 tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
 find_package(Eigen3 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common filters)
+find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
 # pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
 # Debian 13): find the interpreter and its module headers first, so both Debian 12 and 13 work.
 if(PYTHON_EXECUTABLE)
@@ -30,28 +30,41 @@ catkin_package(
   LIBRARIES aabb_body_filter_core
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs)
 
-# ROS-free core: Eigen and PCL only.
+# ROS-free core: Eigen only.
 add_library(aabb_body_filter_core
-  src/core/cloud_layout.cpp
+  src/core/aabb_check.cpp
   src/core/box.cpp
   src/core/box_history.cpp
+  src/core/cloud_layout.cpp
   src/core/crop.cpp
   src/core/field_range.cpp
-  src/core/scan_filter.cpp
-  src/core/pcl_reference.cpp)
+  src/core/filter_config.cpp
+  src/core/filter_counters.cpp
+  src/core/filter_session.cpp
+  src/core/params.cpp
+  src/core/publisher_config.cpp
+  src/core/scan_filter.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(aabb_body_filter_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
-target_link_libraries(aabb_body_filter_core ${PCL_LIBRARIES})
+target_include_directories(aabb_body_filter_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 
 # Python bindings, placed beside the generated messages so `aabb_body_filter._core` imports.
-pybind11_add_module(_core src/python/core_module.cpp)
+pybind11_add_module(_core src/python/core_module.cpp src/python/session_bindings.cpp)
 target_link_libraries(_core PRIVATE aabb_body_filter_core)
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
+# pcl::CropBox, the reference that tests and benchmarks compare the core with (not installed).
+add_library(aabb_body_filter_pcl_reference STATIC src/pcl_reference/pcl_reference.cpp)
+set_target_properties(aabb_body_filter_pcl_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(aabb_body_filter_pcl_reference PUBLIC src/pcl_reference ${PCL_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_pcl_reference PUBLIC aabb_body_filter_core ${PCL_LIBRARIES})
+pybind11_add_module(_pcl_reference src/pcl_reference/module.cpp)
+target_link_libraries(_pcl_reference PRIVATE aabb_body_filter_pcl_reference)
+set_target_properties(_pcl_reference PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
 # Nodelet: ROS glue around the same core.
-add_library(aabb_body_filter_nodelet
-  src/nodelet/body_filter_nodelet.cpp src/nodelet/filter_config.cpp src/nodelet/filter_stats.cpp)
+add_library(aabb_body_filter_nodelet src/nodelet/body_filter_nodelet.cpp)
 target_include_directories(aabb_body_filter_nodelet PRIVATE include)
 target_include_directories(aabb_body_filter_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_nodelet aabb_body_filter_core ${catkin_LIBRARIES})
@@ -71,7 +84,7 @@ add_library(aabb_body_filter_rviz
   rviz_plugin/aabb_visual.h rviz_plugin/aabb_visual.cpp)
 target_include_directories(aabb_body_filter_rviz PRIVATE include)
 target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(aabb_body_filter_rviz ${catkin_LIBRARIES} ${QT_WIDGETS})
+target_link_libraries(aabb_body_filter_rviz aabb_body_filter_core ${catkin_LIBRARIES} ${QT_WIDGETS})
 add_dependencies(aabb_body_filter_rviz ${PROJECT_NAME}_generate_messages_cpp)
 set(CMAKE_AUTOMOC OFF)
 
@@ -89,7 +102,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 
 # Benchmarks (make bench).
 add_executable(bench_core bench/bench_core.cpp)
-target_link_libraries(bench_core aabb_body_filter_core)
+target_link_libraries(bench_core aabb_body_filter_pcl_reference)
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 add_library(aabb_body_filter_bench_nodelets bench/bench_nodelets.cpp)

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "aabb_body_filter/crop.hpp"
-#include "aabb_body_filter/pcl_reference.hpp"
+#include "pcl_reference.hpp"
 #include "lidar_clouds.hpp"
 
 namespace

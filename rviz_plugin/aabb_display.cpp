@@ -7,7 +7,7 @@
 #include <rviz/properties/color_property.h>
 #include <rviz/properties/float_property.h>
 
-#include "aabb_body_filter/aabb_msg_check.h"
+#include "../src/ros_glue/conversions.h"
 #include "aabb_visual.h"
 
 namespace aabb_body_filter

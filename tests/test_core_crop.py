@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from aabb_body_filter import _core
+from aabb_body_filter import _core, _pcl_reference
 from clouds import Cloud, inside_reference, rigid, with_xyz_nan
 
 UNORGANIZED = ["velodyne", "livox", "hesai", "ouster", "xyz_float64"]
@@ -173,7 +173,7 @@ def test_matches_pcl_cropbox():
     cloud = Cloud("ouster", 3000, 1, rng)
     b = box([-0.8, -1.1, -0.5], [0.7, 0.9, 1.2], TRANSFORMS["tilted_offset"])
     kw = cloud.kwargs()
-    pcl = _core.pcl_inside_indices(**kw, box=b)
+    pcl = _pcl_reference.pcl_inside_indices(**kw, box=b)
     ours = np.flatnonzero(inside_reference(cloud.xyz(), [b]))
     assert len(pcl) > 100
     np.testing.assert_array_equal(np.sort(pcl), ours)

@@ -2,7 +2,7 @@
 import numpy as np
 from hypothesis import given, settings, strategies as st
 
-from aabb_body_filter import _core
+from aabb_body_filter import _core, _pcl_reference
 from clouds import Cloud, inside_reference, rigid
 
 angles = st.floats(-np.pi, np.pi)
@@ -73,7 +73,7 @@ def test_matches_pcl_cropbox(layout, box, seed):
     xyz = cloud.xyz()
     kw = cloud.kwargs()
     pcl_inside = np.zeros(len(xyz), dtype=bool)
-    pcl_inside[_core.pcl_inside_indices(**kw, box=box)] = True
+    pcl_inside[_pcl_reference.pcl_inside_indices(**kw, box=box)] = True
     ours = np.zeros(len(xyz), dtype=bool)
     r = _core.crop(**kw, boxes=[box], invert=True)
     kept = np.frombuffer(r["data"], dtype=np.uint8).reshape(-1, cloud.point_step)

@@ -7,8 +7,8 @@ from geometry_msgs.msg import Transform
 from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB
-from aabb_body_filter.ros_conversions import (aabb_corners, aabb_problem, cloud_layout, cloud_like, make_aabb,
-                                              scan_like, scan_problem, transform_matrices, transform_matrix)
+from aabb_body_filter.ros_conversions import (aabb_min_size, cloud_layout, cloud_like, found_transform, make_aabb,
+                                              scan_info, scan_like, transform_matrices, transform_matrix)
 from aabb_body_filter.transforms import rpy_matrix
 
 
@@ -40,16 +40,13 @@ def test_quaternions_are_normalized_and_batched():
 
 def test_aabb_messages():
     msg = make_aabb(AABB, "base_link", None, (-1, -2, -3), (2, 4, 6))
-    lo, hi = aabb_corners(msg)
+    lo, size = aabb_min_size(msg)
     np.testing.assert_array_equal(lo, [-1, -2, -3])
-    np.testing.assert_array_equal(hi, [1, 2, 3])
-    assert aabb_problem(msg) is None
-    msg.aabb_size.y = -1
-    assert "negative" in aabb_problem(msg)
-    msg.aabb_size.y, msg.aabb_min.z = 1, float("nan")
-    assert "non-finite" in aabb_problem(msg)
-    msg.aabb_min.z, msg.header.frame_id = 0, ""
-    assert "frame_id" in aabb_problem(msg)
+    np.testing.assert_array_equal(size, [2, 4, 6])
+
+
+def test_transforms_go_to_the_session_as_tf2_gives_them():
+    assert found_transform(transform((0.1, 0.2, 0.3, 0.9), (1, 2, 3))) == (1, 2, 3, 0.1, 0.2, 0.3, 0.9)
 
 
 def test_cloud_layout_and_copy_keep_everything_but_the_data():
@@ -57,20 +54,18 @@ def test_cloud_layout_and_copy_keep_everything_but_the_data():
                         fields=[PointField(name=n, offset=o, datatype=7, count=1) for n, o in (("x", 0), ("y", 4), ("z", 8))])
     cloud.header.frame_id = "lidar"
     layout = cloud_layout(cloud)
-    assert layout["fields"] == [("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)]
-    assert (layout["width"], layout["row_step"], layout["is_dense"]) == (2, 24, True)
-    out = cloud_like(cloud, PointCloud2, b"\0" * 12, 1, 1, 12, False)
+    assert layout.fields == [("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)]
+    assert (layout.width, layout.row_step, layout.is_dense) == (2, 24, True)
+    out = cloud_like(cloud, b"\0" * 12, 1, 1, 12, False)
     assert (out.header.frame_id, out.fields, out.point_step, out.width, out.is_dense) == \
         ("lidar", cloud.fields, 12, 1, False)
 
 
-def test_scan_checks_and_copy():
+def test_scan_info_and_copy():
     scan = LaserScan(angle_min=-1.0, angle_increment=0.1, time_increment=0.001, ranges=[1.0] * 3,
-                     intensities=[5.0] * 3, range_max=10.0)
-    assert scan_problem(scan) is None
-    copy = scan_like(scan, LaserScan, [2.0, 2.0, 2.0])
-    assert (copy.ranges, copy.intensities, copy.range_max) == ([2.0] * 3, [5.0] * 3, 10.0)
-    scan.intensities = [5.0]
-    assert "different lengths" in scan_problem(scan)
-    scan.intensities, scan.angle_increment = [], float("inf")
-    assert "angle_increment" in scan_problem(scan)
+                     intensities=[5.0] * 2, range_max=10.0)
+    scan.header.frame_id = "laser"
+    info = scan_info(scan)
+    assert (info.frame_id, info.ranges, info.intensities) == ("laser", 3, 2)
+    copy = scan_like(scan, [2.0, 2.0, 2.0])
+    assert (copy.ranges, copy.intensities, copy.range_max) == ([2.0] * 3, [5.0] * 2, 10.0)

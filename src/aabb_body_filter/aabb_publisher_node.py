@@ -1,46 +1,18 @@
 """aabb_publisher: the robot's AABB from its URDF and tf2, published at a fixed rate."""
 import sys
-from dataclasses import dataclass, field
 
-import numpy as np
 import rospkg
 import rospy
 import tf2_ros
 from visualization_msgs.msg import Marker
 
+from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
+from .node_support import load_config, tf_listener
 from .ros_conversions import make_aabb, transform_matrices
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
-
-
-@dataclass
-class Config:
-    base_frame: str = "base_link"
-    rate: float = 20.0
-    mode: str = "geometry"
-    frames: list = field(default_factory=list)
-    links: list = field(default_factory=list)
-    ignore_links: list = field(default_factory=list)
-    tolerance: list = field(default_factory=lambda: [0.05, 0.05, 0.05])
-    padding: dict = field(default_factory=dict)
-    publish_marker: bool = True
-
-    @classmethod
-    def from_params(cls):
-        c = cls()
-        for name in c.__dataclass_fields__:
-            setattr(c, name, rospy.get_param("~" + name, getattr(c, name)))
-        if c.mode not in ("geometry", "points"):
-            raise ValueError("~mode must be 'geometry' or 'points', got '%s'" % c.mode)
-        if len(c.tolerance) != 3 or any(not np.isfinite(v) or v < 0 for v in c.tolerance):
-            raise ValueError("~tolerance must be three non-negative numbers [x, y, z] in metres")
-        if not c.rate > 0:
-            raise ValueError("~rate must be positive (Hz)")
-        if c.mode == "points" and not c.frames:
-            raise ValueError("~mode 'points' needs ~frames (the frames whose origins the box encloses)")
-        return c
 
 
 class BodyModel:
@@ -53,9 +25,9 @@ class BodyModel:
             self.frames = list(config.frames)
             return
         known = set(link_names(root))
-        unknown = [l for l in list(config.links) + list(config.ignore_links) if l not in known]
+        unknown = [l for l in list(config.links) + list(config.ignore_links) + list(config.padding) if l not in known]
         if unknown:
-            raise UrdfError("~links/~ignore_links name links not in the URDF: %s" % ", ".join(unknown))
+            raise UrdfError("~links/~ignore_links/~padding name links not in the URDF: %s" % ", ".join(unknown))
         links = config.links or links_with_collision(root)
         links = [l for l in links if l not in set(config.ignore_links)]
         self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding))
@@ -156,19 +128,16 @@ def box_marker(aabb):
 
 def main():
     rospy.init_node("aabb_publisher")
+    config = load_config(_core.PublisherConfig, "aabb_publisher")
     try:
-        config = Config.from_params()
         if not rospy.has_param("robot_description"):
             raise UrdfError("no robot_description parameter (the robot's URDF) is set")
         model = BodyModel(config, rospy.get_param("robot_description"), rospkg.RosPack().get_path)
-    except (UrdfError, ValueError) as exc:
+    except UrdfError as exc:
         rospy.logfatal("aabb_publisher: %s" % exc)
         sys.exit(1)
-    rospy.loginfo("aabb_publisher: mode %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, %d frames%s"
-                  % (config.mode, config.base_frame, config.rate, *config.tolerance, len(model.frames),
-                     "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
-    tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
-    tf2_ros.TransformListener(tf_buffer)
-    node = AabbPublisher(config, model, tf_buffer)
+    rospy.loginfo("aabb_publisher: %s, %d frames%s" % (config.describe(), len(model.frames),
+                  "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
+    node = AabbPublisher(config, model, tf_listener())
     rospy.Timer(rospy.Duration(1.0 / config.rate), node.on_timer)
     rospy.spin()

@@ -18,7 +18,7 @@ from sensor_msgs.msg import PointCloud2
 from aabb_body_filter.msg import AABB
 
 from .demo_score import Score
-from .ros_conversions import aabb_corners, transform_matrix
+from .ros_conversions import aabb_min_size, transform_matrix
 
 def organized_xyz(cloud):
     """(height, width, 3) of a cloud with FLOAT32 x, y, z at offsets 0, 4, 8 (the simulator's layout)."""
@@ -121,7 +121,8 @@ class DemoReport:
                                                           rospy.Duration(1.0)).transform)
         with self.lock:
             boxes = [b for b in self.boxes if b.header.stamp <= raw.header.stamp] or self.boxes[:1]
-        lo, hi = aabb_corners(boxes[-1])
+        lo, size = aabb_min_size(boxes[-1])
+        hi = lo + size
 
         def in_base(cloud):
             xyz = organized_xyz(cloud).reshape(-1, 3)

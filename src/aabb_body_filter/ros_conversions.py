@@ -1,7 +1,9 @@
-"""The one place where ROS messages meet the core's types: transforms, AABB messages, clouds."""
-import math
-
+"""The one place where rospy messages meet the core's types: transforms, AABBs, clouds, scans."""
 import numpy as np
+import rospy
+from sensor_msgs.msg import LaserScan, PointCloud2
+
+from aabb_body_filter import _core
 
 from .transforms import quaternion_matrices
 
@@ -21,6 +23,16 @@ def transform_matrix(transform):
     return transform_matrices([transform])[0]
 
 
+def found_transform(transform):
+    """A geometry_msgs/Transform as FilterSession takes it: (tx, ty, tz, qx, qy, qz, qw)."""
+    t, q = transform.translation, transform.rotation
+    return t.x, t.y, t.z, q.x, q.y, q.z, q.w
+
+
+def rospy_time(ns):
+    return rospy.Time(*divmod(ns, 10 ** 9))
+
+
 def make_aabb(aabb_cls, frame_id, stamp, aabb_min, aabb_size):
     msg = aabb_cls()
     msg.header.frame_id = frame_id
@@ -30,35 +42,23 @@ def make_aabb(aabb_cls, frame_id, stamp, aabb_min, aabb_size):
     return msg
 
 
-def aabb_problem(msg):
-    """Why an AABB message cannot be used, or None when it can."""
-    if not msg.header.frame_id:
-        return "empty header.frame_id"
-    corner = (msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z)
-    size = (msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z)
-    if not all(math.isfinite(v) for v in corner + size):
-        return "non-finite aabb_min or aabb_size"
-    if any(v < 0 for v in size):
-        return "negative aabb_size (%g, %g, %g)" % size
-    return None
-
-
-def aabb_corners(msg):
-    """(min, max) of an AABB message as numpy vectors."""
-    lo = np.array([msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z])
-    return lo, lo + np.array([msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z])
+def aabb_min_size(msg):
+    """(aabb_min, aabb_size) of an AABB message as numpy vectors."""
+    return (np.array([msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z]),
+            np.array([msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z]))
 
 
 def cloud_layout(cloud):
-    """The keyword arguments of _core.crop describing a sensor_msgs/PointCloud2."""
-    return dict(fields=[(f.name, f.offset, f.datatype, f.count) for f in cloud.fields], width=cloud.width,
-                height=cloud.height, point_step=cloud.point_step, row_step=cloud.row_step,
-                is_bigendian=bool(cloud.is_bigendian), is_dense=bool(cloud.is_dense))
+    """The _core.CloudLayout of a sensor_msgs/PointCloud2."""
+    return _core.CloudLayout(fields=[(f.name, f.offset, f.datatype, f.count) for f in cloud.fields],
+                             width=cloud.width, height=cloud.height, point_step=cloud.point_step,
+                             row_step=cloud.row_step, is_bigendian=bool(cloud.is_bigendian),
+                             is_dense=bool(cloud.is_dense))
 
 
-def cloud_like(template, cloud_cls, data, width, height, row_step, is_dense):
+def cloud_like(template, data, width, height, row_step, is_dense):
     """A PointCloud2 with the template's header and fields and the given data and shape."""
-    out = cloud_cls()
+    out = PointCloud2()
     out.header = template.header
     out.fields = template.fields
     out.is_bigendian = template.is_bigendian
@@ -68,19 +68,17 @@ def cloud_like(template, cloud_cls, data, width, height, row_step, is_dense):
     return out
 
 
-def scan_problem(scan):
-    """Why a sensor_msgs/LaserScan cannot be filtered, or None when it can."""
-    if scan.intensities and len(scan.intensities) != len(scan.ranges):
-        return "ranges and intensities have different lengths (%d, %d)" % (len(scan.ranges), len(scan.intensities))
-    for name in ("angle_min", "angle_increment", "time_increment"):
-        if not math.isfinite(getattr(scan, name)):
-            return "non-finite %s" % name
-    return None
+def scan_info(scan):
+    """The _core.ScanInfo of a sensor_msgs/LaserScan."""
+    return _core.ScanInfo(stamp_ns=scan.header.stamp.to_nsec(), frame_id=scan.header.frame_id,
+                          ranges=len(scan.ranges), intensities=len(scan.intensities), angle_min=scan.angle_min,
+                          angle_increment=scan.angle_increment, time_increment=scan.time_increment,
+                          range_min=scan.range_min, range_max=scan.range_max)
 
 
-def scan_like(template, scan_cls, ranges):
+def scan_like(template, ranges):
     """A LaserScan equal to the template but for its ranges."""
-    out = scan_cls()
+    out = LaserScan()
     for slot in template.__slots__:
         setattr(out, slot, getattr(template, slot))
     out.ranges = ranges

@@ -10,75 +10,20 @@
 #include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/field_range.hpp"
-#include "aabb_body_filter/pcl_reference.hpp"
 #include "aabb_body_filter/scan_filter.hpp"
+#include "buffers.hpp"
 
 namespace py = pybind11;
 using namespace aabb_body_filter;
+using namespace aabb_body_filter::python;
+
+namespace aabb_body_filter::python
+{
+void bindSession(py::module& m);  // session_bindings.cpp
+}
 
 namespace
 {
-using FieldTuple = std::tuple<std::string, uint32_t, uint8_t, uint32_t>;
-
-// A read-only, contiguous view of any buffer (bytes, bytearray, memoryview, numpy), no copy.
-class ByteView
-{
-public:
-  explicit ByteView(const py::object& obj)
-  {
-    if (PyObject_GetBuffer(obj.ptr(), &view_, PyBUF_SIMPLE) != 0)
-    {
-      PyErr_Clear();
-      throw py::value_error("data must be a contiguous bytes-like object (bytes, bytearray, memoryview, numpy)");
-    }
-  }
-  ~ByteView() { PyBuffer_Release(&view_); }
-  ByteView(const ByteView&) = delete;
-  ByteView& operator=(const ByteView&) = delete;
-  const uint8_t* data() const { return static_cast<const uint8_t*>(view_.buf); }
-  std::size_t size() const { return std::size_t(view_.len); }
-
-private:
-  Py_buffer view_{};
-};
-
-CloudLayout makeLayout(const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height, uint32_t point_step,
-                       uint32_t row_step, bool is_bigendian, bool is_dense)
-{
-  CloudLayout layout;
-  for (const auto& [name, offset, datatype, count] : fields)
-    layout.fields.push_back(PointField{name, offset, datatype, count});
-  layout.width = width;
-  layout.height = height;
-  layout.point_step = point_step;
-  layout.row_step = row_step;
-  layout.is_bigendian = is_bigendian;
-  layout.is_dense = is_dense;
-  return layout;
-}
-
-// A bytes object of `size` bytes whose contents the caller fills before Python sees it.
-py::object newBytes(std::size_t size)
-{
-  PyObject* raw = PyBytes_FromStringAndSize(nullptr, Py_ssize_t(size));
-  if (!raw)
-    throw py::error_already_set();
-  return py::reinterpret_steal<py::object>(raw);
-}
-
-// Shrinks a fresh bytes object in place (no copy of the kept bytes on glibc).
-py::bytes shrinkBytes(py::object bytes, std::size_t size)
-{
-  if (std::size_t(PyBytes_GET_SIZE(bytes.ptr())) == size)
-    return py::reinterpret_borrow<py::bytes>(bytes);
-  PyObject* raw = bytes.release().ptr();
-  if (_PyBytes_Resize(&raw, Py_ssize_t(size)) != 0)
-    throw py::error_already_set();
-  return py::reinterpret_steal<py::bytes>(raw);
-}
-
-uint8_t* bytesData(const py::object& bytes) { return reinterpret_cast<uint8_t*>(PyBytes_AS_STRING(bytes.ptr())); }
-
 py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height,
               uint32_t point_step, uint32_t row_step, bool is_bigendian, bool is_dense, const std::vector<Box>& boxes,
               bool invert, bool keep_organized, bool return_removed)
@@ -87,24 +32,14 @@ py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uin
   const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, is_bigendian, is_dense);
   validateLayout(layout, in.size());  // before allocating anything
 
-  py::object out = newBytes(in.size());
-  py::object removed = return_removed ? newBytes(in.size()) : py::none();
-  uint8_t* out_ptr = bytesData(out);
-  uint8_t* removed_ptr = return_removed ? bytesData(removed) : nullptr;
+  CropBuffers buffers(in.size(), return_removed);
   CropResult r;
   {
     py::gil_scoped_release release;
-    r = cropCloud(in.data(), in.size(), layout, boxes, CropOptions{invert, keep_organized}, out_ptr, removed_ptr);
+    r = cropCloud(in.data(), in.size(), layout, boxes, CropOptions{invert, keep_organized}, buffers.out(),
+                  buffers.removed());
   }
-  py::dict result;
-  result["data"] = shrinkBytes(std::move(out), r.data_size);
-  result["width"] = r.width;
-  result["height"] = r.height;
-  result["row_step"] = r.row_step;
-  result["is_dense"] = r.is_dense;
-  result["removed_count"] = r.removed_points;
-  result["removed_data"] = return_removed ? py::object(shrinkBytes(std::move(removed), r.removed_data_size)) : py::none();
-  return result;
+  return buffers.result(r);
 }
 
 py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges, double angle_min,
@@ -140,15 +75,6 @@ py::object fieldRangePy(const py::object& data, const std::vector<FieldTuple>& f
   return r.valid ? py::object(py::make_tuple(r.min, r.max)) : py::none();
 }
 
-py::array_t<int> pclInside(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width,
-                           uint32_t height, uint32_t point_step, uint32_t row_step, bool is_dense, const Box& box)
-{
-  const ByteView in(data);
-  const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, false, is_dense);
-  const auto cloud = toPclCloud(in.data(), in.size(), layout);
-  const std::vector<int> indices = pclInsideIndices(cloud, box);
-  return py::array_t<int>(py::ssize_t(indices.size()), indices.data());
-}
 }  // namespace
 
 PYBIND11_MODULE(_core, m)
@@ -236,7 +162,6 @@ PYBIND11_MODULE(_core, m)
         "(min, max) of one scalar field over the cloud's finite values, or None when there is none.\n"
         "Raises ValueError for a malformed cloud or a missing or non-scalar field.");
 
-  m.def("pcl_inside_indices", &pclInside, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"),
-        py::arg("point_step"), py::arg("row_step"), py::arg("is_dense"), py::arg("box"),
-        "Indices of the points pcl::CropBox<pcl::PCLPointCloud2> finds inside box (a reference for tests).");
+
+  bindSession(m);
 }

@@ -1,26 +1,12 @@
-// Between sensor_msgs/PointCloud2 and the core's types (ROS glue, no copies of the data).
+// Reused output clouds of the nodelet (ROS glue).
 #pragma once
 
 #include <sensor_msgs/PointCloud2.h>
 
-#include "aabb_body_filter/cloud_layout.hpp"
+#include <vector>
 
 namespace aabb_body_filter
 {
-inline CloudLayout layoutOf(const sensor_msgs::PointCloud2& cloud)
-{
-  CloudLayout layout;
-  for (const auto& f : cloud.fields)
-    layout.fields.push_back(PointField{f.name, f.offset, f.datatype, f.count});
-  layout.width = cloud.width;
-  layout.height = cloud.height;
-  layout.point_step = cloud.point_step;
-  layout.row_step = cloud.row_step;
-  layout.is_bigendian = cloud.is_bigendian;
-  layout.is_dense = cloud.is_dense;
-  return layout;
-}
-
 // Output clouds whose buffers are reused once no subscriber holds them any more, so that a 12 MB
 // cloud costs neither fresh pages nor zero-filling every time.
 class CloudPool

@@ -1,4 +1,4 @@
-#include "aabb_body_filter/pcl_reference.hpp"
+#include "pcl_reference.hpp"
 
 #include <pcl/filters/crop_box.h>
 

@@ -1,0 +1,59 @@
+// What a filter did, counted, and the diagnostics report made of it (ROS-free). Levels are judged
+// on a recent window, so one drop at start-up does not leave a warning for good.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace aabb_body_filter
+{
+// As diagnostic_msgs/DiagnosticStatus: level, message, key/values.
+struct DiagnosticReport
+{
+  enum Level : uint8_t
+  {
+    OK = 0,
+    WARN = 1,
+    ERROR = 2,
+  };
+  uint8_t level = OK;
+  std::string summary;
+  std::vector<std::pair<std::string, std::string>> values;
+};
+
+// The reasons a message (or a box) is dropped, in the order the diagnostics list them.
+const std::vector<std::string>& dropReasons();
+
+class FilterCounters
+{
+public:
+  using Clock = std::chrono::steady_clock;
+  explicit FilterCounters(double window_s = 5.0);
+
+  void messageIn();
+  void filtered(std::size_t points_in, std::size_t points_out, double seconds);
+  void passed();
+  // A message, or with reason invalid_aabb a box.
+  void dropped(const std::string& reason);
+  DiagnosticReport report(Clock::time_point now);
+
+private:
+  struct Totals
+  {
+    std::size_t in = 0, out = 0, passed = 0, dropped = 0, boxes_dropped = 0;
+    std::map<std::string, std::size_t> drops;
+  };
+  double window_s_;
+  Totals totals_;
+  std::size_t points_in_ = 0, points_out_ = 0;
+  double seconds_total_ = 0, seconds_max_ = 0;
+  std::deque<std::pair<Clock::time_point, Totals>> past_;  // one per report, the oldest within the window
+};
+
+}  // namespace aabb_body_filter

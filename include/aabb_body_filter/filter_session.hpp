@@ -1,0 +1,137 @@
+// body_filter's policy, ROS-free: which boxes a cloud or scan is filtered with, the transforms
+// that needs, pass or drop, counters, throttled warnings and the diagnostics report. The rospy
+// node, the nodelet and the bag tool are adapters around one FilterSession each.
+//
+// A message goes through two phases so that no callback crosses from the core into an adapter:
+//   plan = session.planCloud(...)           // which transforms are needed, or why not to filter
+//   found = adapter's tf2 lookups of plan.queries, in order (stop at the first failure)
+//   result = session.filterCloud(plan, found, ...)   // the filtered cloud and its outcome
+// Every method is thread-safe: boxes may arrive while a cloud is being filtered.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "aabb_body_filter/box_history.hpp"
+#include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/filter_config.hpp"
+#include "aabb_body_filter/filter_counters.hpp"
+
+namespace aabb_body_filter
+{
+// A transform to look up, in tf2's order: target <- source at a time.
+struct TransformQuery
+{
+  std::string target_frame;
+  std::string source_frame;
+  int64_t stamp_ns = 0;
+};
+
+// What the adapter found for one query: the transform as tf2 gives it, or why there is none.
+struct FoundTransform
+{
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Vector4d rotation_xyzw = Eigen::Vector4d(0, 0, 0, 1);  // normalized here, as tf2 does
+  std::string error;  // empty when found
+};
+
+enum class Verdict
+{
+  Ok,    // go on: look up the queries (plan), publish the filtered message (result), box stored
+  Pass,  // publish the input unfiltered (~on_missing_aabb: pass)
+  Drop,  // publish nothing; counted under `reason`
+};
+
+// What becomes of one message; `warning` is a line to log now (empty: none, or throttled).
+struct Outcome
+{
+  Verdict verdict = Verdict::Ok;
+  std::string reason;
+  std::string warning;
+};
+
+// The parts of a sensor_msgs/LaserScan the policy reads.
+struct ScanInfo
+{
+  int64_t stamp_ns = 0;
+  std::string frame_id;
+  std::size_t ranges = 0;
+  std::size_t intensities = 0;
+  double angle_min = 0, angle_increment = 0, time_increment = 0, range_min = 0, range_max = 0;
+};
+
+// The first phase's answer. With Verdict::Ok the adapter looks up `queries` and hands the
+// plan back; the other members are the session's.
+struct Plan
+{
+  Outcome outcome;
+  std::vector<TransformQuery> queries;
+  std::vector<StampedBox> boxes;
+  std::vector<std::size_t> first_query, last_query;  // per box: box <- sensor at the sweep's (scan's) times
+  std::chrono::steady_clock::time_point started;
+};
+
+struct CloudResult
+{
+  Outcome outcome;
+  CropResult crop;  // with Verdict::Ok
+};
+
+struct ScanResult
+{
+  Outcome outcome;
+  std::size_t removed = 0;  // beams, with Verdict::Ok
+};
+
+class FilterSession
+{
+public:
+  explicit FilterSession(const FilterConfig& config);
+  const FilterConfig& config() const { return config_; }
+
+  // Stores a box, or drops it (invalid_aabb).
+  Outcome addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
+                  const Eigen::Vector3d& size);
+
+  Plan planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout, const uint8_t* data,
+                 std::size_t size);
+  // Writes the kept points to `out` (and the removed ones to `removed_out`, when given), each of
+  // `size` bytes, as cropCloud.
+  CloudResult filterCloud(const Plan& plan, const std::vector<FoundTransform>& found, const CloudLayout& layout,
+                          const uint8_t* data, std::size_t size, uint8_t* out, uint8_t* removed_out = nullptr);
+
+  Plan planScan(const ScanInfo& scan);
+  // Writes scan.ranges ranges to `out`, and when given to `removed_out` the ranges of the removed
+  // beams (NaN for the others).
+  ScanResult filterScan(const Plan& plan, const std::vector<FoundTransform>& found, const ScanInfo& scan,
+                        const float* ranges, float* out, float* removed_out = nullptr);
+
+  DiagnosticReport report();
+
+private:
+  // The sweep's [start, end] in ns; a Drop outcome in `problem` for a malformed cloud.
+  std::pair<int64_t, int64_t> sweepSpan(int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data,
+                                        std::size_t size, Outcome& problem);
+  Plan select(int64_t start, int64_t end, const char* kind);
+  Outcome drop(const std::string& reason, const std::string& why, const char* kind);
+  // The transform of every box, or the first failure as a Drop outcome in `problem`.
+  std::vector<Eigen::Isometry3d> transformsOf(const Plan& plan, const std::vector<FoundTransform>& found,
+                                              const char* kind, Outcome& problem);
+  std::string throttled(const std::string& key, const std::string& text);
+
+  const FilterConfig config_;
+  std::mutex mutex_;  // guards what follows
+  BoxHistory history_;
+  FilterCounters counters_;
+  std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;
+};
+
+}  // namespace aabb_body_filter

@@ -1,0 +1,9 @@
+// Settings every adapter of the filter uses alike (bound to Python as _core.TF_CACHE_SECONDS, ...).
+#pragma once
+
+namespace aabb_body_filter
+{
+constexpr double kTfCacheSeconds = 10.0;    // tf2 buffer length
+constexpr double kDiagnosticsPeriod = 1.0;  // s between two diagnostics
+constexpr int kAabbQueue = 100;             // boxes waiting: a second of a 100 Hz stream
+}  // namespace aabb_body_filter

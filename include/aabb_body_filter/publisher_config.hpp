@@ -1,0 +1,31 @@
+// aabb_publisher's parameters: names, defaults, units and ranges, checked once.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "aabb_body_filter/params.hpp"
+
+namespace aabb_body_filter
+{
+struct PublisherConfig
+{
+  std::string base_frame = "base_link";  // the box is axis-aligned and published in it
+  double rate = 20.0;                    // Hz
+  std::string mode = "geometry";         // "geometry": collision shapes; "points": origins of `frames`
+  std::vector<std::string> frames;       // points mode
+  std::vector<std::string> links;        // geometry mode; empty: every link with collision geometry
+  std::vector<std::string> ignore_links;
+  std::vector<double> tolerance = {0.05, 0.05, 0.05};  // m, total padding along x, y, z
+  std::map<std::string, double> padding;              // m, per link, on every side
+
+  bool publish_marker = true;
+
+  // Throws ParamError naming the first parameter of the wrong type or out of range.
+  static PublisherConfig fromParams(const ParamMap& given);
+  static const std::vector<std::string>& parameterNames();
+  std::string describe() const;
+};
+
+}  // namespace aabb_body_filter

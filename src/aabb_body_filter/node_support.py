@@ -1,0 +1,41 @@
+"""What the rospy nodes share: parameters checked by the core, tf2, diagnostics through time jumps."""
+import sys
+import threading
+import time
+
+import rospy
+import tf2_ros
+
+from aabb_body_filter import _core
+
+CLOUD_BUFF_SIZE = 2 ** 26  # bytes: above the largest cloud, or rospy cannot drop old clouds (queue_size) in time
+
+
+def load_config(config_class, node):
+    """The node's checked parameters; a bad one stops the node with one line naming it."""
+    given = {name: rospy.get_param("~" + name) for name in config_class.parameter_names()
+             if rospy.has_param("~" + name)}
+    try:
+        return config_class.from_params(given)
+    except ValueError as exc:
+        rospy.logfatal("%s: %s" % (node, exc))
+        sys.exit(1)
+
+
+def tf_listener():
+    buffer = tf2_ros.Buffer(cache_time=rospy.Duration(_core.TF_CACHE_SECONDS))
+    buffer.listener = tf2_ros.TransformListener(buffer)  # kept alive with the buffer
+    return buffer
+
+
+def publish_diagnostics(updater):
+    """Publishes every DIAGNOSTICS_PERIOD s of wall time: rospy.Timer and Updater.update stop when ROS
+    time jumps back, and diagnostics must go on through it."""
+    def loop():
+        while not rospy.is_shutdown():
+            time.sleep(_core.DIAGNOSTICS_PERIOD)
+            try:
+                updater.force_update()
+            except rospy.ROSException:  # closing at shutdown
+                return
+    threading.Thread(target=loop, name="diagnostics", daemon=True).start()

@@ -1,0 +1,143 @@
+#include "aabb_body_filter/filter_counters.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace aabb_body_filter
+{
+namespace
+{
+const char* const kBoxReason = "invalid_aabb";
+
+std::string fixed(double v, int digits = 3)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+// "tf" or "tf, no_aabb": the reasons that grew between two totals, most frequent first.
+std::string grownReasons(const std::map<std::string, std::size_t>& now, const std::map<std::string, std::size_t>& then)
+{
+  std::vector<std::pair<std::size_t, std::string>> grown;
+  for (const auto& [reason, count] : now)
+  {
+    const auto it = then.find(reason);
+    const std::size_t before = it == then.end() ? 0 : it->second;
+    if (count > before && reason != kBoxReason)
+      grown.emplace_back(count - before, reason);
+  }
+  std::sort(grown.rbegin(), grown.rend());
+  std::string s;
+  for (const auto& g : grown)
+    s += (s.empty() ? "" : ", ") + g.second;
+  return s;
+}
+}  // namespace
+
+const std::vector<std::string>& dropReasons()
+{
+  static const std::vector<std::string> reasons = {"no_aabb", "stale_aabb", "invalid_aabb", "tf",
+                                                   "malformed_cloud", "malformed_scan"};
+  return reasons;
+}
+
+FilterCounters::FilterCounters(double window_s) : window_s_(window_s)
+{
+  for (const std::string& reason : dropReasons())
+    totals_.drops[reason] = 0;
+}
+
+void FilterCounters::messageIn() { ++totals_.in; }
+
+void FilterCounters::filtered(std::size_t points_in, std::size_t points_out, double seconds)
+{
+  ++totals_.out;
+  points_in_ += points_in;
+  points_out_ += points_out;
+  seconds_total_ += seconds;
+  seconds_max_ = std::max(seconds_max_, seconds);
+}
+
+void FilterCounters::passed()
+{
+  ++totals_.out;
+  ++totals_.passed;
+}
+
+void FilterCounters::dropped(const std::string& reason)
+{
+  ++totals_.drops[reason];
+  if (reason == kBoxReason)
+    ++totals_.boxes_dropped;
+  else
+    ++totals_.dropped;
+}
+
+DiagnosticReport FilterCounters::report(Clock::time_point now)
+{
+  const auto window = std::chrono::duration<double>(window_s_);
+  while (past_.size() > 1 && now - past_[1].first >= window)
+    past_.pop_front();
+  const Totals then = past_.empty() ? Totals{} : past_.front().second;
+  const double span = past_.empty() ? 0.0 : std::chrono::duration<double>(now - past_.front().first).count();
+  past_.emplace_back(now, totals_);
+
+  const std::size_t in = totals_.in - then.in, out = totals_.out - then.out, dropped = totals_.dropped - then.dropped;
+  const std::size_t passed = totals_.passed - then.passed, bad_boxes = totals_.boxes_dropped - then.boxes_dropped;
+  const std::string seconds = fixed(span, 1);
+  DiagnosticReport r;
+  char text[256];
+  if (span <= 0)
+    r.summary = "starting";
+  else if (in == 0)
+  {
+    r.level = DiagnosticReport::WARN;
+    r.summary = "no clouds or scans received in the last " + seconds + " s";
+  }
+  else if (out == 0)
+  {
+    r.level = DiagnosticReport::ERROR;
+    r.summary = "every message dropped in the last " + seconds + " s (" + grownReasons(totals_.drops, then.drops) + ")";
+  }
+  else if (passed)
+  {
+    r.level = DiagnosticReport::WARN;
+    std::snprintf(text, sizeof text, "%zu of %zu messages passed through UNFILTERED in the last %s s", passed, in,
+                  seconds.c_str());
+    r.summary = text;
+  }
+  else if (dropped)
+  {
+    r.level = DiagnosticReport::WARN;
+    std::snprintf(text, sizeof text, "%zu of %zu messages dropped in the last %s s (%s)", dropped, in,
+                  seconds.c_str(), grownReasons(totals_.drops, then.drops).c_str());
+    r.summary = text;
+  }
+  else if (bad_boxes)
+  {
+    r.level = DiagnosticReport::WARN;
+    std::snprintf(text, sizeof text, "%zu invalid AABBs ignored in the last %s s", bad_boxes, seconds.c_str());
+    r.summary = text;
+  }
+  else
+    r.summary = "filtering";
+
+  const std::size_t filtered = totals_.out - totals_.passed;
+  r.values = {
+      {"input rate (Hz)", fixed(span > 0 ? in / span : 0.0)},
+      {"output rate (Hz)", fixed(span > 0 ? out / span : 0.0)},
+      {"clouds in", std::to_string(totals_.in)},
+      {"clouds out", std::to_string(totals_.out)},
+      {"clouds passed unfiltered", std::to_string(totals_.passed)},
+      {"points in", std::to_string(points_in_)},
+      {"points out", std::to_string(points_out_)},
+      {"mean processing time (ms)", fixed(filtered ? 1e3 * seconds_total_ / filtered : 0.0)},
+      {"max processing time (ms)", fixed(1e3 * seconds_max_)},
+  };
+  for (const std::string& reason : dropReasons())
+    r.values.emplace_back("dropped: " + reason, std::to_string(totals_.drops[reason]));
+  return r;
+}
+
+}  // namespace aabb_body_filter

@@ -1,0 +1,329 @@
+#include "aabb_body_filter/filter_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "aabb_body_filter/aabb_check.hpp"
+#include "aabb_body_filter/field_range.hpp"
+#include "aabb_body_filter/scan_filter.hpp"
+
+namespace aabb_body_filter
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+constexpr double kWarningPeriod = 5.0;  // s between two warnings of the same kind
+constexpr double kMaxSpan = 3600.0;     // s: per-point times or scan time further from the stamp are malformed
+
+std::string format(const char* fmt, double a, double b = 0)
+{
+  char text[160];
+  std::snprintf(text, sizeof text, fmt, a, b);
+  return text;
+}
+
+// tf2 normalizes quaternions; one without a direction is no rotation at all.
+Eigen::Isometry3d toIsometry(const FoundTransform& t, std::string& error)
+{
+  Eigen::Quaterniond q(t.rotation_xyzw[3], t.rotation_xyzw[0], t.rotation_xyzw[1], t.rotation_xyzw[2]);
+  const double norm = q.norm();
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (!std::isfinite(norm) || norm < 1e-6 || !t.translation.allFinite())
+  {
+    error = "the transform has a non-finite translation or a quaternion without direction";
+    return m;
+  }
+  q.normalize();
+  m.linear() = q.toRotationMatrix();
+  m.translation() = t.translation;
+  return m;
+}
+
+std::string at(const TransformQuery& q)
+{
+  return q.target_frame + " <- " + q.source_frame + format(" at %.3f", q.stamp_ns * 1e-9);
+}
+
+double secondsSince(Clock::time_point started)
+{
+  return std::chrono::duration<double>(Clock::now() - started).count();
+}
+}  // namespace
+
+FilterSession::FilterSession(const FilterConfig& config) : config_(config), history_(config.aabbHistoryNs()) {}
+
+Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
+                               const Eigen::Vector3d& size)
+{
+  const std::string problem = aabbProblem(frame_id, min, size);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!problem.empty())
+  {
+    counters_.dropped("invalid_aabb");
+    return {Verdict::Drop, "invalid_aabb", throttled("invalid_aabb", "body_filter: ignoring invalid AABB: " + problem)};
+  }
+  history_.add(StampedBox{stamp_ns, frame_id, min, min + size});
+  return {};
+}
+
+std::pair<int64_t, int64_t> FilterSession::sweepSpan(int64_t t, const CloudLayout& layout, const uint8_t* data,
+                                                     std::size_t size, Outcome& problem)
+{
+  const std::string& name = config_.time_field;
+  const auto field = std::find_if(layout.fields.begin(), layout.fields.end(),
+                                  [&](const PointField& f) { return f.name == name; });
+  if (!name.empty() && field == layout.fields.end())
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    problem.warning = throttled("time_field", "body_filter: the cloud has no '" + name + "' field; using ~scan_duration");
+  }
+  else if (!name.empty())
+  {
+    const FieldRange r = fieldRange(data, size, layout, name);
+    const double scale = field->datatype <= uint8_t(FieldType::UInt32) ? 1e-9 : 1.0;  // integers ns, floats s
+    if (r.valid && std::abs(r.min * scale) <= kMaxSpan && std::abs(r.max * scale) <= kMaxSpan)
+      return {t + std::llround(r.min * scale * 1e9), t + std::llround(r.max * scale * 1e9)};
+    if (r.valid)
+      throw std::invalid_argument("per-point time field '" + name + "'" +
+                                  format(" spans [%g, %g] s from the stamp", r.min * scale, r.max * scale));
+  }
+  const int64_t duration = config_.scanDurationNs();
+  const int64_t start = config_.sweep_stamp == "start" ? t : t - duration;
+  return {start, start + duration};
+}
+
+Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
+                              const uint8_t* data, std::size_t size)
+{
+  const Clock::time_point started = Clock::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    counters_.messageIn();
+  }
+  Outcome warning;
+  std::pair<int64_t, int64_t> span;
+  try
+  {
+    validateLayout(layout, size);  // before anyone waits for a transform
+    span = sweepSpan(stamp_ns, layout, data, size, warning);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    Plan plan;
+    plan.outcome = drop("malformed_cloud", std::string("malformed cloud: ") + e.what(), "cloud");
+    return plan;
+  }
+  Plan plan = select(span.first, span.second, "cloud");
+  plan.started = started;
+  if (!warning.warning.empty())  // both lines when the cloud is dropped too
+    plan.outcome.warning = warning.warning + (plan.outcome.warning.empty() ? "" : "\n" + plan.outcome.warning);
+  if (plan.outcome.verdict != Verdict::Ok)
+    return plan;
+  // The lidar may move during the sweep too: each box is posed at its own time clamped into the
+  // sweep (the box before the sweep at its start).
+  std::map<std::pair<std::string, int64_t>, std::size_t> index;
+  for (const StampedBox& box : plan.boxes)
+  {
+    const int64_t when = std::min(std::max(box.stamp_ns, span.first), span.second);
+    const auto key = std::make_pair(box.frame_id, when);
+    auto it = index.find(key);
+    if (it == index.end())
+    {
+      it = index.emplace(key, plan.queries.size()).first;
+      plan.queries.push_back(TransformQuery{box.frame_id, frame_id, std::max<int64_t>(when, 0)});
+    }
+    plan.first_query.push_back(it->second);
+  }
+  plan.last_query = plan.first_query;
+  return plan;
+}
+
+Plan FilterSession::planScan(const ScanInfo& scan)
+{
+  const Clock::time_point started = Clock::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    counters_.messageIn();
+  }
+  const double duration = double(scan.ranges > 0 ? scan.ranges - 1 : 0) * scan.time_increment;
+  std::string problem;
+  if (scan.intensities != 0 && scan.intensities != scan.ranges)
+    problem = "ranges and intensities have different lengths (" + std::to_string(scan.ranges) + ", " +
+              std::to_string(scan.intensities) + ")";
+  else if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment))
+    problem = "non-finite angle_min or angle_increment";
+  else if (!std::isfinite(duration) || std::abs(duration) > kMaxSpan)
+    problem = format("time_increment %g s over %g beams is no scan", scan.time_increment, double(scan.ranges));
+  if (!problem.empty())
+  {
+    Plan plan;
+    plan.outcome = drop("malformed_scan", "malformed scan: " + problem, "scan");
+    return plan;
+  }
+  // Clamped at 0: ROS time starts there.
+  const int64_t first = scan.stamp_ns, last = std::max<int64_t>(first + std::llround(duration * 1e9), 0);
+  Plan plan = select(std::min(first, last), std::max(first, last), "scan");
+  plan.started = started;
+  if (plan.outcome.verdict != Verdict::Ok)
+    return plan;
+  // box <- laser at the first and the last beam, interpolated per beam by the core.
+  std::map<std::string, std::pair<std::size_t, std::size_t>> index;
+  for (const StampedBox& box : plan.boxes)
+  {
+    auto it = index.find(box.frame_id);
+    if (it == index.end())
+    {
+      const std::size_t i = plan.queries.size();
+      plan.queries.push_back(TransformQuery{box.frame_id, scan.frame_id, first});
+      if (last != first)
+        plan.queries.push_back(TransformQuery{box.frame_id, scan.frame_id, last});
+      it = index.emplace(box.frame_id, std::make_pair(i, last != first ? i + 1 : i)).first;
+    }
+    plan.first_query.push_back(it->second.first);
+    plan.last_query.push_back(it->second.second);
+  }
+  return plan;
+}
+
+Plan FilterSession::select(int64_t start, int64_t end, const char* kind)
+{
+  Plan plan;
+  BoxSelection selection;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    selection = history_.select(start, end, config_.maxAabbAgeNs());
+  }
+  if (selection.problem == SelectionProblem::None)
+  {
+    plan.boxes = std::move(selection.boxes);
+    return plan;
+  }
+  const bool none = selection.problem == SelectionProblem::NoBox;
+  const std::string reason = none ? "no_aabb" : "stale_aabb";
+  const std::string why = none ? "no AABB received yet" : format("no AABB within %.3f s of the sweep", config_.max_aabb_age);
+  if (config_.on_missing_aabb != "pass")
+  {
+    plan.outcome = drop(reason, why, kind);
+    return plan;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.passed();
+  plan.outcome = {Verdict::Pass, reason,
+                  throttled("passed", "body_filter: " + why + "; passing the " + kind +
+                                          " through UNFILTERED (~on_missing_aabb: pass)")};
+  return plan;
+}
+
+std::vector<Eigen::Isometry3d> FilterSession::transformsOf(const Plan& plan, const std::vector<FoundTransform>& found,
+                                                           const char* kind, Outcome& problem)
+{
+  std::vector<Eigen::Isometry3d> transforms;
+  for (std::size_t i = 0; i < plan.queries.size(); ++i)
+  {
+    std::string error = i < found.size() ? found[i].error : "not looked up";
+    const Eigen::Isometry3d m = error.empty() ? toIsometry(found[i], error) : Eigen::Isometry3d::Identity();
+    if (!error.empty())
+    {
+      problem = drop("tf", "no usable transform " + at(plan.queries[i]) + ": " + error, kind);
+      return {};
+    }
+    transforms.push_back(m);
+  }
+  return transforms;
+}
+
+CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<FoundTransform>& found,
+                                       const CloudLayout& layout, const uint8_t* data, std::size_t size, uint8_t* out,
+                                       uint8_t* removed_out)
+{
+  if (plan.outcome.verdict != Verdict::Ok)
+    throw std::logic_error("filterCloud needs a plan whose verdict is Ok");
+  CloudResult result;
+  result.outcome.warning = plan.outcome.warning;
+  const std::vector<Eigen::Isometry3d> transforms = transformsOf(plan, found, "cloud", result.outcome);
+  if (result.outcome.verdict == Verdict::Drop)
+    return result;
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < plan.boxes.size(); ++k)
+    boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, transforms[plan.first_query[k]]});
+  try
+  {
+    result.crop = cropCloud(data, size, layout, boxes, CropOptions{config_.invert, config_.keep_organized}, out,
+                            removed_out);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    result.outcome = drop("malformed_cloud", std::string("malformed cloud: ") + e.what(), "cloud");
+    return result;
+  }
+  const std::size_t points_in = layout.pointCount();
+  const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.filtered(points_in, points_out, secondsSince(plan.started));
+  return result;
+}
+
+ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTransform>& found, const ScanInfo& scan,
+                                     const float* ranges, float* out, float* removed_out)
+{
+  if (plan.outcome.verdict != Verdict::Ok)
+    throw std::logic_error("filterScan needs a plan whose verdict is Ok");
+  ScanResult result;
+  const std::vector<Eigen::Isometry3d> transforms = transformsOf(plan, found, "scan", result.outcome);
+  if (result.outcome.verdict == Verdict::Drop)
+    return result;
+  std::vector<ScanBox> boxes;
+  for (std::size_t k = 0; k < plan.boxes.size(); ++k)
+    boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, transforms[plan.first_query[k]],
+                            transforms[plan.last_query[k]]});
+  const float removed_value = config_.scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
+                                                                  : std::numeric_limits<float>::quiet_NaN();
+  std::vector<uint8_t> removed(removed_out ? scan.ranges : 0);
+  try
+  {
+    result.removed = aabb_body_filter::filterScan(
+        ranges, scan.ranges, ScanLayout{scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}, boxes,
+        removed_value, out, removed_out ? removed.data() : nullptr);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    result.outcome = drop("malformed_scan", std::string("malformed scan: ") + e.what(), "scan");
+    return result;
+  }
+  for (std::size_t i = 0; removed_out && i < scan.ranges; ++i)
+    removed_out[i] = removed[i] ? ranges[i] : std::numeric_limits<float>::quiet_NaN();
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.filtered(scan.ranges, scan.ranges - result.removed, secondsSince(plan.started));
+  return result;
+}
+
+DiagnosticReport FilterSession::report()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_.report(Clock::now());
+}
+
+Outcome FilterSession::drop(const std::string& reason, const std::string& why, const char* kind)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.dropped(reason);
+  return {Verdict::Drop, reason,
+          throttled(reason, "body_filter: dropping " + std::string(kind) + " (" + reason + "): " + why)};
+}
+
+// At most one warning per key every kWarningPeriod seconds, so no fault hides another.
+std::string FilterSession::throttled(const std::string& key, const std::string& text)
+{
+  const Clock::time_point now = Clock::now();
+  const auto it = last_warning_.find(key);
+  if (it != last_warning_.end() && now - it->second < std::chrono::duration<double>(kWarningPeriod))
+    return "";
+  last_warning_[key] = now;
+  return text;
+}
+
+}  // namespace aabb_body_filter

@@ -1,0 +1,47 @@
+#include "aabb_body_filter/publisher_config.hpp"
+
+#include <cstdio>
+
+namespace aabb_body_filter
+{
+namespace
+{
+constexpr double kMaxRate = 1000.0;    // Hz: beyond any joint state stream
+constexpr double kMinRate = 0.1;       // Hz
+constexpr double kMaxPadding = 10.0;   // m
+}  // namespace
+
+PublisherConfig PublisherConfig::fromParams(const ParamMap& given)
+{
+  const ParamReader p(given);
+  PublisherConfig c;
+  c.base_frame = p.text("base_frame", c.base_frame, false);
+  c.rate = p.number("rate", c.rate, kMinRate, kMaxRate, "Hz");
+  c.mode = p.choice("mode", c.mode, {"geometry", "points"});
+  c.frames = p.texts("frames", c.frames);
+  c.links = p.texts("links", c.links);
+  c.ignore_links = p.texts("ignore_links", c.ignore_links);
+  c.tolerance = p.numbers("tolerance", c.tolerance, 3, 0, kMaxPadding, "m");
+  c.padding = p.numberMap("padding", 0, kMaxPadding, "m");
+  c.publish_marker = p.boolean("publish_marker", c.publish_marker);
+  if (c.mode == "points" && c.frames.empty())
+    rejectParam("frames", ParamValue::list({}), "at least one frame in ~mode 'points' (the frames the box encloses)");
+  return c;
+}
+
+const std::vector<std::string>& PublisherConfig::parameterNames()
+{
+  static const std::vector<std::string> names = {"base_frame", "rate",      "mode",    "frames",        "links",
+                                                 "ignore_links", "tolerance", "padding", "publish_marker"};
+  return names;
+}
+
+std::string PublisherConfig::describe() const
+{
+  char text[256];
+  std::snprintf(text, sizeof text, "mode %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m", mode.c_str(),
+                base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2]);
+  return text;
+}
+
+}  // namespace aabb_body_filter

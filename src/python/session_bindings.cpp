@@ -1,0 +1,277 @@
+// Bindings of the filter policy (FilterSession), its configuration and the parameter checks.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "aabb_body_filter/aabb_check.hpp"
+#include "aabb_body_filter/filter_session.hpp"
+#include "aabb_body_filter/node_settings.hpp"
+#include "aabb_body_filter/publisher_config.hpp"
+#include "buffers.hpp"
+
+namespace aabb_body_filter
+{
+namespace python
+{
+namespace
+{
+// A Python value as the parameter server would hold it (rospy.get_param's result).
+ParamValue toParam(const py::handle& v)
+{
+  if (py::isinstance<py::bool_>(v))
+    return ParamValue::of(v.cast<bool>());
+  if (py::isinstance<py::int_>(v))
+  {
+    try
+    {
+      return ParamValue::of(v.cast<int64_t>());
+    }
+    catch (const py::cast_error&)
+    {
+      return ParamValue{};
+    }
+  }
+  if (py::isinstance<py::float_>(v))
+    return ParamValue::of(v.cast<double>());
+  if (py::isinstance<py::str>(v))
+    return ParamValue::of(v.cast<std::string>());
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v))
+  {
+    std::vector<ParamValue> items;
+    for (const py::handle& item : v)
+      items.push_back(toParam(item));
+    return ParamValue::list(std::move(items));
+  }
+  if (py::isinstance<py::dict>(v))
+  {
+    std::map<std::string, ParamValue> entries;
+    for (const auto& item : v.cast<py::dict>())
+      entries[py::str(item.first).cast<std::string>()] = toParam(item.second);
+    return ParamValue::dict(std::move(entries));
+  }
+  return ParamValue{};
+}
+
+ParamMap toParams(const py::dict& given)
+{
+  ParamMap params;
+  for (const auto& item : given)
+    params[py::str(item.first).cast<std::string>()] = toParam(item.second);
+  return params;
+}
+
+// Each item: (tx, ty, tz, qx, qy, qz, qw) as tf2 found it, or a str saying why it was not found.
+std::vector<FoundTransform> toFound(const py::sequence& found)
+{
+  std::vector<FoundTransform> out;
+  for (const py::handle& item : found)
+  {
+    FoundTransform t;
+    if (py::isinstance<py::str>(item))
+      t.error = item.cast<std::string>();
+    else
+    {
+      const auto v = item.cast<std::vector<double>>();
+      if (v.size() != 7)
+        throw py::value_error("a found transform is (tx, ty, tz, qx, qy, qz, qw) or an error string");
+      t.translation = Eigen::Vector3d(v[0], v[1], v[2]);
+      t.rotation_xyzw = Eigen::Vector4d(v[3], v[4], v[5], v[6]);
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+const char* verdictName(Verdict v)
+{
+  switch (v)
+  {
+    case Verdict::Ok: return "ok";
+    case Verdict::Pass: return "pass";
+    case Verdict::Drop: return "drop";
+  }
+  return "";
+}
+
+py::tuple reportTuple(const DiagnosticReport& r) { return py::make_tuple(r.level, r.summary, r.values); }
+}  // namespace
+
+void bindSession(py::module& m)
+{
+  m.attr("TF_CACHE_SECONDS") = kTfCacheSeconds;
+  m.attr("DIAGNOSTICS_PERIOD") = kDiagnosticsPeriod;
+  m.attr("AABB_QUEUE") = kAabbQueue;
+
+  m.def(
+      "aabb_problem",
+      [](const std::string& frame_id, const Eigen::Vector3d& min, const Eigen::Vector3d& size) {
+        const std::string problem = aabbProblem(frame_id, min, size);
+        return problem.empty() ? py::object(py::none()) : py::object(py::str(problem));
+      },
+      py::arg("frame_id"), py::arg("min"), py::arg("size"),
+      "Why an AABB (frame, min corner, size) cannot be used, or None when it can.");
+
+  py::class_<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked.")
+      .def_static(
+          "from_params", [](const py::dict& given) { return FilterConfig::fromParams(toParams(given)); },
+          py::arg("params"),
+          "From {name: value} as rospy.get_param gives them (without '~'); absent names take their default.\n"
+          "Raises ValueError with one line naming the parameter, its value and what is expected.")
+      .def_static("parameter_names", &FilterConfig::parameterNames)
+      .def("describe", &FilterConfig::describe)
+      .def_readonly("scan_duration", &FilterConfig::scan_duration)
+      .def_readonly("sweep_stamp", &FilterConfig::sweep_stamp)
+      .def_readonly("time_field", &FilterConfig::time_field)
+      .def_readonly("tf_timeout", &FilterConfig::tf_timeout)
+      .def_readonly("max_aabb_age", &FilterConfig::max_aabb_age)
+      .def_readonly("aabb_history", &FilterConfig::aabb_history)
+      .def_readonly("on_missing_aabb", &FilterConfig::on_missing_aabb)
+      .def_readonly("invert", &FilterConfig::invert)
+      .def_readonly("keep_organized", &FilterConfig::keep_organized)
+      .def_readonly("publish_removed", &FilterConfig::publish_removed)
+      .def_readonly("queue_size", &FilterConfig::queue_size)
+      .def_readonly("scan_removed_value", &FilterConfig::scan_removed_value);
+
+  py::class_<PublisherConfig>(m, "PublisherConfig", "aabb_publisher's parameters, checked.")
+      .def_static(
+          "from_params", [](const py::dict& given) { return PublisherConfig::fromParams(toParams(given)); },
+          py::arg("params"), "As FilterConfig.from_params.")
+      .def_static("parameter_names", &PublisherConfig::parameterNames)
+      .def("describe", &PublisherConfig::describe)
+      .def_readonly("base_frame", &PublisherConfig::base_frame)
+      .def_readonly("rate", &PublisherConfig::rate)
+      .def_readonly("mode", &PublisherConfig::mode)
+      .def_readonly("frames", &PublisherConfig::frames)
+      .def_readonly("links", &PublisherConfig::links)
+      .def_readonly("ignore_links", &PublisherConfig::ignore_links)
+      .def_readonly("tolerance", &PublisherConfig::tolerance)
+      .def_readonly("padding", &PublisherConfig::padding)
+      .def_readonly("publish_marker", &PublisherConfig::publish_marker);
+
+  py::class_<CloudLayout>(m, "CloudLayout", "A PointCloud2's shape and fields, without its data.")
+      .def(py::init(&makeLayout), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
+           py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false)
+      .def_property_readonly("fields",
+                             [](const CloudLayout& l) {
+                               std::vector<FieldTuple> fields;
+                               for (const PointField& f : l.fields)
+                                 fields.emplace_back(f.name, f.offset, f.datatype, f.count);
+                               return fields;
+                             })
+      .def_readonly("width", &CloudLayout::width)
+      .def_readonly("height", &CloudLayout::height)
+      .def_readonly("point_step", &CloudLayout::point_step)
+      .def_readonly("row_step", &CloudLayout::row_step)
+      .def_readonly("is_bigendian", &CloudLayout::is_bigendian)
+      .def_readonly("is_dense", &CloudLayout::is_dense);
+
+  py::class_<ScanInfo>(m, "ScanInfo", "The parts of a LaserScan the policy reads (counts, not the ranges).")
+      .def(py::init([](int64_t stamp_ns, std::string frame_id, std::size_t ranges, std::size_t intensities,
+                       double angle_min, double angle_increment, double time_increment, double range_min,
+                       double range_max) {
+             return ScanInfo{stamp_ns,        std::move(frame_id), ranges,    intensities, angle_min,
+                             angle_increment, time_increment,      range_min, range_max};
+           }),
+           py::arg("stamp_ns"), py::arg("frame_id"), py::arg("ranges"), py::arg("intensities"), py::arg("angle_min"),
+           py::arg("angle_increment"), py::arg("time_increment"), py::arg("range_min"), py::arg("range_max"))
+      .def_readonly("stamp_ns", &ScanInfo::stamp_ns)
+      .def_readonly("frame_id", &ScanInfo::frame_id)
+      .def_readonly("ranges", &ScanInfo::ranges)
+      .def_readonly("intensities", &ScanInfo::intensities);
+
+  py::class_<FilterCounters>(m, "FilterCounters", "A filter's counters and its diagnostics over a recent window.")
+      .def(py::init<double>(), py::arg("window_s") = 5.0)
+      .def("message_in", &FilterCounters::messageIn)
+      .def("filtered", &FilterCounters::filtered, py::arg("points_in"), py::arg("points_out"), py::arg("seconds"))
+      .def("passed", &FilterCounters::passed)
+      .def("dropped", &FilterCounters::dropped, py::arg("reason"))
+      .def(
+          "report",
+          [](FilterCounters& c, double now_s) {
+            const auto now = FilterCounters::Clock::time_point(
+                std::chrono::duration_cast<FilterCounters::Clock::duration>(std::chrono::duration<double>(now_s)));
+            return reportTuple(c.report(now));
+          },
+          py::arg("now_s"), "The report at a steady-clock time in seconds (as FilterSession.report).");
+
+  py::class_<TransformQuery>(m, "TransformQuery", "A transform to look up: target <- source at stamp_ns.")
+      .def_readonly("target_frame", &TransformQuery::target_frame)
+      .def_readonly("source_frame", &TransformQuery::source_frame)
+      .def_readonly("stamp_ns", &TransformQuery::stamp_ns);
+
+  py::class_<Outcome>(m, "Outcome", "What becomes of a message: verdict 'ok', 'pass' or 'drop', its reason, and a\n"
+                                    "warning to log now ('' when none or throttled).")
+      .def_property_readonly("verdict", [](const Outcome& o) { return verdictName(o.verdict); })
+      .def_readonly("reason", &Outcome::reason)
+      .def_readonly("warning", &Outcome::warning);
+
+  py::class_<Plan>(m, "Plan", "The first phase: the outcome so far and, when 'ok', the transforms to look up.")
+      .def_readonly("outcome", &Plan::outcome)
+      .def_readonly("queries", &Plan::queries);
+
+  py::class_<FilterSession>(m, "FilterSession", "body_filter's policy for one node (see filter_session.hpp).")
+      .def(py::init<const FilterConfig&>(), py::arg("config"))
+      .def_property_readonly("config", &FilterSession::config)
+      .def("add_aabb", &FilterSession::addAabb, py::arg("stamp_ns"), py::arg("frame_id"), py::arg("min"),
+           py::arg("size"), "Stores a box (min corner and size, metres); returns its Outcome.")
+      .def(
+          "plan_cloud",
+          [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
+             const py::object& data) {
+            const ByteView in(data);
+            py::gil_scoped_release release;
+            return s.planCloud(stamp_ns, frame_id, layout, in.data(), in.size());
+          },
+          py::arg("stamp_ns"), py::arg("frame_id"), py::arg("layout"), py::arg("data"))
+      .def(
+          "filter_cloud",
+          [](FilterSession& s, const Plan& plan, const py::sequence& found, const CloudLayout& layout,
+             const py::object& data, bool return_removed) {
+            const std::vector<FoundTransform> transforms = toFound(found);
+            const ByteView in(data);
+            CropBuffers buffers(in.size(), return_removed);
+            CloudResult r;
+            {
+              py::gil_scoped_release release;
+              r = s.filterCloud(plan, transforms, layout, in.data(), in.size(), buffers.out(), buffers.removed());
+            }
+            return py::make_tuple(r.outcome, r.outcome.verdict == Verdict::Ok ? py::object(buffers.result(r.crop))
+                                                                                : py::none());
+          },
+          py::arg("plan"), py::arg("found"), py::arg("layout"), py::arg("data"), py::arg("return_removed") = false,
+          "found: one item per plan.queries, in order: (tx, ty, tz, qx, qy, qz, qw) or an error str (the\n"
+          "list may end at the first error). Returns (Outcome, crop result dict as crop() or None).")
+      .def("plan_scan", &FilterSession::planScan, py::arg("scan"))
+      .def(
+          "filter_scan",
+          [](FilterSession& s, const Plan& plan, const py::sequence& found, const ScanInfo& scan,
+             const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges, bool return_removed) {
+            const std::vector<FoundTransform> transforms = toFound(found);
+            if (std::size_t(ranges.size()) != scan.ranges)
+              throw py::value_error("ranges has " + std::to_string(ranges.size()) + " values, scan.ranges says " +
+                                    std::to_string(scan.ranges));
+            py::array_t<float> out{py::ssize_t(scan.ranges)};
+            py::array_t<float> removed{py::ssize_t(return_removed ? scan.ranges : 0)};
+            const float* in = ranges.data();
+            float* out_ptr = out.mutable_data();
+            float* removed_ptr = return_removed ? removed.mutable_data() : nullptr;
+            ScanResult r;
+            {
+              py::gil_scoped_release release;
+              r = s.filterScan(plan, transforms, scan, in, out_ptr, removed_ptr);
+            }
+            const bool ok = r.outcome.verdict == Verdict::Ok;
+            return py::make_tuple(r.outcome, ok ? py::object(out) : py::none(),
+                                  ok && return_removed ? py::object(removed) : py::none());
+          },
+          py::arg("plan"), py::arg("found"), py::arg("scan"), py::arg("ranges"), py::arg("return_removed") = false,
+          "Returns (Outcome, ranges, removed ranges (NaN for kept beams)) as float32 arrays, None unless\n"
+          "'ok' (removed also None without return_removed).")
+      .def(
+          "report", [](FilterSession& s) { return reportTuple(s.report()); },
+          "(level 0/1/2, summary, [(key, value)]) as diagnostic_msgs/DiagnosticStatus.");
+}
+
+}  // namespace python
+}  // namespace aabb_body_filter

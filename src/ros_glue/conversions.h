@@ -1,0 +1,85 @@
+// The one place where ROS C++ messages meet the core's types (nodelet and rviz display).
+#pragma once
+
+#include <string>
+
+#include <XmlRpcValue.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include "aabb_body_filter/AABB.h"
+#include "aabb_body_filter/aabb_check.hpp"
+#include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/filter_session.hpp"
+#include "aabb_body_filter/params.hpp"
+
+namespace aabb_body_filter
+{
+inline Eigen::Vector3d aabbMin(const AABB& msg) { return {msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z}; }
+inline Eigen::Vector3d aabbSize(const AABB& msg) { return {msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z}; }
+
+// Why the message cannot be used, or an empty string when it can.
+inline std::string aabbProblem(const AABB& msg)
+{
+  return aabbProblem(msg.header.frame_id, aabbMin(msg), aabbSize(msg));
+}
+
+inline CloudLayout layoutOf(const sensor_msgs::PointCloud2& cloud)
+{
+  CloudLayout layout;
+  for (const auto& f : cloud.fields)
+    layout.fields.push_back(PointField{f.name, f.offset, f.datatype, f.count});
+  layout.width = cloud.width;
+  layout.height = cloud.height;
+  layout.point_step = cloud.point_step;
+  layout.row_step = cloud.row_step;
+  layout.is_bigendian = cloud.is_bigendian;
+  layout.is_dense = cloud.is_dense;
+  return layout;
+}
+
+inline ScanInfo scanInfoOf(const sensor_msgs::LaserScan& scan)
+{
+  return ScanInfo{int64_t(scan.header.stamp.toNSec()), scan.header.frame_id, scan.ranges.size(),
+                  scan.intensities.size(), scan.angle_min, scan.angle_increment, scan.time_increment,
+                  scan.range_min, scan.range_max};
+}
+
+inline FoundTransform foundOf(const geometry_msgs::TransformStamped& t)
+{
+  FoundTransform f;
+  f.translation = Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
+  f.rotation_xyzw = Eigen::Vector4d(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+                                    t.transform.rotation.w);
+  return f;
+}
+
+// A parameter as the server holds it (XmlRpc's copy operators are not const, hence the copy).
+inline ParamValue paramOf(XmlRpc::XmlRpcValue v)
+{
+  switch (v.getType())
+  {
+    case XmlRpc::XmlRpcValue::TypeBoolean: return ParamValue::of(bool(v));
+    case XmlRpc::XmlRpcValue::TypeInt: return ParamValue::of(int64_t(int(v)));
+    case XmlRpc::XmlRpcValue::TypeDouble: return ParamValue::of(double(v));
+    case XmlRpc::XmlRpcValue::TypeString: return ParamValue::of(std::string(v));
+    case XmlRpc::XmlRpcValue::TypeArray:
+    {
+      std::vector<ParamValue> items;
+      for (int i = 0; i < v.size(); ++i)
+        items.push_back(paramOf(v[i]));
+      return ParamValue::list(std::move(items));
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct:
+    {
+      std::map<std::string, ParamValue> entries;
+      for (auto& [key, value] : v)
+        entries[key] = paramOf(value);
+      return ParamValue::dict(std::move(entries));
+    }
+    default: return ParamValue{};
+  }
+}
+
+}  // namespace aabb_body_filter

@@ -1,0 +1,184 @@
+"""The body-filter policy in the core (FilterSession): box selection, transforms asked for, pass or
+drop with its reason, throttled warnings and the diagnostics report, for clouds and scans."""
+import numpy as np
+import pytest
+
+from aabb_body_filter import _core
+from clouds import Cloud, rigid
+from transforms_for_tests import as_found
+
+S = 10 ** 9
+BOX_MIN, BOX_SIZE = np.array([-1.0, -1.0, -1.0]), np.array([2.0, 2.0, 2.0])
+POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]
+
+
+def session(**params):
+    return _core.FilterSession(_core.FilterConfig.from_params(params))
+
+
+def cloud(points=POINTS, layout="velodyne"):
+    c = Cloud(layout, len(points), 1, np.random.default_rng(0), xyz=points)
+    return c, _core.CloudLayout(fields=c.fields, width=c.width, height=c.height, point_step=c.point_step,
+                                row_step=c.row_step), c.buffer.tobytes()
+
+
+def values(report):
+    return dict(report[2])
+
+
+def test_a_cloud_is_filtered_with_the_transform_it_asks_for():
+    s = session()
+    assert s.add_aabb(10 * S, "base_link", BOX_MIN, BOX_SIZE).verdict == "ok"
+    c, layout, data = cloud()
+    plan = s.plan_cloud(10 * S, "lidar", layout, data)
+    assert plan.outcome.verdict == "ok"
+    assert [(q.target_frame, q.source_frame, q.stamp_ns) for q in plan.queries] == [("base_link", "lidar", 10 * S)]
+    # base <- lidar: the lidar sits 4 m ahead, so the point at 5 m in the lidar is outside and (-4, 0, 0)
+    # ... here the lidar is at x = -4.5: lidar (5, 0, 0) is base (0.5, 0, 0), inside; lidar (0, 0, 0) outside.
+    outcome, r = s.filter_cloud(plan, [as_found(rigid(t=(-4.5, 0, 0)))], layout, data)
+    assert outcome.verdict == "ok" and r["width"] == 2
+    assert r["data"] == c.points()[[0, 2]].tobytes()
+
+
+def test_boxes_of_a_moving_sweep_are_posed_at_their_own_times():
+    s = session(scan_duration=0.1)
+    for dt in (-0.05, 0.02, 0.06, 0.2):
+        s.add_aabb(int((10 + dt) * S), "base_link", BOX_MIN, BOX_SIZE)
+    _, layout, data = cloud()
+    plan = s.plan_cloud(10 * S, "lidar", layout, data)
+    # the box before the sweep at its start, the two inside at their stamps, none after
+    assert [q.stamp_ns for q in plan.queries] == [10 * S, int(10.02 * S), int(10.06 * S)]
+
+
+def test_no_box_stale_box_and_pass_through():
+    _, layout, data = cloud()
+    s = session()
+    plan = s.plan_cloud(S, "lidar", layout, data)
+    assert (plan.outcome.verdict, plan.outcome.reason, plan.queries) == ("drop", "no_aabb", [])
+    assert "no AABB received yet" in plan.outcome.warning
+    s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
+    plan = s.plan_cloud(5 * S, "lidar", layout, data)
+    assert (plan.outcome.verdict, plan.outcome.reason) == ("drop", "stale_aabb")
+    assert values(s.report())["dropped: stale_aabb"] == "1"
+
+    passing = session(on_missing_aabb="pass")
+    plan = passing.plan_cloud(S, "lidar", layout, data)
+    assert (plan.outcome.verdict, plan.outcome.reason) == ("pass", "no_aabb")
+    assert "UNFILTERED" in plan.outcome.warning
+    assert values(passing.report())["clouds passed unfiltered"] == "1"
+    with pytest.raises(RuntimeError):
+        passing.filter_cloud(plan, [], layout, data)
+
+
+def test_invalid_boxes_are_dropped_and_counted():
+    s = session()
+    for frame, lo, size, why in [("", BOX_MIN, BOX_SIZE, "frame_id"),
+                                 ("base_link", [np.nan, 0, 0], BOX_SIZE, "non-finite"),
+                                 ("base_link", BOX_MIN, [1, -1, 1], "negative"),
+                                 ("base_link", [1e308, 0, 0], [1.7e308, 1, 1], "overflows")]:
+        outcome = s.add_aabb(S, frame, lo, size)
+        assert (outcome.verdict, outcome.reason) == ("drop", "invalid_aabb")
+        assert why in _core.aabb_problem(frame, lo, size)
+    assert values(s.report())["dropped: invalid_aabb"] == "4"
+    _, layout, data = cloud()
+    assert s.plan_cloud(S, "lidar", layout, data).outcome.reason == "no_aabb"
+
+
+def test_a_missing_or_broken_transform_drops_the_cloud():
+    s = session()
+    s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
+    _, layout, data = cloud()
+    plan = s.plan_cloud(S, "lidar", layout, data)
+    outcome, r = s.filter_cloud(plan, ["lookup would require extrapolation"], layout, data)
+    assert (outcome.verdict, outcome.reason, r) == ("drop", "tf", None)
+    assert "base_link <- lidar at 1.000" in outcome.warning and "extrapolation" in outcome.warning
+    outcome, _ = s.filter_cloud(plan, [(0, 0, 0, 0, 0, 0, 0)], layout, data)  # a quaternion without direction
+    assert outcome.reason == "tf"
+    outcome, _ = s.filter_cloud(plan, [], layout, data)
+    assert outcome.reason == "tf"
+    assert outcome.warning == "", "the second warning of a kind within 5 s is throttled"
+    assert values(s.report())["dropped: tf"] == "3"
+
+
+def test_a_malformed_cloud_is_dropped_before_any_transform_is_asked_for():
+    s = session()
+    s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
+    _, layout, data = cloud()
+    plan = s.plan_cloud(S, "lidar", layout, data[:-1])
+    assert (plan.outcome.verdict, plan.outcome.reason, plan.queries) == ("drop", "malformed_cloud", [])
+    assert "data length" in plan.outcome.warning
+
+
+def test_the_time_field_gives_the_sweep():
+    s = session(time_field="t")
+    for dt in (0.0, 0.05, 0.3):
+        s.add_aabb(int((10 + dt) * S), "base_link", BOX_MIN, BOX_SIZE)
+    c = Cloud("ouster", 3, 1, np.random.default_rng(0), xyz=POINTS)
+    t = c.points()
+    t[:, 20:24] = np.array([0, 20_000_000, 40_000_000], "<u4").view(np.uint8).reshape(3, 4)  # 0..40 ms
+    layout = _core.CloudLayout(fields=c.fields, width=3, height=1, point_step=48, row_step=144)
+    plan = s.plan_cloud(10 * S, "lidar", layout, t.tobytes())
+    assert [q.stamp_ns for q in plan.queries] == [10 * S]  # 10.05 is after the 40 ms sweep
+    plan = session(time_field="nope").plan_cloud(10 * S, "lidar", layout, t.tobytes())
+    assert "has no 'nope' field; using ~scan_duration" in plan.outcome.warning
+    assert "no AABB received yet" in plan.outcome.warning, "the drop is logged too"
+
+
+def test_scans_ask_for_the_first_and_last_beam_and_are_filtered():
+    s = session(publish_removed=True)
+    s.add_aabb(S, "base_link", [1.0, -0.5, -0.1], [2.0, 1.0, 0.2])
+    n = 181
+    ranges = np.full(n, 2.0, np.float32)
+    info = _core.ScanInfo(stamp_ns=S, frame_id="laser", ranges=n, intensities=0, angle_min=-np.pi / 2,
+                          angle_increment=np.pi / (n - 1), time_increment=1e-4, range_min=0.1, range_max=30.0)
+    plan = s.plan_scan(info)
+    assert [q.stamp_ns for q in plan.queries] == [S, S + 18_000_000]
+    identity = as_found(np.eye(4))
+    outcome, out, removed = s.filter_scan(plan, [identity, identity], info, ranges, return_removed=True)
+    angles = -np.pi / 2 + np.arange(n) * np.pi / (n - 1)
+    inside = np.abs(2.0 * np.sin(angles)) <= 0.5
+    assert outcome.verdict == "ok"
+    np.testing.assert_array_equal(np.isnan(out), inside)
+    np.testing.assert_array_equal(removed[inside], ranges[inside])
+    assert np.isnan(removed[~inside]).all()
+
+
+@pytest.mark.parametrize("change, why", [
+    (dict(intensities=3), "different lengths"),
+    (dict(angle_increment=float("inf")), "angle_min or angle_increment"),
+    (dict(time_increment=1e30), "time_increment"),
+])
+def test_malformed_scans(change, why):
+    s = session()
+    s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
+    fields = dict(stamp_ns=S, frame_id="laser", ranges=10, intensities=10, angle_min=0.0, angle_increment=0.1,
+                  time_increment=0.0, range_min=0.0, range_max=10.0)
+    fields.update(change)
+    plan = s.plan_scan(_core.ScanInfo(**fields))
+    assert (plan.outcome.verdict, plan.outcome.reason) == ("drop", "malformed_scan")
+    assert why in plan.outcome.warning
+
+
+def test_diagnostics_judge_a_recent_window():
+    c = _core.FilterCounters(window_s=5.0)
+    assert c.report(0.0)[:2] == (0, "starting")
+    for _ in range(10):
+        c.message_in()
+        c.filtered(100, 90, 0.002)
+    c.message_in()
+    c.dropped("tf")
+    level, summary, kv = c.report(1.0)
+    assert (level, summary) == (1, "1 of 11 messages dropped in the last 1.0 s (tf)")
+    assert dict(kv)["input rate (Hz)"] == "11.000" and dict(kv)["points out"] == "900"
+    for t in range(2, 8):
+        c.message_in()
+        c.filtered(100, 90, 0.002)
+        level, summary, _ = c.report(float(t))
+    assert (level, summary) == (0, "filtering"), "the drop at start-up is forgotten after the window"
+    for t in range(8, 15):
+        c.message_in()
+        c.dropped("stale_aabb")
+        level, summary, _ = c.report(float(t))
+    assert (level, summary) == (2, "every message dropped in the last 5.0 s (stale_aabb)")
+    level, summary, _ = c.report(30.0)
+    assert level == 1 and summary.startswith("no clouds or scans received")

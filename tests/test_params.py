@@ -1,0 +1,76 @@
+"""Parameters are checked once, in the core: a wrong type or range is one line naming it, never coerced."""
+import math
+
+import pytest
+
+from aabb_body_filter import _core
+
+FILTER_CASES = [
+    ({"invert": "false"}, "~invert: got 'false' (a string); expected true or false (a bool)"),
+    ({"keep_organized": 1}, "~keep_organized: got 1 (an integer); expected true or false (a bool)"),
+    ({"queue_size": 2.7}, "~queue_size: got 2.7 (a double); expected an integer in [1, 100]"),
+    ({"queue_size": 0}, "~queue_size: got 0 (an integer); expected an integer in [1, 100]"),
+    ({"queue_size": True}, "~queue_size: got true (a bool); expected an integer in [1, 100]"),
+    ({"scan_duration": -0.1}, "~scan_duration: got -0.1 (a double); expected a number in [0.0, 60.0] s"),
+    ({"scan_duration": math.inf}, "~scan_duration: got .inf (a double); expected a number in [0.0, 60.0] s"),
+    ({"tf_timeout": 1e10}, "~tf_timeout: got 10000000000.0 (a double); expected a number in [0.0, 10.0] s"),
+    ({"max_aabb_age": math.nan}, "~max_aabb_age: got .nan (a double); expected a number in [0.0, 3600.0] s"),
+    ({"aabb_history": "5"}, "~aabb_history: got '5' (a string); expected a number in [0.0, 3600.0] s"),
+    ({"sweep_stamp": "middle"}, "~sweep_stamp: got 'middle' (a string); expected one of 'start', 'end'"),
+    ({"on_missing_aabb": True}, "~on_missing_aabb: got true (a bool); expected one of 'drop', 'pass'"),
+    ({"scan_removed_value": [1]}, "~scan_removed_value: got [1] (a list); expected one of 'nan', 'inf'"),
+    ({"time_field": 5}, "~time_field: got 5 (an integer); expected a string"),
+]
+
+
+@pytest.mark.parametrize("given, line", FILTER_CASES)
+def test_filter_parameter_errors_name_parameter_value_and_expectation(given, line):
+    with pytest.raises(ValueError) as error:
+        _core.FilterConfig.from_params(given)
+    assert str(error.value) == line
+
+
+def test_filter_defaults_and_accepted_values():
+    c = _core.FilterConfig.from_params({})
+    assert (c.scan_duration, c.sweep_stamp, c.tf_timeout, c.max_aabb_age, c.aabb_history, c.on_missing_aabb,
+            c.invert, c.keep_organized, c.publish_removed, c.queue_size, c.scan_removed_value, c.time_field) == \
+        (0.1, "start", 0.1, 1.0, 5.0, "drop", False, True, False, 1, "nan", "")
+    c = _core.FilterConfig.from_params({"max_aabb_age": 2, "invert": True, "queue_size": 3, "sweep_stamp": "end"})
+    assert (c.max_aabb_age, c.invert, c.queue_size, c.sweep_stamp) == (2.0, True, 3, "end")
+    assert set(_core.FilterConfig.parameter_names()) == {
+        "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "max_aabb_age", "aabb_history",
+        "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value"}
+    assert "max_aabb_age 2.000 s" in c.describe()
+
+
+PUBLISHER_CASES = [
+    ({"tolerance": 0.05}, "~tolerance: got 0.05 (a double); expected a list of 3 numbers in [0.0, 10.0] m"),
+    ({"tolerance": [0.1, 0.1]}, "~tolerance: got [0.1, 0.1] (a list); expected a list of 3 numbers in [0.0, 10.0] m"),
+    ({"tolerance": [0.1, "a", 0.1]},
+     "~tolerance: got [0.1, 'a', 0.1] (a list); expected a list of 3 numbers in [0.0, 10.0] m"),
+    ({"base_frame": 123}, "~base_frame: got 123 (an integer); expected a non-empty string"),
+    ({"base_frame": ""}, "~base_frame: got '' (a string); expected a non-empty string"),
+    ({"rate": math.inf}, "~rate: got .inf (a double); expected a number in [0.1, 1000.0] Hz"),
+    ({"rate": 0}, "~rate: got 0 (an integer); expected a number in [0.1, 1000.0] Hz"),
+    ({"publish_marker": "false"}, "~publish_marker: got 'false' (a string); expected true or false (a bool)"),
+    ({"links": "base_link"}, "~links: got 'base_link' (a string); expected a list of non-empty strings"),
+    ({"padding": {"leg": "x"}},
+     "~padding: got {leg: 'x'} (a dict); expected a dict of names to numbers in [0.0, 10.0] m"),
+    ({"padding": [0.1]}, "~padding: got [0.1] (a list); expected a dict of names to numbers in [0.0, 10.0] m"),
+    ({"mode": "points"},
+     "~frames: got [] (a list); expected at least one frame in ~mode 'points' (the frames the box encloses)"),
+]
+
+
+@pytest.mark.parametrize("given, line", PUBLISHER_CASES)
+def test_publisher_parameter_errors(given, line):
+    with pytest.raises(ValueError) as error:
+        _core.PublisherConfig.from_params(given)
+    assert str(error.value) == line
+
+
+def test_publisher_accepted_values():
+    c = _core.PublisherConfig.from_params({"tolerance": [0, 1, 0.5], "padding": {"leg": 0.02}, "mode": "points",
+                                           "frames": ["foot"], "rate": 50})
+    assert (c.tolerance, c.padding, c.mode, c.frames, c.rate) == ([0.0, 1.0, 0.5], {"leg": 0.02}, "points",
+                                                                  ["foot"], 50.0)
