@@ -6,7 +6,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from sensor_msgs.msg import PointCloud2
+from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter.msg import AABB
 from filter_test_helpers import (
@@ -14,7 +14,7 @@ from filter_test_helpers import (
 from rt_body_filter import BOX, OFFSET, PITCH, apply, base_from_lidar, designed_points
 
 FILTERS = ("/py", "/cpp", "/cpp2")  # the rospy node, and two nodelets in one manager
-REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud")
+REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud", "malformed_scan")
 
 
 class EquivalenceTest(unittest.TestCase):
@@ -26,7 +26,8 @@ class EquivalenceTest(unittest.TestCase):
         cls.diagnostics = {ns: Diagnostics(ns + "/body_filter") for ns in FILTERS}
         cls.clouds = {ns: rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10) for ns in FILTERS}
         cls.boxes = {ns: rospy.Publisher(ns + "/aabb", AABB, queue_size=10) for ns in FILTERS}
-        for pub in list(cls.clouds.values()) + list(cls.boxes.values()):
+        cls.scans = {ns: rospy.Publisher(ns + "/scan_in", LaserScan, queue_size=10) for ns in FILTERS}
+        for pub in list(cls.clouds.values()) + list(cls.boxes.values()) + list(cls.scans.values()):
             wait_for_subscribers(pub)
 
     def send(self, boxes, msg):
@@ -89,6 +90,10 @@ class EquivalenceTest(unittest.TestCase):
         broken = cloud_message(cloud, "lidar_link", t + rospy.Duration(0.04))
         broken.fields = [f for f in broken.fields if f.name != "y"]
         self.assert_same(self.send([], broken), None, expect_output=False)
+        scan = LaserScan(angle_min=0.0, angle_increment=0.1, range_max=10.0, ranges=[1.0] * 5, intensities=[1.0])
+        scan.header.frame_id, scan.header.stamp = "lidar_link", t + rospy.Duration(0.045)
+        for ns in FILTERS:
+            self.scans[ns].publish(scan)
         good = t + rospy.Duration(0.05)
         self.assert_same(self.send([], cloud_message(organized, "lidar_link", good)), good)
 
