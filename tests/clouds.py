@@ -1,22 +1,7 @@
 """Builders of PointCloud2-layout buffers with the real lidar layouts, and a numpy reference."""
 import numpy as np
 
-F32, F64, U8, U16, U32 = 7, 8, 2, 4, 6
-_NUMPY = {2: "u1", 4: "<u2", 6: "<u4", 7: "<f4", 8: "<f8"}
-
-# (fields as (name, offset, datatype, count), point_step), from the drivers' own definitions.
-LAYOUTS = {
-    "ouster": ([("x", 0, F32, 1), ("y", 4, F32, 1), ("z", 8, F32, 1), ("intensity", 16, F32, 1),
-                ("t", 20, U32, 1), ("reflectivity", 24, U16, 1), ("ring", 26, U16, 1),
-                ("ambient", 28, U16, 1), ("range", 32, U32, 1)], 48),
-    "velodyne": ([("x", 0, F32, 1), ("y", 4, F32, 1), ("z", 8, F32, 1), ("intensity", 12, F32, 1),
-                  ("ring", 16, U16, 1), ("time", 18, F32, 1)], 22),
-    "livox": ([("x", 0, F32, 1), ("y", 4, F32, 1), ("z", 8, F32, 1), ("intensity", 12, F32, 1),
-               ("tag", 16, U8, 1), ("line", 17, U8, 1), ("timestamp", 18, F64, 1)], 26),
-    "hesai": ([("x", 0, F32, 1), ("y", 4, F32, 1), ("z", 8, F32, 1), ("intensity", 12, F32, 1),
-               ("ring", 16, U16, 1), ("timestamp", 18, F64, 1)], 26),
-    "xyz_float64": ([("x", 0, F64, 1), ("y", 8, F64, 1), ("z", 16, F64, 1), ("intensity", 24, F32, 1)], 32),
-}
+from aabb_body_filter.lidar_layouts import LAYOUTS, numpy_type
 
 
 class Cloud:
@@ -34,7 +19,7 @@ class Cloud:
 
     @property
     def xyz_dtype(self):
-        return _NUMPY[self.fields[0][2]]
+        return numpy_type(self.fields[0][2])
 
     def points(self):
         """One row of bytes per point, (N, point_step), row padding left out."""
@@ -86,13 +71,6 @@ def inside_reference(xyz, boxes):
     return inside & finite
 
 
-def rigid(yaw=0.0, pitch=0.0, roll=0.0, t=(0.0, 0.0, 0.0)):
-    """4x4 rigid transform from Z-Y-X Euler angles (radians) and a translation (metres)."""
-    cy, sy, cp, sp, cr, sr = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch), np.cos(roll), np.sin(roll)
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    m = np.eye(4)
-    m[:3, :3] = rz @ ry @ rx
-    m[:3, 3] = t
-    return m
+def inside_box(points, lo, hi):
+    """Which points (N, 3) lie in [lo, hi] on every axis (inclusive, as the core)."""
+    return np.all((points >= lo) & (points <= hi), axis=1)

@@ -9,7 +9,8 @@ import rostest
 from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter.msg import AABB
-from clouds import with_xyz_nan
+from aabb_body_filter.transforms import apply, pose
+from clouds import inside_box, with_xyz_nan
 from filter_test_helpers import (
     aabb, broadcast_lidar_pose, cloud_message, make_cloud, Topic, wait_for_subscribers)
 
@@ -19,19 +20,8 @@ BOX = (np.array([-0.3, -0.2, -0.1]), np.array([0.3, 0.2, 0.4]))
 
 
 def base_from_lidar():
-    c, s = np.cos(PITCH), np.sin(PITCH)
-    m = np.eye(4)
-    m[:3, :3] = [[c, 0, s], [0, 1, 0], [-s, 0, c]]
-    m[:3, 3] = OFFSET
-    return m
+    return pose(pitch=PITCH, translation=OFFSET)
 
-
-def apply(m, pts):
-    return pts @ m[:3, :3].T + m[:3, 3]
-
-
-def inside(pts, lo, hi):
-    return np.all((pts >= lo) & (pts <= hi), axis=1)
 
 
 def designed_points(rng):
@@ -70,12 +60,12 @@ class BodyFilterTest(unittest.TestCase):
     def check_tilted(self, layout, height, stamp):
         pts = designed_points(np.random.default_rng(height))
         cloud = make_cloud(layout, pts, height=height)
-        truth = inside(apply(base_from_lidar(), pts), *BOX)
+        truth = inside_box(apply(base_from_lidar(), pts), *BOX)
         # The cloud must tell the right test from the two classic wrong ones.
-        wrong_direction = inside(apply(np.linalg.inv(base_from_lidar()), pts), *BOX)
+        wrong_direction = inside_box(apply(np.linalg.inv(base_from_lidar()), pts), *BOX)
         corners = np.array(list(itertools.product(*zip(*BOX))))
         lidar_corners = apply(np.linalg.inv(base_from_lidar()), corners)
-        reboxed = inside(pts, lidar_corners.min(axis=0), lidar_corners.max(axis=0))
+        reboxed = inside_box(pts, lidar_corners.min(axis=0), lidar_corners.max(axis=0))
         self.assertTrue((wrong_direction != truth).any() and (reboxed != truth).any())
         self.assertTrue(truth.sum() >= 40)
 

@@ -11,7 +11,8 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 from aabb_body_filter.msg import AABB
 from filter_test_helpers import (
     aabb, broadcast_lidar_pose, cloud_message, Diagnostics, make_cloud, Topic, wait_for_subscribers)
-from rt_body_filter import BOX, OFFSET, PITCH, apply, base_from_lidar, designed_points
+from aabb_body_filter.transforms import apply
+from rt_body_filter import BOX, OFFSET, PITCH, base_from_lidar, designed_points
 
 FILTERS = ("/py", "/cpp", "/cpp2")  # the rospy node, and two nodelets in one manager
 REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud", "malformed_scan")

@@ -5,14 +5,10 @@ import numpy as np
 import pytest
 
 from aabb_body_filter.aabb_geometry import ShapeExtent, ShapeSet, apply_tolerance, points_bounds
-from aabb_body_filter.transforms import homogeneous, rpy_matrix
+from aabb_body_filter.transforms import pose
 from aabb_body_filter.urdf_model import collision_shapes, links_with_collision, parse_urdf
 
 URDF = (Path(__file__).parent / "urdf" / "one_leg.urdf").read_text()
-
-
-def pose(roll=0.0, pitch=0.0, yaw=0.0, t=(0, 0, 0)):
-    return homogeneous(rpy_matrix(roll, pitch, yaw), t)
 
 
 def sampled_bounds(points):
@@ -28,7 +24,7 @@ def test_tolerance_rule_is_symmetric():
 
 def test_box_rotated_about_z_is_bounded_by_its_corners():
     shapes = ShapeSet([ShapeExtent("a", np.eye(4), np.array([0.2, 0.1, 0.05]))])
-    lo, hi = shapes.bounds([pose(yaw=np.pi / 4, t=(1, 0, 0))])
+    lo, hi = shapes.bounds([pose(yaw=np.pi / 4, translation=(1, 0, 0))])
     c = np.cos(np.pi / 4)
     np.testing.assert_allclose(hi, [1 + 0.3 * c, 0.3 * c, 0.05])
     np.testing.assert_allclose(lo, [1 - 0.3 * c, -0.3 * c, -0.05])
@@ -37,14 +33,14 @@ def test_box_rotated_about_z_is_bounded_by_its_corners():
 def test_cylinder_bounds_are_exact_under_any_rotation():
     rng = np.random.default_rng(0)
     r, h = 0.05, 0.2
-    shapes = ShapeSet([ShapeExtent("a", pose(t=(0.1, 0, 0)), np.array([0, 0, h]), disc=r)])
+    shapes = ShapeSet([ShapeExtent("a", pose(translation=(0.1, 0, 0)), np.array([0, 0, h]), disc=r)])
     angle = np.linspace(0, 2 * np.pi, 20001)
     rim = np.stack([r * np.cos(angle), r * np.sin(angle), np.zeros_like(angle)], axis=1)
     surface = np.concatenate([rim + [0, 0, h], rim - [0, 0, h]])
     for _ in range(20):
-        m = pose(*rng.uniform(-np.pi, np.pi, 3), t=rng.uniform(-1, 1, 3))
+        m = pose(*rng.uniform(-np.pi, np.pi, 3), translation=rng.uniform(-1, 1, 3))
         lo, hi = shapes.bounds([m])
-        pts = (m @ pose(t=(0.1, 0, 0)) @ np.c_[surface, np.ones(len(surface))].T).T[:, :3]
+        pts = (m @ pose(translation=(0.1, 0, 0)) @ np.c_[surface, np.ones(len(surface))].T).T[:, :3]
         slo, shi = sampled_bounds(pts)
         assert np.all(lo <= slo + 1e-12) and np.all(hi >= shi - 1e-12)
         np.testing.assert_allclose(lo, slo, atol=1e-6)
@@ -52,8 +48,8 @@ def test_cylinder_bounds_are_exact_under_any_rotation():
 
 
 def test_sphere_ignores_rotation():
-    shapes = ShapeSet([ShapeExtent("a", pose(t=(0, 0, 1)), np.zeros(3), ball=0.3)])
-    lo, hi = shapes.bounds([pose(1.0, 0.5, 2.0, t=(0, 0, 0))])
+    shapes = ShapeSet([ShapeExtent("a", pose(translation=(0, 0, 1)), np.zeros(3), ball=0.3)])
+    lo, hi = shapes.bounds([pose(1.0, 0.5, 2.0, translation=(0, 0, 0))])
     centre = pose(1.0, 0.5, 2.0)[:3, :3] @ [0, 0, 1]
     np.testing.assert_allclose(lo, centre - 0.3)
     np.testing.assert_allclose(hi, centre + 0.3)
@@ -69,7 +65,7 @@ def test_points_bounds():
 
 def one_leg(hip_angle):
     """base <- link for base_link, head, leg of one_leg.urdf (sorted names), by hand."""
-    return {"base_link": np.eye(4), "head": pose(t=(0, 0, 0.1)), "leg": pose(pitch=hip_angle, t=(0.2, 0, 0))}
+    return {"base_link": np.eye(4), "head": pose(translation=(0, 0, 0.1)), "leg": pose(pitch=hip_angle, translation=(0.2, 0, 0))}
 
 
 def one_leg_bounds(hip_angle, padding=None):

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from aabb_body_filter import _core
-from clouds import LAYOUTS, Cloud, rigid
+from clouds import LAYOUTS, Cloud
+from aabb_body_filter.transforms import pose
 
 BOX = _core.Box(min=[-1, -1, -1], max=[1, 1, 1])
 
@@ -63,7 +64,7 @@ def test_invalid_box(lo, hi, m, message):
 
 
 def test_rotation_with_float32_rounding_is_accepted():
-    m = rigid(yaw=0.7, pitch=0.2, t=(1, 2, 3)).astype(np.float32).astype(np.float64)
+    m = pose(yaw=0.7, pitch=0.2, translation=(1, 2, 3)).astype(np.float32).astype(np.float64)
     assert _core.Box(min=[0, 0, 0], max=[1, 1, 1], box_from_cloud=m).box_from_cloud[0, 3] == 1.0
 
 

@@ -3,12 +3,13 @@ import numpy as np
 import pytest
 
 from aabb_body_filter import _core, _pcl_reference
-from clouds import Cloud, inside_reference, rigid, with_xyz_nan
+from aabb_body_filter.transforms import pose
+from clouds import Cloud, inside_reference, with_xyz_nan
 
 UNORGANIZED = ["velodyne", "livox", "hesai", "ouster", "xyz_float64"]
 TRANSFORMS = {
     "identity": np.eye(4),
-    "tilted_offset": rigid(yaw=0.4, pitch=np.radians(30), roll=-0.2, t=(0.3, -0.1, 0.5)),
+    "tilted_offset": pose(yaw=0.4, pitch=np.radians(30), roll=-0.2, translation=(0.3, -0.1, 0.5)),
 }
 
 
@@ -68,7 +69,7 @@ def test_organized_cloud_compacted_on_request():
 def test_several_boxes_remove_their_union():
     rng = np.random.default_rng(4)
     cloud = Cloud("velodyne", 5000, 1, rng)
-    boxes = [box([-2, -2, -2], [-1, 0, 0]), box([0.5, 0.5, -2], [2, 2, 2], rigid(yaw=0.3)),
+    boxes = [box([-2, -2, -2], [-1, 0, 0]), box([0.5, 0.5, -2], [2, 2, 2], pose(yaw=0.3)),
              box([-0.2, -0.2, -0.2], [0.2, 0.2, 0.2])]
     remove = inside_reference(cloud.xyz(), boxes)
     for single in boxes:
@@ -81,7 +82,7 @@ def test_several_boxes_remove_their_union():
 def test_invert_keeps_only_inside(height):
     rng = np.random.default_rng(5)
     cloud = Cloud("hesai", 300, height, rng)
-    boxes = [box([-1, -1, -1], [1, 0.5, 1], rigid(roll=0.5, t=(0.1, 0, 0)))]
+    boxes = [box([-1, -1, -1], [1, 0.5, 1], pose(roll=0.5, translation=(0.1, 0, 0)))]
     inside = inside_reference(cloud.xyz(), boxes)
     r = _core.crop(**cloud.kwargs(), boxes=boxes, invert=True)
     assert r["removed_count"] == (~inside).sum()
@@ -118,7 +119,7 @@ def test_transform_moves_points_not_box():
     """box_from_cloud maps cloud points into the box frame, as pcl::CropBox::setTransform."""
     rng = np.random.default_rng(8)
     # The box frame sits at x = +5 in the cloud frame: box_from_cloud translates by -5.
-    m = rigid(t=(-5, 0, 0))
+    m = pose(translation=(-5, 0, 0))
     cloud = Cloud("velodyne", 2, 1, rng, xyz=[[5.0, 0, 0], [-5.0, 0, 0]])
     r = _core.crop(**cloud.kwargs(), boxes=[box([-1] * 3, [1] * 3, m)])
     assert r["data"] == cloud.points()[[1]].tobytes()

@@ -3,7 +3,8 @@ import numpy as np
 from hypothesis import given, settings, strategies as st
 
 from aabb_body_filter import _core, _pcl_reference
-from clouds import Cloud, inside_reference, rigid
+from clouds import Cloud, inside_reference
+from aabb_body_filter.transforms import pose
 
 angles = st.floats(-np.pi, np.pi)
 offsets = st.tuples(*[st.floats(-3, 3)] * 3)
@@ -13,7 +14,7 @@ corners = st.tuples(*[st.floats(-2, 2)] * 3)
 @st.composite
 def boxes(draw):
     a, b = np.array(draw(corners)), np.array(draw(corners))
-    m = rigid(draw(angles), draw(angles), draw(angles), draw(offsets))
+    m = pose(roll=draw(angles), pitch=draw(angles), yaw=draw(angles), translation=draw(offsets))
     return _core.Box(min=np.minimum(a, b), max=np.maximum(a, b), box_from_cloud=m)
 
 

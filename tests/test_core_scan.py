@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from aabb_body_filter import _core
-from clouds import rigid
+from aabb_body_filter.transforms import pose
+from clouds import inside_box
 
 N = 181
 ANGLES = np.radians(np.linspace(-90, 90, N))
@@ -15,9 +16,6 @@ def scan(ranges, boxes, removed_value=float("nan"), range_min=0.05, range_max=30
                              boxes=boxes, removed_value=removed_value)
 
 
-def inside(points, lo, hi):
-    return np.all((points >= lo) & (points <= hi), axis=1)
-
 
 def beam_points(ranges):
     r = np.asarray(ranges, np.float32).astype(float)
@@ -28,7 +26,7 @@ def test_beams_inside_a_box_are_removed():
     ranges = np.full(N, 2.0)
     box = _core.ScanBox(min=[1.0, -0.5, -0.1], max=[3.0, 0.5, 0.1])
     out, removed, count = scan(ranges, [box])
-    truth = inside(beam_points(ranges), [1.0, -0.5, -0.1], [3.0, 0.5, 0.1])
+    truth = inside_box(beam_points(ranges), [1.0, -0.5, -0.1], [3.0, 0.5, 0.1])
     assert 0 < truth.sum() < N and count == truth.sum()
     np.testing.assert_array_equal(removed, truth)
     assert np.isnan(out[truth]).all() and (out[~truth] == 2.0).all()
@@ -36,23 +34,23 @@ def test_beams_inside_a_box_are_removed():
 
 def test_tilted_scan_plane_and_offset():
     """A lidar mounted upside down, 0.3 m above base_link, pitched 20 degrees down."""
-    base_from_scan = rigid(pitch=np.radians(20), roll=np.pi, t=(0.1, 0.0, 0.3))
+    base_from_scan = pose(pitch=np.radians(20), roll=np.pi, translation=(0.1, 0.0, 0.3))
     box_from_scan = base_from_scan  # the box is axis-aligned in base_link
     lo, hi = np.array([0.4, -0.3, -0.2]), np.array([1.5, 0.6, 0.25])
     ranges = np.linspace(0.3, 2.0, N)
     out, removed, _ = scan(ranges, [_core.ScanBox(min=lo, max=hi, box_from_scan_first=box_from_scan,
                                                   box_from_scan_last=box_from_scan)])
     p = beam_points(ranges) @ box_from_scan[:3, :3].T + box_from_scan[:3, 3]
-    truth = inside(p, lo, hi)
+    truth = inside_box(p, lo, hi)
     assert 0 < truth.sum() < N
     np.testing.assert_array_equal(removed, truth)
-    wrong = inside(beam_points(ranges) @ np.linalg.inv(box_from_scan)[:3, :3].T + np.linalg.inv(box_from_scan)[:3, 3],
+    wrong = inside_box(beam_points(ranges) @ np.linalg.inv(box_from_scan)[:3, :3].T + np.linalg.inv(box_from_scan)[:3, 3],
                    lo, hi)
     assert (wrong != truth).any()
 
 
 def test_moving_frame_is_interpolated_over_the_scan():
-    first, last = rigid(yaw=0.0, t=(0.2, 0, 0)), rigid(yaw=0.6, t=(0.4, 0, 0))
+    first, last = pose(yaw=0.0, translation=(0.2, 0, 0)), pose(yaw=0.6, translation=(0.4, 0, 0))
     lo, hi = np.array([0.9, 0.3, -0.1]), np.array([1.3, 0.9, 0.1])
     ranges = np.full(N, 1.0)
     out, removed, _ = scan(ranges, [_core.ScanBox(min=lo, max=hi, box_from_scan_first=first, box_from_scan_last=last)])
@@ -61,8 +59,8 @@ def test_moving_frame_is_interpolated_over_the_scan():
     pts = beam_points(ranges)
     px = np.cos(yaw) * pts[:, 0] - np.sin(yaw) * pts[:, 1] + 0.2 + 0.2 * f
     py = np.sin(yaw) * pts[:, 0] + np.cos(yaw) * pts[:, 1]
-    truth = inside(np.stack([px, py, np.zeros(N)], axis=1), lo, hi)
-    single = inside(pts @ first[:3, :3].T + first[:3, 3], lo, hi)
+    truth = inside_box(np.stack([px, py, np.zeros(N)], axis=1), lo, hi)
+    single = inside_box(pts @ first[:3, :3].T + first[:3, 3], lo, hi)
     assert truth.sum() > 3 and (single != truth).any()
     np.testing.assert_array_equal(removed, truth)
 

@@ -1,7 +1,7 @@
 """The demo's scoring of a filtered cloud against the truth."""
 import numpy as np
 
-from aabb_body_filter.demo_score import Score
+from aabb_body_filter.demo.score import Score
 
 
 def test_score_counts_robot_left_and_environment_removed():

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from aabb_body_filter import _core
-from clouds import Cloud, rigid
+from clouds import Cloud
+from aabb_body_filter.transforms import pose
 from transforms_for_tests import as_found
 
 S = 10 ** 9
@@ -35,7 +36,7 @@ def test_a_cloud_is_filtered_with_the_transform_it_asks_for():
     assert [(q.target_frame, q.source_frame, q.stamp_ns) for q in plan.queries] == [("base_link", "lidar", 10 * S)]
     # base <- lidar: the lidar sits 4 m ahead, so the point at 5 m in the lidar is outside and (-4, 0, 0)
     # ... here the lidar is at x = -4.5: lidar (5, 0, 0) is base (0.5, 0, 0), inside; lidar (0, 0, 0) outside.
-    outcome, r = s.filter_cloud(plan, [as_found(rigid(t=(-4.5, 0, 0)))], layout, data)
+    outcome, r = s.filter_cloud(plan, [as_found(pose(translation=(-4.5, 0, 0)))], layout, data)
     assert outcome.verdict == "ok" and r["width"] == 2
     assert r["data"] == c.points()[[0, 2]].tobytes()
 

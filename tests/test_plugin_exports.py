@@ -1,4 +1,5 @@
-"""The rviz display and the nodelet are exported so that pluginlib (and rviz's "By topic") finds them."""
+"""The rviz display and the nodelet are exported so that pluginlib (and rviz's "By topic") finds them;
+the rostests load both by these names."""
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -20,15 +21,11 @@ def test_rviz_display_is_exported_with_its_message_type():
     assert display.get("base_class_type") == "rviz::Display"
     assert display.get("type") == "aabb_body_filter::AabbDisplay"
     assert display.findtext("message_type") == "aabb_body_filter/AABB"
-    assert "PLUGINLIB_EXPORT_CLASS(aabb_body_filter::AabbDisplay, rviz::Display)" in \
-        (ROOT / "rviz_plugin" / "aabb_display.cpp").read_text()
 
 
 def test_nodelet_is_exported():
     nodelet = classes(exports()["nodelet"])["aabb_body_filter/BodyFilterNodelet"]
     assert nodelet.get("base_class_type") == "nodelet::Nodelet"
-    assert "PLUGINLIB_EXPORT_CLASS(aabb_body_filter::BodyFilterNodelet, nodelet::Nodelet)" in \
-        (ROOT / "src" / "nodelet" / "body_filter_nodelet.cpp").read_text()
 
 
 def test_plugin_libraries_are_built():

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from aabb_body_filter import raycast
+from aabb_body_filter.demo import raycast
 from aabb_body_filter.transforms import homogeneous, rpy_matrix
 
 O = np.zeros(3)

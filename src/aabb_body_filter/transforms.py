@@ -33,3 +33,13 @@ def homogeneous(rotation=None, translation=(0.0, 0.0, 0.0)):
     m[:3, 3] = translation
     return m
 
+
+
+def pose(roll=0.0, pitch=0.0, yaw=0.0, translation=(0.0, 0.0, 0.0)):
+    """4x4 rigid transform of URDF's rpy (radians) and a translation (metres)."""
+    return homogeneous(rpy_matrix(roll, pitch, yaw), translation)
+
+
+def apply(m, points):
+    """Points (N, 3) mapped by a 4x4 rigid transform."""
+    return np.asarray(points) @ m[:3, :3].T + m[:3, 3]

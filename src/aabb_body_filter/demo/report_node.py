@@ -17,8 +17,8 @@ from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter.msg import AABB
 
-from .demo_score import Score
-from .ros_conversions import aabb_min_size, transform_matrix
+from .score import Score
+from ..ros_conversions import aabb_min_size, transform_matrix
 
 def organized_xyz(cloud):
     """(height, width, 3) of a cloud with FLOAT32 x, y, z at offsets 0, 4, 8 (the simulator's layout)."""

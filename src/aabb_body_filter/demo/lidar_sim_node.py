@@ -12,9 +12,10 @@ import rospy
 import tf2_ros
 from sensor_msgs.msg import PointCloud2, PointField
 
-from .lidar_sim import OUSTER_FIELDS, beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
-from .ros_conversions import transform_matrix
-from .urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
+from .lidar_sim import beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
+from ..lidar_layouts import LAYOUTS
+from ..ros_conversions import transform_matrix
+from ..urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
 
 
 class SimulatedLidar:
@@ -70,13 +71,13 @@ class SimulatedLidar:
             rospy.logwarn_throttle(5.0, "simulated_lidar: robot pose not available yet: %s" % exc)
             return
         pts = ouster_points(self.directions, distance, column_ns)
-        self.pub.publish(self.message(start, pts.tobytes(), [(n, o, d) for n, o, d in OUSTER_FIELDS], 48, False))
-        self.truth_pub.publish(self.message(start, robot_hit.astype(np.uint8).tobytes(), [("robot", 0, 2)], 1, True))
+        self.pub.publish(self.message(start, pts.tobytes(), *LAYOUTS["ouster"], False))
+        self.truth_pub.publish(self.message(start, robot_hit.astype(np.uint8).tobytes(), [("robot", 0, 2, 1)], 1, True))
 
     def message(self, stamp, data, fields, point_step, is_dense):
         msg = PointCloud2()
         msg.header.stamp, msg.header.frame_id = stamp, self.frame
-        msg.fields = [PointField(name=n, offset=o, datatype=d, count=1) for n, o, d in fields]
+        msg.fields = [PointField(name=n, offset=o, datatype=d, count=c) for n, o, d, c in fields]
         msg.width, msg.height, msg.point_step = self.width, self.height, point_step
         msg.row_step = self.width * point_step
         msg.is_dense, msg.is_bigendian, msg.data = is_dense, False, data

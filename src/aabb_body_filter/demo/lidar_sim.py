@@ -7,17 +7,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import raycast
-from .transforms import homogeneous, rpy_matrix
+from ..lidar_layouts import numpy_dtype
+from ..transforms import homogeneous, rpy_matrix
 
-OUSTER_DTYPE = np.dtype({
-    "names": ["x", "y", "z", "intensity", "t", "reflectivity", "ring", "ambient", "range"],
-    "formats": ["<f4", "<f4", "<f4", "<f4", "<u4", "<u2", "<u2", "<u2", "<u4"],
-    "offsets": [0, 4, 8, 16, 20, 24, 26, 28, 32],
-    "itemsize": 48,
-})
-# (name, offset, datatype) as sensor_msgs/PointField, for OUSTER_DTYPE
-OUSTER_FIELDS = [("x", 0, 7), ("y", 4, 7), ("z", 8, 7), ("intensity", 16, 7), ("t", 20, 6),
-                 ("reflectivity", 24, 4), ("ring", 26, 4), ("ambient", 28, 4), ("range", 32, 6)]
+OUSTER_DTYPE = numpy_dtype("ouster")
 
 
 def beam_directions(width, height, vertical_fov):
