@@ -18,6 +18,7 @@ from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
+from aabb_body_filter.node_support import CLOUD_BUFF_SIZE
 from ros_processes import Processes, cpu_seconds, node_pid, resident_mb
 
 CLOUDS = 100
@@ -63,7 +64,7 @@ class Probe:
         self.sent, self.got = {}, {name: {} for name in outputs}
         self.lock = threading.Lock()
         for name in outputs:
-            rospy.Subscriber(name, PointCloud2, self.on_out, callback_args=name, queue_size=5, buff_size=2 ** 26)
+            rospy.Subscriber(name, PointCloud2, self.on_out, callback_args=name, queue_size=5, buff_size=CLOUD_BUFF_SIZE)
 
     def on_out(self, msg, name):
         now = time.monotonic()

@@ -8,15 +8,16 @@
 #include <rviz/properties/float_property.h>
 
 #include "../src/ros_glue/conversions.h"
+#include "aabb_body_filter/node_settings.hpp"
 #include "aabb_visual.h"
 
 namespace aabb_body_filter
 {
 AabbDisplay::AabbDisplay()
 {
-  color_property_ = new rviz::ColorProperty("Color", QColor(255, 140, 0), "Colour of the box and its edges.", this,
+  color_property_ = new rviz::ColorProperty("Color", QColor(kAabbRgb[0], kAabbRgb[1], kAabbRgb[2]), "Colour of the box and its edges.", this,
                                             SLOT(updateAppearance()));
-  alpha_property_ = new rviz::FloatProperty("Alpha", 0.3, "Opacity of the box faces: 0 invisible, 1 opaque.", this,
+  alpha_property_ = new rviz::FloatProperty("Alpha", kAabbAlpha, "Opacity of the box faces: 0 invisible, 1 opaque.", this,
                                             SLOT(updateAppearance()));
   alpha_property_->setMin(0.0);
   alpha_property_->setMax(1.0);

@@ -122,7 +122,7 @@ def box_marker(aabb):
     m.pose.position.z = aabb.aabb_min.z + aabb.aabb_size.z / 2
     m.pose.orientation.w = 1.0
     m.scale = aabb.aabb_size
-    m.color.r, m.color.g, m.color.b, m.color.a = 1.0, 0.5, 0.0, 0.3
+    m.color.r, m.color.g, m.color.b, m.color.a = _core.AABB_COLOR
     return m
 
 

@@ -102,6 +102,7 @@ void bindSession(py::module& m)
   m.attr("TF_CACHE_SECONDS") = kTfCacheSeconds;
   m.attr("DIAGNOSTICS_PERIOD") = kDiagnosticsPeriod;
   m.attr("AABB_QUEUE") = kAabbQueue;
+  m.attr("AABB_COLOR") = py::make_tuple(kAabbRgb[0] / 255.0, kAabbRgb[1] / 255.0, kAabbRgb[2] / 255.0, kAabbAlpha);
 
   m.def(
       "aabb_problem",

@@ -14,6 +14,7 @@ from sensor_msgs.msg import PointCloud2, PointField
 
 from .lidar_sim import beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
 from ..lidar_layouts import LAYOUTS
+from ..node_support import tf_listener
 from ..ros_conversions import transform_matrix
 from ..urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
 
@@ -36,8 +37,7 @@ class SimulatedLidar:
         self.links = sorted({s.link for s in self.shapes})
         self.scene = scene_from_config(rospy.get_param("~scene"))
         self.directions = beam_directions(self.width, self.height, fov)
-        self.buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
-        tf2_ros.TransformListener(self.buffer)
+        self.buffer = tf_listener()
         self.pub = rospy.Publisher("points", PointCloud2, queue_size=2)
         self.truth_pub = rospy.Publisher("~robot_hits", PointCloud2, queue_size=2)
         rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps"

@@ -18,6 +18,7 @@ from sensor_msgs.msg import PointCloud2
 from aabb_body_filter.msg import AABB
 
 from .score import Score
+from ..node_support import CLOUD_BUFF_SIZE
 from ..ros_conversions import aabb_min_size, transform_matrix
 
 def organized_xyz(cloud):
@@ -44,9 +45,9 @@ class DemoReport:
         self.done = False
         self.buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         tf2_ros.TransformListener(self.buffer)
-        rospy.Subscriber("points", PointCloud2, self.on_raw, queue_size=5, buff_size=2 ** 26)
+        rospy.Subscriber("points", PointCloud2, self.on_raw, queue_size=5, buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("robot_hits", PointCloud2, self.on_truth, queue_size=5)
-        rospy.Subscriber("points_filtered", PointCloud2, self.on_filtered, queue_size=5, buff_size=2 ** 26)
+        rospy.Subscriber("points_filtered", PointCloud2, self.on_filtered, queue_size=5, buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=50)
         rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=10)
 
