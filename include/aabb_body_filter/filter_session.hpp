@@ -117,14 +117,21 @@ public:
   DiagnosticReport report();
 
 private:
-  // The sweep's [start, end] in ns; a Drop outcome in `problem` for a malformed cloud.
-  std::pair<int64_t, int64_t> sweepSpan(int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data,
-                                        std::size_t size, Outcome& problem);
+  struct Span
+  {
+    int64_t start = 0, end = 0;  // ns
+    std::string warning;         // why ~time_field could not be used
+  };
+  struct Poses
+  {
+    std::vector<Eigen::Isometry3d> transforms;  // one per query
+    Outcome failure;                            // Verdict::Drop when one is missing or unusable
+  };
+  // The sweep's span; throws std::invalid_argument for a malformed cloud.
+  Span sweepSpan(int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data, std::size_t size);
   Plan select(int64_t start, int64_t end, const char* kind);
   Outcome drop(const std::string& reason, const std::string& why, const char* kind);
-  // The transform of every box, or the first failure as a Drop outcome in `problem`.
-  std::vector<Eigen::Isometry3d> transformsOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                                              const char* kind, Outcome& problem);
+  Poses posesOf(const Plan& plan, const std::vector<FoundTransform>& found, const char* kind);
   std::string throttled(const std::string& key, const std::string& text);
 
   const FilterConfig config_;

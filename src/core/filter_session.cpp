@@ -26,19 +26,21 @@ std::string format(const char* fmt, double a, double b = 0)
   return text;
 }
 
-// tf2 normalizes quaternions; one without a direction is no rotation at all.
-Eigen::Isometry3d toIsometry(const FoundTransform& t, std::string& error)
+// Why a found transform cannot be used: tf2 normalizes quaternions, but one without a direction is
+// no rotation at all.
+std::string unusable(const FoundTransform& t)
 {
-  Eigen::Quaterniond q(t.rotation_xyzw[3], t.rotation_xyzw[0], t.rotation_xyzw[1], t.rotation_xyzw[2]);
-  const double norm = q.norm();
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  const double norm = t.rotation_xyzw.norm();
   if (!std::isfinite(norm) || norm < 1e-6 || !t.translation.allFinite())
-  {
-    error = "the transform has a non-finite translation or a quaternion without direction";
-    return m;
-  }
-  q.normalize();
-  m.linear() = q.toRotationMatrix();
+    return "the transform has a non-finite translation or a quaternion without direction";
+  return "";
+}
+
+Eigen::Isometry3d toIsometry(const FoundTransform& t)
+{
+  const Eigen::Vector4d q = t.rotation_xyzw.normalized();
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
   m.translation() = t.translation;
   return m;
 }
@@ -70,30 +72,36 @@ Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, co
   return {};
 }
 
-std::pair<int64_t, int64_t> FilterSession::sweepSpan(int64_t t, const CloudLayout& layout, const uint8_t* data,
-                                                     std::size_t size, Outcome& problem)
+FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layout, const uint8_t* data,
+                                             std::size_t size)
 {
+  Span span;
   const std::string& name = config_.time_field;
   const auto field = std::find_if(layout.fields.begin(), layout.fields.end(),
                                   [&](const PointField& f) { return f.name == name; });
   if (!name.empty() && field == layout.fields.end())
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    problem.warning = throttled("time_field", "body_filter: the cloud has no '" + name + "' field; using ~scan_duration");
+    span.warning = throttled("time_field", "body_filter: the cloud has no '" + name + "' field; using ~scan_duration");
   }
   else if (!name.empty())
   {
     const FieldRange r = fieldRange(data, size, layout, name);
     const double scale = field->datatype <= uint8_t(FieldType::UInt32) ? 1e-9 : 1.0;  // integers ns, floats s
     if (r.valid && std::abs(r.min * scale) <= kMaxSpan && std::abs(r.max * scale) <= kMaxSpan)
-      return {t + std::llround(r.min * scale * 1e9), t + std::llround(r.max * scale * 1e9)};
+    {
+      span.start = t + std::llround(r.min * scale * 1e9);
+      span.end = t + std::llround(r.max * scale * 1e9);
+      return span;
+    }
     if (r.valid)
       throw std::invalid_argument("per-point time field '" + name + "'" +
                                   format(" spans [%g, %g] s from the stamp", r.min * scale, r.max * scale));
   }
   const int64_t duration = config_.scanDurationNs();
-  const int64_t start = config_.sweep_stamp == "start" ? t : t - duration;
-  return {start, start + duration};
+  span.start = config_.sweep_stamp == "start" ? t : t - duration;
+  span.end = span.start + duration;
+  return span;
 }
 
 Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
@@ -104,12 +112,11 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     std::lock_guard<std::mutex> lock(mutex_);
     counters_.messageIn();
   }
-  Outcome warning;
-  std::pair<int64_t, int64_t> span;
+  Span span;
   try
   {
     validateLayout(layout, size);  // before anyone waits for a transform
-    span = sweepSpan(stamp_ns, layout, data, size, warning);
+    span = sweepSpan(stamp_ns, layout, data, size);
   }
   catch (const std::invalid_argument& e)
   {
@@ -117,10 +124,10 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     plan.outcome = drop("malformed_cloud", std::string("malformed cloud: ") + e.what(), "cloud");
     return plan;
   }
-  Plan plan = select(span.first, span.second, "cloud");
+  Plan plan = select(span.start, span.end, "cloud");
   plan.started = started;
-  if (!warning.warning.empty())  // both lines when the cloud is dropped too
-    plan.outcome.warning = warning.warning + (plan.outcome.warning.empty() ? "" : "\n" + plan.outcome.warning);
+  if (!span.warning.empty())  // both lines when the cloud is dropped too
+    plan.outcome.warning = span.warning + (plan.outcome.warning.empty() ? "" : "\n" + plan.outcome.warning);
   if (plan.outcome.verdict != Verdict::Ok)
     return plan;
   // The lidar may move during the sweep too: each box is posed at its own time clamped into the
@@ -128,7 +135,7 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
   std::map<std::pair<std::string, int64_t>, std::size_t> index;
   for (const StampedBox& box : plan.boxes)
   {
-    const int64_t when = std::min(std::max(box.stamp_ns, span.first), span.second);
+    const int64_t when = std::min(std::max(box.stamp_ns, span.start), span.end);
     const auto key = std::make_pair(box.frame_id, when);
     auto it = index.find(key);
     if (it == index.end())
@@ -218,22 +225,23 @@ Plan FilterSession::select(int64_t start, int64_t end, const char* kind)
   return plan;
 }
 
-std::vector<Eigen::Isometry3d> FilterSession::transformsOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                                                           const char* kind, Outcome& problem)
+FilterSession::Poses FilterSession::posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
+                                            const char* kind)
 {
-  std::vector<Eigen::Isometry3d> transforms;
+  Poses poses;
   for (std::size_t i = 0; i < plan.queries.size(); ++i)
   {
     std::string error = i < found.size() ? found[i].error : "not looked up";
-    const Eigen::Isometry3d m = error.empty() ? toIsometry(found[i], error) : Eigen::Isometry3d::Identity();
+    if (error.empty())
+      error = unusable(found[i]);
     if (!error.empty())
     {
-      problem = drop("tf", "no usable transform " + at(plan.queries[i]) + ": " + error, kind);
-      return {};
+      poses.failure = drop("tf", "no usable transform " + at(plan.queries[i]) + ": " + error, kind);
+      return poses;
     }
-    transforms.push_back(m);
+    poses.transforms.push_back(toIsometry(found[i]));
   }
-  return transforms;
+  return poses;
 }
 
 CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<FoundTransform>& found,
@@ -243,13 +251,15 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
   if (plan.outcome.verdict != Verdict::Ok)
     throw std::logic_error("filterCloud needs a plan whose verdict is Ok");
   CloudResult result;
-  result.outcome.warning = plan.outcome.warning;
-  const std::vector<Eigen::Isometry3d> transforms = transformsOf(plan, found, "cloud", result.outcome);
-  if (result.outcome.verdict == Verdict::Drop)
+  const Poses poses = posesOf(plan, found, "cloud");
+  if (poses.failure.verdict == Verdict::Drop)
+  {
+    result.outcome = poses.failure;
     return result;
+  }
   std::vector<Box> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-    boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, transforms[plan.first_query[k]]});
+    boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]]});
   try
   {
     result.crop = cropCloud(data, size, layout, boxes, CropOptions{config_.invert, config_.keep_organized}, out,
@@ -273,13 +283,16 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   if (plan.outcome.verdict != Verdict::Ok)
     throw std::logic_error("filterScan needs a plan whose verdict is Ok");
   ScanResult result;
-  const std::vector<Eigen::Isometry3d> transforms = transformsOf(plan, found, "scan", result.outcome);
-  if (result.outcome.verdict == Verdict::Drop)
+  const Poses poses = posesOf(plan, found, "scan");
+  if (poses.failure.verdict == Verdict::Drop)
+  {
+    result.outcome = poses.failure;
     return result;
+  }
   std::vector<ScanBox> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-    boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, transforms[plan.first_query[k]],
-                            transforms[plan.last_query[k]]});
+    boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]],
+                            poses.transforms[plan.last_query[k]]});
   const float removed_value = config_.scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
                                                                   : std::numeric_limits<float>::quiet_NaN();
   std::vector<uint8_t> removed(removed_out ? scan.ranges : 0);
