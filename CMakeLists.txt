@@ -107,7 +107,7 @@ set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 
 add_library(aabb_body_filter_bench_nodelets bench/bench_nodelets.cpp)
 target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_core ${catkin_LIBRARIES})
+target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_pcl_reference ${catkin_LIBRARIES})
 add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 # `catkin_make run_tests` in a workspace runs the rostests that need no display (make test runs all).

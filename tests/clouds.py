@@ -27,10 +27,15 @@ class Cloud:
         return rows.reshape(self.width * self.height, self.point_step)
 
     def set_xyz(self, xyz):
+        for axis, name in enumerate("xyz"):
+            self.set_field(name, xyz[:, axis])
+
+    def set_field(self, name, values):
+        """Writes one scalar field of every point (row-major); every other byte stays as it is."""
+        _, offset, datatype, _ = next(f for f in self.fields if f[0] == name)
+        dtype = np.dtype(numpy_type(datatype))
         pts = self.points().copy()
-        for axis, (_, offset, _, _) in enumerate(self.fields[:3]):
-            size = np.dtype(self.xyz_dtype).itemsize
-            pts[:, offset:offset + size] = xyz[:, axis].astype(self.xyz_dtype).view(np.uint8).reshape(-1, size)
+        pts[:, offset:offset + dtype.itemsize] = np.asarray(values).astype(dtype).view(np.uint8).reshape(-1, dtype.itemsize)
         rows = self.buffer.reshape(self.height, self.row_step)
         rows[:, : self.width * self.point_step] = pts.reshape(self.height, -1)
 

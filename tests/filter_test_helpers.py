@@ -6,7 +6,7 @@ import rospy
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import TransformStamped
-from sensor_msgs.msg import PointCloud2, PointField
+from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB
 from clouds import Cloud
@@ -93,3 +93,19 @@ def broadcast_lidar_pose(offset=(0.0, 0.0, 0.0), pitch=0.0):
     t.transform.rotation.y, t.transform.rotation.w = np.sin(pitch / 2), np.cos(pitch / 2)
     broadcaster.sendTransform(t)
     return broadcaster
+
+
+class FilterUnderTest:
+    """The topics of one body_filter (rospy node or nodelet) in a namespace, connected."""
+
+    def __init__(self, ns=""):
+        prefix = ns.rstrip("/") + "/" if ns else ""
+        self.out = Topic(prefix + "cloud_out", PointCloud2)
+        self.removed = Topic(prefix + "cloud_removed", PointCloud2)
+        self.scan_out = Topic(prefix + "scan_out", LaserScan)
+        self.diagnostics = Diagnostics((ns.strip("/") + "/" if ns else "") + "body_filter")
+        self.clouds = rospy.Publisher(prefix + "cloud_in", PointCloud2, queue_size=10)
+        self.scans = rospy.Publisher(prefix + "scan_in", LaserScan, queue_size=10)
+        self.boxes = rospy.Publisher(prefix + "aabb", AABB, queue_size=10)
+        for pub in (self.clouds, self.scans, self.boxes):
+            wait_for_subscribers(pub)

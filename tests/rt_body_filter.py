@@ -6,13 +6,11 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from sensor_msgs.msg import PointCloud2
 
-from aabb_body_filter.msg import AABB
 from aabb_body_filter.transforms import apply, pose
 from clouds import inside_box, with_xyz_nan
 from filter_test_helpers import (
-    aabb, broadcast_lidar_pose, cloud_message, make_cloud, Topic, wait_for_subscribers)
+    aabb, broadcast_lidar_pose, cloud_message, FilterUnderTest, make_cloud)
 
 PITCH = np.radians(30.0)
 OFFSET = np.array([0.2, 0.1, 0.5])
@@ -41,19 +39,14 @@ class BodyFilterTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tf = broadcast_lidar_pose(OFFSET, PITCH)
-        cls.out = Topic("cloud_out", PointCloud2)
-        cls.removed = Topic("cloud_removed", PointCloud2)
-        cls.clouds = rospy.Publisher("cloud_in", PointCloud2, queue_size=10)
-        cls.boxes = rospy.Publisher("aabb", AABB, queue_size=10)
-        wait_for_subscribers(cls.clouds)
-        wait_for_subscribers(cls.boxes)
+        cls.node = FilterUnderTest()
 
     def filter(self, cloud, stamp, boxes):
         for box in boxes:
-            self.boxes.publish(box)
+            self.node.boxes.publish(box)
         rospy.sleep(0.3)
-        self.clouds.publish(cloud_message(cloud, "lidar_link", stamp))
-        out = self.out.wait_for(stamp)
+        self.node.clouds.publish(cloud_message(cloud, "lidar_link", stamp))
+        out = self.node.out.wait_for(stamp)
         self.assertIsNotNone(out, "no filtered cloud")
         return out
 
@@ -79,7 +72,7 @@ class BodyFilterTest(unittest.TestCase):
         else:
             self.assertEqual((out.width, out.height), ((~truth).sum(), 1))
             self.assertEqual(out.data, cloud.points()[~truth].tobytes())
-        removed = self.removed.wait_for(stamp)
+        removed = self.node.removed.wait_for(stamp)
         self.assertEqual(removed.data, cloud.points()[truth].tobytes())
 
     def test_tilted_lidar_unorganized(self):
@@ -108,25 +101,19 @@ class BodyFilterTest(unittest.TestCase):
             self.check_per_point_time(ns)
 
     def check_per_point_time(self, ns):
-        timed_out = Topic(ns + "/cloud_out", PointCloud2)
-        clouds = rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10)
-        boxes = rospy.Publisher(ns + "/aabb", AABB, queue_size=10)
-        wait_for_subscribers(clouds)
-        wait_for_subscribers(boxes)
+        node = FilterUnderTest(ns)
         t = rospy.Time.now()
         size = np.array([0.2, 0.2, 0.2])
         early, late = np.array([1.0, 0.0, 0.0]), np.array([2.0, 0.0, 0.0])
         for centre, dt in ((early, -0.05), (late, 0.25)):  # 0.25 s: beyond a 0.1 s sweep, within the points' times
-            boxes.publish(aabb(centre - size / 2, centre + size / 2, t + rospy.Duration(dt)))
+            node.boxes.publish(aabb(centre - size / 2, centre + size / 2, t + rospy.Duration(dt)))
         base_pts = np.array([early, late, [3.0, 0.0, 0.0], [4.0, 0.0, 0.0]])
         cloud = make_cloud("ouster", apply(np.linalg.inv(base_from_lidar()), base_pts), height=2)
         offsets_ns = np.array([0, 100, 200, 300], dtype="<u4") * 1_000_000
-        pts = cloud.points().copy()
-        pts[:, 20:24] = offsets_ns.view(np.uint8).reshape(-1, 4)
-        cloud.buffer.reshape(cloud.height, cloud.row_step)[:, : cloud.width * 48] = pts.reshape(cloud.height, -1)
+        cloud.set_field("t", offsets_ns)
         rospy.sleep(0.3)
-        clouds.publish(cloud_message(cloud, "lidar_link", t))
-        out = timed_out.wait_for(t)
+        node.clouds.publish(cloud_message(cloud, "lidar_link", t))
+        out = node.out.wait_for(t)
         self.assertIsNotNone(out, "no filtered cloud from %s with ~time_field" % ns)
         self.assertEqual(out.data, with_xyz_nan(cloud, np.array([True, True, False, False])))
 

@@ -5,11 +5,9 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from sensor_msgs.msg import PointCloud2
 
-from aabb_body_filter.msg import AABB
 from filter_test_helpers import (
-    aabb, broadcast_lidar_pose, cloud_message, Diagnostics, make_cloud, Topic, wait_for_subscribers)
+    aabb, broadcast_lidar_pose, cloud_message, FilterUnderTest, make_cloud)
 
 BOX = ([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])
 POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]  # the second one is outside
@@ -23,12 +21,8 @@ class FaultTest(unittest.TestCase):
 
     def connect(self, ns):
         """Talk to the body_filter in namespace ns."""
-        self.out = Topic(ns + "/cloud_out", PointCloud2)
-        self.clouds = rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10)
-        self.boxes = rospy.Publisher(ns + "/aabb", AABB, queue_size=10)
-        self.diagnostics = Diagnostics(ns.strip("/") + "/body_filter")
-        wait_for_subscribers(self.clouds)
-        wait_for_subscribers(self.boxes)
+        node = FilterUnderTest(ns)
+        self.out, self.clouds, self.boxes, self.diagnostics = node.out, node.clouds, node.boxes, node.diagnostics
 
     def send(self, stamp, frame="lidar_link", cloud=None, mangle=None):
         msg = cloud_message(cloud or self.cloud, frame, stamp)

@@ -11,8 +11,7 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import LaserScan
 
-from aabb_body_filter.msg import AABB
-from filter_test_helpers import Diagnostics, Topic, aabb, wait_for_subscribers
+from filter_test_helpers import FilterUnderTest, aabb
 
 FILTERS = ("/py", "/cpp")
 N = 181
@@ -54,12 +53,11 @@ class ScanTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tf = tf2_ros.TransformBroadcaster()
-        cls.out = {ns: Topic(ns + "/scan_out", LaserScan) for ns in FILTERS}
-        cls.diagnostics = {ns: Diagnostics(ns + "/body_filter") for ns in FILTERS}
-        cls.scans = {ns: rospy.Publisher(ns + "/scan_in", LaserScan, queue_size=10) for ns in FILTERS}
-        cls.boxes = {ns: rospy.Publisher(ns + "/aabb", AABB, queue_size=10) for ns in FILTERS}
-        for pub in list(cls.scans.values()) + list(cls.boxes.values()):
-            wait_for_subscribers(pub)
+        nodes = {ns: FilterUnderTest(ns) for ns in FILTERS}
+        cls.out = {ns: n.scan_out for ns, n in nodes.items()}
+        cls.diagnostics = {ns: n.diagnostics for ns, n in nodes.items()}
+        cls.scans = {ns: n.scans for ns, n in nodes.items()}
+        cls.boxes = {ns: n.boxes for ns, n in nodes.items()}
 
     def make_scan(self, stamp):
         scan = LaserScan()

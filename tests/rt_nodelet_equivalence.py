@@ -6,12 +6,10 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from sensor_msgs.msg import LaserScan, PointCloud2
+from sensor_msgs.msg import LaserScan
 
-from aabb_body_filter.msg import AABB
-from filter_test_helpers import (
-    aabb, broadcast_lidar_pose, cloud_message, Diagnostics, make_cloud, Topic, wait_for_subscribers)
 from aabb_body_filter.transforms import apply
+from filter_test_helpers import aabb, broadcast_lidar_pose, cloud_message, FilterUnderTest, make_cloud
 from rt_body_filter import BOX, OFFSET, PITCH, base_from_lidar, designed_points
 
 FILTERS = ("/py", "/cpp", "/cpp2")  # the rospy node, and two nodelets in one manager
@@ -22,14 +20,13 @@ class EquivalenceTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tf = broadcast_lidar_pose(OFFSET, PITCH)
-        cls.out = {ns: Topic(ns + "/cloud_out", PointCloud2) for ns in FILTERS}
-        cls.removed = {ns: Topic(ns + "/cloud_removed", PointCloud2) for ns in FILTERS}
-        cls.diagnostics = {ns: Diagnostics(ns + "/body_filter") for ns in FILTERS}
-        cls.clouds = {ns: rospy.Publisher(ns + "/cloud_in", PointCloud2, queue_size=10) for ns in FILTERS}
-        cls.boxes = {ns: rospy.Publisher(ns + "/aabb", AABB, queue_size=10) for ns in FILTERS}
-        cls.scans = {ns: rospy.Publisher(ns + "/scan_in", LaserScan, queue_size=10) for ns in FILTERS}
-        for pub in list(cls.clouds.values()) + list(cls.boxes.values()) + list(cls.scans.values()):
-            wait_for_subscribers(pub)
+        nodes = {ns: FilterUnderTest(ns) for ns in FILTERS}
+        cls.out = {ns: n.out for ns, n in nodes.items()}
+        cls.removed = {ns: n.removed for ns, n in nodes.items()}
+        cls.diagnostics = {ns: n.diagnostics for ns, n in nodes.items()}
+        cls.clouds = {ns: n.clouds for ns, n in nodes.items()}
+        cls.boxes = {ns: n.boxes for ns, n in nodes.items()}
+        cls.scans = {ns: n.scans for ns, n in nodes.items()}
 
     def send(self, boxes, msg):
         for ns in FILTERS:
