@@ -228,6 +228,8 @@ Plan FilterSession::select(int64_t start, int64_t end, const char* kind)
 FilterSession::Poses FilterSession::posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
                                             const char* kind)
 {
+  if (plan.outcome.verdict != Verdict::Ok)
+    throw std::logic_error("filtering needs a plan whose verdict is Ok");
   Poses poses;
   for (std::size_t i = 0; i < plan.queries.size(); ++i)
   {
@@ -248,15 +250,10 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
                                        const CloudLayout& layout, const uint8_t* data, std::size_t size, uint8_t* out,
                                        uint8_t* removed_out)
 {
-  if (plan.outcome.verdict != Verdict::Ok)
-    throw std::logic_error("filterCloud needs a plan whose verdict is Ok");
-  CloudResult result;
   const Poses poses = posesOf(plan, found, "cloud");
   if (poses.failure.verdict == Verdict::Drop)
-  {
-    result.outcome = poses.failure;
-    return result;
-  }
+    return CloudResult{poses.failure, {}};
+  CloudResult result;
   std::vector<Box> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
     boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]]});
@@ -280,15 +277,10 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
 ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTransform>& found, const ScanInfo& scan,
                                      const float* ranges, float* out, float* removed_out)
 {
-  if (plan.outcome.verdict != Verdict::Ok)
-    throw std::logic_error("filterScan needs a plan whose verdict is Ok");
-  ScanResult result;
   const Poses poses = posesOf(plan, found, "scan");
   if (poses.failure.verdict == Verdict::Drop)
-  {
-    result.outcome = poses.failure;
-    return result;
-  }
+    return ScanResult{poses.failure, 0};
+  ScanResult result;
   std::vector<ScanBox> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
     boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]],
