@@ -27,6 +27,7 @@ PUBLISHER_CASES = [
     ("tolerance", 0.05, "~tolerance: got 0.05 (a double); expected a list of 3 numbers in [0.0, 10.0] m"),
     ("publish_marker", "false", "~publish_marker: got 'false' (a string); expected true or false (a bool)"),
     ("base_frame", 123, "~base_frame: got 123 (an integer); expected a non-empty string"),
+    ("padding", {"no_such_link": 0.1}, "~links/~ignore_links/~padding name links not in the URDF: no_such_link"),
 ]
 FATAL = re.compile(r"\[FATAL\] \[[0-9.]+\]: (.*?)(\x1b\[0m)?$")
 

@@ -34,8 +34,8 @@ def test_a_cloud_is_filtered_with_the_transform_it_asks_for():
     plan = s.plan_cloud(10 * S, "lidar", layout, data)
     assert plan.outcome.verdict == "ok"
     assert [(q.target_frame, q.source_frame, q.stamp_ns) for q in plan.queries] == [("base_link", "lidar", 10 * S)]
-    # base <- lidar: the lidar sits 4 m ahead, so the point at 5 m in the lidar is outside and (-4, 0, 0)
-    # ... here the lidar is at x = -4.5: lidar (5, 0, 0) is base (0.5, 0, 0), inside; lidar (0, 0, 0) outside.
+    # base <- lidar with the lidar at x = -4.5: lidar (5, 0, 0) is base (0.5, 0, 0), inside the box; the
+    # other two points lie near base x = -4.5, outside. An identity transform would keep only the second.
     outcome, r = s.filter_cloud(plan, [as_found(pose(translation=(-4.5, 0, 0)))], layout, data)
     assert outcome.verdict == "ok" and r["width"] == 2
     assert r["data"] == c.points()[[0, 2]].tobytes()

@@ -74,3 +74,13 @@ def test_publisher_accepted_values():
                                            "frames": ["foot"], "rate": 50})
     assert (c.tolerance, c.padding, c.mode, c.frames, c.rate) == ([0.0, 1.0, 0.5], {"leg": 0.02}, "points",
                                                                   ["foot"], 50.0)
+
+
+def test_any_node_reads_its_parameters_with_the_same_checks():
+    p = _core.ParamReader({"width": 512, "rate": 5, "frame": "lidar", "links": ["a", "b"], "bad": "7"})
+    assert (p.integer("width", 1024, 1, 4096), p.number("rate", 10.0, 0.1, 100.0, "Hz")) == (512, 5.0)
+    assert (p.text("frame", "x"), p.texts("links", []), p.boolean("absent", True)) == ("lidar", ["a", "b"], True)
+    with pytest.raises(ValueError, match=r"^~bad: got '7' \(a string\); expected an integer in \[1, 10\]$"):
+        p.integer("bad", 1, 1, 10)
+    with pytest.raises(ValueError, match=r"^~width: got 512 \(an integer\); expected a number in \[0.0, 1.0\] m$"):
+        p.number("width", 0.5, 0.0, 1.0, "m")

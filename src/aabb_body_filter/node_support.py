@@ -13,13 +13,16 @@ CLOUD_BUFF_SIZE = 2 ** 26  # bytes: above the largest cloud, or rospy cannot dro
 
 def load_config(config_class, node):
     """The node's checked parameters; a bad one stops the node with one line naming it."""
-    given = {name: rospy.get_param("~" + name) for name in config_class.parameter_names()
-             if rospy.has_param("~" + name)}
     try:
-        return config_class.from_params(given)
+        return config_class.from_params(rospy.get_param("~", {}))
     except ValueError as exc:
         rospy.logfatal("%s: %s" % (node, exc))
         sys.exit(1)
+
+
+def private_params():
+    """The node's private parameters, to be read with the core's checks (_core.ParamReader)."""
+    return _core.ParamReader(rospy.get_param("~", {}))
 
 
 def tf_listener():

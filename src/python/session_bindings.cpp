@@ -83,6 +83,13 @@ std::vector<FoundTransform> toFound(const py::sequence& found)
   return out;
 }
 
+// The parameters a node was given, read with the core's checks (ParamReader keeps a reference).
+struct GivenParams
+{
+  ParamMap given;
+  ParamReader reader() const { return ParamReader(given); }
+};
+
 const char* verdictName(Verdict v)
 {
   switch (v)
@@ -112,6 +119,40 @@ void bindSession(py::module& m)
       },
       py::arg("frame_id"), py::arg("min"), py::arg("size"),
       "Why an AABB (frame, min corner, size) cannot be used, or None when it can.");
+
+  py::class_<GivenParams>(m, "ParamReader",
+                          "Typed reads of a node's parameters {name: value} with the checks every node uses: each\n"
+                          "returns the fallback when the name is absent and raises ValueError with one line naming\n"
+                          "the parameter, its value and what is expected for a wrong type or range.")
+      .def(py::init([](const py::dict& given) { return GivenParams{toParams(given)}; }), py::arg("params"))
+      .def(
+          "boolean", [](const GivenParams& g, const std::string& name, bool fallback) {
+            return g.reader().boolean(name, fallback);
+          },
+          py::arg("name"), py::arg("fallback"))
+      .def(
+          "integer",
+          [](const GivenParams& g, const std::string& name, int64_t fallback, int64_t lo, int64_t hi) {
+            return g.reader().integer(name, fallback, lo, hi);
+          },
+          py::arg("name"), py::arg("fallback"), py::arg("lo"), py::arg("hi"))
+      .def(
+          "number",
+          [](const GivenParams& g, const std::string& name, double fallback, double lo, double hi,
+             const std::string& unit) { return g.reader().number(name, fallback, lo, hi, unit); },
+          py::arg("name"), py::arg("fallback"), py::arg("lo"), py::arg("hi"), py::arg("unit") = "")
+      .def(
+          "text",
+          [](const GivenParams& g, const std::string& name, const std::string& fallback, bool allow_empty) {
+            return g.reader().text(name, fallback, allow_empty);
+          },
+          py::arg("name"), py::arg("fallback"), py::arg("allow_empty") = true)
+      .def(
+          "texts",
+          [](const GivenParams& g, const std::string& name, const std::vector<std::string>& fallback) {
+            return g.reader().texts(name, fallback);
+          },
+          py::arg("name"), py::arg("fallback"));
 
   py::class_<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked.")
       .def_static(

@@ -14,24 +14,25 @@ from sensor_msgs.msg import PointCloud2, PointField
 
 from .lidar_sim import beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
 from ..lidar_layouts import LAYOUTS
-from ..node_support import tf_listener
+from ..node_support import private_params, tf_listener
 from ..ros_conversions import transform_matrix
 from ..urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
 
 
 class SimulatedLidar:
     def __init__(self):
-        self.frame = rospy.get_param("~frame", "lidar_link")
-        self.base = rospy.get_param("~base_frame", "base_link")
-        self.width = int(rospy.get_param("~width", 1024))
-        self.height = int(rospy.get_param("~height", 64))
-        self.rate = float(rospy.get_param("~rate", 10.0))
-        self.substeps = int(rospy.get_param("~substeps", 8))
-        self.latency = float(rospy.get_param("~latency", 0.05))
-        self.max_range = float(rospy.get_param("~max_range", 50.0))
-        fov = np.radians(float(rospy.get_param("~vertical_fov", 45.0)))
+        p = private_params()
+        self.frame = p.text("frame", "lidar_link", allow_empty=False)
+        self.base = p.text("base_frame", "base_link", allow_empty=False)
+        self.width = p.integer("width", 1024, 1, 16384)
+        self.height = p.integer("height", 64, 1, 1024)
+        self.rate = p.number("rate", 10.0, 0.1, 100.0, "Hz")
+        self.substeps = p.integer("substeps", 8, 1, 1024)
+        self.latency = p.number("latency", 0.05, 0.0, 10.0, "s")
+        self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
+        fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
         root = parse_urdf(rospy.get_param("robot_description"))
-        ignore = set(rospy.get_param("~ignore_links", [self.frame]))
+        ignore = set(p.texts("ignore_links", [self.frame]))
         links = [l for l in links_with_collision(root) if l not in ignore]
         self.shapes = collision_shapes(root, links, rospkg.RosPack().get_path)
         self.links = sorted({s.link for s in self.shapes})

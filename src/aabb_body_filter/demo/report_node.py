@@ -5,6 +5,7 @@ by stamp; after `~duration` seconds of filtered clouds it prints the report, wri
 report.json and demo.png into `~output_dir`, and shuts down."""
 import json
 import os
+import sys
 import threading
 import time
 from collections import OrderedDict
@@ -18,7 +19,7 @@ from sensor_msgs.msg import PointCloud2
 from aabb_body_filter.msg import AABB
 
 from .score import Score
-from ..node_support import CLOUD_BUFF_SIZE
+from ..node_support import CLOUD_BUFF_SIZE, private_params
 from ..ros_conversions import aabb_min_size, transform_matrix
 
 def organized_xyz(cloud):
@@ -32,9 +33,10 @@ def organized_xyz(cloud):
 
 class DemoReport:
     def __init__(self):
-        self.duration = float(rospy.get_param("~duration", 20.0))
-        self.output_dir = os.path.abspath(rospy.get_param("~output_dir", "demo_output"))
-        self.base = rospy.get_param("~base_frame", "base_link")
+        p = private_params()
+        self.duration = p.number("duration", 20.0, 1.0, 86400.0, "s")
+        self.output_dir = os.path.abspath(p.text("output_dir", "demo_output", allow_empty=False))
+        self.base = p.text("base_frame", "base_link", allow_empty=False)
         self.score = Score()
         self.lock = threading.Lock()
         self.pending = OrderedDict()  # stamp -> [raw, truth, receive time]
@@ -158,5 +160,9 @@ class DemoReport:
 
 def main():
     rospy.init_node("demo_report")
-    DemoReport()
+    try:
+        DemoReport()
+    except ValueError as exc:
+        rospy.logfatal("demo_report: %s" % exc)
+        sys.exit(1)
     rospy.spin()
