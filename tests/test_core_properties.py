@@ -1,5 +1,6 @@
 """Property-based: random clouds and random rigid transforms against the numpy reference and pcl::CropBox."""
 import numpy as np
+import pytest
 from hypothesis import given, settings, strategies as st
 
 from aabb_body_filter import _core, _pcl_reference
@@ -38,6 +39,10 @@ def test_matches_numpy_reference(layout, width, height, padding, box_list, inver
     cloud.set_xyz(xyz)
     xyz = cloud.xyz()
 
+    if cloud.row_step == 0 and height > 1:  # rows of no bytes: a claim, rejected at once
+        with pytest.raises(ValueError, match="row_step 0"):
+            _core.crop(**cloud.kwargs(), boxes=box_list)
+        return
     remove = inside_reference(xyz, box_list) != invert
     r = _core.crop(**cloud.kwargs(), boxes=box_list, invert=invert, keep_organized=keep_organized,
                    return_removed=True)

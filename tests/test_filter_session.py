@@ -183,3 +183,95 @@ def test_diagnostics_judge_a_recent_window():
     assert (level, summary) == (2, "every message dropped in the last 5.0 s (stale_aabb)")
     level, summary, _ = c.report(30.0)
     assert level == 1 and summary.startswith("no clouds or scans received")
+
+
+def test_a_box_from_the_future_is_dropped_and_does_not_poison_the_history():
+    s = session(max_clock_skew=2.0)
+    now = _core.Arrival(now_ns=100 * S)
+    outcome = s.add_aabb(3700 * S, "base_link", BOX_MIN, BOX_SIZE, arrival=now)
+    assert (outcome.verdict, outcome.reason) == ("drop", "future_aabb")
+    assert "3600.000 s after ROS time now" in outcome.warning
+    assert s.add_aabb(int(101.5 * S), "base_link", BOX_MIN, BOX_SIZE, arrival=now).verdict == "ok"
+    _, layout, data = cloud()
+    # The boxes after it still count: 20 Hz for a second, then a cloud at the last one.
+    for k in range(20):
+        t = 100 * S + k * S // 20
+        assert s.add_aabb(t, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=t)).verdict == "ok"
+    plan = s.plan_cloud(100 * S + 19 * S // 20, "lidar", layout, data, arrival=_core.Arrival(now_ns=101 * S))
+    assert plan.outcome.verdict == "ok"
+    assert values(s.report())["dropped: future_aabb"] == "1"
+
+
+def test_a_jump_back_of_ros_time_forgets_the_boxes_with_one_warning():
+    s = session(aabb_history=60.0, max_aabb_age=100.0)
+    _, layout, data = cloud()
+    for t in (100, 101, 102):
+        s.add_aabb(t * S, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=t * S))
+    # Time jumps back 30 s: the old boxes are not used, though max_aabb_age would allow them.
+    plan = s.plan_cloud(72 * S, "lidar", layout, data, arrival=_core.Arrival(now_ns=72 * S))
+    assert (plan.outcome.verdict, plan.outcome.reason) == ("drop", "no_aabb")
+    assert "ROS time jumped back 30.000 s" in plan.outcome.warning and "forgetting 3 stored AABB(s)" in plan.outcome.warning
+    assert "no AABB received yet" in plan.outcome.warning, "throttles are forgotten too"
+    outcome = s.add_aabb(72 * S, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=72 * S))
+    assert outcome.verdict == "ok" and outcome.warning == "", "one warning per jump"
+    plan = s.plan_cloud(72 * S, "lidar", layout, data, arrival=_core.Arrival(now_ns=72 * S + S // 10))
+    assert plan.outcome.verdict == "ok" and [q.stamp_ns for q in plan.queries] == [72 * S]
+    assert values(s.report())["ROS time jumps back"] == "1"
+    # Threads reading the clock in turn step back a little: no jump.
+    s.plan_cloud(72 * S, "lidar", layout, data, arrival=_core.Arrival(now_ns=72 * S + S // 20))
+    assert values(s.report())["ROS time jumps back"] == "1"
+
+
+def test_gaps_in_header_seq_are_counted_as_lost_to_the_queue():
+    s = session()
+    _, layout, data = cloud()
+    warnings = [s.plan_cloud(S, "lidar", layout, data, arrival=_core.Arrival(now_ns=S, publisher="/os_cloud",
+                                                                              seq=seq)).outcome.warning
+                for seq in (5, 6, 9, 10)]
+    assert "2 cloud(s) from /os_cloud lost before the filter (header.seq 6 -> 9)" in warnings[2]
+    v = values(s.report())
+    assert (v["clouds in"], v["dropped: queue"], v["dropped: no_aabb"]) == ("6", "2", "4")
+    # another publisher, a restarted one (seq back to 0) and a constant seq count nothing
+    for publisher, seq in [("/other", 100), ("/os_cloud", 0), ("/os_cloud", 0), ("/os_cloud", 1)]:
+        s.plan_cloud(S, "lidar", layout, data, arrival=_core.Arrival(now_ns=S, publisher=publisher, seq=seq))
+    assert values(s.report())["dropped: queue"] == "2"
+
+
+@pytest.mark.parametrize("layout, field, values_of", [
+    ("ouster", "t", lambda stamp_s, dt: np.array(dt) * 1e9),                  # ns from the stamp
+    ("velodyne", "time", lambda stamp_s, dt: np.array(dt)),                   # s from the stamp
+    ("hesai", "timestamp", lambda stamp_s, dt: stamp_s + np.array(dt)),       # absolute s
+    ("livox", "timestamp", lambda stamp_s, dt: (stamp_s + np.array(dt)) * 1e9),  # absolute ns
+])
+@pytest.mark.parametrize("stamp_s", [1.7e9, 30.0])
+def test_per_point_times_from_the_stamp_or_absolute(layout, field, values_of, stamp_s):
+    stamp = int(stamp_s * S)
+    s = session(time_field=field)
+    for dt in (-0.2, 0.05, 0.3):
+        s.add_aabb(stamp + int(dt * S), "base_link", BOX_MIN, BOX_SIZE)
+    c = Cloud(layout, 3, 1, np.random.default_rng(0), xyz=POINTS)
+    c.set_field(field, values_of(stamp_s, [0.0, 0.04, 0.08]))
+    lay = _core.CloudLayout(fields=c.fields, width=3, height=1, point_step=c.point_step, row_step=c.row_step)
+    plan = s.plan_cloud(stamp, "lidar", lay, c.buffer.tobytes())
+    # the box before the sweep at its start, the one at +50 ms; not the one at +300 ms
+    stamps = [q.stamp_ns for q in plan.queries]
+    assert len(stamps) == 2 and abs(stamps[0] - stamp) < 1000 and abs(stamps[1] - (stamp + S // 20)) < 1000
+
+
+def test_absolute_times_far_from_the_stamp_are_a_malformed_cloud():
+    s = session(time_field="timestamp")
+    s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
+    c = Cloud("hesai", 3, 1, np.random.default_rng(0), xyz=POINTS)
+    c.set_field("timestamp", [1.7e9, 1.7e9, 1.7e9])
+    lay = _core.CloudLayout(fields=c.fields, width=3, height=1, point_step=c.point_step, row_step=c.row_step)
+    plan = s.plan_cloud(10 ** 6 * S, "lidar", lay, c.buffer.tobytes())
+    assert plan.outcome.reason == "malformed_cloud" and "neither times from the stamp" in plan.outcome.warning
+
+
+def test_claimed_rows_without_bytes_are_rejected_at_once():
+    s = session()
+    s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
+    c, _, _ = cloud()
+    lay = _core.CloudLayout(fields=c.fields, width=0, height=4_000_000_000, point_step=c.point_step, row_step=0)
+    plan = s.plan_cloud(S, "lidar", lay, b"")
+    assert plan.outcome.reason == "malformed_cloud" and "row_step 0" in plan.outcome.warning

@@ -15,6 +15,7 @@ FILTER_CASES = [
     ({"scan_duration": math.inf}, "~scan_duration: got .inf (a double); expected a number in [0.0, 60.0] s"),
     ({"tf_timeout": 1e10}, "~tf_timeout: got 10000000000.0 (a double); expected a number in [0.0, 10.0] s"),
     ({"max_aabb_age": math.nan}, "~max_aabb_age: got .nan (a double); expected a number in [0.0, 3600.0] s"),
+    ({"max_clock_skew": -1}, "~max_clock_skew: got -1 (an integer); expected a number in [0.0, 3600.0] s"),
     ({"aabb_history": "5"}, "~aabb_history: got '5' (a string); expected a number in [0.0, 3600.0] s"),
     ({"sweep_stamp": "middle"}, "~sweep_stamp: got 'middle' (a string); expected one of 'start', 'end'"),
     ({"on_missing_aabb": True}, "~on_missing_aabb: got true (a bool); expected one of 'drop', 'pass'"),
@@ -32,14 +33,14 @@ def test_filter_parameter_errors_name_parameter_value_and_expectation(given, lin
 
 def test_filter_defaults_and_accepted_values():
     c = _core.FilterConfig.from_params({})
-    assert (c.scan_duration, c.sweep_stamp, c.tf_timeout, c.max_aabb_age, c.aabb_history, c.on_missing_aabb,
-            c.invert, c.keep_organized, c.publish_removed, c.queue_size, c.scan_removed_value, c.time_field) == \
-        (0.1, "start", 0.1, 1.0, 5.0, "drop", False, True, False, 1, "nan", "")
+    assert (c.scan_duration, c.sweep_stamp, c.tf_timeout, c.max_aabb_age, c.aabb_history, c.max_clock_skew,
+            c.on_missing_aabb, c.invert, c.keep_organized, c.publish_removed, c.queue_size, c.scan_removed_value,
+            c.time_field) == (0.1, "start", 0.1, 1.0, 5.0, 2.0, "drop", False, True, False, 1, "nan", "")
     c = _core.FilterConfig.from_params({"max_aabb_age": 2, "invert": True, "queue_size": 3, "sweep_stamp": "end"})
     assert (c.max_aabb_age, c.invert, c.queue_size, c.sweep_stamp) == (2.0, True, 3, "end")
     assert set(_core.FilterConfig.parameter_names()) == {
         "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "max_aabb_age", "aabb_history",
-        "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value"}
+        "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value"}
     assert "max_aabb_age 2.000 s" in c.describe()
 
 

@@ -17,6 +17,7 @@ struct FilterConfig
   double tf_timeout = 0.1;     // s
   double max_aabb_age = 1.0;   // s, how far from the sweep a box may be
   double aabb_history = 5.0;   // s, boxes kept back from the newest
+  double max_clock_skew = 2.0; // s, how far after ROS time now a box may be stamped
   std::string on_missing_aabb = "drop";  // "drop" or "pass" (unfiltered, with a warning)
   bool invert = false;
   bool keep_organized = true;
@@ -34,6 +35,7 @@ struct FilterConfig
   int64_t scanDurationNs() const { return int64_t(scan_duration * 1e9); }
   int64_t maxAabbAgeNs() const { return int64_t(max_aabb_age * 1e9); }
   int64_t aabbHistoryNs() const { return int64_t(aabb_history * 1e9); }
+  int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }
 };
 
 }  // namespace aabb_body_filter

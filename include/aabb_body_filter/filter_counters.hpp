@@ -39,8 +39,11 @@ public:
   void messageIn();
   void filtered(std::size_t points_in, std::size_t points_out, double seconds);
   void passed();
-  // A message, or with reason invalid_aabb a box.
+  // A message, or with reason invalid_aabb or future_aabb a box.
   void dropped(const std::string& reason);
+  // Messages that never reached the filter (a gap in the publisher's header.seq): in and dropped (queue).
+  void lost(std::size_t messages);
+  void timeJumpedBack();
   DiagnosticReport report(Clock::time_point now);
 
 private:
@@ -53,6 +56,7 @@ private:
   Totals totals_;
   std::size_t points_in_ = 0, points_out_ = 0;
   double seconds_total_ = 0, seconds_max_ = 0;
+  std::size_t time_jumps_ = 0;
   std::deque<std::pair<Clock::time_point, Totals>> past_;  // one per report, the oldest within the window
 };
 

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,15 @@ struct Outcome
   std::string warning;
 };
 
+// When and from whom a message arrived: ROS time now (to reject boxes from the future and to see
+// ROS time jump back) and the publisher's header.seq (to count messages lost before the callback).
+struct Arrival
+{
+  int64_t now_ns = 0;     // 0: not known yet (simulated time before the first /clock), not checked
+  std::string publisher;  // caller id; empty: sequence gaps are not counted
+  uint32_t seq = 0;
+};
+
 // The parts of a sensor_msgs/LaserScan the policy reads.
 struct ScanInfo
 {
@@ -97,18 +107,21 @@ public:
   explicit FilterSession(const FilterConfig& config);
   const FilterConfig& config() const { return config_; }
 
-  // Stores a box, or drops it (invalid_aabb).
+  // Without an Arrival (offline, tests) the clock and sequence checks are skipped.
+  //
+  // Stores a box, or drops it: invalid_aabb, or future_aabb when stamped more than
+  // ~max_clock_skew after ROS time now.
   Outcome addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
-                  const Eigen::Vector3d& size);
+                  const Eigen::Vector3d& size, const std::optional<Arrival>& arrival = std::nullopt);
 
   Plan planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout, const uint8_t* data,
-                 std::size_t size);
+                 std::size_t size, const std::optional<Arrival>& arrival = std::nullopt);
   // Writes the kept points to `out` (and the removed ones to `removed_out`, when given), each of
   // `size` bytes, as cropCloud.
   CloudResult filterCloud(const Plan& plan, const std::vector<FoundTransform>& found, const CloudLayout& layout,
                           const uint8_t* data, std::size_t size, uint8_t* out, uint8_t* removed_out = nullptr);
 
-  Plan planScan(const ScanInfo& scan);
+  Plan planScan(const ScanInfo& scan, const std::optional<Arrival>& arrival = std::nullopt);
   // Writes scan.ranges ranges to `out`, and when given to `removed_out` the ranges of the removed
   // beams (NaN for the others).
   ScanResult filterScan(const Plan& plan, const std::vector<FoundTransform>& found, const ScanInfo& scan,
@@ -129,7 +142,15 @@ private:
   };
   // The sweep's span; throws std::invalid_argument for a malformed cloud.
   Span sweepSpan(int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data, std::size_t size);
+  Plan planCloudSpan(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout, const uint8_t* data,
+                     std::size_t size);
+  Plan planScanBeams(const ScanInfo& scan);
   Plan select(int64_t start, int64_t end, const char* kind);
+  // Counts a message in (kind "cloud" or "scan"; none for a box) and the ones its publisher's
+  // header.seq says were lost; on a jump back of ROS time forgets every time-stamped state.
+  // Returns the lines to log. Called with the lock held.
+  std::string arrive(const std::optional<Arrival>& arrival, const char* kind);
+  std::string forgetTheFuture(int64_t now_ns);
   Outcome drop(const std::string& reason, const std::string& why, const char* kind);
   Poses posesOf(const Plan& plan, const std::vector<FoundTransform>& found, const char* kind);
   std::string throttled(const std::string& key, const std::string& text);
@@ -139,6 +160,8 @@ private:
   BoxHistory history_;
   FilterCounters counters_;
   std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;
+  std::optional<int64_t> latest_now_;          // the latest ROS time an arrival brought
+  std::map<std::string, uint32_t> last_seq_;   // per message kind and publisher
 };
 
 }  // namespace aabb_body_filter

@@ -10,8 +10,8 @@ from aabb_body_filter.msg import AABB
 
 from .malloc_tuning import keep_freed_memory
 from .node_support import CLOUD_BUFF_SIZE, load_config, publish_diagnostics, tf_listener
-from .ros_conversions import (aabb_min_size, cloud_layout, cloud_like, found_transform, rospy_time, scan_info,
-                              scan_like)
+from .ros_conversions import (aabb_min_size, arrival, cloud_layout, cloud_like, found_transform, rospy_time,
+                              scan_info, scan_like)
 
 
 class BodyFilter:
@@ -32,11 +32,13 @@ class BodyFilter:
         rospy.Subscriber("scan_in", LaserScan, self.on_scan, queue_size=config.queue_size)
 
     def on_aabb(self, msg):
-        proceed(self.session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, *aabb_min_size(msg)))
+        proceed(self.session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, *aabb_min_size(msg),
+                                      arrival=arrival(msg)))
 
     def on_cloud(self, cloud):
         layout = cloud_layout(cloud)
-        plan = self.session.plan_cloud(cloud.header.stamp.to_nsec(), cloud.header.frame_id, layout, cloud.data)
+        plan = self.session.plan_cloud(cloud.header.stamp.to_nsec(), cloud.header.frame_id, layout, cloud.data,
+                                       arrival=arrival(cloud))
         if not proceed(plan.outcome, lambda: self.pub.publish(cloud)):
             return
         outcome, r = self.session.filter_cloud(plan, self.look_up(plan), layout, cloud.data,
@@ -50,7 +52,7 @@ class BodyFilter:
 
     def on_scan(self, scan):
         info = scan_info(scan)
-        plan = self.session.plan_scan(info)
+        plan = self.session.plan_scan(info, arrival=arrival(scan))
         if not proceed(plan.outcome, lambda: self.scan_pub.publish(scan)):
             return
         outcome, ranges, removed = self.session.filter_scan(plan, self.look_up(plan), info, scan.ranges,

@@ -33,6 +33,13 @@ def rospy_time(ns):
     return rospy.Time(*divmod(ns, 10 ** 9))
 
 
+def arrival(msg):
+    """ROS time now and the publisher's caller id and header.seq, for the core's clock and loss checks."""
+    header = getattr(msg, "_connection_header", None) or {}
+    return _core.Arrival(now_ns=rospy.get_rostime().to_nsec(), publisher=header.get("callerid", ""),
+                         seq=msg.header.seq)
+
+
 def make_aabb(aabb_cls, frame_id, stamp, aabb_min, aabb_size):
     msg = aabb_cls()
     msg.header.frame_id = frame_id

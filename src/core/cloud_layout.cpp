@@ -39,6 +39,9 @@ XyzAccess validateLayout(const CloudLayout& layout, std::size_t data_size)
     fail("data length " + std::to_string(data_size) + " != row_step * height (" +
          std::to_string(layout.row_step) + " * " + std::to_string(layout.height) + " = " +
          std::to_string(expected) + ")");
+  // Rows of no bytes cost a loop each and hold nothing: reject the claim, not loop over it.
+  if (layout.row_step == 0 && layout.height > 1)
+    fail("height " + std::to_string(layout.height) + " rows of row_step 0 bytes");
   if (uint64_t(layout.width) * layout.point_step > layout.row_step)
     fail("row_step " + std::to_string(layout.row_step) + " < width * point_step (" +
          std::to_string(layout.width) + " * " + std::to_string(layout.point_step) + ")");

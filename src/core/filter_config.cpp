@@ -22,6 +22,7 @@ FilterConfig FilterConfig::fromParams(const ParamMap& given)
   c.tf_timeout = p.number("tf_timeout", c.tf_timeout, 0, kMaxTfTimeout, "s");
   c.max_aabb_age = p.number("max_aabb_age", c.max_aabb_age, 0, kMaxBoxTime, "s");
   c.aabb_history = p.number("aabb_history", c.aabb_history, 0, kMaxBoxTime, "s");
+  c.max_clock_skew = p.number("max_clock_skew", c.max_clock_skew, 0, kMaxBoxTime, "s");
   c.on_missing_aabb = p.choice("on_missing_aabb", c.on_missing_aabb, {"drop", "pass"});
   c.invert = p.boolean("invert", c.invert);
   c.keep_organized = p.boolean("keep_organized", c.keep_organized);
@@ -34,19 +35,19 @@ FilterConfig FilterConfig::fromParams(const ParamMap& given)
 const std::vector<std::string>& FilterConfig::parameterNames()
 {
   static const std::vector<std::string> names = {
-      "scan_duration", "sweep_stamp",    "time_field",     "tf_timeout", "max_aabb_age", "aabb_history",
+      "scan_duration", "sweep_stamp",    "time_field",     "tf_timeout", "max_aabb_age", "aabb_history", "max_clock_skew",
       "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value"};
   return names;
 }
 
 std::string FilterConfig::describe() const
 {
-  char text[640];
+  char text[704];
   std::snprintf(text, sizeof text,
                 "scan_duration %.3f s (stamp at sweep %s), time_field '%s', tf_timeout %.3f s, max_aabb_age %.3f s, "
-                "aabb_history %.1f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
+                "aabb_history %.1f s, max_clock_skew %.3f s, on_missing_aabb %s, invert %s, keep_organized %s, publish_removed %s, "
                 "queue_size %d, scan_removed_value %s",
-                scan_duration, sweep_stamp.c_str(), time_field.c_str(), tf_timeout, max_aabb_age, aabb_history,
+                scan_duration, sweep_stamp.c_str(), time_field.c_str(), tf_timeout, max_aabb_age, aabb_history, max_clock_skew,
                 on_missing_aabb.c_str(), invert ? "true" : "false", keep_organized ? "true" : "false",
                 publish_removed ? "true" : "false", queue_size, scan_removed_value.c_str());
   return text;

@@ -7,7 +7,7 @@ namespace aabb_body_filter
 {
 namespace
 {
-const char* const kBoxReason = "invalid_aabb";
+bool isBoxReason(const std::string& reason) { return reason == "invalid_aabb" || reason == "future_aabb"; }
 
 std::string fixed(double v, int digits = 3)
 {
@@ -17,14 +17,15 @@ std::string fixed(double v, int digits = 3)
 }
 
 // "tf" or "tf, no_aabb": the reasons that grew between two totals, most frequent first.
-std::string grownReasons(const std::map<std::string, std::size_t>& now, const std::map<std::string, std::size_t>& then)
+std::string grownReasons(const std::map<std::string, std::size_t>& now, const std::map<std::string, std::size_t>& then,
+                         bool boxes = false)
 {
   std::vector<std::pair<std::size_t, std::string>> grown;
   for (const auto& [reason, count] : now)
   {
     const auto it = then.find(reason);
     const std::size_t before = it == then.end() ? 0 : it->second;
-    if (count > before && reason != kBoxReason)
+    if (count > before && isBoxReason(reason) == boxes)
       grown.emplace_back(count - before, reason);
   }
   std::sort(grown.rbegin(), grown.rend());
@@ -37,8 +38,8 @@ std::string grownReasons(const std::map<std::string, std::size_t>& now, const st
 
 const std::vector<std::string>& dropReasons()
 {
-  static const std::vector<std::string> reasons = {"no_aabb", "stale_aabb", "invalid_aabb", "tf",
-                                                   "malformed_cloud", "malformed_scan"};
+  static const std::vector<std::string> reasons = {"no_aabb", "stale_aabb", "invalid_aabb", "future_aabb", "tf",
+                                                   "malformed_cloud", "malformed_scan", "queue"};
   return reasons;
 }
 
@@ -68,11 +69,20 @@ void FilterCounters::passed()
 void FilterCounters::dropped(const std::string& reason)
 {
   ++totals_.drops[reason];
-  if (reason == kBoxReason)
+  if (isBoxReason(reason))
     ++totals_.boxes_dropped;
   else
     ++totals_.dropped;
 }
+
+void FilterCounters::lost(std::size_t messages)
+{
+  totals_.in += messages;
+  totals_.dropped += messages;
+  totals_.drops["queue"] += messages;
+}
+
+void FilterCounters::timeJumpedBack() { ++time_jumps_; }
 
 DiagnosticReport FilterCounters::report(Clock::time_point now)
 {
@@ -117,7 +127,8 @@ DiagnosticReport FilterCounters::report(Clock::time_point now)
   else if (bad_boxes)
   {
     r.level = DiagnosticReport::WARN;
-    std::snprintf(text, sizeof text, "%zu invalid AABBs ignored in the last %s s", bad_boxes, seconds.c_str());
+    std::snprintf(text, sizeof text, "%zu AABBs ignored in the last %s s (%s)", bad_boxes, seconds.c_str(),
+                  grownReasons(totals_.drops, then.drops, true).c_str());
     r.summary = text;
   }
   else
@@ -134,6 +145,7 @@ DiagnosticReport FilterCounters::report(Clock::time_point now)
       {"points out", std::to_string(points_out_)},
       {"mean processing time (ms)", fixed(filtered ? 1e3 * seconds_total_ / filtered : 0.0)},
       {"max processing time (ms)", fixed(1e3 * seconds_max_)},
+      {"ROS time jumps back", std::to_string(time_jumps_)},
   };
   for (const std::string& reason : dropReasons())
     r.values.emplace_back("dropped: " + reason, std::to_string(totals_.drops[reason]));

@@ -18,6 +18,10 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kWarningPeriod = 5.0;  // s between two warnings of the same kind
 constexpr double kMaxSpan = 3600.0;     // s: per-point times or scan time further from the stamp are malformed
+// A step back of ROS time smaller than this is two threads reading the clock in turn, not a jump.
+constexpr int64_t kJumpBackNs = 100'000'000;
+// A larger header.seq step is a restarted publisher, not lost messages.
+constexpr uint32_t kMaxSeqGap = 10'000;
 
 std::string format(const char* fmt, double a, double b = 0)
 {
@@ -45,6 +49,35 @@ Eigen::Isometry3d toIsometry(const FoundTransform& t)
   return m;
 }
 
+// Per-point times as seconds from the stamp, read the way the drivers write them: times from the
+// stamp (ouster-ros `t`, integer ns; velodyne `time`, float s) or absolute times (Hesai and
+// RoboSense `timestamp`, FLOAT64 s; Livox `timestamp`, FLOAT64 ns). The reading that lands nearest
+// the stamp is the one meant; `reach` is how far from the stamp it lands.
+struct Offsets
+{
+  double lo = 0, hi = 0, reach = 0;
+};
+
+Offsets offsetsFromStamp(const FieldRange& r, FieldType type, int64_t stamp_ns)
+{
+  const bool integer = uint8_t(type) <= uint8_t(FieldType::UInt32);
+  const double stamp_s = stamp_ns * 1e-9;
+  std::vector<Offsets> readings = {{r.min * (integer ? 1e-9 : 1.0), r.max * (integer ? 1e-9 : 1.0), 0}};
+  if (!integer)
+    readings.push_back({r.min - stamp_s, r.max - stamp_s, 0});
+  if (type == FieldType::Float64)
+    readings.push_back({r.min * 1e-9 - stamp_s, r.max * 1e-9 - stamp_s, 0});
+  for (Offsets& o : readings)
+    o.reach = std::max(std::abs(o.lo), std::abs(o.hi));
+  return *std::min_element(readings.begin(), readings.end(),
+                           [](const Offsets& a, const Offsets& b) { return a.reach < b.reach; });
+}
+
+std::string lines(const std::string& a, const std::string& b)
+{
+  return a.empty() ? b : b.empty() ? a : a + "\n" + b;
+}
+
 std::string at(const TransformQuery& q)
 {
   return q.target_frame + " <- " + q.source_frame + format(" at %.3f", q.stamp_ns * 1e-9);
@@ -59,17 +92,79 @@ double secondsSince(Clock::time_point started)
 FilterSession::FilterSession(const FilterConfig& config) : config_(config), history_(config.aabbHistoryNs()) {}
 
 Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
-                               const Eigen::Vector3d& size)
+                               const Eigen::Vector3d& size, const std::optional<Arrival>& arrival)
 {
   const std::string problem = aabbProblem(frame_id, min, size);
   std::lock_guard<std::mutex> lock(mutex_);
+  const std::string jumped = arrive(arrival, nullptr);
   if (!problem.empty())
   {
     counters_.dropped("invalid_aabb");
-    return {Verdict::Drop, "invalid_aabb", throttled("invalid_aabb", "body_filter: ignoring invalid AABB: " + problem)};
+    return {Verdict::Drop, "invalid_aabb",
+            lines(jumped, throttled("invalid_aabb", "body_filter: ignoring invalid AABB: " + problem))};
+  }
+  // One box from the future would outlive every box after it in the history: never store it.
+  if (arrival && arrival->now_ns > 0 && stamp_ns - arrival->now_ns > config_.maxClockSkewNs())
+  {
+    counters_.dropped("future_aabb");
+    return {Verdict::Drop, "future_aabb",
+            lines(jumped, throttled("future_aabb", "body_filter: ignoring an AABB" +
+                                                       format(" stamped %.3f s after ROS time now", (stamp_ns - arrival->now_ns) * 1e-9) +
+                                                       format(" (beyond ~max_clock_skew %.3f s)", config_.max_clock_skew)))};
   }
   history_.add(StampedBox{stamp_ns, frame_id, min, min + size});
-  return {};
+  return {Verdict::Ok, "", jumped};
+}
+
+std::string FilterSession::arrive(const std::optional<Arrival>& arrival, const char* kind)
+{
+  if (kind)
+    counters_.messageIn();
+  if (!arrival)
+    return "";
+  std::string log;
+  if (arrival->now_ns > 0)  // 0: ROS time not known yet (simulated time before the first /clock)
+  {
+    if (latest_now_ && arrival->now_ns < *latest_now_ - kJumpBackNs)
+      log = forgetTheFuture(arrival->now_ns);
+    if (!latest_now_ || arrival->now_ns > *latest_now_ || !log.empty())
+      latest_now_ = arrival->now_ns;
+  }
+  if (!kind || arrival->publisher.empty())
+    return log;
+  const std::string key = std::string(kind) + " from " + arrival->publisher;
+  const auto last = last_seq_.find(key);
+  if (last != last_seq_.end())
+  {
+    const uint32_t step = arrival->seq - last->second;  // modulo 2^32, as seq wraps
+    if (step > 1 && step <= kMaxSeqGap)
+    {
+      counters_.lost(step - 1);
+      log = lines(log, throttled("queue " + key, "body_filter: " + std::to_string(step - 1) + " " + kind +
+                                                     "(s) from " + arrival->publisher +
+                                                     " lost before the filter (header.seq " +
+                                                     std::to_string(last->second) + " -> " +
+                                                     std::to_string(arrival->seq) + "): the filter falls behind; "
+                                                     "counted as dropped (queue)"));
+    }
+  }
+  last_seq_[key] = arrival->seq;
+  return log;
+}
+
+// ROS time jumped back (a looped bag, a restarted simulator): every box and throttle is from a
+// future that will not come, so it is all forgotten at once.
+std::string FilterSession::forgetTheFuture(int64_t now_ns)
+{
+  const std::size_t boxes = history_.size();
+  const std::string text = "body_filter: ROS time jumped back " +
+                           format("%.3f s (to %.3f); ", (*latest_now_ - now_ns) * 1e-9, now_ns * 1e-9) +
+                           "forgetting " + std::to_string(boxes) + " stored AABB(s) and starting afresh";
+  history_ = BoxHistory(config_.aabbHistoryNs());
+  last_warning_.clear();
+  last_seq_.clear();
+  counters_.timeJumpedBack();
+  return text;
 }
 
 FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layout, const uint8_t* data,
@@ -87,16 +182,17 @@ FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layou
   else if (!name.empty())
   {
     const FieldRange r = fieldRange(data, size, layout, name);
-    const double scale = field->datatype <= uint8_t(FieldType::UInt32) ? 1e-9 : 1.0;  // integers ns, floats s
-    if (r.valid && std::abs(r.min * scale) <= kMaxSpan && std::abs(r.max * scale) <= kMaxSpan)
+    if (r.valid)
     {
-      span.start = t + std::llround(r.min * scale * 1e9);
-      span.end = t + std::llround(r.max * scale * 1e9);
+      const Offsets o = offsetsFromStamp(r, FieldType(field->datatype), t);
+      if (o.reach > kMaxSpan)
+        throw std::invalid_argument("per-point time field '" + name + "'" +
+                                    format(" spans [%g, %g], neither times from the stamp nor absolute times near it",
+                                           r.min, r.max));
+      span.start = t + std::llround(o.lo * 1e9);
+      span.end = t + std::llround(o.hi * 1e9);
       return span;
     }
-    if (r.valid)
-      throw std::invalid_argument("per-point time field '" + name + "'" +
-                                  format(" spans [%g, %g] s from the stamp", r.min * scale, r.max * scale));
   }
   const int64_t duration = config_.scanDurationNs();
   span.start = config_.sweep_stamp == "start" ? t : t - duration;
@@ -105,13 +201,23 @@ FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layou
 }
 
 Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
-                              const uint8_t* data, std::size_t size)
+                              const uint8_t* data, std::size_t size, const std::optional<Arrival>& arrival)
 {
   const Clock::time_point started = Clock::now();
+  std::string arrived;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    counters_.messageIn();
+    arrived = arrive(arrival, "cloud");
   }
+  Plan plan = planCloudSpan(stamp_ns, frame_id, layout, data, size);
+  plan.started = started;
+  plan.outcome.warning = lines(arrived, plan.outcome.warning);
+  return plan;
+}
+
+Plan FilterSession::planCloudSpan(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
+                                  const uint8_t* data, std::size_t size)
+{
   Span span;
   try
   {
@@ -125,9 +231,7 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     return plan;
   }
   Plan plan = select(span.start, span.end, "cloud");
-  plan.started = started;
-  if (!span.warning.empty())  // both lines when the cloud is dropped too
-    plan.outcome.warning = span.warning + (plan.outcome.warning.empty() ? "" : "\n" + plan.outcome.warning);
+  plan.outcome.warning = lines(span.warning, plan.outcome.warning);  // both when the cloud is dropped too
   if (plan.outcome.verdict != Verdict::Ok)
     return plan;
   // The lidar may move during the sweep too: each box is posed at its own time clamped into the
@@ -149,13 +253,22 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
   return plan;
 }
 
-Plan FilterSession::planScan(const ScanInfo& scan)
+Plan FilterSession::planScan(const ScanInfo& scan, const std::optional<Arrival>& arrival)
 {
   const Clock::time_point started = Clock::now();
+  std::string arrived;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    counters_.messageIn();
+    arrived = arrive(arrival, "scan");
   }
+  Plan plan = planScanBeams(scan);
+  plan.started = started;
+  plan.outcome.warning = lines(arrived, plan.outcome.warning);
+  return plan;
+}
+
+Plan FilterSession::planScanBeams(const ScanInfo& scan)
+{
   const double duration = double(scan.ranges > 0 ? scan.ranges - 1 : 0) * scan.time_increment;
   std::string problem;
   if (scan.intensities != 0 && scan.intensities != scan.ranges)
@@ -174,7 +287,6 @@ Plan FilterSession::planScan(const ScanInfo& scan)
   // Clamped at 0: ROS time starts there.
   const int64_t first = scan.stamp_ns, last = std::max<int64_t>(first + std::llround(duration * 1e9), 0);
   Plan plan = select(std::min(first, last), std::max(first, last), "scan");
-  plan.started = started;
   if (plan.outcome.verdict != Verdict::Ok)
     return plan;
   // box <- laser at the first and the last beam, interpolated per beam by the core.

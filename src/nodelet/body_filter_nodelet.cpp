@@ -51,9 +51,15 @@ private:
       removed_pub_ = nh.advertise<sensor_msgs::PointCloud2>("cloud_removed", 2);
       scan_removed_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_removed", 2);
     }
-    aabb_sub_ = nh.subscribe("aabb", kAabbQueue, &BodyFilterNodelet::onAabb, this);
-    cloud_sub_ = nh.subscribe("cloud_in", config.queue_size, &BodyFilterNodelet::onCloud, this);
-    scan_sub_ = nh.subscribe("scan_in", config.queue_size, &BodyFilterNodelet::onScan, this);
+    aabb_sub_ = nh.subscribe<AABB>("aabb", kAabbQueue, [this](const ros::MessageEvent<const AABB>& e) {
+      guarded(&BodyFilterNodelet::onAabb, e);
+    });
+    cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(
+        "cloud_in", config.queue_size,
+        [this](const ros::MessageEvent<const sensor_msgs::PointCloud2>& e) { guarded(&BodyFilterNodelet::onCloud, e); });
+    scan_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
+        "scan_in", config.queue_size,
+        [this](const ros::MessageEvent<const sensor_msgs::LaserScan>& e) { guarded(&BodyFilterNodelet::onScan, e); });
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     updater_->setHardwareID("aabb_body_filter");
     updater_->add("body_filter", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -67,18 +73,37 @@ private:
                                             [this](const ros::WallTimerEvent&) { updater_->force_update(); });
   }
 
-  void onAabb(const AABB::ConstPtr& msg)
+  // Nothing a message does may abort the manager and the other nodelets it holds (a lidar
+  // driver's): a failure the session did not foresee drops that message, logged.
+  template <typename Message>
+  void guarded(void (BodyFilterNodelet::*handle)(const ros::MessageEvent<const Message>&),
+               const ros::MessageEvent<const Message>& event)
   {
-    proceed(session_->addAabb(int64_t(msg->header.stamp.toNSec()), msg->header.frame_id, aabbMin(*msg),
-                              aabbSize(*msg)));
+    try
+    {
+      (this->*handle)(event);
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_ERROR_THROTTLE(5.0, "body_filter: dropping a %s message: %s",
+                             ros::message_traits::datatype<Message>(), e.what());
+    }
   }
 
-  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud)
+  void onAabb(const ros::MessageEvent<const AABB>& event)
   {
+    const AABB& msg = *event.getMessage();
+    proceed(session_->addAabb(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, aabbMin(msg), aabbSize(msg),
+                              arrivalOf(event)));
+  }
+
+  void onCloud(const ros::MessageEvent<const sensor_msgs::PointCloud2>& event)
+  {
+    const sensor_msgs::PointCloud2::ConstPtr cloud = event.getMessage();
     const CloudLayout layout = layoutOf(*cloud);
     const std::size_t size = cloud->data.size();
-    const Plan plan =
-        session_->planCloud(int64_t(cloud->header.stamp.toNSec()), cloud->header.frame_id, layout, cloud->data.data(), size);
+    const Plan plan = session_->planCloud(int64_t(cloud->header.stamp.toNSec()), cloud->header.frame_id, layout,
+                                          cloud->data.data(), size, arrivalOf(event));
     if (!proceed(plan.outcome, [&] { pub_.publish(cloud); }))
       return;
     auto out = out_pool_.take(*cloud, size);
@@ -104,10 +129,11 @@ private:
     }
   }
 
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan)
+  void onScan(const ros::MessageEvent<const sensor_msgs::LaserScan>& event)
   {
+    const sensor_msgs::LaserScan::ConstPtr scan = event.getMessage();
     const ScanInfo info = scanInfoOf(*scan);
-    const Plan plan = session_->planScan(info);
+    const Plan plan = session_->planScan(info, arrivalOf(event));
     if (!proceed(plan.outcome, [&] { scan_pub_.publish(scan); }))
       return;
     auto out = boost::make_shared<sensor_msgs::LaserScan>(*scan);

@@ -168,6 +168,7 @@ void bindSession(py::module& m)
       .def_readonly("tf_timeout", &FilterConfig::tf_timeout)
       .def_readonly("max_aabb_age", &FilterConfig::max_aabb_age)
       .def_readonly("aabb_history", &FilterConfig::aabb_history)
+      .def_readonly("max_clock_skew", &FilterConfig::max_clock_skew)
       .def_readonly("on_missing_aabb", &FilterConfig::on_missing_aabb)
       .def_readonly("invert", &FilterConfig::invert)
       .def_readonly("keep_organized", &FilterConfig::keep_organized)
@@ -228,6 +229,8 @@ void bindSession(py::module& m)
       .def("filtered", &FilterCounters::filtered, py::arg("points_in"), py::arg("points_out"), py::arg("seconds"))
       .def("passed", &FilterCounters::passed)
       .def("dropped", &FilterCounters::dropped, py::arg("reason"))
+      .def("lost", &FilterCounters::lost, py::arg("messages"))
+      .def("time_jumped_back", &FilterCounters::timeJumpedBack)
       .def(
           "report",
           [](FilterCounters& c, double now_s) {
@@ -252,20 +255,31 @@ void bindSession(py::module& m)
       .def_readonly("outcome", &Plan::outcome)
       .def_readonly("queries", &Plan::queries);
 
+  py::class_<Arrival>(m, "Arrival", "When and from whom a message arrived: ROS time now (ns), caller id, header.seq.")
+      .def(py::init([](int64_t now_ns, std::string publisher, uint32_t seq) {
+             return Arrival{now_ns, std::move(publisher), seq};
+           }),
+           py::arg("now_ns"), py::arg("publisher") = "", py::arg("seq") = 0)
+      .def_readonly("now_ns", &Arrival::now_ns)
+      .def_readonly("publisher", &Arrival::publisher)
+      .def_readonly("seq", &Arrival::seq);
+
   py::class_<FilterSession>(m, "FilterSession", "body_filter's policy for one node (see filter_session.hpp).")
       .def(py::init<const FilterConfig&>(), py::arg("config"))
       .def_property_readonly("config", &FilterSession::config)
       .def("add_aabb", &FilterSession::addAabb, py::arg("stamp_ns"), py::arg("frame_id"), py::arg("min"),
-           py::arg("size"), "Stores a box (min corner and size, metres); returns its Outcome.")
+           py::arg("size"), py::arg("arrival") = py::none(),
+           "Stores a box (min corner and size, metres); returns its Outcome. Without an Arrival the clock\n"
+           "checks (future_aabb, jumps back of ROS time) are skipped.")
       .def(
           "plan_cloud",
           [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
-             const py::object& data) {
+             const py::object& data, const std::optional<Arrival>& arrival) {
             const ByteView in(data);
             py::gil_scoped_release release;
-            return s.planCloud(stamp_ns, frame_id, layout, in.data(), in.size());
+            return s.planCloud(stamp_ns, frame_id, layout, in.data(), in.size(), arrival);
           },
-          py::arg("stamp_ns"), py::arg("frame_id"), py::arg("layout"), py::arg("data"))
+          py::arg("stamp_ns"), py::arg("frame_id"), py::arg("layout"), py::arg("data"), py::arg("arrival") = py::none())
       .def(
           "filter_cloud",
           [](FilterSession& s, const Plan& plan, const py::sequence& found, const CloudLayout& layout,
@@ -284,7 +298,7 @@ void bindSession(py::module& m)
           py::arg("plan"), py::arg("found"), py::arg("layout"), py::arg("data"), py::arg("return_removed") = false,
           "found: one item per plan.queries, in order: (tx, ty, tz, qx, qy, qz, qw) or an error str (the\n"
           "list may end at the first error). Returns (Outcome, crop result dict as crop() or None).")
-      .def("plan_scan", &FilterSession::planScan, py::arg("scan"))
+      .def("plan_scan", &FilterSession::planScan, py::arg("scan"), py::arg("arrival") = py::none())
       .def(
           "filter_scan",
           [](FilterSession& s, const Plan& plan, const py::sequence& found, const ScanInfo& scan,

@@ -4,6 +4,8 @@
 #include <string>
 
 #include <XmlRpcValue.h>
+#include <ros/message_event.h>
+#include <ros/time.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -44,6 +46,13 @@ inline ScanInfo scanInfoOf(const sensor_msgs::LaserScan& scan)
   return ScanInfo{int64_t(scan.header.stamp.toNSec()), scan.header.frame_id, scan.ranges.size(),
                   scan.intensities.size(), scan.angle_min, scan.angle_increment, scan.time_increment,
                   scan.range_min, scan.range_max};
+}
+
+// ROS time now and the publisher's caller id and header.seq, for the core's clock and loss checks.
+template <typename Message>
+Arrival arrivalOf(const ros::MessageEvent<const Message>& event)
+{
+  return Arrival{int64_t(ros::Time::now().toNSec()), event.getPublisherName(), event.getMessage()->header.seq};
 }
 
 inline FoundTransform foundOf(const geometry_msgs::TransformStamped& t)
