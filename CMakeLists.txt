@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
-  nodelet tf2 tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
+  nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
 # pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
@@ -43,7 +43,9 @@ add_library(aabb_body_filter_core
   src/core/filter_session.cpp
   src/core/params.cpp
   src/core/publisher_config.cpp
-  src/core/scan_filter.cpp)
+  src/core/publisher_counters.cpp
+  src/core/scan_filter.cpp
+  src/core/time_jump.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(aabb_body_filter_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 
@@ -51,6 +53,13 @@ target_include_directories(aabb_body_filter_core PUBLIC include ${EIGEN3_INCLUDE
 pybind11_add_module(_core src/python/core_module.cpp src/python/session_bindings.cpp)
 target_link_libraries(_core PRIVATE aabb_body_filter_core)
 set_target_properties(_core PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
+# tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
+pybind11_add_module(_tf src/ros_glue/tf_module.cpp)
+target_include_directories(_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(_tf PRIVATE ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
+set_target_properties(_tf PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # pcl::CropBox, the reference that tests and benchmarks compare the core with (not installed).
@@ -94,7 +103,7 @@ catkin_install_python(PROGRAMS ${NODE_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_
 install(TARGETS aabb_body_filter_core aabb_body_filter_rviz aabb_body_filter_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS _core _tf LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES rviz_plugin/plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/rviz_plugin)

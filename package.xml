@@ -25,6 +25,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>tf2</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>rviz</depend>

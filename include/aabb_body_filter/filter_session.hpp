@@ -25,6 +25,7 @@
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/filter_config.hpp"
 #include "aabb_body_filter/filter_counters.hpp"
+#include "aabb_body_filter/time_jump.hpp"
 
 namespace aabb_body_filter
 {
@@ -150,7 +151,7 @@ private:
   // header.seq says were lost; on a jump back of ROS time forgets every time-stamped state.
   // Returns the lines to log. Called with the lock held.
   std::string arrive(const std::optional<Arrival>& arrival, const char* kind);
-  std::string forgetTheFuture(int64_t now_ns);
+  std::string forgetTheFuture(int64_t back_ns, int64_t now_ns);
   Outcome drop(const std::string& reason, const std::string& why, const char* kind);
   Poses posesOf(const Plan& plan, const std::vector<FoundTransform>& found, const char* kind);
   std::string throttled(const std::string& key, const std::string& text);
@@ -160,7 +161,7 @@ private:
   BoxHistory history_;
   FilterCounters counters_;
   std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;
-  std::optional<int64_t> latest_now_;          // the latest ROS time an arrival brought
+  TimeJumpWatch clock_;
   std::map<std::string, uint32_t> last_seq_;   // per message kind and publisher
 };
 

@@ -1,17 +1,19 @@
 """aabb_publisher: the robot's AABB from its URDF and tf2, published at a fixed rate."""
 import sys
+import time
 
+import diagnostic_updater
 import rospkg
 import rospy
-import tf2_ros
 from visualization_msgs.msg import Marker
 
 from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
-from .node_support import load_config, tf_listener
-from .ros_conversions import make_aabb, transform_matrices
+from .node_support import load_config, publish_diagnostics
+from .ros_conversions import make_aabb, rospy_time
+from .tf_feed import TfFeed
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
 
@@ -42,68 +44,39 @@ class BodyModel:
 
 
 class AabbPublisher:
-    def __init__(self, config, model, tf_buffer):
+    def __init__(self, config, model, feed):
         self.config = config
         self.model = model
-        self.buffer = tf_buffer
+        self.feed = feed
         self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
+        self.counters = _core.PublisherCounters(config.rate)
         self.last_stamp = None
-        self.probe = None  # a frame that moves: its newest transform tells whether the robot moved
+        feed.on_jump(self.forget)
 
-    def lookup_all(self):
-        """base <- frame (N, 4, 4) for every frame at one common time, and that time; None if some are missing."""
-        base = self.config.base_frame
-        found, missing = [], []
-        for frame in self.model.frames:
-            try:
-                found.append(self.buffer.lookup_transform(base, frame, rospy.Time(0)))
-            except tf2_ros.TransformException:
-                missing.append(frame)
+    def forget(self, _seconds_back):
+        self.last_stamp = None
+        self.counters.time_jumped_back()
+
+    def turn(self):
+        """A box when the robot state changed since the last one."""
+        self.feed.check_clock()
+        cpu = time.thread_time()
+        matrices, stamp_ns, missing = self.feed.buffer.common_poses(self.config.base_frame, self.model.frames)
         if missing:
-            rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB "
-                                   "that would leave them out" % (base, ", ".join(missing)))
-            return None
-        moving = [t.header.stamp for t in found if not t.header.stamp.is_zero()]
-        if not moving:  # every frame static: the box holds now
-            return transform_matrices([t.transform for t in found]), rospy.Time.now()
-        stamp = min(moving)
-        self.probe = next(f for f, t in zip(self.model.frames, found) if t.header.stamp == stamp)
-        for i, t in enumerate(found):  # frames updated later than the others: back to the common time
-            if not t.header.stamp.is_zero() and t.header.stamp != stamp:
-                try:
-                    found[i] = self.buffer.lookup_transform(base, self.model.frames[i], stamp)
-                except tf2_ros.TransformException as exc:
-                    rospy.logwarn_throttle(5.0, "aabb_publisher: %s <- %s at %.3f: %s"
-                                           % (base, self.model.frames[i], stamp.to_sec(), exc))
-                    return None
-        return transform_matrices([t.transform for t in found]), stamp
-
-    def has_new_state(self):
-        """False when the newest transform of a moving frame is the one the last box used."""
-        if self.last_stamp is None or self.probe is None:
-            return True
-        try:
-            return self.buffer.get_latest_common_time(self.config.base_frame, self.probe) != self.last_stamp
-        except tf2_ros.TransformException:
-            return True
-
-    def compute(self):
-        looked_up = self.lookup_all()
-        if looked_up is None:
-            return None
-        matrices, stamp = looked_up
+            self.counters.missing(sorted(missing))
+            rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB that "
+                                   "would leave them out (%s)" % (self.config.base_frame, ", ".join(sorted(missing)),
+                                                                  next(iter(missing.values()))))
+            return
+        now = rospy.get_rostime()
+        stamp = now if stamp_ns == 0 else rospy_time(stamp_ns)  # every frame static: the box holds now
+        if stamp == self.last_stamp:
+            return  # no new robot state since the last box
         lo, hi = self.model.bounds(matrices)
         aabb_min, aabb_size = apply_tolerance(lo, hi, self.config.tolerance)
-        return make_aabb(AABB, self.config.base_frame, stamp, aabb_min, aabb_size)
-
-    def on_timer(self, _event):
-        if not self.has_new_state():
-            return
-        msg = self.compute()
-        if msg is None or msg.header.stamp == self.last_stamp:
-            return  # no new robot state since the last box
-        self.last_stamp = msg.header.stamp
+        msg = make_aabb(AABB, self.config.base_frame, stamp, aabb_min, aabb_size)
+        self.last_stamp = stamp
         try:
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
@@ -111,6 +84,34 @@ class AabbPublisher:
         except rospy.ROSException as exc:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
+        self.counters.published(time.thread_time() - cpu, (now - stamp).to_sec())
+
+    def run(self):
+        """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this
+        loop starts its rate afresh instead."""
+        period = 1.0 / self.config.rate
+        rate = rospy.Rate(self.config.rate)
+        while not rospy.is_shutdown():
+            started = time.monotonic()
+            self.turn()
+            took = time.monotonic() - started
+            self.counters.turn(took)
+            if took > period:
+                rospy.logwarn_throttle(10.0, "aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: "
+                                       "cannot keep ~rate" % (1e3 * took, 1e3 * period))
+            try:
+                rate.sleep()
+            except rospy.ROSTimeMovedBackwardsException:
+                rate = rospy.Rate(self.config.rate)
+            except rospy.ROSInterruptException:
+                return
+
+    def diagnose(self, status):
+        level, summary, values = self.counters.report()
+        status.summary(level, summary)
+        for key, value in values:
+            status.add(key, value)
+        return status
 
 
 def box_marker(aabb):
@@ -138,6 +139,9 @@ def main():
         sys.exit(1)
     rospy.loginfo("aabb_publisher: %s, %d frames%s" % (config.describe(), len(model.frames),
                   "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
-    node = AabbPublisher(config, model, tf_listener())
-    rospy.Timer(rospy.Duration(1.0 / config.rate), node.on_timer)
-    rospy.spin()
+    node = AabbPublisher(config, model, TfFeed("aabb_publisher"))
+    updater = diagnostic_updater.Updater()
+    updater.setHardwareID("aabb_body_filter")
+    updater.add("aabb_publisher", node.diagnose)
+    publish_diagnostics(updater)
+    node.run()

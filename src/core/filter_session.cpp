@@ -18,8 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kWarningPeriod = 5.0;  // s between two warnings of the same kind
 constexpr double kMaxSpan = 3600.0;     // s: per-point times or scan time further from the stamp are malformed
-// A step back of ROS time smaller than this is two threads reading the clock in turn, not a jump.
-constexpr int64_t kJumpBackNs = 100'000'000;
 // A larger header.seq step is a restarted publisher, not lost messages.
 constexpr uint32_t kMaxSeqGap = 10'000;
 
@@ -122,14 +120,8 @@ std::string FilterSession::arrive(const std::optional<Arrival>& arrival, const c
     counters_.messageIn();
   if (!arrival)
     return "";
-  std::string log;
-  if (arrival->now_ns > 0)  // 0: ROS time not known yet (simulated time before the first /clock)
-  {
-    if (latest_now_ && arrival->now_ns < *latest_now_ - kJumpBackNs)
-      log = forgetTheFuture(arrival->now_ns);
-    if (!latest_now_ || arrival->now_ns > *latest_now_ || !log.empty())
-      latest_now_ = arrival->now_ns;
-  }
+  const int64_t back = clock_.observe(arrival->now_ns);
+  std::string log = back ? forgetTheFuture(back, arrival->now_ns) : "";
   if (!kind || arrival->publisher.empty())
     return log;
   const std::string key = std::string(kind) + " from " + arrival->publisher;
@@ -154,11 +146,11 @@ std::string FilterSession::arrive(const std::optional<Arrival>& arrival, const c
 
 // ROS time jumped back (a looped bag, a restarted simulator): every box and throttle is from a
 // future that will not come, so it is all forgotten at once.
-std::string FilterSession::forgetTheFuture(int64_t now_ns)
+std::string FilterSession::forgetTheFuture(int64_t back_ns, int64_t now_ns)
 {
   const std::size_t boxes = history_.size();
   const std::string text = "body_filter: ROS time jumped back " +
-                           format("%.3f s (to %.3f); ", (*latest_now_ - now_ns) * 1e-9, now_ns * 1e-9) +
+                           format("%.3f s (to %.3f); ", back_ns * 1e-9, now_ns * 1e-9) +
                            "forgetting " + std::to_string(boxes) + " stored AABB(s) and starting afresh";
   history_ = BoxHistory(config_.aabbHistoryNs());
   last_warning_.clear();

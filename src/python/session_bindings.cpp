@@ -8,6 +8,8 @@
 #include "aabb_body_filter/filter_session.hpp"
 #include "aabb_body_filter/node_settings.hpp"
 #include "aabb_body_filter/publisher_config.hpp"
+#include "aabb_body_filter/publisher_counters.hpp"
+#include "aabb_body_filter/time_jump.hpp"
 #include "buffers.hpp"
 
 namespace aabb_body_filter
@@ -239,6 +241,28 @@ void bindSession(py::module& m)
             return reportTuple(c.report(now));
           },
           py::arg("now_s"), "The report at a steady-clock time in seconds (as FilterSession.report).");
+
+  py::class_<PublisherCounters>(m, "PublisherCounters", "aabb_publisher's counters and its diagnostics over a recent window.")
+      .def(py::init<double, double>(), py::arg("rate_hz"), py::arg("window_s") = 5.0)
+      .def("turn", &PublisherCounters::turn, py::arg("seconds"))
+      .def("published", &PublisherCounters::published, py::arg("cpu_seconds"), py::arg("state_age_s"))
+      .def("missing", &PublisherCounters::missing, py::arg("frames"))
+      .def("time_jumped_back", &PublisherCounters::timeJumpedBack)
+      .def(
+          "report",
+          [](PublisherCounters& c, std::optional<double> now_s) {
+            const auto now = now_s ? PublisherCounters::Clock::time_point(
+                                         std::chrono::duration_cast<PublisherCounters::Clock::duration>(
+                                             std::chrono::duration<double>(*now_s)))
+                                   : PublisherCounters::Clock::now();
+            return reportTuple(c.report(now));
+          },
+          py::arg("now_s") = py::none(), "(level, summary, [(key, value)]) at a steady-clock time in s (default: now).");
+
+  py::class_<TimeJumpWatch>(m, "TimeJumpWatch", "Tells a jump back of ROS time from threads reading the clock in turn.")
+      .def(py::init<>())
+      .def("observe", &TimeJumpWatch::observe, py::arg("now_ns"),
+           "How far ROS time jumped back from the latest time seen (ns), or 0; a now of 0 is ignored.");
 
   py::class_<TransformQuery>(m, "TransformQuery", "A transform to look up: target <- source at stamp_ns.")
       .def_readonly("target_frame", &TransformQuery::target_frame)

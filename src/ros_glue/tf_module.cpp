@@ -1,0 +1,148 @@
+// aabb_body_filter._tf: a tf2::BufferCore fed with serialized tf2_msgs/TFMessage bytes (as a rospy
+// AnyMsg subscriber or a bag gives them) and asked for many frames' poses at once. tf2_ros's Python
+// listener and lookups cost tens of microseconds per transform in Python objects; a robot of
+// hundreds of links needs its poses in one call.
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <ros/serialization.h>
+#include <tf2/buffer_core.h>
+#include <tf2/exceptions.h>
+#include <tf2_msgs/TFMessage.h>
+
+namespace py = pybind11;
+
+namespace aabb_body_filter
+{
+namespace
+{
+ros::Time rosTime(int64_t ns)
+{
+  ros::Time t;
+  t.fromNSec(uint64_t(ns));
+  return t;
+}
+
+// Row-major 4x4 of a transform message.
+void writeMatrix(const geometry_msgs::Transform& t, double* m)
+{
+  const double x = t.rotation.x, y = t.rotation.y, z = t.rotation.z, w = t.rotation.w;
+  const double n = x * x + y * y + z * z + w * w, s = n > 0 ? 2.0 / n : 0.0;
+  const double r[9] = {1 - s * (y * y + z * z), s * (x * y - z * w),     s * (x * z + y * w),
+                       s * (x * y + z * w),     1 - s * (x * x + z * z), s * (y * z - x * w),
+                       s * (x * z - y * w),     s * (y * z + x * w),     1 - s * (x * x + y * y)};
+  const double p[3] = {t.translation.x, t.translation.y, t.translation.z};
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+      m[4 * i + j] = r[3 * i + j];
+    m[4 * i + 3] = p[i];
+  }
+  m[12] = m[13] = m[14] = 0;
+  m[15] = 1;
+}
+
+class TransformBuffer
+{
+public:
+  explicit TransformBuffer(double cache_seconds) : core_(ros::Duration(cache_seconds)) {}
+
+  // Adds every transform of one serialized TFMessage; returns how many were refused (tf2 logs why).
+  std::size_t addMessage(const py::bytes& raw, const std::string& authority, bool is_static)
+  {
+    const std::string bytes = raw;
+    tf2_msgs::TFMessage msg;
+    try
+    {
+      ros::serialization::IStream stream(reinterpret_cast<uint8_t*>(const_cast<char*>(bytes.data())),
+                                         uint32_t(bytes.size()));
+      ros::serialization::deserialize(stream, msg);
+    }
+    catch (const ros::Exception& e)
+    {
+      throw py::value_error(std::string("not a serialized tf2_msgs/TFMessage: ") + e.what());
+    }
+    std::size_t refused = 0;
+    for (const auto& t : msg.transforms)
+      refused += core_.setTransform(t, authority, is_static) ? 0 : 1;
+    return refused;
+  }
+
+  void clear() { core_.clear(); }
+
+  // target <- each source at one time common to all: every frame's newest transform, then the
+  // frames updated later than the oldest moving one looked up again at its time. Returns
+  // (matrices (N, 4, 4), stamp ns (0: all static), {frame: why missing}).
+  py::tuple commonPoses(const std::string& target, const std::vector<std::string>& sources) const
+  {
+    py::array_t<double> matrices({py::ssize_t(sources.size()), py::ssize_t(4), py::ssize_t(4)});
+    double* m = matrices.mutable_data();
+    py::dict missing;
+    std::vector<geometry_msgs::TransformStamped> found(sources.size());
+    int64_t common = 0;
+    std::vector<std::pair<std::string, std::string>> failed;
+    {
+      py::gil_scoped_release release;
+      for (std::size_t i = 0; i < sources.size(); ++i)
+      {
+        try
+        {
+          found[i] = core_.lookupTransform(target, sources[i], ros::Time(0));
+          const int64_t stamp = int64_t(found[i].header.stamp.toNSec());
+          if (stamp != 0 && (common == 0 || stamp < common))
+            common = stamp;
+        }
+        catch (const tf2::TransformException& e)
+        {
+          failed.emplace_back(sources[i], e.what());
+        }
+      }
+      for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
+      {
+        const int64_t stamp = int64_t(found[i].header.stamp.toNSec());
+        if (stamp != 0 && stamp != common)
+        {
+          try
+          {
+            found[i] = core_.lookupTransform(target, sources[i], rosTime(common));
+          }
+          catch (const tf2::TransformException& e)
+          {
+            failed.emplace_back(sources[i], e.what());
+          }
+        }
+      }
+      for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
+        writeMatrix(found[i].transform, m + 16 * i);
+    }
+    for (const auto& f : failed)
+      missing[py::str(f.first)] = f.second;
+    return py::make_tuple(matrices, common, missing);
+  }
+
+private:
+  tf2::BufferCore core_;
+};
+
+}  // namespace
+}  // namespace aabb_body_filter
+
+PYBIND11_MODULE(_tf, m)
+{
+  using aabb_body_filter::TransformBuffer;
+  m.doc() = "A tf2::BufferCore fed with serialized TFMessages, asked for many poses at once.";
+  py::class_<TransformBuffer>(m, "TransformBuffer")
+      .def(py::init<double>(), py::arg("cache_seconds"))
+      .def("add_message", &TransformBuffer::addMessage, py::arg("raw"), py::arg("authority"), py::arg("is_static"),
+           "Adds a serialized tf2_msgs/TFMessage; returns how many transforms tf2 refused. ValueError if the\n"
+           "bytes are no TFMessage.")
+      .def("clear", &TransformBuffer::clear, "Forgets every transform but the static ones (as tf2 does).")
+      .def("common_poses", &TransformBuffer::commonPoses, py::arg("target"), py::arg("sources"),
+           "target <- each source at one common time: (matrices (N, 4, 4), stamp ns, 0 when every one is\n"
+           "static, {frame: why it is missing}); the matrices are only valid when nothing is missing.");
+}
