@@ -57,11 +57,12 @@ class Topic:
 
 
 class Diagnostics:
-    """The latest values of one node's body_filter diagnostic status ("<node>: body_filter")."""
+    """The latest of one node's diagnostic status ("<node>: <task>"): values, level, summary, and
+    how many arrived."""
 
-    def __init__(self, node):
-        self.name = node.strip("/") + ": body_filter"
-        self.values = {}
+    def __init__(self, node, task="body_filter"):
+        self.name = node.strip("/") + ": " + task
+        self.values, self.level, self.summary, self.count = {}, None, "", 0
         self.cond = threading.Condition()
         rospy.Subscriber("/diagnostics", DiagnosticArray, self._on)
 
@@ -70,7 +71,15 @@ class Diagnostics:
             if status.name.strip("/") == self.name:
                 with self.cond:
                     self.values = {kv.key: kv.value for kv in status.values}
+                    self.level, self.summary = status.level, status.message
+                    self.count += 1
                     self.cond.notify_all()
+
+    def wait_for_more(self, than, timeout=5.0):
+        """The number of statuses so far, once more than `than` arrived (or the timeout passed)."""
+        with self.cond:
+            self.cond.wait_for(lambda: self.count > than, timeout)
+            return self.count
 
     def wait_until(self, key, predicate, timeout=5.0):
         with self.cond:

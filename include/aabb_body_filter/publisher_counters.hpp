@@ -37,7 +37,8 @@ private:
   double rate_hz_, window_s_;
   Totals totals_;
   double cpu_total_ = 0, state_age_ = 0;
-  std::vector<std::string> missing_frames_;
+  std::vector<std::string> missing_frames_;  // at the latest turn without a box
+  bool missing_now_ = false;                 // that turn was the latest
   std::size_t time_jumps_ = 0;
   std::deque<std::pair<Clock::time_point, Totals>> past_;
 };

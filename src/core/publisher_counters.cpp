@@ -38,13 +38,14 @@ void PublisherCounters::published(double cpu_seconds, double state_age_s)
   ++totals_.boxes;
   cpu_total_ += cpu_seconds;
   state_age_ = state_age_s;
-  missing_frames_.clear();
+  missing_now_ = false;
 }
 
 void PublisherCounters::missing(const std::vector<std::string>& frames)
 {
   ++totals_.missing;
   missing_frames_ = frames;
+  missing_now_ = true;
 }
 
 void PublisherCounters::timeJumpedBack() { ++time_jumps_; }
@@ -98,7 +99,7 @@ DiagnosticReport PublisherCounters::report(Clock::time_point now)
       {"robot state age at publishing (s)", fixed(state_age_)},
       {"mean CPU per AABB (ms)", fixed(totals_.boxes ? 1e3 * cpu_total_ / totals_.boxes : 0.0)},
       {"late turns", std::to_string(totals_.late)},
-      {"frames missing", missing_frames_.empty() ? "none" : joined(missing_frames_, 20)},
+      {"frames missing", missing_now_ ? joined(missing_frames_, 20) : "none"},
       {"ROS time jumps back", std::to_string(time_jumps_)},
   };
   return r;
