@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""rostest node: each fault makes body_filter drop the cloud, log and count it, and go on filtering."""
+"""rostest node: each fault makes body_filter (the rospy node and the nodelet) drop the cloud, log and
+count it, and go on filtering; every cloud in is accounted for."""
 import unittest
 
 import numpy as np
@@ -11,6 +12,8 @@ from filter_test_helpers import (
 
 BOX = ([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])
 POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]  # the second one is outside
+DROPPING = {"rospy node": "/dropping", "nodelet": "/nodelet_dropping"}
+BOX_REASONS = ("dropped: invalid_aabb", "dropped: future_aabb")
 
 
 class FaultTest(unittest.TestCase):
@@ -21,6 +24,7 @@ class FaultTest(unittest.TestCase):
 
     def connect(self, ns):
         """Talk to the body_filter in namespace ns."""
+        self.ns = ns
         node = FilterUnderTest(ns)
         self.out, self.clouds, self.boxes, self.diagnostics = node.out, node.clouds, node.boxes, node.diagnostics
 
@@ -32,16 +36,21 @@ class FaultTest(unittest.TestCase):
         return self.out.wait_for(stamp, timeout=1.5)
 
     def assert_counted(self, key, at_least=1):
-        self.assertGreaterEqual(self.diagnostics.wait_until(key, lambda v: v >= at_least), at_least, key)
+        self.assertGreaterEqual(self.diagnostics.wait_until(key, lambda v: v >= at_least), at_least,
+                                "%s: %s" % (self.ns, key))
 
     def assert_filters_good_cloud(self, stamp):
         out = self.send(stamp)
-        self.assertIsNotNone(out, "a good cloud after a fault was not filtered")
+        self.assertIsNotNone(out, "%s: a good cloud after a fault was not filtered" % self.ns)
         self.assertEqual(out.data, self.cloud.points()[[1]].tobytes())
 
     def test_every_fault_drops_counts_and_recovers(self):
-        self.connect("/dropping")
-        now = rospy.Time.now()
+        for ns in DROPPING.values():
+            self.connect(ns)
+            self.check_every_fault()
+
+    def check_every_fault(self):
+        now = rospy.Time.now() - rospy.Duration(10.0)  # every box in the past: none beyond ~max_clock_skew
         self.assertIsNone(self.send(now), "cloud published before any AABB")
         self.assert_counted("dropped: no_aabb")
 
@@ -63,7 +72,10 @@ class FaultTest(unittest.TestCase):
         self.boxes.publish(negative)
         empty_frame = aabb(*BOX, t + rospy.Duration(0.04), frame="")
         self.boxes.publish(empty_frame)
-        self.assert_counted("dropped: invalid_aabb", 3)
+        overflowing = aabb(*BOX, t + rospy.Duration(0.045))  # its max corner is not a number
+        overflowing.aabb_min.x, overflowing.aabb_size.x = 1e308, 1.7e308
+        self.boxes.publish(overflowing)
+        self.assert_counted("dropped: invalid_aabb", 4)
         self.assert_filters_good_cloud(t + rospy.Duration(0.05))
 
         self.assertIsNone(self.send(t + rospy.Duration(0.06), frame="nowhere"), "cloud without transform published")
@@ -80,12 +92,24 @@ class FaultTest(unittest.TestCase):
         self.assertIsNone(self.send(t + rospy.Duration(0.09), mangle=no_z), "cloud without z published")
         self.assert_counted("dropped: malformed_cloud", 2)
         self.assert_filters_good_cloud(t + rospy.Duration(0.10))
+
+        def rows_of_nothing(msg):  # claims 4e9 rows of 0 bytes: rejected at once, not looped over
+            msg.width, msg.height, msg.row_step, msg.data = 0, 4_000_000_000, 0, b""
+        self.assertIsNone(self.send(t + rospy.Duration(0.11), mangle=rows_of_nothing), "empty rows published")
+        self.assert_counted("dropped: malformed_cloud", 3)
+        self.assert_filters_good_cloud(t + rospy.Duration(0.12))
         self.assertEqual(self.diagnostics.wait_until("clouds passed unfiltered", lambda v: True), 0)
 
-    def test_queue_drops_old_clouds_in_a_burst(self):
-        self.connect("/dropping")
+    def test_queue_drops_old_clouds_in_a_burst_and_counts_them(self):
+        for ns in DROPPING.values():
+            self.connect(ns)
+            self.check_burst()
+
+    def check_burst(self):
+        rospy.sleep(1.5)  # a diagnostics period: the counts before the burst
+        in_before = int(self.diagnostics.values["clouds in"])
         big = make_cloud("ouster", np.random.default_rng(0).uniform(-5, 5, (2048 * 64, 3)), height=64)
-        start = rospy.Time.now() + rospy.Duration(100.0)  # away from the other test's boxes
+        start = rospy.Time.now() - rospy.Duration(3.0)  # away from the other test's boxes
         self.boxes.publish(aabb(*BOX, start))
         rospy.sleep(0.3)
         stamps = [start + rospy.Duration(0.001 * i) for i in range(40)]
@@ -98,6 +122,12 @@ class FaultTest(unittest.TestCase):
         self.assertLess(len(got), len(stamps), "every cloud of the burst was queued and filtered")
         lag = (rospy.Time.now() - sent_all).to_sec()
         self.assertLess(lag, 3.0, "the filter worked through a backlog for %.1f s" % lag)
+        # Every cloud in is out or counted: the ones the subscriber queue dropped as `queue`.
+        rospy.sleep(2.5)  # two diagnostics periods
+        d = self.diagnostics.values
+        drops = sum(int(v) for k, v in d.items() if k.startswith("dropped: ") and k not in BOX_REASONS)
+        self.assertEqual(int(d["clouds in"]) - in_before, len(stamps), "%s: %s" % (self.ns, d))
+        self.assertEqual(int(d["clouds in"]), int(d["clouds out"]) + drops, "%s: %s" % (self.ns, d))
 
     def test_missing_aabb_passes_the_cloud_when_asked_and_says_so(self):
         self.connect("/passing")

@@ -51,15 +51,12 @@ private:
       removed_pub_ = nh.advertise<sensor_msgs::PointCloud2>("cloud_removed", 2);
       scan_removed_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_removed", 2);
     }
-    aabb_sub_ = nh.subscribe<AABB>("aabb", kAabbQueue, [this](const ros::MessageEvent<const AABB>& e) {
-      guarded(&BodyFilterNodelet::onAabb, e);
-    });
-    cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(
-        "cloud_in", config.queue_size,
-        [this](const ros::MessageEvent<const sensor_msgs::PointCloud2>& e) { guarded(&BodyFilterNodelet::onCloud, e); });
-    scan_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
-        "scan_in", config.queue_size,
-        [this](const ros::MessageEvent<const sensor_msgs::LaserScan>& e) { guarded(&BodyFilterNodelet::onScan, e); });
+    // MessageEvent callbacks: the publisher's name comes with each message (for header.seq gaps).
+    aabb_sub_ = nh.subscribe("aabb", kAabbQueue, &BodyFilterNodelet::guarded<AABB, &BodyFilterNodelet::onAabb>, this);
+    cloud_sub_ = nh.subscribe("cloud_in", config.queue_size,
+                              &BodyFilterNodelet::guarded<sensor_msgs::PointCloud2, &BodyFilterNodelet::onCloud>, this);
+    scan_sub_ = nh.subscribe("scan_in", config.queue_size,
+                             &BodyFilterNodelet::guarded<sensor_msgs::LaserScan, &BodyFilterNodelet::onScan>, this);
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     updater_->setHardwareID("aabb_body_filter");
     updater_->add("body_filter", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -75,9 +72,8 @@ private:
 
   // Nothing a message does may abort the manager and the other nodelets it holds (a lidar
   // driver's): a failure the session did not foresee drops that message, logged.
-  template <typename Message>
-  void guarded(void (BodyFilterNodelet::*handle)(const ros::MessageEvent<const Message>&),
-               const ros::MessageEvent<const Message>& event)
+  template <typename Message, void (BodyFilterNodelet::*handle)(const ros::MessageEvent<const Message>&)>
+  void guarded(const ros::MessageEvent<const Message>& event)
   {
     try
     {
