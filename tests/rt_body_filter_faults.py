@@ -16,6 +16,24 @@ DROPPING = {"rospy node": "/dropping", "nodelet": "/nodelet_dropping"}
 BOX_REASONS = ("dropped: invalid_aabb", "dropped: future_aabb")
 
 
+def random_cloud(rng, stamp):
+    """A PointCloud2 as a broken driver or a bit flip might send it: any fields, sizes and bytes."""
+    msg = cloud_message(make_cloud("velodyne", POINTS), "lidar_link", stamp)
+    names = ["x", "y", "z", "intensity", "time", "ring"]
+    msg.fields = msg.fields[:3] + [msg.fields[k] for k in rng.permutation(len(msg.fields))[:rng.integers(0, 4)]]
+    for f in msg.fields:
+        if rng.random() < 0.2:
+            f.name, f.offset = names[rng.integers(len(names))], int(rng.integers(0, 30))
+            f.datatype, f.count = int(rng.integers(0, 10)), int(rng.integers(0, 3))
+    msg.width, msg.height = int(rng.integers(0, 20)), int(rng.choice([0, 1, 2, 3, 10 ** 6, 4_000_000_000]))
+    msg.point_step = int(rng.integers(0, 40))
+    msg.row_step = int(max(0, msg.width * msg.point_step + rng.integers(-2, 4)))
+    size = msg.row_step * min(msg.height, 3) + int(rng.choice([0, 0, -1, 5]))
+    msg.data = rng.integers(0, 256, max(size, 0), dtype=np.uint8).tobytes()
+    msg.is_bigendian = bool(rng.random() < 0.1)
+    return msg
+
+
 class FaultTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -128,6 +146,22 @@ class FaultTest(unittest.TestCase):
         drops = sum(int(v) for k, v in d.items() if k.startswith("dropped: ") and k not in BOX_REASONS)
         self.assertEqual(int(d["clouds in"]) - in_before, len(stamps), "%s: %s" % (self.ns, d))
         self.assertEqual(int(d["clouds in"]), int(d["clouds out"]) + drops, "%s: %s" % (self.ns, d))
+
+    def test_random_messages_never_stop_a_filter(self):
+        rng = np.random.default_rng(7)
+        for ns in DROPPING.values():
+            self.connect(ns)
+            start = rospy.Time.now() - rospy.Duration(2.0)
+            self.boxes.publish(aabb(*BOX, start))
+            rospy.sleep(0.3)
+            for k in range(150):
+                self.clouds.publish(random_cloud(rng, start + rospy.Duration(0.001 * k)))
+                rospy.sleep(0.005)
+            self.assert_filters_good_cloud(start + rospy.Duration(0.5))
+            rospy.sleep(2.5)
+            d = self.diagnostics.values
+            drops = sum(int(v) for k, v in d.items() if k.startswith("dropped: ") and k not in BOX_REASONS)
+            self.assertEqual(int(d["clouds in"]), int(d["clouds out"]) + drops, "%s: %s" % (self.ns, d))
 
     def test_missing_aabb_passes_the_cloud_when_asked_and_says_so(self):
         self.connect("/passing")
