@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every test: pytest (pure Python and the bindings, no roscore) then each rostest.
+# Runs every test: pytest (pure Python and the bindings, no roscore), the core's tests again under
+# ASan + UBSan, then each rostest.
 # Exits non-zero when any test fails.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +25,9 @@ fi
 status=0
 echo "=== pytest ==="
 /usr/bin/python3 -m pytest -q -p no:cacheprovider --junitxml=build/test_results/pytest.xml tests || status=1
+
+echo "=== the core's tests under AddressSanitizer + UndefinedBehaviorSanitizer ==="
+bash tools/run_sanitizers.sh || { echo "FAILED: sanitizers"; status=1; }
 
 for test_file in tests/*.test; do
   echo "=== rostest $(basename "$test_file") ==="
