@@ -131,7 +131,8 @@ add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messag
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest QUIET)
   if(rostest_FOUND)
-    foreach(test_file aabb_publisher bad_parameters body_filter body_filter_faults body_filter_scan nodelet_equivalence demo)
+    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan
+        nodelet_equivalence time_robustness demo)
       add_rostest(tests/${test_file}.test)
     endforeach()
   endif()

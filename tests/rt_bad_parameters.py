@@ -98,6 +98,38 @@ class BadParameterTest(unittest.TestCase):
             loader.terminate()
             loader.wait(10)
 
+    def test_the_extremes_validation_accepts_work(self):
+        extremes = {"scan_duration": 60.0, "tf_timeout": 10.0, "max_aabb_age": 3600.0, "aabb_history": 3600.0,
+                    "max_clock_skew": 3600.0, "queue_size": 100}
+        for adapter in ("py", "cpp"):
+            node = "/%s_extremes" % adapter
+            for name, value in extremes.items():
+                rospy.set_param("%s/%s" % (node, name), value)
+            remaps = ["cloud_in:=%s/cloud_in" % node, "cloud_out:=%s/cloud_out" % node, "aabb:=%s/aabb" % node]
+            args = ["rosrun", "aabb_body_filter", "body_filter"] if adapter == "py" else \
+                ["rosrun", "nodelet", "nodelet", "load", "aabb_body_filter/BodyFilterNodelet", "/manager"]
+            proc = subprocess.Popen(args + ["__name:=%s_extremes" % adapter] + remaps)
+            try:
+                out = Topic(node + "/cloud_out", PointCloud2)
+                clouds = rospy.Publisher(node + "/cloud_in", PointCloud2, queue_size=2)
+                boxes = rospy.Publisher(node + "/aabb", AABB, queue_size=2)
+                wait_for_subscribers(clouds)
+                wait_for_subscribers(boxes)
+                for k in range(3):  # and again: every later message works too
+                    now = rospy.Time.now()
+                    boxes.publish(aabb([-1, -1, -1], [1, 1, 1], now))
+                    rospy.sleep(0.3)
+                    points = np.array([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0]])
+                    clouds.publish(cloud_message(make_cloud("velodyne", points), "lidar_link", now))
+                    got = out.wait_for(now)
+                    self.assertIsNotNone(got, "%s: no cloud out with %s" % (adapter, extremes))
+                    self.assertEqual(got.width, 1)
+                self.assertIsNone(proc.poll(), "%s stopped" % adapter)
+            finally:
+                proc.terminate()
+                proc.wait(10)
+        self.assertIsNone(self.manager.poll(), "the nodelet manager died")
+
     def test_aabb_publisher_stops_with_one_line(self):
         rospy.set_param("/robot_description", "<robot name='r'><link name='base_link'/></robot>")
         for i, (name, value, line) in enumerate(PUBLISHER_CASES):
