@@ -1,5 +1,5 @@
 # Every target installs what it needs (tools/setup.sh) and builds in build/ first.
-.PHONY: setup build demo test bench clean
+.PHONY: setup build demo test bench soak clean
 
 setup:
 	@bash tools/setup.sh
@@ -14,6 +14,9 @@ test: setup
 
 bench: setup
 	@bash tools/run_bench.sh
+
+soak: setup
+	@bash tools/run_soak.sh
 
 clean:
 	rm -rf build
