@@ -1,10 +1,11 @@
 # body_filter defaults (see README, "body_filter parameters").
 scan_duration: 0.1       # s, the sweep's length
 sweep_stamp: start       # start (ouster-ros) or end (velodyne_pointcloud) of the sweep
-time_field: ""           # per-point time field for the span instead (ouster-ros: t, velodyne: time)
+time_field: ""           # per-point time field for the span instead (ouster-ros: t, velodyne: time, Hesai/Livox: timestamp)
 tf_timeout: 0.1          # s
 max_aabb_age: 1.0        # s
 aabb_history: 5.0        # s
+max_clock_skew: 2.0      # s, boxes stamped later than this after ROS time now are dropped
 on_missing_aabb: drop    # drop or pass
 invert: false
 keep_organized: true

@@ -1,7 +1,9 @@
 """Parameters are checked once, in the core: a wrong type or range is one line naming it, never coerced."""
 import math
+import pathlib
 
 import pytest
+import yaml
 
 from aabb_body_filter import _core
 
@@ -85,3 +87,11 @@ def test_any_node_reads_its_parameters_with_the_same_checks():
         p.integer("bad", 1, 1, 10)
     with pytest.raises(ValueError, match=r"^~width: got 512 \(an integer\); expected a number in \[0.0, 1.0\] m$"):
         p.number("width", 0.5, 0.0, 1.0, "m")
+
+
+@pytest.mark.parametrize("config_class, path", [(_core.FilterConfig, "body_filter.yaml"),
+                                                (_core.PublisherConfig, "aabb_publisher.yaml")])
+def test_the_shipped_config_files_name_every_parameter_with_its_default(config_class, path):
+    given = yaml.safe_load((pathlib.Path(__file__).parent.parent / "config" / path).read_text())
+    assert set(given) == set(config_class.parameter_names())
+    assert config_class.from_params(given).describe() == config_class.from_params({}).describe()
