@@ -76,24 +76,30 @@ class BadParameterTest(unittest.TestCase):
             self.assertIsNone(self.manager.poll(), "the nodelet manager died")
         self.assert_manager_still_filters()
 
+    def assert_filters(self, prefix, why, clouds=1):
+        """A box, then a cloud with a point inside it and one outside: only the outside one comes out,
+        for each of `clouds` clouds."""
+        out = Topic(prefix + "/cloud_out", PointCloud2)
+        cloud_pub = rospy.Publisher(prefix + "/cloud_in", PointCloud2, queue_size=2)
+        boxes = rospy.Publisher(prefix + "/aabb", AABB, queue_size=2)
+        wait_for_subscribers(cloud_pub)
+        wait_for_subscribers(boxes)
+        for _ in range(clouds):
+            now = rospy.Time.now()
+            boxes.publish(aabb([-1, -1, -1], [1, 1, 1], now))
+            rospy.sleep(0.3)
+            points = np.array([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0]])
+            cloud_pub.publish(cloud_message(make_cloud("velodyne", points), "lidar_link", now))
+            got = out.wait_for(now)
+            self.assertIsNotNone(got, why)
+            self.assertEqual(got.width, 1)
+
     def assert_manager_still_filters(self):
         """A good nodelet loads into the same manager and filters."""
         loader = subprocess.Popen(["rosrun", "nodelet", "nodelet", "load", "aabb_body_filter/BodyFilterNodelet",
                                    "/manager", "__name:=good"])
         try:
-            out = Topic("/cloud_out", PointCloud2)
-            clouds = rospy.Publisher("/cloud_in", PointCloud2, queue_size=2)
-            boxes = rospy.Publisher("/aabb", AABB, queue_size=2)
-            wait_for_subscribers(clouds)
-            wait_for_subscribers(boxes)
-            now = rospy.Time.now()
-            boxes.publish(aabb([-1, -1, -1], [1, 1, 1], now))
-            rospy.sleep(0.3)
-            points = np.array([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0]])
-            clouds.publish(cloud_message(make_cloud("velodyne", points), "lidar_link", now))
-            got = out.wait_for(now)
-            self.assertIsNotNone(got, "the manager no longer filters after the failed loads")
-            self.assertEqual(got.width, 1)
+            self.assert_filters("", "the manager no longer filters after the failed loads")
         finally:
             loader.terminate()
             loader.wait(10)
@@ -110,20 +116,7 @@ class BadParameterTest(unittest.TestCase):
                 ["rosrun", "nodelet", "nodelet", "load", "aabb_body_filter/BodyFilterNodelet", "/manager"]
             proc = subprocess.Popen(args + ["__name:=%s_extremes" % adapter] + remaps)
             try:
-                out = Topic(node + "/cloud_out", PointCloud2)
-                clouds = rospy.Publisher(node + "/cloud_in", PointCloud2, queue_size=2)
-                boxes = rospy.Publisher(node + "/aabb", AABB, queue_size=2)
-                wait_for_subscribers(clouds)
-                wait_for_subscribers(boxes)
-                for k in range(3):  # and again: every later message works too
-                    now = rospy.Time.now()
-                    boxes.publish(aabb([-1, -1, -1], [1, 1, 1], now))
-                    rospy.sleep(0.3)
-                    points = np.array([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0]])
-                    clouds.publish(cloud_message(make_cloud("velodyne", points), "lidar_link", now))
-                    got = out.wait_for(now)
-                    self.assertIsNotNone(got, "%s: no cloud out with %s" % (adapter, extremes))
-                    self.assertEqual(got.width, 1)
+                self.assert_filters(node, "%s: no cloud out with %s" % (adapter, extremes), clouds=3)
                 self.assertIsNone(proc.poll(), "%s stopped" % adapter)
             finally:
                 proc.terminate()

@@ -71,6 +71,10 @@ class FaultTest(unittest.TestCase):
         now = rospy.Time.now() - rospy.Duration(10.0)  # every box in the past: none beyond ~max_clock_skew
         self.assertIsNone(self.send(now), "cloud published before any AABB")
         self.assert_counted("dropped: no_aabb")
+        end = rospy.Time.now() + rospy.Duration(3.0)
+        while self.diagnostics.level != 2 and rospy.Time.now() < end:
+            rospy.sleep(0.1)
+        self.assertEqual(self.diagnostics.level, 2, "%s: every cloud dropped, yet: %s" % (self.ns, self.diagnostics.summary))
 
         self.boxes.publish(aabb(*BOX, now))
         rospy.sleep(0.3)

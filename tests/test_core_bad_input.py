@@ -33,6 +33,7 @@ def retyped(name, datatype):
     (dict(fields=[("x", 0, 7, 3), ("y", 4, 7, 1), ("z", 8, 7, 1)]), "count 3"),
     (dict(fields=LAYOUTS["velodyne"][0] + [("weird", 0, 9, 1)]), "unknown datatype 9"),
     (dict(is_bigendian=True), "big-endian"),
+    (dict(fields=LAYOUTS["velodyne"][0] + [("y", 0, 7, 1)]), "field 'y' appears twice"),
     (dict(data=b"\0" * 219), "data length 219 != row_step \\* height"),
     (dict(row_step=230), "data length 220 != row_step \\* height"),
     (dict(point_step=20), "does not fit in point_step 20"),

@@ -87,8 +87,8 @@ def test_crop_is_a_value_error_or_the_reference(cloud, box_list, invert):
 def test_the_cloud_path_never_raises_and_counts_every_cloud(cloud, time_field, stamp, box_stamp, now, seq, box):
     layout, data = cloud
     s = _core.FilterSession(_core.FilterConfig.from_params({"time_field": time_field, "max_aabb_age": 3600}))
-    s.add_aabb(box_stamp, "base_link", np.asarray(box.min), np.asarray(box.max) - np.asarray(box.min),
-               arrival=_core.Arrival(now_ns=now))
+    lo, size = np.asarray(box.min), np.asarray(box.max) - np.asarray(box.min)
+    s.add_aabb(box_stamp, "base_link", lo, size, arrival=_core.Arrival(now_ns=now))
     cl = _core.CloudLayout(**layout)
     arrival = _core.Arrival(now_ns=now, publisher="/lidar", seq=seq)
     plan = s.plan_cloud(stamp, "lidar", cl, data, arrival=arrival)
@@ -96,8 +96,8 @@ def test_the_cloud_path_never_raises_and_counts_every_cloud(cloud, time_field, s
     if plan.outcome.verdict == "ok":
         outcome, r = s.filter_cloud(plan, [as_found(np.eye(4))] * len(plan.queries), cl, data)
         assert outcome.verdict == "ok", outcome.warning
-        assert r["data"] == _core.crop(data=data, **layout, boxes=[_core.Box(min=box.min, max=box.max)],
-                                       keep_organized=True)["data"]
+        stored = _core.Box(min=lo, max=lo + size)  # the message's min and size, as the session keeps them
+        assert r["data"] == _core.crop(data=data, **layout, boxes=[stored], keep_organized=True)["data"]
     v = dict(s.report()[2])
     drops = sum(int(n) for k, n in v.items() if k.startswith("dropped: ") and k not in
                 ("dropped: invalid_aabb", "dropped: future_aabb"))

@@ -5,11 +5,12 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "aabb_body_filter/recent_window.hpp"
 
 namespace aabb_body_filter
 {
@@ -52,12 +53,11 @@ private:
     std::size_t in = 0, out = 0, passed = 0, dropped = 0, boxes_dropped = 0;
     std::map<std::string, std::size_t> drops;
   };
-  double window_s_;
   Totals totals_;
   std::size_t points_in_ = 0, points_out_ = 0;
   double seconds_total_ = 0, seconds_max_ = 0;
   std::size_t time_jumps_ = 0;
-  std::deque<std::pair<Clock::time_point, Totals>> past_;  // one per report, the oldest within the window
+  RecentWindow<Totals> window_;
 };
 
 }  // namespace aabb_body_filter

@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cstddef>
-#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,13 +33,13 @@ private:
   {
     std::size_t turns = 0, late = 0, boxes = 0, missing = 0;
   };
-  double rate_hz_, window_s_;
+  double rate_hz_;
   Totals totals_;
   double cpu_total_ = 0, state_age_ = 0;
   std::vector<std::string> missing_frames_;  // at the latest turn without a box
   bool missing_now_ = false;                 // that turn was the latest
   std::size_t time_jumps_ = 0;
-  std::deque<std::pair<Clock::time_point, Totals>> past_;
+  RecentWindow<Totals> window_;
 };
 
 }  // namespace aabb_body_filter

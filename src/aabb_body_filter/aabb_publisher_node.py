@@ -2,7 +2,6 @@
 import sys
 import time
 
-import diagnostic_updater
 import rospkg
 import rospy
 from visualization_msgs.msg import Marker
@@ -11,7 +10,7 @@ from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
-from .node_support import load_config, publish_diagnostics
+from .node_support import load_config, start_diagnostics
 from .ros_conversions import make_aabb, rospy_time
 from .tf_feed import TfFeed
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
@@ -106,13 +105,6 @@ class AabbPublisher:
             except rospy.ROSInterruptException:
                 return
 
-    def diagnose(self, status):
-        level, summary, values = self.counters.report()
-        status.summary(level, summary)
-        for key, value in values:
-            status.add(key, value)
-        return status
-
 
 def box_marker(aabb):
     m = Marker()
@@ -140,8 +132,5 @@ def main():
     rospy.loginfo("aabb_publisher: %s, %d frames%s" % (config.describe(), len(model.frames),
                   "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
     node = AabbPublisher(config, model, TfFeed("aabb_publisher"))
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID("aabb_body_filter")
-    updater.add("aabb_publisher", node.diagnose)
-    publish_diagnostics(updater)
+    start_diagnostics("aabb_publisher", node.counters.report)
     node.run()

@@ -1,6 +1,5 @@
 """body_filter: removes the robot's own points from clouds and scans. The policy is the core's
 FilterSession; this rospy adapter reads parameters, looks up transforms, converts and publishes."""
-import diagnostic_updater
 import rospy
 import tf2_ros
 from sensor_msgs.msg import LaserScan, PointCloud2
@@ -9,7 +8,7 @@ from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
 from .malloc_tuning import keep_freed_memory
-from .node_support import CLOUD_BUFF_SIZE, load_config, publish_diagnostics, tf_listener
+from .node_support import CLOUD_BUFF_SIZE, load_config, start_diagnostics, tf_listener
 from .ros_conversions import (aabb_min_size, arrival, cloud_layout, cloud_like, found_transform, rospy_time,
                               scan_info, scan_like)
 
@@ -75,13 +74,6 @@ class BodyFilter:
                 break
         return found
 
-    def diagnose(self, status):
-        level, summary, values = self.session.report()
-        status.summary(level, summary)
-        for key, value in values:
-            status.add(key, value)
-        return status
-
 
 def proceed(outcome, pass_through=None):
     """Logs the outcome's warning, publishes the input unfiltered when it says 'pass'; True to go on."""
@@ -98,8 +90,5 @@ def main():
     rospy.loginfo("body_filter: %s" % config.describe())
     keep_freed_memory()
     node = BodyFilter(_core.FilterSession(config), tf_listener())
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID("aabb_body_filter")
-    updater.add("body_filter", node.diagnose)
-    publish_diagnostics(updater)
+    start_diagnostics("body_filter", node.session.report)
     rospy.spin()

@@ -3,6 +3,7 @@ import sys
 import threading
 import time
 
+import diagnostic_updater
 import rospy
 import tf2_ros
 
@@ -29,6 +30,20 @@ def tf_listener():
     buffer = tf2_ros.Buffer(cache_time=rospy.Duration(_core.TF_CACHE_SECONDS))
     buffer.listener = tf2_ros.TransformListener(buffer)  # kept alive with the buffer
     return buffer
+
+
+def start_diagnostics(task, report):
+    """Publishes report() -> (level, summary, [(key, value)]) as the diagnostics task `task`."""
+    def fill(status):
+        level, summary, values = report()
+        status.summary(level, summary)
+        for key, value in values:
+            status.add(key, value)
+        return status
+    updater = diagnostic_updater.Updater()
+    updater.setHardwareID("aabb_body_filter")
+    updater.add(task, fill)
+    publish_diagnostics(updater)
 
 
 def publish_diagnostics(updater):

@@ -1,5 +1,6 @@
 #include "aabb_body_filter/cloud_layout.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace aabb_body_filter
@@ -46,6 +47,9 @@ XyzAccess validateLayout(const CloudLayout& layout, std::size_t data_size)
     fail("row_step " + std::to_string(layout.row_step) + " < width * point_step (" +
          std::to_string(layout.width) + " * " + std::to_string(layout.point_step) + ")");
 
+  for (auto f = layout.fields.begin(); f != layout.fields.end(); ++f)
+    if (std::find_if(layout.fields.begin(), f, [&](const PointField& g) { return g.name == f->name; }) != f)
+      fail("field '" + f->name + "' appears twice");
   for (const auto& f : layout.fields)
   {
     const std::size_t size = fieldTypeSize(f.datatype);

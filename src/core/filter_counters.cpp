@@ -43,7 +43,7 @@ const std::vector<std::string>& dropReasons()
   return reasons;
 }
 
-FilterCounters::FilterCounters(double window_s) : window_s_(window_s)
+FilterCounters::FilterCounters(double window_s) : window_(window_s)
 {
   for (const std::string& reason : dropReasons())
     totals_.drops[reason] = 0;
@@ -86,12 +86,7 @@ void FilterCounters::timeJumpedBack() { ++time_jumps_; }
 
 DiagnosticReport FilterCounters::report(Clock::time_point now)
 {
-  const auto window = std::chrono::duration<double>(window_s_);
-  while (past_.size() > 1 && now - past_[1].first >= window)
-    past_.pop_front();
-  const Totals then = past_.empty() ? Totals{} : past_.front().second;
-  const double span = past_.empty() ? 0.0 : std::chrono::duration<double>(now - past_.front().first).count();
-  past_.emplace_back(now, totals_);
+  const auto [then, span] = window_.advance(now, totals_);
 
   const std::size_t in = totals_.in - then.in, out = totals_.out - then.out, dropped = totals_.dropped - then.dropped;
   const std::size_t passed = totals_.passed - then.passed, bad_boxes = totals_.boxes_dropped - then.boxes_dropped;

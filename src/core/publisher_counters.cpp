@@ -24,7 +24,7 @@ std::string joined(const std::vector<std::string>& names, std::size_t at_most = 
 }
 }  // namespace
 
-PublisherCounters::PublisherCounters(double rate_hz, double window_s) : rate_hz_(rate_hz), window_s_(window_s) {}
+PublisherCounters::PublisherCounters(double rate_hz, double window_s) : rate_hz_(rate_hz), window_(window_s) {}
 
 void PublisherCounters::turn(double seconds)
 {
@@ -52,12 +52,7 @@ void PublisherCounters::timeJumpedBack() { ++time_jumps_; }
 
 DiagnosticReport PublisherCounters::report(Clock::time_point now)
 {
-  const auto window = std::chrono::duration<double>(window_s_);
-  while (past_.size() > 1 && now - past_[1].first >= window)
-    past_.pop_front();
-  const Totals then = past_.empty() ? Totals{} : past_.front().second;
-  const double span = past_.empty() ? 0.0 : std::chrono::duration<double>(now - past_.front().first).count();
-  past_.emplace_back(now, totals_);
+  const auto [then, span] = window_.advance(now, totals_);
 
   const std::size_t turns = totals_.turns - then.turns, late = totals_.late - then.late;
   const std::size_t boxes = totals_.boxes - then.boxes, missing = totals_.missing - then.missing;
