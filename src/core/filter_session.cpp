@@ -102,13 +102,13 @@ Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, co
             lines(jumped, throttled("invalid_aabb", "body_filter: ignoring invalid AABB: " + problem))};
   }
   // One box from the future would outlive every box after it in the history: never store it.
-  if (arrival && arrival->now_ns > 0 && stamp_ns - arrival->now_ns > config_.maxClockSkewNs())
+  const int64_t ahead = arrival && arrival->now_ns > 0 ? stamp_ns - arrival->now_ns : 0;
+  if (ahead > config_.maxClockSkewNs())
   {
     counters_.dropped("future_aabb");
-    return {Verdict::Drop, "future_aabb",
-            lines(jumped, throttled("future_aabb", "body_filter: ignoring an AABB" +
-                                                       format(" stamped %.3f s after ROS time now", (stamp_ns - arrival->now_ns) * 1e-9) +
-                                                       format(" (beyond ~max_clock_skew %.3f s)", config_.max_clock_skew)))};
+    const std::string why = format("ignoring an AABB stamped %.3f s after ROS time now (beyond ~max_clock_skew %.3f s)",
+                                   ahead * 1e-9, config_.max_clock_skew);
+    return {Verdict::Drop, "future_aabb", lines(jumped, throttled("future_aabb", "body_filter: " + why))};
   }
   history_.add(StampedBox{stamp_ns, frame_id, min, min + size});
   return {Verdict::Ok, "", jumped};
