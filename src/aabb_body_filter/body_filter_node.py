@@ -69,7 +69,8 @@ class BodyFilter:
             try:
                 t = self.buffer.lookup_transform(q.target_frame, q.source_frame, rospy_time(q.stamp_ns), self.timeout)
                 found.append(found_transform(t.transform))
-            except tf2_ros.TransformException as exc:
+            except (tf2_ros.TransformException, rospy.ROSTimeMovedBackwardsException) as exc:
+                # tf2_ros waits with rospy.Rate, which raises when ROS time jumps back meanwhile
                 found.append(str(exc) or type(exc).__name__)
                 break
         return found
