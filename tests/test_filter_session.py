@@ -161,7 +161,7 @@ def test_malformed_scans(change, why):
 
 
 def test_diagnostics_judge_a_recent_window():
-    c = _core.FilterCounters(window_s=5.0)
+    c = _core.FilterCounters(window_s=5.0, start_s=0.0)
     assert c.report(0.0)[:2] == (0, "starting")
     for _ in range(10):
         c.message_in()
@@ -275,3 +275,33 @@ def test_claimed_rows_without_bytes_are_rejected_at_once():
     lay = _core.CloudLayout(fields=c.fields, width=0, height=4_000_000_000, point_step=c.point_step, row_step=0)
     plan = s.plan_cloud(S, "lidar", lay, b"")
     assert plan.outcome.reason == "malformed_cloud" and "row_step 0" in plan.outcome.warning
+
+
+def test_what_happens_before_the_first_report_counts():
+    c = _core.FilterCounters(window_s=5.0, start_s=0.0)
+    c.message_in()
+    c.dropped("no_aabb")
+    assert c.report(1.0)[:2] == (2, "every message dropped in the last 1.0 s (no_aabb)")
+
+
+def test_aabb_publisher_diagnostics():
+    c = _core.PublisherCounters(rate_hz=20.0, window_s=5.0, start_s=0.0)
+    c.missing(["leg", "head"])
+    level, summary, kv = c.report(1.0)
+    assert (level, summary) == (2, "no AABB in the last 1.0 s: no transform to the base frame for leg, head")
+    assert dict(kv)["frames missing"] == "leg, head"
+    for t in range(2, 8):  # 20 turns a second, every box on time
+        for _ in range(20):
+            c.turn(0.01)
+            c.published(0.002, 0.01)
+        level, summary, kv = c.report(float(t))
+    assert (level, summary) == (0, "publishing"), "the missing links at start-up are forgotten"
+    assert dict(kv)["AABB rate (Hz)"] == "20.000" and dict(kv)["frames missing"] == "none"
+    for t in range(8, 14):  # turns of 80 ms at 20 Hz: 12.5 boxes a second at most
+        for _ in range(12):
+            c.turn(0.08)
+            c.published(0.08, 0.01)
+        level, summary, _ = c.report(float(t))
+    assert level == 1 and summary.startswith("cannot keep ~rate 20.0 Hz: 12.0 AABB/s, 60 of 60 turns late")
+    level, summary, _ = c.report(30.0)
+    assert (level, summary) == (1, "no AABB in the last 17.0 s: the robot state (tf) did not change")

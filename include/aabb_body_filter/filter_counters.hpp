@@ -35,7 +35,7 @@ class FilterCounters
 {
 public:
   using Clock = std::chrono::steady_clock;
-  explicit FilterCounters(double window_s = 5.0);
+  explicit FilterCounters(double window_s = 5.0, Clock::time_point start = Clock::now());
 
   void messageIn();
   void filtered(std::size_t points_in, std::size_t points_out, double seconds);

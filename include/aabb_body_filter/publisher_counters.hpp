@@ -17,7 +17,7 @@ class PublisherCounters
 {
 public:
   using Clock = std::chrono::steady_clock;
-  explicit PublisherCounters(double rate_hz, double window_s = 5.0);
+  explicit PublisherCounters(double rate_hz, double window_s = 5.0, Clock::time_point start = Clock::now());
 
   // One turn of the loop and how long its work took (s); longer than 1 / ~rate is a late turn.
   void turn(double seconds);

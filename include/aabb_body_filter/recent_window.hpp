@@ -13,16 +13,17 @@ class RecentWindow
 {
 public:
   using Clock = std::chrono::steady_clock;
-  explicit RecentWindow(double window_s) : window_(window_s) {}
+  // Counting starts at `start` from zero totals, so what happens before the first report counts.
+  RecentWindow(double window_s, Clock::time_point start) : window_(window_s) { past_.emplace_back(start, Totals{}); }
 
-  // The totals as they were at the window's start and the window's length so far (s; 0 at the
-  // first report); remembers `now_totals` for the reports to come.
+  // The totals as they were at the window's start and the window's length so far (s); remembers
+  // `now_totals` for the reports to come.
   std::pair<Totals, double> advance(Clock::time_point now, const Totals& now_totals)
   {
     while (past_.size() > 1 && now - past_[1].first >= window_)
       past_.pop_front();
-    const Totals then = past_.empty() ? Totals{} : past_.front().second;
-    const double span = past_.empty() ? 0.0 : std::chrono::duration<double>(now - past_.front().first).count();
+    const Totals then = past_.front().second;
+    const double span = std::chrono::duration<double>(now - past_.front().first).count();
     past_.emplace_back(now, now_totals);
     return {then, span};
   }

@@ -43,7 +43,7 @@ const std::vector<std::string>& dropReasons()
   return reasons;
 }
 
-FilterCounters::FilterCounters(double window_s) : window_(window_s)
+FilterCounters::FilterCounters(double window_s, Clock::time_point start) : window_(window_s, start)
 {
   for (const std::string& reason : dropReasons())
     totals_.drops[reason] = 0;

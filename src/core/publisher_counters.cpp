@@ -24,7 +24,10 @@ std::string joined(const std::vector<std::string>& names, std::size_t at_most = 
 }
 }  // namespace
 
-PublisherCounters::PublisherCounters(double rate_hz, double window_s) : rate_hz_(rate_hz), window_(window_s) {}
+PublisherCounters::PublisherCounters(double rate_hz, double window_s, Clock::time_point start)
+  : rate_hz_(rate_hz), window_(window_s, start)
+{
+}
 
 void PublisherCounters::turn(double seconds)
 {

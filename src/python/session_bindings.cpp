@@ -104,6 +104,13 @@ const char* verdictName(Verdict v)
 }
 
 py::tuple reportTuple(const DiagnosticReport& r) { return py::make_tuple(r.level, r.summary, r.values); }
+
+// Seconds of the steady clock (Python's time.monotonic) as a time point.
+std::chrono::steady_clock::time_point steadyTime(double s)
+{
+  return std::chrono::steady_clock::time_point(
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)));
+}
 }  // namespace
 
 void bindSession(py::module& m)
@@ -226,7 +233,10 @@ void bindSession(py::module& m)
       .def_readonly("intensities", &ScanInfo::intensities);
 
   py::class_<FilterCounters>(m, "FilterCounters", "A filter's counters and its diagnostics over a recent window.")
-      .def(py::init<double>(), py::arg("window_s") = 5.0)
+      .def(py::init([](double window_s, std::optional<double> start_s) {
+             return FilterCounters(window_s, start_s ? steadyTime(*start_s) : FilterCounters::Clock::now());
+           }),
+           py::arg("window_s") = 5.0, py::arg("start_s") = py::none(), "start_s: steady-clock s (default: now).")
       .def("message_in", &FilterCounters::messageIn)
       .def("filtered", &FilterCounters::filtered, py::arg("points_in"), py::arg("points_out"), py::arg("seconds"))
       .def("passed", &FilterCounters::passed)
@@ -235,15 +245,14 @@ void bindSession(py::module& m)
       .def("time_jumped_back", &FilterCounters::timeJumpedBack)
       .def(
           "report",
-          [](FilterCounters& c, double now_s) {
-            const auto now = FilterCounters::Clock::time_point(
-                std::chrono::duration_cast<FilterCounters::Clock::duration>(std::chrono::duration<double>(now_s)));
-            return reportTuple(c.report(now));
-          },
+          [](FilterCounters& c, double now_s) { return reportTuple(c.report(steadyTime(now_s))); },
           py::arg("now_s"), "The report at a steady-clock time in seconds (as FilterSession.report).");
 
   py::class_<PublisherCounters>(m, "PublisherCounters", "aabb_publisher's counters and its diagnostics over a recent window.")
-      .def(py::init<double, double>(), py::arg("rate_hz"), py::arg("window_s") = 5.0)
+      .def(py::init([](double rate_hz, double window_s, std::optional<double> start_s) {
+             return PublisherCounters(rate_hz, window_s, start_s ? steadyTime(*start_s) : PublisherCounters::Clock::now());
+           }),
+           py::arg("rate_hz"), py::arg("window_s") = 5.0, py::arg("start_s") = py::none())
       .def("turn", &PublisherCounters::turn, py::arg("seconds"))
       .def("published", &PublisherCounters::published, py::arg("cpu_seconds"), py::arg("state_age_s"))
       .def("missing", &PublisherCounters::missing, py::arg("frames"))
@@ -251,11 +260,7 @@ void bindSession(py::module& m)
       .def(
           "report",
           [](PublisherCounters& c, std::optional<double> now_s) {
-            const auto now = now_s ? PublisherCounters::Clock::time_point(
-                                         std::chrono::duration_cast<PublisherCounters::Clock::duration>(
-                                             std::chrono::duration<double>(*now_s)))
-                                   : PublisherCounters::Clock::now();
-            return reportTuple(c.report(now));
+            return reportTuple(c.report(now_s ? steadyTime(*now_s) : PublisherCounters::Clock::now()));
           },
           py::arg("now_s") = py::none(), "(level, summary, [(key, value)]) at a steady-clock time in s (default: now).");
 
