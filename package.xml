@@ -43,6 +43,5 @@
   <export>
     <rviz plugin="${prefix}/rviz_plugin/plugin_description.xml"/>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
-    <nodelet plugin="${prefix}/bench/nodelet_plugins.xml"/>
   </export>
 </package>

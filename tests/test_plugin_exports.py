@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parent.parent
 def exports():
     export = ET.parse(ROOT / "package.xml").getroot().find("export")
     return {child.tag: child.get("plugin").replace("${prefix}", str(ROOT)) for child in export
-            if child.get("plugin") and "bench" not in child.get("plugin")}
+            if child.get("plugin")}
 
 
 def classes(path):
@@ -26,6 +26,13 @@ def test_rviz_display_is_exported_with_its_message_type():
 def test_nodelet_is_exported():
     nodelet = classes(exports()["nodelet"])["aabb_body_filter/BodyFilterNodelet"]
     assert nodelet.get("base_class_type") == "nodelet::Nodelet"
+
+
+def test_only_installed_plugins_are_exported():
+    """An exported XML that is not installed makes pluginlib log an error on every nodelet load."""
+    cmake = (ROOT / "CMakeLists.txt").read_text()
+    for xml in exports().values():
+        assert Path(xml).relative_to(ROOT).as_posix() in cmake, xml
 
 
 def test_plugin_libraries_are_built():

@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source tools/ros_env.sh
+# the benchmark nodelets, exported by a package of their own
+export ROS_PACKAGE_PATH="$PWD/bench/plugins:$ROS_PACKAGE_PATH"
 out=build/bench/results
 mkdir -p "$out"
 echo "=== core (C++): cropCloud vs memcpy vs pcl::CropBox<PCLPointCloud2> ==="
