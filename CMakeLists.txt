@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.16)
 project(aabb_body_filter)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -16,68 +16,44 @@ if(AABB_SANITIZE)
   set(CMAKE_EXE_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS} -fsanitize=address,undefined")
 endif()
 
+include(cmake/core_targets.cmake)
+find_package(Eigen3 REQUIRED)
+
+# Only the core and its Python module, without catkin or ROS (tools/check_compat.sh builds it with
+# Ubuntu 20.04's CMake, pybind11 and Python): aabb_body_filter._core lands in <build>/python.
+option(AABB_CORE_ONLY "Build only the ROS-free core and its Python module" OFF)
+if(AABB_CORE_ONLY)
+  find_package(PCL QUIET COMPONENTS common filters)
+  find_python_and_pybind11()
+  add_core_targets(${CMAKE_BINARY_DIR}/python/aabb_body_filter)
+  return()
+endif()
+
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
   nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
-find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
-# pybind11 picks its Python helpers from whichever FindPython ran before it (catkin runs one on
-# Debian 13): find the interpreter and its module headers first, so both Debian 12 and 13 work.
-if(PYTHON_EXECUTABLE)
-  set(Python_EXECUTABLE ${PYTHON_EXECUTABLE})
-endif()
-find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
-find_package(pybind11 REQUIRED)
+find_python_and_pybind11()
 
 catkin_python_setup()
 add_message_files(FILES AABB.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
+# The core's headers include Eigen: a package that uses them gets its include path too.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aabb_body_filter_core
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs)
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs
+  DEPENDS EIGEN3)
 
-# ROS-free core: Eigen only.
-add_library(aabb_body_filter_core
-  src/core/aabb_check.cpp
-  src/core/box.cpp
-  src/core/box_history.cpp
-  src/core/cloud_layout.cpp
-  src/core/crop.cpp
-  src/core/field_range.cpp
-  src/core/filter_config.cpp
-  src/core/filter_counters.cpp
-  src/core/filter_session.cpp
-  src/core/params.cpp
-  src/core/publisher_config.cpp
-  src/core/publisher_counters.cpp
-  src/core/scan_filter.cpp
-  src/core/time_jump.cpp)
-set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(aabb_body_filter_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
-
-# Python bindings, placed beside the generated messages so `aabb_body_filter._core` imports.
-pybind11_add_module(_core src/python/core_module.cpp src/python/session_bindings.cpp)
-target_link_libraries(_core PRIVATE aabb_body_filter_core)
-set_target_properties(_core PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+# The core, `aabb_body_filter._core` and `_pcl_reference`, beside the generated messages.
+add_core_targets(${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
 pybind11_add_module(_tf src/ros_glue/tf_module.cpp)
 target_include_directories(_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(_tf PRIVATE ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
 set_target_properties(_tf PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
-
-# pcl::CropBox, the reference that tests and benchmarks compare the core with (not installed).
-add_library(aabb_body_filter_pcl_reference STATIC src/pcl_reference/pcl_reference.cpp)
-set_target_properties(aabb_body_filter_pcl_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(aabb_body_filter_pcl_reference PUBLIC src/pcl_reference ${PCL_INCLUDE_DIRS})
-target_link_libraries(aabb_body_filter_pcl_reference PUBLIC aabb_body_filter_core ${PCL_LIBRARIES})
-pybind11_add_module(_pcl_reference src/pcl_reference/module.cpp)
-target_link_libraries(_pcl_reference PRIVATE aabb_body_filter_pcl_reference)
-set_target_properties(_pcl_reference PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # Nodelet: ROS glue around the same core.

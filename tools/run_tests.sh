@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test: pytest (pure Python and the bindings, no roscore), the core's tests again under
-# ASan + UBSan, then each rostest.
+# ASan + UBSan, the core with Ubuntu 20.04's toolchain (tools/check_compat.sh), then each rostest.
 # Exits non-zero when any test fails.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +28,9 @@ echo "=== pytest ==="
 
 echo "=== the core's tests under AddressSanitizer + UndefinedBehaviorSanitizer ==="
 bash tools/run_sanitizers.sh || { echo "FAILED: sanitizers"; status=1; }
+
+echo "=== the core and its bindings with Ubuntu 20.04's CMake 3.16, pybind11 2.4 and Python 3.8 ==="
+bash tools/check_compat.sh || { echo "FAILED: compatibility check"; status=1; }
 
 for test_file in tests/*.test; do
   echo "=== rostest $(basename "$test_file") ==="

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Ubuntu 20.04's toolchain for the core and its bindings: CMake 3.16.3 and pybind11 2.4.3 from PyPI,
+# Python 3.8 (the machine's pyenv build when there is one, else /usr/bin/python3) with numpy 1.17.
+# Configures and builds the core-only build (AABB_CORE_ONLY) with them and runs the pure pytest
+# suite against it. Without PyPI it is skipped, except in CI (CI=true), where that is a failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=build/compat
+python=$(ls -d "$HOME"/.pyenv/versions/3.8.*/bin/python3.8 2>/dev/null | sort -V | tail -1 || true)
+[ -n "$python" ] || python=/usr/bin/python3
+rm -rf "$dir"
+mkdir -p "$dir"
+"$python" -m venv "$dir/venv"
+venv=$PWD/$dir/venv
+pins=(cmake==3.16.3.post1 pybind11==2.4.3 pytest hypothesis pyyaml)
+if "$venv/bin/python" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 8))'; then
+  pins+=(numpy==1.17.5)
+else
+  pins+=(numpy)
+fi
+if ! "$venv/bin/python" -m pip install -q "${pins[@]}" >"$dir/pip.log" 2>&1; then
+  echo "check_compat: cannot install ${pins[*]} from PyPI (see $dir/pip.log)"
+  [ "${CI:-}" = true ] && exit 1
+  echo "check_compat: SKIPPED"
+  exit 0
+fi
+echo "check_compat: $("$venv/bin/cmake" --version | head -1), pybind11 $("$venv/bin/python" -c 'import pybind11; print(pybind11.__version__)'), Python $("$venv/bin/python" -c 'import platform; print(platform.python_version())'), numpy $("$venv/bin/python" -c 'import numpy; print(numpy.__version__)'), $(g++ --version | head -1)"
+"$venv/bin/cmake" -S . -B "$dir/build" -DAABB_CORE_ONLY=ON -DCMAKE_BUILD_TYPE=Release \
+  -DPYTHON_EXECUTABLE="$venv/bin/python" >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
+"$venv/bin/cmake" --build "$dir/build" -- -j2 >"$dir/build.log" 2>&1 || { tail -40 "$dir/build.log"; exit 1; }
+# The package's pure Python modules beside the module just built, as catkin's devel space does it.
+pkg=$dir/build/python/aabb_body_filter
+cat >"$pkg/__init__.py" <<PY
+__path__.append("$PWD/src/aabb_body_filter")
+exec(open("$PWD/src/aabb_body_filter/__init__.py").read())
+PY
+tests=(test_aabb_geometry test_box_history test_core_bad_input test_core_scan test_demo_score test_filter_session
+       test_fuzz test_params test_raycast)
+[ -e "$pkg"/_pcl_reference*.so ] && tests+=(test_core_crop test_core_properties)
+files=()
+for t in "${tests[@]}"; do files+=("tests/$t.py"); done
+PYTHONPATH="$PWD/$dir/build/python" "$venv/bin/python" -m pytest -q -p no:cacheprovider "${files[@]}" 2>&1 | tail -5
