@@ -16,22 +16,12 @@ if(AABB_SANITIZE)
   set(CMAKE_EXE_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS} -fsanitize=address,undefined")
 endif()
 
-include(cmake/core_targets.cmake)
-find_package(Eigen3 REQUIRED)
-
-# Only the core and its Python module, without catkin or ROS (tools/check_compat.sh builds it with
-# Ubuntu 20.04's CMake, pybind11 and Python): aabb_body_filter._core lands in <build>/python.
-option(AABB_CORE_ONLY "Build only the ROS-free core and its Python module" OFF)
-if(AABB_CORE_ONLY)
-  find_package(PCL QUIET COMPONENTS common filters)
-  find_python_and_pybind11()
-  add_core_targets(${CMAKE_BINARY_DIR}/python/aabb_body_filter)
-  return()
-endif()
+include(cmake/python_and_pybind11.cmake)
 
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
   nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
+find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
 find_python_and_pybind11()
 
@@ -47,7 +37,10 @@ catkin_package(
   DEPENDS EIGEN3)
 
 # The core, `aabb_body_filter._core` and `_pcl_reference`, beside the generated messages.
-add_core_targets(${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+set(AABB_PYTHON_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+add_subdirectory(src/core)
+add_subdirectory(src/python)
+add_subdirectory(src/pcl_reference)
 
 # tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
 pybind11_add_module(_tf src/ros_glue/tf_module.cpp)
@@ -81,12 +74,15 @@ target_link_libraries(aabb_body_filter_rviz aabb_body_filter_core ${catkin_LIBRA
 add_dependencies(aabb_body_filter_rviz ${PROJECT_NAME}_generate_messages_cpp)
 set(CMAKE_AUTOMOC OFF)
 
-file(GLOB NODE_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*)
-catkin_install_python(PROGRAMS ${NODE_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS
+  scripts/aabb_publisher scripts/body_filter scripts/demo_report scripts/hexapod_gait scripts/simulated_lidar
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS aabb_body_filter_core aabb_body_filter_rviz aabb_body_filter_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+# (pybind11_add_module makes these targets; catkin_lint does not know it)
+#catkin_lint: ignore_once undefined_target
 install(TARGETS _core _tf LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

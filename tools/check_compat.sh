@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Ubuntu 20.04's toolchain for the core and its bindings: CMake 3.16.3 and pybind11 2.4.3 from PyPI,
 # Python 3.8 (the machine's pyenv build when there is one, else /usr/bin/python3) with numpy 1.17.
-# Configures and builds the core-only build (AABB_CORE_ONLY) with them and runs the pure pytest
+# Configures and builds the core-only build (cmake/core_only) with them and runs the pure pytest
 # suite against it. Without PyPI it is skipped, except in CI (CI=true), where that is a failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +25,7 @@ if ! "$venv/bin/python" -m pip install -q "${pins[@]}" >"$dir/pip.log" 2>&1; the
   exit 0
 fi
 echo "check_compat: $("$venv/bin/cmake" --version | head -1), pybind11 $("$venv/bin/python" -c 'import pybind11; print(pybind11.__version__)'), Python $("$venv/bin/python" -c 'import platform; print(platform.python_version())'), numpy $("$venv/bin/python" -c 'import numpy; print(numpy.__version__)'), $(g++ --version | head -1)"
-"$venv/bin/cmake" -S . -B "$dir/build" -DAABB_CORE_ONLY=ON -DCMAKE_BUILD_TYPE=Release \
+"$venv/bin/cmake" -S cmake/core_only -B "$dir/build" -DCMAKE_BUILD_TYPE=Release \
   -DPYTHON_EXECUTABLE="$venv/bin/python" >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
 "$venv/bin/cmake" --build "$dir/build" -- -j2 >"$dir/build.log" 2>&1 || { tail -40 "$dir/build.log"; exit 1; }
 # The package's pure Python modules beside the module just built, as catkin's devel space does it.

@@ -23,6 +23,10 @@ if [ -z "${DISPLAY:-}" ]; then
 fi
 
 status=0
+echo "=== catkin_lint (errors fail) ==="
+catkin_lint -W1 . 2>&1 | grep -v "is executable but not installed" || true
+catkin_lint -W0 -q . >/dev/null 2>&1 || { echo "FAILED: catkin_lint"; status=1; }
+
 echo "=== pytest ==="
 /usr/bin/python3 -m pytest -q -p no:cacheprovider --junitxml=build/test_results/pytest.xml tests || status=1
 

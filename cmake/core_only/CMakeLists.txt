@@ -1,0 +1,22 @@
+# Only the ROS-free core and its Python module, without catkin or ROS: tools/check_compat.sh builds
+# it with Ubuntu 20.04's CMake, pybind11 and Python. aabb_body_filter._core (and, when PCL is there,
+# _pcl_reference) land in <build>/python/aabb_body_filter.
+cmake_minimum_required(VERSION 3.16)
+project(aabb_body_filter_core_only CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+get_filename_component(PACKAGE_ROOT ../.. ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+include(${PACKAGE_ROOT}/cmake/python_and_pybind11.cmake)
+find_package(Eigen3 REQUIRED)
+find_package(PCL QUIET COMPONENTS common filters)
+find_python_and_pybind11()
+set(AABB_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/aabb_body_filter)
+add_subdirectory(${PACKAGE_ROOT}/src/core core)
+add_subdirectory(${PACKAGE_ROOT}/src/python python)
+if(PCL_FOUND)
+  add_subdirectory(${PACKAGE_ROOT}/src/pcl_reference pcl_reference)
+endif()

@@ -1,0 +1,18 @@
+# The ROS-free core: Eigen only.
+add_library(aabb_body_filter_core
+  aabb_check.cpp
+  box.cpp
+  box_history.cpp
+  cloud_layout.cpp
+  crop.cpp
+  field_range.cpp
+  filter_config.cpp
+  filter_counters.cpp
+  filter_session.cpp
+  params.cpp
+  publisher_config.cpp
+  publisher_counters.cpp
+  scan_filter.cpp
+  time_jump.cpp)
+set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(aabb_body_filter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include ${EIGEN3_INCLUDE_DIR})
