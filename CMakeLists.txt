@@ -99,8 +99,16 @@ target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${catk
 target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_pcl_reference ${catkin_LIBRARIES})
 add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
-# `catkin_make run_tests` in a workspace runs the rostests that need no display (make test runs all).
+# `catkin_make run_tests` in a workspace runs the pytest suite (catkin has no pytest helper: a
+# run_tests target of its own, junit output beside the rostests') and the rostests that need no
+# display (make test runs all).
 if(CATKIN_ENABLE_TESTING)
+  set(PYTEST_RESULTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
+  catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
+    COMMAND "${CMAKE_COMMAND} -E make_directory ${PYTEST_RESULTS}"
+            "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests --junitxml=${PYTEST_RESULTS}/pytest-tests.xml"
+    DEPENDENCIES _core _pcl_reference _tf ${PROJECT_NAME}_generate_messages_py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
     foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan

@@ -1,5 +1,6 @@
 """The rviz display and the nodelet are exported so that pluginlib (and rviz's "By topic") finds them;
 the rostests load both by these names."""
+import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -38,4 +39,6 @@ def test_only_installed_plugins_are_exported():
 def test_plugin_libraries_are_built():
     for xml in exports().values():
         library = ET.parse(xml).getroot().get("path")
-        assert (ROOT / "build" / "devel" / (library + ".so")).is_file(), library
+        # make's build/devel, or a catkin workspace's devel space (on CMAKE_PREFIX_PATH)
+        prefixes = [Path(p) for p in os.environ.get("CMAKE_PREFIX_PATH", "").split(":") if p]
+        assert any((p / (library + ".so")).is_file() for p in prefixes + [ROOT / "build" / "devel"]), library
