@@ -1,20 +1,39 @@
-<!-- The robot's AABB from robot_description and tf, and the filter between a lidar and mapping.
-     roslaunch aabb_body_filter body_filter.launch cloud_in:=/os_cloud_node/points cloud_out:=/points_filtered -->
+<!-- The robot's AABB from robot_description and tf (aabb_publisher) and the rospy filter between a
+     lidar and whatever consumes it.
+       roslaunch aabb_body_filter body_filter.launch cloud_in:=/ouster/points cloud_out:=/ouster/points_filtered
+     Driver presets (point time field and where the stamp lies in the sweep):
+       Ouster (ouster-ros):            time_field:=t     sweep_stamp:=start
+       Velodyne (velodyne_pointcloud): time_field:=time  sweep_stamp:=end
+       Hesai, RoboSense, Livox:        time_field:=timestamp (absolute times)
+     A robot that already publishes its AABB: start_aabb_publisher:=false. -->
 <launch>
   <arg name="cloud_in" default="cloud_in" doc="lidar PointCloud2 topic"/>
   <arg name="cloud_out" default="cloud_out" doc="filtered PointCloud2 topic"/>
+  <arg name="scan_in" default="scan_in" doc="LaserScan topic"/>
+  <arg name="scan_out" default="scan_out" doc="filtered LaserScan topic"/>
   <arg name="aabb" default="aabb" doc="AABB topic"/>
+  <arg name="base_frame" default="base_link" doc="frame the AABB is computed and published in"/>
+  <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
+  <arg name="time_field" default="" doc="per-point time field (t, time, timestamp); empty: ~scan_duration"/>
+  <arg name="sweep_stamp" default="start" doc="the stamp is the sweep's start (ouster-ros) or end (velodyne)"/>
+  <arg name="start_aabb_publisher" default="true" doc="start aabb_publisher here"/>
   <arg name="aabb_config" default="$(find aabb_body_filter)/config/aabb_publisher.yaml"/>
   <arg name="filter_config" default="$(find aabb_body_filter)/config/body_filter.yaml"/>
 
-  <node pkg="aabb_body_filter" type="aabb_publisher" name="aabb_publisher" output="screen">
-    <rosparam command="load" file="$(arg aabb_config)"/>
-    <remap from="aabb" to="$(arg aabb)"/>
-  </node>
+  <include if="$(arg start_aabb_publisher)" file="$(find aabb_body_filter)/launch/aabb_publisher.launch">
+    <arg name="aabb" value="$(arg aabb)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="robot_description" value="$(arg robot_description)"/>
+    <arg name="config" value="$(arg aabb_config)"/>
+  </include>
   <node pkg="aabb_body_filter" type="body_filter" name="body_filter" output="screen">
     <rosparam command="load" file="$(arg filter_config)"/>
+    <param name="time_field" value="$(arg time_field)"/>
+    <param name="sweep_stamp" value="$(arg sweep_stamp)"/>
     <remap from="aabb" to="$(arg aabb)"/>
     <remap from="cloud_in" to="$(arg cloud_in)"/>
     <remap from="cloud_out" to="$(arg cloud_out)"/>
+    <remap from="scan_in" to="$(arg scan_in)"/>
+    <remap from="scan_out" to="$(arg scan_out)"/>
   </node>
 </launch>

@@ -1,21 +1,41 @@
-<!-- body_filter as a nodelet inside the lidar driver's nodelet manager: clouds pass by pointer, no
-     serialization. With ouster-ros, for example:
-       roslaunch aabb_body_filter body_filter_nodelet.launch manager:=/ouster/os_nodelet_mgr cloud_in:=/ouster/points
-     Without a manager of your own, start_manager:=true starts one. -->
+<!-- body_filter as a nodelet inside the lidar driver's nodelet manager (clouds pass by pointer, no
+     serialization), and aabb_publisher for its AABB. With ouster-ros, for example:
+       roslaunch aabb_body_filter body_filter_nodelet.launch manager:=/ouster/os_nodelet_mgr cloud_in:=/ouster/points time_field:=t
+     Without a manager of your own, start_manager:=true starts one. Driver presets as in
+     body_filter.launch (Ouster: time_field:=t sweep_stamp:=start; Velodyne: time_field:=time
+     sweep_stamp:=end; Hesai, RoboSense, Livox: time_field:=timestamp). -->
 <launch>
   <arg name="manager" default="aabb_body_filter_manager" doc="nodelet manager to load into"/>
   <arg name="start_manager" default="false" doc="start the manager here"/>
-  <arg name="cloud_in" default="cloud_in"/>
-  <arg name="cloud_out" default="cloud_out"/>
-  <arg name="aabb" default="aabb"/>
+  <arg name="cloud_in" default="cloud_in" doc="lidar PointCloud2 topic"/>
+  <arg name="cloud_out" default="cloud_out" doc="filtered PointCloud2 topic"/>
+  <arg name="scan_in" default="scan_in" doc="LaserScan topic"/>
+  <arg name="scan_out" default="scan_out" doc="filtered LaserScan topic"/>
+  <arg name="aabb" default="aabb" doc="AABB topic"/>
+  <arg name="base_frame" default="base_link" doc="frame the AABB is computed and published in"/>
+  <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
+  <arg name="time_field" default="" doc="per-point time field (t, time, timestamp); empty: ~scan_duration"/>
+  <arg name="sweep_stamp" default="start" doc="the stamp is the sweep's start (ouster-ros) or end (velodyne)"/>
+  <arg name="start_aabb_publisher" default="true" doc="start aabb_publisher here"/>
+  <arg name="aabb_config" default="$(find aabb_body_filter)/config/aabb_publisher.yaml"/>
   <arg name="filter_config" default="$(find aabb_body_filter)/config/body_filter.yaml"/>
 
+  <include if="$(arg start_aabb_publisher)" file="$(find aabb_body_filter)/launch/aabb_publisher.launch">
+    <arg name="aabb" value="$(arg aabb)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="robot_description" value="$(arg robot_description)"/>
+    <arg name="config" value="$(arg aabb_config)"/>
+  </include>
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="body_filter" output="screen"
         args="load aabb_body_filter/BodyFilterNodelet $(arg manager)">
     <rosparam command="load" file="$(arg filter_config)"/>
+    <param name="time_field" value="$(arg time_field)"/>
+    <param name="sweep_stamp" value="$(arg sweep_stamp)"/>
     <remap from="aabb" to="$(arg aabb)"/>
     <remap from="cloud_in" to="$(arg cloud_in)"/>
     <remap from="cloud_out" to="$(arg cloud_out)"/>
+    <remap from="scan_in" to="$(arg scan_in)"/>
+    <remap from="scan_out" to="$(arg scan_out)"/>
   </node>
 </launch>

@@ -1,0 +1,14 @@
+<!-- aabb_publisher alone: the robot's AABB from robot_description and tf, on `aabb`. -->
+<launch>
+  <arg name="aabb" default="aabb" doc="AABB topic"/>
+  <arg name="base_frame" default="base_link" doc="frame the AABB is computed and published in"/>
+  <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
+  <arg name="config" default="$(find aabb_body_filter)/config/aabb_publisher.yaml"/>
+
+  <node pkg="aabb_body_filter" type="aabb_publisher" name="aabb_publisher" output="screen">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <remap from="robot_description" to="$(arg robot_description)"/>
+    <remap from="aabb" to="$(arg aabb)"/>
+  </node>
+</launch>
