@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test: pytest (pure Python and the bindings, no roscore), the core's tests again under
-# ASan + UBSan, the core with Ubuntu 20.04's toolchain (tools/check_compat.sh), then each rostest.
+# ASan + UBSan, the core with Ubuntu 20.04's toolchain (tools/check_compat.sh), the install space
+# (tools/check_install.sh), then each rostest.
 # Exits non-zero when any test fails.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -35,6 +36,9 @@ bash tools/run_sanitizers.sh || { echo "FAILED: sanitizers"; status=1; }
 
 echo "=== the core and its bindings with Ubuntu 20.04's CMake 3.16, pybind11 2.4 and Python 3.8 ==="
 bash tools/check_compat.sh || { echo "FAILED: compatibility check"; status=1; }
+
+echo "=== the install space alone (catkin_make install in a fresh workspace) ==="
+bash tools/check_install.sh || { echo "FAILED: install space"; status=1; }
 
 for test_file in tests/*.test; do
   echo "=== rostest $(basename "$test_file") ==="
