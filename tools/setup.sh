@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 log() { echo "[setup] $*"; }
 
 if [ ! -f /etc/debian_version ]; then
-  echo "[setup] this set-up supports Debian 12 (bookworm) and 13 (trixie) only" >&2
+  echo "[setup] this set-up supports Debian 11 (bullseye), 12 (bookworm) and 13 (trixie) only" >&2
   exit 1
 fi
 log "Debian $(cat /etc/debian_version)"
