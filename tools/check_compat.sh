@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
 # Ubuntu 20.04's toolchain for the core and its bindings: CMake 3.16.3 and pybind11 2.4.3 from PyPI,
-# Python 3.8 (the machine's pyenv build when there is one, else /usr/bin/python3) with numpy 1.17.
+# Python 3.8 (the machine's pyenv build) with numpy 1.17.5; without a Python 3.8, CMake 3.16.3 with
+# Debian's Python and pybind11.
 # Configures and builds the core-only build (cmake/core_only) with them and runs the pure pytest
 # suite against it. Without PyPI it is skipped, except in CI (CI=true), where that is a failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build/compat
 python=$(ls -d "$HOME"/.pyenv/versions/3.8.*/bin/python3.8 2>/dev/null | sort -V | tail -1 || true)
-[ -n "$python" ] || python=/usr/bin/python3
 rm -rf "$dir"
 mkdir -p "$dir"
-"$python" -m venv "$dir/venv"
 venv=$PWD/$dir/venv
-pins=(cmake==3.16.3.post1 pybind11==2.4.3 pytest hypothesis pyyaml)
-if "$venv/bin/python" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 8))'; then
-  pins+=(numpy==1.17.5)
+if [ -n "$python" ]; then
+  "$python" -m venv "$venv"
+  pins=(cmake==3.16.3.post1 pybind11==2.4.3 numpy==1.17.5 pytest hypothesis pyyaml)
 else
-  pins+=(numpy)
+  # No Python 3.8 here: CMake 3.16.3 with Debian's Python, numpy and pybind11 (pybind11 2.4 does not
+  # build against Python 3.9 and later).
+  echo "check_compat: no pyenv Python 3.8 on this machine: CMake 3.16.3 with /usr/bin/python3 and Debian's pybind11"
+  /usr/bin/python3 -m venv --system-site-packages "$venv"
+  pins=(cmake==3.16.3.post1)
 fi
 if ! "$venv/bin/python" -m pip install -q "${pins[@]}" >"$dir/pip.log" 2>&1; then
   echo "check_compat: cannot install ${pins[*]} from PyPI (see $dir/pip.log)"
