@@ -3,7 +3,7 @@
 # Python 3.8 (the machine's pyenv build) with numpy 1.17.5; without a Python 3.8, CMake 3.16.3 with
 # Debian's Python and pybind11.
 # Configures and builds the core-only build (cmake/core_only) with them and runs the pure pytest
-# suite against it. Without PyPI it is skipped, except in CI (CI=true), where that is a failure.
+# suite against it. Without PyPI in reach it is skipped, with a message.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build/compat
@@ -21,12 +21,13 @@ else
   /usr/bin/python3 -m venv --system-site-packages "$venv"
   pins=(cmake==3.16.3.post1)
 fi
-if ! "$venv/bin/python" -m pip install -q "${pins[@]}" >"$dir/pip.log" 2>&1; then
-  echo "check_compat: cannot install ${pins[*]} from PyPI (see $dir/pip.log)"
-  [ "${CI:-}" = true ] && exit 1
-  echo "check_compat: SKIPPED"
+# PyPI out of reach (an offline machine, a bootstrapped root): nothing to check with, said loudly.
+if ! "$venv/bin/python" -m pip download -q --no-deps -d "$dir/probe" cmake==3.16.3.post1 >"$dir/pip.log" 2>&1; then
+  echo "check_compat: SKIPPED: PyPI is out of reach from here (see $dir/pip.log)"
   exit 0
 fi
+"$venv/bin/python" -m pip install -q "${pins[@]}" >>"$dir/pip.log" 2>&1 ||
+  { echo "check_compat: cannot install ${pins[*]}"; tail -20 "$dir/pip.log"; exit 1; }
 echo "check_compat: $("$venv/bin/cmake" --version | head -1), pybind11 $("$venv/bin/python" -c 'import pybind11; print(pybind11.__version__)'), Python $("$venv/bin/python" -c 'import platform; print(platform.python_version())'), numpy $("$venv/bin/python" -c 'import numpy; print(numpy.__version__)'), $(g++ --version | head -1)"
 "$venv/bin/cmake" -S cmake/core_only -B "$dir/build" -DCMAKE_BUILD_TYPE=Release \
   -DPYTHON_EXECUTABLE="$venv/bin/python" >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
