@@ -43,10 +43,10 @@ def start_diagnostics(task, report):
     updater = diagnostic_updater.Updater()
     updater.setHardwareID("aabb_body_filter")
     updater.add(task, fill)
-    publish_diagnostics(updater)
+    _publish_through_time_jumps(updater)
 
 
-def publish_diagnostics(updater):
+def _publish_through_time_jumps(updater):
     """Publishes every DIAGNOSTICS_PERIOD s of wall time: rospy.Timer and Updater.update stop when ROS
     time jumps back, and diagnostics must go on through it."""
     def loop():

@@ -105,11 +105,13 @@ const char* verdictName(Verdict v)
 
 py::tuple reportTuple(const DiagnosticReport& r) { return py::make_tuple(r.level, r.summary, r.values); }
 
-// Seconds of the steady clock (Python's time.monotonic) as a time point.
-std::chrono::steady_clock::time_point steadyTime(double s)
+// Seconds of the steady clock (Python's time.monotonic) as a time point; none: now.
+std::chrono::steady_clock::time_point steadyTime(std::optional<double> s)
 {
+  if (!s)
+    return std::chrono::steady_clock::now();
   return std::chrono::steady_clock::time_point(
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)));
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*s)));
 }
 }  // namespace
 
@@ -234,7 +236,7 @@ void bindSession(py::module& m)
 
   py::class_<FilterCounters>(m, "FilterCounters", "A filter's counters and its diagnostics over a recent window.")
       .def(py::init([](double window_s, std::optional<double> start_s) {
-             return FilterCounters(window_s, start_s ? steadyTime(*start_s) : FilterCounters::Clock::now());
+             return FilterCounters(window_s, steadyTime(start_s));
            }),
            py::arg("window_s") = 5.0, py::arg("start_s") = py::none(), "start_s: steady-clock s (default: now).")
       .def("message_in", &FilterCounters::messageIn)
@@ -250,7 +252,7 @@ void bindSession(py::module& m)
 
   py::class_<PublisherCounters>(m, "PublisherCounters", "aabb_publisher's counters and its diagnostics over a recent window.")
       .def(py::init([](double rate_hz, double window_s, std::optional<double> start_s) {
-             return PublisherCounters(rate_hz, window_s, start_s ? steadyTime(*start_s) : PublisherCounters::Clock::now());
+             return PublisherCounters(rate_hz, window_s, steadyTime(start_s));
            }),
            py::arg("rate_hz"), py::arg("window_s") = 5.0, py::arg("start_s") = py::none())
       .def("turn", &PublisherCounters::turn, py::arg("seconds"))
@@ -259,9 +261,7 @@ void bindSession(py::module& m)
       .def("time_jumped_back", &PublisherCounters::timeJumpedBack)
       .def(
           "report",
-          [](PublisherCounters& c, std::optional<double> now_s) {
-            return reportTuple(c.report(now_s ? steadyTime(*now_s) : PublisherCounters::Clock::now()));
-          },
+          [](PublisherCounters& c, std::optional<double> now_s) { return reportTuple(c.report(steadyTime(now_s))); },
           py::arg("now_s") = py::none(), "(level, summary, [(key, value)]) at a steady-clock time in s (default: now).");
 
   py::class_<TimeJumpWatch>(m, "TimeJumpWatch", "Tells a jump back of ROS time from threads reading the clock in turn.")

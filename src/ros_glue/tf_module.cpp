@@ -2,10 +2,10 @@
 // AnyMsg subscriber or a bag gives them) and asked for many frames' poses at once. tf2_ros's Python
 // listener and lookups cost tens of microseconds per transform in Python objects; a robot of
 // hundreds of links needs its poses in one call.
-#include <cstring>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -28,23 +28,14 @@ ros::Time rosTime(int64_t ns)
   return t;
 }
 
-// Row-major 4x4 of a transform message.
+// Row-major 4x4 of a transform message (tf2 stores normalized quaternions).
 void writeMatrix(const geometry_msgs::Transform& t, double* m)
 {
-  const double x = t.rotation.x, y = t.rotation.y, z = t.rotation.z, w = t.rotation.w;
-  const double n = x * x + y * y + z * z + w * w, s = n > 0 ? 2.0 / n : 0.0;
-  const double r[9] = {1 - s * (y * y + z * z), s * (x * y - z * w),     s * (x * z + y * w),
-                       s * (x * y + z * w),     1 - s * (x * x + z * z), s * (y * z - x * w),
-                       s * (x * z - y * w),     s * (y * z + x * w),     1 - s * (x * x + y * y)};
-  const double p[3] = {t.translation.x, t.translation.y, t.translation.z};
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-      m[4 * i + j] = r[3 * i + j];
-    m[4 * i + 3] = p[i];
-  }
-  m[12] = m[13] = m[14] = 0;
-  m[15] = 1;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> out(m);
+  out = pose.matrix();
 }
 
 class TransformBuffer

@@ -1,0 +1,66 @@
+"""aabb_body_filter._tf: raw TFMessages into tf2, every frame's pose at one common time in one call."""
+import io
+
+import numpy as np
+import pytest
+import rospy
+from geometry_msgs.msg import TransformStamped
+from tf2_msgs.msg import TFMessage
+
+from aabb_body_filter import _core, _tf
+
+S = 10 ** 9
+
+
+def raw(*transforms):
+    buf = io.BytesIO()
+    TFMessage(list(transforms)).serialize(buf)
+    return buf.getvalue()
+
+
+def transform(parent, child, t, x=0.0, yaw=0.0):
+    m = TransformStamped()
+    m.header.frame_id, m.child_frame_id, m.header.stamp = parent, child, rospy.Time(*divmod(round(t * S), S))
+    m.transform.translation.x = x
+    m.transform.rotation.z, m.transform.rotation.w = np.sin(yaw / 2), np.cos(yaw / 2)
+    return m
+
+
+def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
+    b = _tf.TransformBuffer(10.0)
+    assert b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True) == 0
+    for t in (10.0, 10.1, 10.2):  # leg up to 10.2, arm only up to 10.1
+        b.add_message(raw(transform("base", "leg", t, x=t - 10.0)), "rsp", False)
+        if t < 10.2:
+            b.add_message(raw(transform("base", "arm", t, yaw=np.pi / 2)), "rsp", False)
+    matrices, stamp, missing = b.common_poses("base", ["head", "leg", "arm"])
+    assert (stamp, missing) == (10_100_000_000, {})
+    np.testing.assert_allclose(matrices[0][:3, 3], [0.5, 0, 0])          # static
+    np.testing.assert_allclose(matrices[1][:3, 3], [0.1, 0, 0], atol=1e-9)  # looked up again at 10.1
+    np.testing.assert_allclose(matrices[2][:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-12)
+
+
+def test_static_frames_only_have_no_stamp_and_missing_ones_are_named():
+    b = _tf.TransformBuffer(10.0)
+    b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)
+    assert b.common_poses("base", ["head"])[1] == 0
+    _, _, missing = b.common_poses("base", ["head", "foot"])
+    assert list(missing) == ["foot"] and "foot" in missing["foot"]
+
+
+def test_clear_keeps_static_transforms_and_bad_bytes_are_a_value_error():
+    b = _tf.TransformBuffer(10.0)
+    b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)
+    b.add_message(raw(transform("base", "leg", 5.0)), "rsp", False)
+    b.clear()
+    assert b.common_poses("base", ["head"])[2] == {}
+    assert list(b.common_poses("base", ["leg"])[2]) == ["leg"]
+    with pytest.raises(ValueError, match="TFMessage"):
+        b.add_message(b"\x05\x00\x00\x00", "rsp", False)
+
+
+def test_a_jump_back_is_told_from_threads_reading_the_clock_in_turn():
+    w = _core.TimeJumpWatch()
+    assert [w.observe(t) for t in (0, 100 * S, 101 * S, 101 * S - S // 20)] == [0, 0, 0, 0]
+    assert w.observe(71 * S) == 30 * S
+    assert w.observe(71 * S + 1) == 0, "after a jump the new time is the reference"
