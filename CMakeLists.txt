@@ -6,7 +6,7 @@ include(cmake/python_and_pybind11.cmake)
 
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
-  nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions)
+  nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
 find_python_and_pybind11()
@@ -14,12 +14,14 @@ find_python_and_pybind11()
 catkin_python_setup()
 add_message_files(FILES AABB.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# What a user tunes while the nodes run: aabb_body_filter.cfg and <aabb_body_filter/*Config.h>.
+generate_dynamic_reconfigure_options(cfg/BodyFilter.cfg cfg/AabbPublisher.cfg)
 
 # The core's headers include Eigen: a package that uses them gets its include path too.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aabb_body_filter_core
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs dynamic_reconfigure
   DEPENDS EIGEN3)
 
 # The core, `aabb_body_filter._core` and `_pcl_reference`, beside the generated messages.
@@ -40,7 +42,7 @@ add_library(aabb_body_filter_nodelet src/nodelet/body_filter_nodelet.cpp)
 target_include_directories(aabb_body_filter_nodelet PRIVATE include)
 target_include_directories(aabb_body_filter_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_nodelet aabb_body_filter_core ${catkin_LIBRARIES})
-add_dependencies(aabb_body_filter_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(aabb_body_filter_nodelet ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 # rviz display (OGRE, and the Qt that rviz itself was built with: Qt 5 on Debian 12, Qt 6 on 13).
 if(rviz_QT_VERSION VERSION_GREATER_EQUAL 6)
@@ -93,11 +95,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
     COMMAND "${CMAKE_COMMAND} -E make_directory ${PYTEST_RESULTS}"
             "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests --junitxml=${PYTEST_RESULTS}/pytest-tests.xml"
-    DEPENDENCIES _core _pcl_reference _tf ${PROJECT_NAME}_generate_messages_py
+    DEPENDENCIES _core _pcl_reference _tf ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
-    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan launch_files
+    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan launch_files reconfigure
         nodelet_equivalence time_robustness demo)
       add_rostest(tests/${test_file}.test)
     endforeach()

@@ -18,6 +18,7 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>eigen</depend>
+  <depend>dynamic_reconfigure</depend>
 
   <!-- used inside the nodelet, the rviz display and the bindings only -->
   <build_depend>pybind11-dev</build_depend>

@@ -7,4 +7,5 @@ links: []                        # empty: every link with <collision>
 ignore_links: []                 # e.g. the lidar's own link
 tolerance: [0.05, 0.05, 0.05]    # metres, added in total along x, y, z (half on each side)
 padding: {}                      # {link: metres} added on every side of that link's shapes
+padding_scale: 1.0               # multiplies every link's padding (0-10)
 publish_marker: true

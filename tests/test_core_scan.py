@@ -84,3 +84,17 @@ def test_bad_scans_raise():
                           range_min=2.0, range_max=1.0, boxes=[box])
     with pytest.raises(ValueError, match="not rigid"):
         _core.ScanBox(min=[0, 0, 0], max=[1, 1, 1], box_from_scan_first=np.diag([2.0, 1, 1, 1]))
+
+
+def test_invert_removes_the_beams_with_a_return_outside_every_box():
+    ranges = np.full(N, 2.0)
+    ranges[:10] = np.nan  # no return: left alone either way
+    box = _core.ScanBox(min=[1.0, -0.5, -0.1], max=[3.0, 0.5, 0.1])
+    _, removed, _ = scan(ranges, [box])
+    out, inverted, count = _core.filter_scan(ranges=np.asarray(ranges, np.float32), angle_min=ANGLES[0],
+                                             angle_increment=ANGLES[1] - ANGLES[0], range_min=0.05, range_max=30.0,
+                                             boxes=[box], invert=True)
+    has_return = np.isfinite(ranges)
+    np.testing.assert_array_equal(inverted, has_return & ~removed)
+    assert 0 < count == (has_return & ~removed).sum()
+    assert (out[removed] == 2.0).all()

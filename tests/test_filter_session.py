@@ -305,3 +305,24 @@ def test_aabb_publisher_diagnostics():
     assert level == 1 and summary.startswith("cannot keep ~rate 20.0 Hz: 12.0 AABB/s, 60 of 60 turns late")
     level, summary, _ = c.report(30.0)
     assert (level, summary) == (1, "no AABB in the last 17.0 s: the robot state (tf) did not change")
+
+
+def test_session_retune_takes_effect_on_the_next_cloud_and_keeps_a_rejected_change_out():
+    layout = _core.CloudLayout([("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], 2, 1, 12, 24)
+    data = np.array([[0, 0, 0], [5, 0, 0]], np.float32).tobytes()
+    session = _core.FilterSession(_core.FilterConfig.from_params({}))
+    session.add_aabb(1000, "base_link", [-1, -1, -1], [2, 2, 2])
+    identity = (0, 0, 0, 0, 0, 0, 1)
+
+    def kept():
+        plan = session.plan_cloud(1000, "base_link", layout, data)
+        outcome, result = session.filter_cloud(plan, [identity] * len(plan.queries), layout, data)
+        return np.frombuffer(result["data"], np.float32).reshape(-1, 3)[:, 0].tolist()
+
+    assert kept() == [5.0]
+    assert session.retune({"invert": True}).invert
+    assert kept() == [0.0]
+    with pytest.raises(ValueError):
+        session.retune({"invert": False, "on_missing_aabb": "sometimes"})
+    assert session.config.invert and kept() == [0.0]  # nothing of the rejected change was applied
+

@@ -95,3 +95,29 @@ def test_the_shipped_config_files_name_every_parameter_with_its_default(config_c
     given = yaml.safe_load((pathlib.Path(__file__).parent.parent / "config" / path).read_text())
     assert set(given) == set(config_class.parameter_names())
     assert config_class.from_params(given).describe() == config_class.from_params({}).describe()
+
+
+def test_retuned_changes_only_what_is_tunable_with_the_start_up_checks():
+    config = _core.FilterConfig.from_params({"queue_size": 3, "time_field": "t"})
+    tuned = config.retuned({"invert": True, "max_aabb_age": 0.25, "on_missing_aabb": "pass"})
+    assert (tuned.invert, tuned.max_aabb_age, tuned.on_missing_aabb) == (True, 0.25, "pass")
+    assert (tuned.queue_size, tuned.time_field) == (3, "t")  # the rest as started
+    assert not config.invert  # a new configuration; the old one is unchanged
+    for changes, line in [({"invert": "yes"}, "~invert: got 'yes' (a string); expected true or false (a bool)"),
+                          ({"max_aabb_age": -0.5}, "~max_aabb_age: got -0.5 (a double); expected a number in "
+                                                   "[0.0, 3600.0] s"),
+                          ({"queue_size": 2}, "~queue_size: got 2 (an integer); expected no change while the node "
+                                              "runs (tunable: max_aabb_age, on_missing_aabb, invert)")]:
+        with pytest.raises(ValueError) as err:
+            config.retuned(changes)
+        assert str(err.value) == line
+
+
+def test_publisher_retuned_keeps_the_padding_and_scales_it():
+    config = _core.PublisherConfig.from_params({"padding": {"head": 0.1}, "rate": 50})
+    tuned = config.retuned({"tolerance": [0.1, 0.2, 0.3], "padding_scale": 2})
+    assert (tuned.tolerance, tuned.padding_scale, tuned.padding, tuned.rate) == ([0.1, 0.2, 0.3], 2.0, {"head": 0.1}, 50)
+    for changes in ({"tolerance": 0.1}, {"padding_scale": 11.0}, {"padding": {}}):
+        with pytest.raises(ValueError):
+            config.retuned(changes)
+

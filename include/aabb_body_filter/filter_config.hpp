@@ -29,6 +29,10 @@ struct FilterConfig
   static FilterConfig fromParams(const ParamMap& given);
   // The private parameter names fromParams reads.
   static const std::vector<std::string>& parameterNames();
+  // This configuration with `changes` applied, by the same checks; only tunableNames() may change
+  // while the node runs (dynamic_reconfigure). Throws ParamError.
+  FilterConfig retuned(const ParamMap& changes) const;
+  static const std::vector<std::string>& tunableNames();
   // One line with every value and its unit, for the start-up log.
   std::string describe() const;
 

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -106,7 +107,10 @@ class FilterSession
 {
 public:
   explicit FilterSession(const FilterConfig& config);
-  const FilterConfig& config() const { return config_; }
+  FilterConfig config() const { return *settings(); }
+  // Applies changes to the tunable parameters (FilterConfig::retuned) from the next message on, or
+  // throws ParamError and keeps the configuration. Returns the configuration now in force.
+  FilterConfig retune(const ParamMap& changes);
 
   // Without an Arrival (offline, tests) the clock and sequence checks are skipped.
   //
@@ -155,9 +159,11 @@ private:
   Outcome drop(const std::string& reason, const std::string& why, const char* kind);
   Poses posesOf(const Plan& plan, const std::vector<FoundTransform>& found, const char* kind);
   std::string throttled(const std::string& key, const std::string& text);
+  // The configuration in force, unchanged for as long as the caller holds it.
+  std::shared_ptr<const FilterConfig> settings() const;
 
-  const FilterConfig config_;
-  std::mutex mutex_;  // guards what follows
+  mutable std::mutex mutex_;  // guards what follows
+  std::shared_ptr<const FilterConfig> config_;
   BoxHistory history_;
   FilterCounters counters_;
   std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;

@@ -71,8 +71,8 @@ public:
   std::vector<double> numbers(const std::string& name, const std::vector<double>& fallback, std::size_t count,
                               double lo, double hi, const std::string& unit) const;
   std::vector<std::string> texts(const std::string& name, const std::vector<std::string>& fallback) const;
-  std::map<std::string, double> numberMap(const std::string& name, double lo, double hi,
-                                          const std::string& unit) const;
+  std::map<std::string, double> numberMap(const std::string& name, const std::map<std::string, double>& fallback,
+                                          double lo, double hi, const std::string& unit) const;
 
 private:
   const ParamValue* find(const std::string& name) const;
@@ -81,5 +81,8 @@ private:
 
 // "~name: got 2.7 (a double); expected an integer in [1, 100]"
 [[noreturn]] void rejectParam(const std::string& name, const ParamValue& value, const std::string& expected);
+
+// Rejects the first parameter in `changes` that is not one of `tunable` (set only at start-up).
+void rejectUntunable(const ParamMap& changes, const std::vector<std::string>& tunable);
 
 }  // namespace aabb_body_filter

@@ -19,12 +19,17 @@ struct PublisherConfig
   std::vector<std::string> ignore_links;
   std::vector<double> tolerance = {0.05, 0.05, 0.05};  // m, total padding along x, y, z
   std::map<std::string, double> padding;              // m, per link, on every side
+  double padding_scale = 1.0;                         // multiplies every link's padding
 
   bool publish_marker = true;
 
   // Throws ParamError naming the first parameter of the wrong type or out of range.
   static PublisherConfig fromParams(const ParamMap& given);
   static const std::vector<std::string>& parameterNames();
+  // This configuration with `changes` applied, by the same checks; only tunableNames() may change
+  // while the node runs (dynamic_reconfigure). Throws ParamError.
+  PublisherConfig retuned(const ParamMap& changes) const;
+  static const std::vector<std::string>& tunableNames();
   std::string describe() const;
 };
 

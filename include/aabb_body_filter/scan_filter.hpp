@@ -31,9 +31,10 @@ struct ScanBox
 // Beam i points at angle_min + i * angle_increment in the scan's x-y plane. A beam whose range is
 // finite, within [range_min, range_max] and whose return lies inside a box (inclusive) gets
 // `removed_value` in `out`; every other beam keeps its range. `removed` (optional, n bytes) is set
-// to 1 for removed beams. Returns how many beams were removed. Throws std::invalid_argument for a
+// to 1 for removed beams. With `invert` the beams with a return outside every box are removed
+// instead. Returns how many beams were removed. Throws std::invalid_argument for a
 // non-finite angle, a bad range interval or a bad box.
 std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& layout, const std::vector<ScanBox>& boxes,
-                       float removed_value, float* out, uint8_t* removed = nullptr);
+                       float removed_value, float* out, uint8_t* removed = nullptr, bool invert = false);
 
 }  // namespace aabb_body_filter

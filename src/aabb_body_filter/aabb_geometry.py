@@ -1,10 +1,11 @@
 """Axis-aligned bounds of posed collision shapes and the tolerance rule (ROS-free, numpy).
 
 Every URDF shape reduces to a `ShapeExtent`: a centre frame in its link, half-extents of a box
-in that frame, a disc radius in its x-y plane (a cylinder's round part) and a ball radius
-(a sphere, or padding). Posed by R, t in the base frame, its exact AABB half-size on base axis i is
+in that frame, a disc radius in its x-y plane (a cylinder's round part), a ball radius (a
+sphere) and the link's padding. Posed by R, t in the base frame, its exact AABB half-size on base
+axis i is
 
-    sum_j |R_ij| * half_j  +  disc * sqrt(1 - R_i2^2)  +  ball
+    sum_j |R_ij| * half_j  +  disc * sqrt(1 - R_i2^2)  +  ball  +  padding * padding_scale
 
 which is exact for a box (its corners), a cylinder (two discs and a segment) and a sphere.
 """
@@ -20,6 +21,7 @@ class ShapeExtent:
     half: np.ndarray  # box half-extents along the shape axes, metres
     disc: float = 0.0  # radius of a disc in the shape's x-y plane, metres
     ball: float = 0.0  # radius of a ball, metres
+    pad: float = 0.0  # the link's padding on every side, metres (scaled by ~padding_scale)
 
 
 class ShapeSet:
@@ -33,11 +35,12 @@ class ShapeSet:
         self.half = np.array([s.half for s in shapes], dtype=float).reshape(-1, 3)
         self.disc = np.array([s.disc for s in shapes], dtype=float)
         self.ball = np.array([s.ball for s in shapes], dtype=float)
+        self.pad = np.array([s.pad for s in shapes], dtype=float)
 
     def __len__(self):
         return len(self.link_index)
 
-    def bounds(self, base_from_links):
+    def bounds(self, base_from_links, padding_scale=1.0):
         """(min, max) corners in the base frame; base_from_links: (len(self.links), 4, 4) in self.links order."""
         if len(self) == 0:
             raise ValueError("no collision shapes to bound")
@@ -46,7 +49,7 @@ class ShapeSet:
         centre = poses[:, :3, 3]
         half = np.einsum("nij,nj->ni", np.abs(rot), self.half)
         half += self.disc[:, None] * np.sqrt(np.clip(1.0 - rot[:, :, 2] ** 2, 0.0, 1.0))
-        half += self.ball[:, None]
+        half += (self.ball + padding_scale * self.pad)[:, None]
         return (centre - half).min(axis=0), (centre + half).max(axis=0)
 
 

@@ -7,10 +7,11 @@ import rospy
 from visualization_msgs.msg import Marker
 
 from aabb_body_filter import _core
+from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
-from .node_support import load_config, start_diagnostics
+from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .ros_conversions import make_aabb, rospy_time
 from .tf_feed import TfFeed
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
@@ -36,10 +37,10 @@ class BodyModel:
             raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
         self.frames = self.shapes.links
 
-    def bounds(self, base_from_frames):
+    def bounds(self, base_from_frames, padding_scale):
         if self.shapes is None:
             return points_bounds(base_from_frames[:, :3, 3])
-        return self.shapes.bounds(base_from_frames)
+        return self.shapes.bounds(base_from_frames, padding_scale)
 
 
 class AabbPublisher:
@@ -57,6 +58,17 @@ class AabbPublisher:
         self.last_stamp = None
         self.counters.time_jumped_back()
 
+    def tunables(self):
+        """The tunable parameters as dynamic_reconfigure names them (~tolerance one value per axis)."""
+        values = {"tolerance_" + axis: v for axis, v in zip("xyz", self.config.tolerance)}
+        values["padding_scale"] = self.config.padding_scale
+        return values
+
+    def retune(self, values):
+        self.config = self.config.retuned({"tolerance": [values["tolerance_" + axis] for axis in "xyz"],
+                                           "padding_scale": values["padding_scale"]})
+        return self.config.describe()
+
     def turn(self):
         """A box when the robot state changed since the last one."""
         self.feed.check_clock()
@@ -72,9 +84,10 @@ class AabbPublisher:
         stamp = now if stamp_ns == 0 else rospy_time(stamp_ns)  # every frame static: the box holds now
         if stamp == self.last_stamp:
             return  # no new robot state since the last box
-        lo, hi = self.model.bounds(matrices)
-        aabb_min, aabb_size = apply_tolerance(lo, hi, self.config.tolerance)
-        msg = make_aabb(AABB, self.config.base_frame, stamp, aabb_min, aabb_size)
+        config = self.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
+        lo, hi = self.model.bounds(matrices, config.padding_scale)
+        aabb_min, aabb_size = apply_tolerance(lo, hi, config.tolerance)
+        msg = make_aabb(AABB, config.base_frame, stamp, aabb_min, aabb_size)
         self.last_stamp = stamp
         try:
             self.pub.publish(msg)
@@ -133,4 +146,5 @@ def main():
                   "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
     node = AabbPublisher(config, model, TfFeed("aabb_publisher"))
     start_diagnostics("aabb_publisher", node.counters.report)
+    node.reconfigure = serve_reconfigure(AabbPublisherConfig, "aabb_publisher", node.tunables, node.retune)
     node.run()

@@ -5,10 +5,11 @@ import tf2_ros
 from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
+from aabb_body_filter.cfg import BodyFilterConfig
 from aabb_body_filter.msg import AABB
 
 from .malloc_tuning import keep_freed_memory
-from .node_support import CLOUD_BUFF_SIZE, load_config, start_diagnostics, tf_listener
+from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics, tf_listener
 from .ros_conversions import (aabb_min_size, arrival, cloud_layout, cloud_like, found_transform, rospy_time,
                               scan_info, scan_like)
 
@@ -62,6 +63,10 @@ class BodyFilter:
         if self.scan_removed_pub is not None:
             self.scan_removed_pub.publish(scan_like(scan, removed.tolist()))
 
+    def tunables(self):
+        config = self.session.config
+        return {name: getattr(config, name) for name in _core.FilterConfig.tunable_names()}
+
     def look_up(self, plan):
         """The plan's transforms from tf2, in order, up to the first that cannot be had (its error)."""
         found = []
@@ -92,4 +97,6 @@ def main():
     keep_freed_memory()
     node = BodyFilter(_core.FilterSession(config), tf_listener())
     start_diagnostics("body_filter", node.session.report)
+    node.reconfigure = serve_reconfigure(BodyFilterConfig, "body_filter", node.tunables,
+                                         lambda values: node.session.retune(values).describe())
     rospy.spin()

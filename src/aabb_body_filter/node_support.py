@@ -6,6 +6,7 @@ import time
 import diagnostic_updater
 import rospy
 import tf2_ros
+from dynamic_reconfigure.server import Server as ReconfigureServer
 
 from aabb_body_filter import _core
 
@@ -57,3 +58,21 @@ def _publish_through_time_jumps(updater):
             except rospy.ROSException:  # closing at shutdown
                 return
     threading.Thread(target=loop, name="diagnostics", daemon=True).start()
+
+
+def serve_reconfigure(config_type, node, current, retune):
+    """dynamic_reconfigure of a node's tunable parameters, started after they passed the core's checks.
+    current() -> {name: value} in force; retune(values) applies them, checked by the core (ValueError
+    when start-up would reject them, and nothing changes). The answer is always what is in force."""
+    started = []
+
+    def on_request(config, _level):
+        if started:  # the server's first call only reads the parameters the node started with
+            try:
+                rospy.loginfo("%s: retuned: %s" % (node, retune({name: config[name] for name in current()})))
+            except ValueError as exc:
+                rospy.logerr("%s: dynamic_reconfigure: %s; keeping the previous values" % (node, exc))
+        started.append(True)
+        config.update(current())
+        return config
+    return ReconfigureServer(config_type, on_request)

@@ -96,9 +96,7 @@ def collision_shapes(root, links, package_path, padding=None):
                 raise UrdfError("%s has no <geometry>" % what)
             shape = _shape(name, _origin(collision, what), geometry, what, package_path)
             pad = float(padding.get(name, 0.0))
-            if pad:
-                shape = ShapeExtent(shape.link, shape.link_from_shape, shape.half, shape.disc, shape.ball + pad)
-            shapes.append(shape)
+            shapes.append(ShapeExtent(shape.link, shape.link_from_shape, shape.half, shape.disc, shape.ball, pad))
     return shapes
 
 

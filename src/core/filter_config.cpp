@@ -10,12 +10,10 @@ namespace
 constexpr double kMaxSweep = 60.0;       // s: even a nodding 2D lidar sweeps faster
 constexpr double kMaxTfTimeout = 10.0;   // s: longer only stalls the callback
 constexpr double kMaxBoxTime = 3600.0;   // s
-}  // namespace
 
-FilterConfig FilterConfig::fromParams(const ParamMap& given)
+// Reads what `p` holds into c, each value checked; what it lacks keeps c's value.
+void read(const ParamReader& p, FilterConfig& c)
 {
-  const ParamReader p(given);
-  FilterConfig c;
   c.scan_duration = p.number("scan_duration", c.scan_duration, 0, kMaxSweep, "s");
   c.sweep_stamp = p.choice("sweep_stamp", c.sweep_stamp, {"start", "end"});
   c.time_field = p.text("time_field", c.time_field);
@@ -29,7 +27,28 @@ FilterConfig FilterConfig::fromParams(const ParamMap& given)
   c.publish_removed = p.boolean("publish_removed", c.publish_removed);
   c.queue_size = int(p.integer("queue_size", c.queue_size, 1, 100));
   c.scan_removed_value = p.choice("scan_removed_value", c.scan_removed_value, {"nan", "inf"});
+}
+}  // namespace
+
+FilterConfig FilterConfig::fromParams(const ParamMap& given)
+{
+  FilterConfig c;
+  read(ParamReader(given), c);
   return c;
+}
+
+FilterConfig FilterConfig::retuned(const ParamMap& changes) const
+{
+  rejectUntunable(changes, tunableNames());
+  FilterConfig c = *this;
+  read(ParamReader(changes), c);
+  return c;
+}
+
+const std::vector<std::string>& FilterConfig::tunableNames()
+{
+  static const std::vector<std::string> names = {"max_aabb_age", "on_missing_aabb", "invert"};
+  return names;
 }
 
 const std::vector<std::string>& FilterConfig::parameterNames()

@@ -87,7 +87,24 @@ double secondsSince(Clock::time_point started)
 }
 }  // namespace
 
-FilterSession::FilterSession(const FilterConfig& config) : config_(config), history_(config.aabbHistoryNs()) {}
+FilterSession::FilterSession(const FilterConfig& config)
+    : config_(std::make_shared<const FilterConfig>(config)), history_(config.aabbHistoryNs())
+{
+}
+
+std::shared_ptr<const FilterConfig> FilterSession::settings() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return config_;
+}
+
+FilterConfig FilterSession::retune(const ParamMap& changes)
+{
+  auto retuned = std::make_shared<const FilterConfig>(settings()->retuned(changes));
+  std::lock_guard<std::mutex> lock(mutex_);
+  config_ = retuned;
+  return *config_;
+}
 
 Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
                                const Eigen::Vector3d& size, const std::optional<Arrival>& arrival)
@@ -103,11 +120,11 @@ Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, co
   }
   // One box from the future would outlive every box after it in the history: never store it.
   const int64_t ahead = arrival && arrival->now_ns > 0 ? stamp_ns - arrival->now_ns : 0;
-  if (ahead > config_.maxClockSkewNs())
+  if (ahead > config_->maxClockSkewNs())
   {
     counters_.dropped("future_aabb");
     const std::string why = format("ignoring an AABB stamped %.3f s after ROS time now (beyond ~max_clock_skew %.3f s)",
-                                   ahead * 1e-9, config_.max_clock_skew);
+                                   ahead * 1e-9, config_->max_clock_skew);
     return {Verdict::Drop, "future_aabb", lines(jumped, throttled("future_aabb", "body_filter: " + why))};
   }
   history_.add(StampedBox{stamp_ns, frame_id, min, min + size});
@@ -152,7 +169,7 @@ std::string FilterSession::forgetTheFuture(int64_t back_ns, int64_t now_ns)
   const std::string text = "body_filter: ROS time jumped back " +
                            format("%.3f s (to %.3f); ", back_ns * 1e-9, now_ns * 1e-9) +
                            "forgetting " + std::to_string(boxes) + " stored AABB(s) and starting afresh";
-  history_ = BoxHistory(config_.aabbHistoryNs());
+  history_ = BoxHistory(config_->aabbHistoryNs());
   last_warning_.clear();
   last_seq_.clear();
   counters_.timeJumpedBack();
@@ -163,7 +180,8 @@ FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layou
                                              std::size_t size)
 {
   Span span;
-  const std::string& name = config_.time_field;
+  const std::shared_ptr<const FilterConfig> config = settings();
+  const std::string& name = config->time_field;
   const auto field = std::find_if(layout.fields.begin(), layout.fields.end(),
                                   [&](const PointField& f) { return f.name == name; });
   if (!name.empty() && field == layout.fields.end())
@@ -186,8 +204,8 @@ FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layou
       return span;
     }
   }
-  const int64_t duration = config_.scanDurationNs();
-  span.start = config_.sweep_stamp == "start" ? t : t - duration;
+  const int64_t duration = config->scanDurationNs();
+  span.start = config->sweep_stamp == "start" ? t : t - duration;
   span.end = span.start + duration;
   return span;
 }
@@ -303,10 +321,11 @@ Plan FilterSession::planScanBeams(const ScanInfo& scan)
 Plan FilterSession::select(int64_t start, int64_t end, const char* kind)
 {
   Plan plan;
+  const std::shared_ptr<const FilterConfig> config = settings();
   BoxSelection selection;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    selection = history_.select(start, end, config_.maxAabbAgeNs());
+    selection = history_.select(start, end, config->maxAabbAgeNs());
   }
   if (selection.problem == SelectionProblem::None)
   {
@@ -315,8 +334,8 @@ Plan FilterSession::select(int64_t start, int64_t end, const char* kind)
   }
   const bool none = selection.problem == SelectionProblem::NoBox;
   const std::string reason = none ? "no_aabb" : "stale_aabb";
-  const std::string why = none ? "no AABB received yet" : format("no AABB within %.3f s of the sweep", config_.max_aabb_age);
-  if (config_.on_missing_aabb != "pass")
+  const std::string why = none ? "no AABB received yet" : format("no AABB within %.3f s of the sweep", config->max_aabb_age);
+  if (config->on_missing_aabb != "pass")
   {
     plan.outcome = drop(reason, why, kind);
     return plan;
@@ -361,9 +380,10 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
   std::vector<Box> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
     boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]]});
+  const std::shared_ptr<const FilterConfig> config = settings();
   try
   {
-    result.crop = cropCloud(data, size, layout, boxes, CropOptions{config_.invert, config_.keep_organized}, out,
+    result.crop = cropCloud(data, size, layout, boxes, CropOptions{config->invert, config->keep_organized}, out,
                             removed_out);
   }
   catch (const std::invalid_argument& e)
@@ -389,14 +409,15 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
     boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]],
                             poses.transforms[plan.last_query[k]]});
-  const float removed_value = config_.scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
+  const std::shared_ptr<const FilterConfig> config = settings();
+  const float removed_value = config->scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
                                                                   : std::numeric_limits<float>::quiet_NaN();
   std::vector<uint8_t> removed(removed_out ? scan.ranges : 0);
   try
   {
     result.removed = aabb_body_filter::filterScan(
         ranges, scan.ranges, ScanLayout{scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}, boxes,
-        removed_value, out, removed_out ? removed.data() : nullptr);
+        removed_value, out, removed_out ? removed.data() : nullptr, config->invert);
   }
   catch (const std::invalid_argument& e)
   {

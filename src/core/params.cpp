@@ -1,5 +1,6 @@
 #include "aabb_body_filter/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -143,6 +144,18 @@ void rejectParam(const std::string& name, const ParamValue& value, const std::st
   throw ParamError("~" + name + ": got " + value.repr() + " (" + value.typeName() + "); expected " + expected);
 }
 
+void rejectUntunable(const ParamMap& changes, const std::vector<std::string>& tunable)
+{
+  for (const auto& [name, value] : changes)
+    if (std::find(tunable.begin(), tunable.end(), name) == tunable.end())
+    {
+      std::string names;
+      for (const std::string& t : tunable)
+        names += (names.empty() ? "" : ", ") + t;
+      rejectParam(name, value, "no change while the node runs (tunable: " + names + ")");
+    }
+}
+
 const ParamValue* ParamReader::find(const std::string& name) const
 {
   const auto it = given_.find(name);
@@ -241,12 +254,13 @@ std::vector<std::string> ParamReader::texts(const std::string& name, const std::
   return out;
 }
 
-std::map<std::string, double> ParamReader::numberMap(const std::string& name, double lo, double hi,
-                                                     const std::string& unit) const
+std::map<std::string, double> ParamReader::numberMap(const std::string& name,
+                                                     const std::map<std::string, double>& fallback, double lo,
+                                                     double hi, const std::string& unit) const
 {
   const ParamValue* v = find(name);
   if (!v)
-    return {};
+    return fallback;
   const std::string expected = "a dict of names to numbers " + interval(lo, hi, unit);
   if (v->type != ParamValue::Type::Dict)
     rejectParam(name, *v, expected);

@@ -9,12 +9,10 @@ namespace
 constexpr double kMaxRate = 1000.0;    // Hz: beyond any joint state stream
 constexpr double kMinRate = 0.1;       // Hz
 constexpr double kMaxPadding = 10.0;   // m
-}  // namespace
+constexpr double kMaxPaddingScale = 10.0;
 
-PublisherConfig PublisherConfig::fromParams(const ParamMap& given)
+void read(const ParamReader& p, PublisherConfig& c)
 {
-  const ParamReader p(given);
-  PublisherConfig c;
   c.base_frame = p.text("base_frame", c.base_frame, false);
   c.rate = p.number("rate", c.rate, kMinRate, kMaxRate, "Hz");
   c.mode = p.choice("mode", c.mode, {"geometry", "points"});
@@ -22,25 +20,47 @@ PublisherConfig PublisherConfig::fromParams(const ParamMap& given)
   c.links = p.texts("links", c.links);
   c.ignore_links = p.texts("ignore_links", c.ignore_links);
   c.tolerance = p.numbers("tolerance", c.tolerance, 3, 0, kMaxPadding, "m");
-  c.padding = p.numberMap("padding", 0, kMaxPadding, "m");
+  c.padding = p.numberMap("padding", c.padding, 0, kMaxPadding, "m");
+  c.padding_scale = p.number("padding_scale", c.padding_scale, 0, kMaxPaddingScale, "");
   c.publish_marker = p.boolean("publish_marker", c.publish_marker);
   if (c.mode == "points" && c.frames.empty())
     rejectParam("frames", ParamValue::list({}), "at least one frame in ~mode 'points' (the frames the box encloses)");
+}
+}  // namespace
+
+PublisherConfig PublisherConfig::fromParams(const ParamMap& given)
+{
+  PublisherConfig c;
+  read(ParamReader(given), c);
   return c;
+}
+
+PublisherConfig PublisherConfig::retuned(const ParamMap& changes) const
+{
+  rejectUntunable(changes, tunableNames());
+  PublisherConfig c = *this;
+  read(ParamReader(changes), c);
+  return c;
+}
+
+const std::vector<std::string>& PublisherConfig::tunableNames()
+{
+  static const std::vector<std::string> names = {"tolerance", "padding_scale"};
+  return names;
 }
 
 const std::vector<std::string>& PublisherConfig::parameterNames()
 {
   static const std::vector<std::string> names = {"base_frame", "rate",      "mode",    "frames",        "links",
-                                                 "ignore_links", "tolerance", "padding", "publish_marker"};
+                                                 "ignore_links", "tolerance", "padding", "padding_scale", "publish_marker"};
   return names;
 }
 
 std::string PublisherConfig::describe() const
 {
   char text[256];
-  std::snprintf(text, sizeof text, "mode %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m", mode.c_str(),
-                base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2]);
+  std::snprintf(text, sizeof text, "mode %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, padding_scale %g",
+                mode.c_str(), base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2], padding_scale);
   return text;
 }
 

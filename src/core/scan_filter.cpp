@@ -36,7 +36,7 @@ Eigen::Isometry3d interpolate(const ScanBox& b, double f)
 }  // namespace
 
 std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& layout, const std::vector<ScanBox>& boxes,
-                       float removed_value, float* out, uint8_t* removed)
+                       float removed_value, float* out, uint8_t* removed, bool invert)
 {
   validate(layout, boxes);
   std::vector<bool> moving(boxes.size());
@@ -55,18 +55,19 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     const double angle = layout.angle_min + double(i) * layout.angle_increment;
     const Eigen::Vector3d p(r * std::cos(angle), r * std::sin(angle), 0.0);
     const double f = n > 1 ? double(i) / double(n - 1) : 0.0;
-    for (std::size_t k = 0; k < boxes.size(); ++k)
+    bool inside = false;
+    for (std::size_t k = 0; k < boxes.size() && !inside; ++k)
     {
       const ScanBox& b = boxes[k];
       const Eigen::Vector3d q = (moving[k] ? interpolate(b, f) : b.box_from_scan_first) * p;
-      if ((q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all())
-      {
-        out[i] = removed_value;
-        if (removed)
-          removed[i] = 1;
-        ++count;
-        break;
-      }
+      inside = (q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all();
+    }
+    if (inside != invert)
+    {
+      out[i] = removed_value;
+      if (removed)
+        removed[i] = 1;
+      ++count;
     }
   }
   return count;

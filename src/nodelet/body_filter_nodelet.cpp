@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
@@ -11,6 +12,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "../ros_glue/conversions.h"
+#include "aabb_body_filter/BodyFilterConfig.h"
 #include "aabb_body_filter/node_settings.hpp"
 #include "cloud_pool.h"
 
@@ -39,9 +41,10 @@ private:
       NODELET_FATAL("body_filter: %s", e.what());
       throw;  // the manager unloads this nodelet and goes on with the others
     }
-    const FilterConfig& config = session_->config();
+    const FilterConfig config = session_->config();
     NODELET_INFO("body_filter: %s", config.describe().c_str());
     tf_timeout_ = ros::Duration(config.tf_timeout);
+    publish_removed_ = config.publish_removed;
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(kTfCacheSeconds));
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     pub_ = nh.advertise<sensor_msgs::PointCloud2>("cloud_out", 2);
@@ -68,6 +71,33 @@ private:
     // Wall time and force_update: diagnostics go on through jumps of ROS time.
     diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(kDiagnosticsPeriod),
                                             [this](const ros::WallTimerEvent&) { updater_->force_update(); });
+    // After the checks above: the server reads the (valid) parameters and calls back at once.
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BodyFilterConfig>>(reconfigure_mutex_, pnh);
+    reconfigure_->setCallback([this](BodyFilterConfig& requested, uint32_t) { onReconfigure(requested); });
+  }
+
+  // dynamic_reconfigure: the core checks the request as at start-up; the answer is what is in force.
+  void onReconfigure(BodyFilterConfig& requested)
+  {
+    if (reconfigure_started_)
+    {
+      try
+      {
+        const FilterConfig now = session_->retune({{"max_aabb_age", ParamValue::of(requested.max_aabb_age)},
+                                                   {"on_missing_aabb", ParamValue::of(requested.on_missing_aabb)},
+                                                   {"invert", ParamValue::of(requested.invert)}});
+        NODELET_INFO("body_filter: retuned: %s", now.describe().c_str());
+      }
+      catch (const ParamError& e)
+      {
+        NODELET_ERROR("body_filter: dynamic_reconfigure: %s; keeping the previous values", e.what());
+      }
+    }
+    reconfigure_started_ = true;
+    const FilterConfig now = session_->config();
+    requested.max_aabb_age = now.max_aabb_age;
+    requested.on_missing_aabb = now.on_missing_aabb;
+    requested.invert = now.invert;
   }
 
   // Nothing a message does may abort the manager and the other nodelets it holds (a lidar
@@ -103,7 +133,7 @@ private:
     if (!proceed(plan.outcome, [&] { pub_.publish(cloud); }))
       return;
     auto out = out_pool_.take(*cloud, size);
-    auto removed = session_->config().publish_removed ? removed_pool_.take(*cloud, size) : nullptr;
+    auto removed = publish_removed_ ? removed_pool_.take(*cloud, size) : nullptr;
     const CloudResult r = session_->filterCloud(plan, lookUp(plan), layout, cloud->data.data(), size,
                                                 out->data.data(), removed ? removed->data.data() : nullptr);
     if (!proceed(r.outcome))
@@ -133,7 +163,7 @@ private:
     if (!proceed(plan.outcome, [&] { scan_pub_.publish(scan); }))
       return;
     auto out = boost::make_shared<sensor_msgs::LaserScan>(*scan);
-    auto removed = session_->config().publish_removed ? boost::make_shared<sensor_msgs::LaserScan>(*scan) : nullptr;
+    auto removed = publish_removed_ ? boost::make_shared<sensor_msgs::LaserScan>(*scan) : nullptr;
     const ScanResult r = session_->filterScan(plan, lookUp(plan), info, scan->ranges.data(), out->ranges.data(),
                                               removed ? removed->ranges.data() : nullptr);
     if (!proceed(r.outcome))
@@ -178,6 +208,7 @@ private:
 
   std::unique_ptr<FilterSession> session_;
   ros::Duration tf_timeout_;
+  bool publish_removed_ = false;
   CloudPool out_pool_, removed_pool_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -185,6 +216,9 @@ private:
   ros::Subscriber aabb_sub_, cloud_sub_, scan_sub_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   ros::WallTimer diagnostics_timer_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<BodyFilterConfig>> reconfigure_;
+  bool reconfigure_started_ = false;
 };
 
 }  // namespace aabb_body_filter

@@ -44,7 +44,7 @@ py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uin
 
 py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges, double angle_min,
                        double angle_increment, double range_min, double range_max,
-                       const std::vector<ScanBox>& boxes, float removed_value)
+                       const std::vector<ScanBox>& boxes, float removed_value, bool invert)
 {
   const std::size_t n = std::size_t(ranges.size());
   py::array_t<float> out{py::ssize_t(n)};
@@ -56,7 +56,7 @@ py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::
   {
     py::gil_scoped_release release;
     count = filterScan(in, n, ScanLayout{angle_min, angle_increment, range_min, range_max}, boxes, removed_value,
-                       out_ptr, removed_ptr);
+                       out_ptr, removed_ptr, invert);
   }
   return py::make_tuple(out, removed.attr("astype")("bool"), count);
 }
@@ -140,8 +140,9 @@ PYBIND11_MODULE(_core, m)
 
   m.def("filter_scan", &filterScanPy, py::arg("ranges"), py::arg("angle_min"), py::arg("angle_increment"),
         py::arg("range_min"), py::arg("range_max"), py::arg("boxes"),
-        py::arg("removed_value") = std::numeric_limits<float>::quiet_NaN(),
-        "Replaces by removed_value the ranges of beams whose return lies inside a box; beams without a\n"
+        py::arg("removed_value") = std::numeric_limits<float>::quiet_NaN(), py::arg("invert") = false,
+        "Replaces by removed_value the ranges of beams whose return lies inside a box (outside every box\n"
+        "with invert); beams without a\n"
         "return (NaN, inf, outside [range_min, range_max]) are left as they are. The transforms of each box\n"
         "are interpolated over the scan. Returns (ranges float32 array, removed bool array, removed count).");
 

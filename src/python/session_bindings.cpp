@@ -185,7 +185,11 @@ void bindSession(py::module& m)
       .def_readonly("keep_organized", &FilterConfig::keep_organized)
       .def_readonly("publish_removed", &FilterConfig::publish_removed)
       .def_readonly("queue_size", &FilterConfig::queue_size)
-      .def_readonly("scan_removed_value", &FilterConfig::scan_removed_value);
+      .def_readonly("scan_removed_value", &FilterConfig::scan_removed_value)
+      .def(
+          "retuned", [](const FilterConfig& c, const py::dict& changes) { return c.retuned(toParams(changes)); },
+          py::arg("changes"), "This configuration with the tunable parameters in changes set, checked as at start.")
+      .def_static("tunable_names", &FilterConfig::tunableNames);
 
   py::class_<PublisherConfig>(m, "PublisherConfig", "aabb_publisher's parameters, checked.")
       .def_static(
@@ -201,7 +205,12 @@ void bindSession(py::module& m)
       .def_readonly("ignore_links", &PublisherConfig::ignore_links)
       .def_readonly("tolerance", &PublisherConfig::tolerance)
       .def_readonly("padding", &PublisherConfig::padding)
-      .def_readonly("publish_marker", &PublisherConfig::publish_marker);
+      .def_readonly("padding_scale", &PublisherConfig::padding_scale)
+      .def_readonly("publish_marker", &PublisherConfig::publish_marker)
+      .def(
+          "retuned", [](const PublisherConfig& c, const py::dict& changes) { return c.retuned(toParams(changes)); },
+          py::arg("changes"), "As FilterConfig.retuned.")
+      .def_static("tunable_names", &PublisherConfig::tunableNames);
 
   py::class_<CloudLayout>(m, "CloudLayout", "A PointCloud2's shape and fields, without its data.")
       .def(py::init(&makeLayout), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
@@ -296,6 +305,11 @@ void bindSession(py::module& m)
   py::class_<FilterSession>(m, "FilterSession", "body_filter's policy for one node (see filter_session.hpp).")
       .def(py::init<const FilterConfig&>(), py::arg("config"))
       .def_property_readonly("config", &FilterSession::config)
+      .def(
+          "retune", [](FilterSession& s, const py::dict& changes) { return s.retune(toParams(changes)); },
+          py::arg("changes"),
+          "Sets the tunable parameters in changes ({name: value}) from the next message on; returns the\n"
+          "configuration in force. Raises ValueError (and changes nothing) for a value start-up would reject.")
       .def("add_aabb", &FilterSession::addAabb, py::arg("stamp_ns"), py::arg("frame_id"), py::arg("min"),
            py::arg("size"), py::arg("arrival") = py::none(),
            "Stores a box (min corner and size, metres); returns its Outcome. Without an Arrival the clock\n"
