@@ -12,7 +12,7 @@ find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests a
 find_python_and_pybind11()
 
 catkin_python_setup()
-add_message_files(FILES AABB.msg)
+add_message_files(FILES AABB.msg AABBArray.msg LinkAABB.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 # What a user tunes while the nodes run: aabb_body_filter.cfg and <aabb_body_filter/*Config.h>.
 generate_dynamic_reconfigure_options(cfg/BodyFilter.cfg cfg/AabbPublisher.cfg)

@@ -9,3 +9,4 @@ tolerance: [0.05, 0.05, 0.05]    # metres, added in total along x, y, z (half on
 padding: {}                      # {link: metres} added on every side of that link's shapes
 padding_scale: 1.0               # multiplies every link's padding (0-10)
 publish_marker: true
+boxes: robot                     # robot: the AABB; links: also one box per link on aabb_links (geometry mode)

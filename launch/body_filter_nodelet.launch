@@ -12,6 +12,8 @@
   <arg name="scan_in" default="scan_in" doc="LaserScan topic"/>
   <arg name="scan_out" default="scan_out" doc="filtered LaserScan topic"/>
   <arg name="aabb" default="aabb" doc="AABB topic"/>
+  <arg name="aabb_links" default="aabb_links" doc="per-link boxes topic (AABBArray); they win over aabb"/>
+  <arg name="boxes" default="robot" doc="aabb_publisher's boxes: robot (one AABB) or links (one per link)"/>
   <arg name="base_frame" default="base_link" doc="frame the AABB is computed and published in"/>
   <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
   <arg name="time_field" default="" doc="per-point time field (t, time, timestamp); empty: ~scan_duration"/>
@@ -22,6 +24,8 @@
 
   <include if="$(arg start_aabb_publisher)" file="$(find aabb_body_filter)/launch/aabb_publisher.launch">
     <arg name="aabb" value="$(arg aabb)"/>
+    <arg name="aabb_links" value="$(arg aabb_links)"/>
+    <arg name="boxes" value="$(arg boxes)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="robot_description" value="$(arg robot_description)"/>
     <arg name="config" value="$(arg aabb_config)"/>
@@ -33,6 +37,7 @@
     <param name="time_field" value="$(arg time_field)"/>
     <param name="sweep_stamp" value="$(arg sweep_stamp)"/>
     <remap from="aabb" to="$(arg aabb)"/>
+    <remap from="aabb_links" to="$(arg aabb_links)"/>
     <remap from="cloud_in" to="$(arg cloud_in)"/>
     <remap from="cloud_out" to="$(arg cloud_out)"/>
     <remap from="scan_in" to="$(arg scan_in)"/>

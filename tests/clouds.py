@@ -62,18 +62,26 @@ def with_xyz_nan(cloud, mask):
 
 
 def inside_reference(xyz, boxes):
-    """Which points are inside any box, in the cloud's own precision and the core's operation order."""
-    dtype = xyz.dtype
+    """Which points are inside any box (and, for a box with parts, inside one of them too), in the
+    cloud's own precision and the core's operation order."""
     finite = np.isfinite(xyz).all(axis=1)
     inside = np.zeros(len(xyz), dtype=bool)
     with np.errstate(invalid="ignore", over="ignore"):
         for box in boxes:
-            m = np.asarray(box.box_from_cloud, dtype=dtype)
-            q = np.stack([(m[i, 0] * xyz[:, 0] + m[i, 1] * xyz[:, 1]) + m[i, 2] * xyz[:, 2] + m[i, 3]
-                          for i in range(3)], axis=1)
-            lo, hi = np.asarray(box.min, dtype=dtype), np.asarray(box.max, dtype=dtype)
-            inside |= ((q >= lo) & (q <= hi)).all(axis=1)
+            m = np.asarray(box.box_from_cloud)
+            hit = _inside_one(xyz, m, box.min, box.max)
+            if box.parts:
+                hit &= np.any([_inside_one(xyz, np.asarray(p.part_from_box) @ m, p.min, p.max) for p in box.parts],
+                              axis=0)
+            inside |= hit
     return inside & finite
+
+
+def _inside_one(xyz, frame_from_cloud, lo, hi):
+    dtype = xyz.dtype
+    m = np.asarray(frame_from_cloud, dtype=dtype)
+    q = np.stack([(m[i, 0] * xyz[:, 0] + m[i, 1] * xyz[:, 1]) + m[i, 2] * xyz[:, 2] + m[i, 3] for i in range(3)], axis=1)
+    return ((q >= np.asarray(lo, dtype=dtype)) & (q <= np.asarray(hi, dtype=dtype))).all(axis=1)
 
 
 def inside_box(points, lo, hi):

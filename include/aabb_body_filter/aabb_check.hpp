@@ -2,13 +2,35 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "aabb_body_filter/box.hpp"
 
 namespace aabb_body_filter
 {
 // Why the box cannot be used, or an empty string when it can: an empty frame, a non-finite value,
 // a negative size, or a maximum corner (min + size) that overflows.
 std::string aabbProblem(const std::string& frame_id, const Eigen::Vector3d& min, const Eigen::Vector3d& size);
+
+// One link's box as the per-link message (AABBArray) carries it: corners in the link's frame and
+// the link's pose in the message's frame.
+struct LinkBox
+{
+  std::string link;
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector4d orientation_xyzw = Eigen::Vector4d(0, 0, 0, 1);
+};
+
+// As aabbProblem for a whole message: no links, a bad box, or a pose that is not finite with a
+// unit quaternion (to float precision), named by its link.
+std::string linkBoxesProblem(const std::string& frame_id, const std::vector<LinkBox>& links);
+
+// The links' boxes as parts of one box in the message's frame (part <- frame); the message must
+// have no problem.
+std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links);
 
 }  // namespace aabb_body_filter

@@ -1,10 +1,21 @@
 // An axis-aligned box in its own frame, and where the cloud sits relative to it.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Geometry>
 
 namespace aabb_body_filter
 {
+// A box inside a box: one link's box, axis-aligned in the link's frame, and where the enclosing
+// box's frame is relative to it (part <- box, the inverse of the link's pose).
+struct BoxPart
+{
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d part_from_box = Eigen::Isometry3d::Identity();
+};
+
 struct Box
 {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  // inclusive lower corner, box frame, metres
@@ -12,11 +23,21 @@ struct Box
   // Maps a point from the cloud frame into the box frame (box <- cloud), as
   // pcl::CropBox::setTransform: it moves the points, not the box.
   Eigen::Isometry3d box_from_cloud = Eigen::Isometry3d::Identity();
+  // Empty: the box itself. Otherwise a point is inside only when it is inside [min, max] and inside
+  // one of the parts too; [min, max] bounds the parts and is tested first, so the parts cost little.
+  std::vector<BoxPart> parts;
 };
 
 // Throws std::invalid_argument for non-finite or inverted corners, or a transform that is not
-// rigid (rotation not orthonormal with determinant +1, or a projective last row).
+// rigid (rotation not orthonormal with determinant +1, or a projective last row), of the box or
+// of one of its parts.
 void validateBox(const Box& box);
+void validatePart(const BoxPart& part);
+
+// The axis-aligned bounds, in the box frame, of parts given with their poses (box <- part):
+// what a Box of those parts needs as [min, max]. Throws std::invalid_argument as validatePart,
+// and for no parts.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> boundsOfParts(const std::vector<BoxPart>& parts);
 
 // Builds a box from a 4x4 homogeneous matrix (box <- cloud); validates it.
 Box makeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud);

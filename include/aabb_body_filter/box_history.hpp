@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "aabb_body_filter/box.hpp"
+
 namespace aabb_body_filter
 {
 struct StampedBox
@@ -20,6 +22,7 @@ struct StampedBox
   std::string frame_id;
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  std::vector<BoxPart> parts;  // per-link boxes, bounded by [min, max]; empty: the box itself
 };
 
 enum class SelectionProblem

@@ -28,7 +28,8 @@ struct CropResult
 };
 
 // A point is inside when x, y, z are all finite and, mapped into a box's frame, lie within
-// [min, max] on every axis (inclusive, as pcl::CropBox). Removed points are the inside ones,
+// [min, max] on every axis (inclusive, as pcl::CropBox) and, for a box with parts, within one of
+// the parts as well. Removed points are the inside ones,
 // or with `invert` the others. Every byte of every kept point is copied unchanged.
 //
 // `out` must hold layout.row_step * layout.height bytes; so must `removed_out` when given

@@ -21,6 +21,7 @@
 
 #include <Eigen/Geometry>
 
+#include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
 #include "aabb_body_filter/crop.hpp"
@@ -118,6 +119,10 @@ public:
   // ~max_clock_skew after ROS time now.
   Outcome addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
                   const Eigen::Vector3d& size, const std::optional<Arrival>& arrival = std::nullopt);
+  // Stores one box per link (an AABBArray), or drops them as addAabb. Per-link boxes win: from the
+  // first one stored on, addAabb's boxes are ignored (`Outcome.reason` "superseded").
+  Outcome addLinkBoxes(int64_t stamp_ns, const std::string& frame_id, const std::vector<LinkBox>& links,
+                       const std::optional<Arrival>& arrival = std::nullopt);
 
   Plan planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout, const uint8_t* data,
                  std::size_t size, const std::optional<Arrival>& arrival = std::nullopt);
@@ -156,6 +161,8 @@ private:
   // Returns the lines to log. Called with the lock held.
   std::string arrive(const std::optional<Arrival>& arrival, const char* kind);
   std::string forgetTheFuture(int64_t back_ns, int64_t now_ns);
+  // addAabb and addLinkBoxes once the box is valid: the clock check, then the history.
+  Outcome store(StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped);
   Outcome drop(const std::string& reason, const std::string& why, const char* kind);
   Poses posesOf(const Plan& plan, const std::vector<FoundTransform>& found, const char* kind);
   std::string throttled(const std::string& key, const std::string& text);
@@ -169,6 +176,7 @@ private:
   std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;
   TimeJumpWatch clock_;
   std::map<std::string, uint32_t> last_seq_;   // per message kind and publisher
+  bool link_boxes_seen_ = false;
 };
 
 }  // namespace aabb_body_filter

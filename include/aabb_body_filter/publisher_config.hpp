@@ -22,6 +22,7 @@ struct PublisherConfig
   double padding_scale = 1.0;                         // multiplies every link's padding
 
   bool publish_marker = true;
+  std::string boxes = "robot";  // "robot": the AABB; "links": also one box per link on aabb_links
 
   // Throws ParamError naming the first parameter of the wrong type or out of range.
   static PublisherConfig fromParams(const ParamMap& given);

@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "aabb_body_filter/box.hpp"
+
 namespace aabb_body_filter
 {
 struct ScanLayout
@@ -26,6 +28,7 @@ struct ScanBox
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
   Eigen::Isometry3d box_from_scan_first = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d box_from_scan_last = Eigen::Isometry3d::Identity();
+  std::vector<BoxPart> parts;  // as Box::parts
 };
 
 // Beam i points at angle_min + i * angle_increment in the scan's x-y plane. A beam whose range is

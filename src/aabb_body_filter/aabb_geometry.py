@@ -42,6 +42,20 @@ class ShapeSet:
 
     def bounds(self, base_from_links, padding_scale=1.0):
         """(min, max) corners in the base frame; base_from_links: (len(self.links), 4, 4) in self.links order."""
+        lo, hi = self._shape_bounds(base_from_links, padding_scale)
+        return lo.min(axis=0), hi.max(axis=0)
+
+    def link_bounds(self, padding_scale=1.0):
+        """(min, max), each (len(self.links), 3): every link's shapes bounded in the link's own frame."""
+        lo, hi = self._shape_bounds(np.broadcast_to(np.eye(4), (len(self.links), 4, 4)), padding_scale)
+        link_lo = np.full((len(self.links), 3), np.inf)
+        link_hi = np.full((len(self.links), 3), -np.inf)
+        np.minimum.at(link_lo, self.link_index, lo)
+        np.maximum.at(link_hi, self.link_index, hi)
+        return link_lo, link_hi
+
+    def _shape_bounds(self, base_from_links, padding_scale):
+        """Per shape (min, max) in the base frame, each (len(self), 3)."""
         if len(self) == 0:
             raise ValueError("no collision shapes to bound")
         poses = np.asarray(base_from_links)[self.link_index] @ self.link_from_shape
@@ -50,7 +64,7 @@ class ShapeSet:
         half = np.einsum("nij,nj->ni", np.abs(rot), self.half)
         half += self.disc[:, None] * np.sqrt(np.clip(1.0 - rot[:, :, 2] ** 2, 0.0, 1.0))
         half += (self.ball + padding_scale * self.pad)[:, None]
-        return (centre - half).min(axis=0), (centre + half).max(axis=0)
+        return centre - half, centre + half
 
 
 def points_bounds(points):

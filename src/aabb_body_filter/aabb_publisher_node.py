@@ -8,11 +8,11 @@ from visualization_msgs.msg import Marker
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
-from aabb_body_filter.msg import AABB
+from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
 from .node_support import load_config, serve_reconfigure, start_diagnostics
-from .ros_conversions import make_aabb, rospy_time
+from .ros_conversions import make_aabb, make_link_boxes, rospy_time
 from .tf_feed import TfFeed
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
@@ -49,6 +49,7 @@ class AabbPublisher:
         self.model = model
         self.feed = feed
         self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
+        self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) if config.boxes == "links" else None
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
         self.last_stamp = None
@@ -90,6 +91,8 @@ class AabbPublisher:
         msg = make_aabb(AABB, config.base_frame, stamp, aabb_min, aabb_size)
         self.last_stamp = stamp
         try:
+            if self.links_pub is not None:  # first: a filter taking both then never mixes in the union
+                self.links_pub.publish(self.link_boxes(config, stamp, matrices))
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
                 self.marker_pub.publish(box_marker(msg))
@@ -97,6 +100,13 @@ class AabbPublisher:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
         self.counters.published(time.thread_time() - cpu, (now - stamp).to_sec())
+
+    def link_boxes(self, config, stamp, base_from_links):
+        """Every counted link's box in its own frame, padded as the robot's box, with its pose."""
+        lo, hi = self.model.shapes.link_bounds(config.padding_scale)
+        mins, sizes = apply_tolerance(lo, hi, config.tolerance)
+        return make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, self.model.frames, mins, sizes,
+                               base_from_links)
 
     def run(self):
         """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this

@@ -6,12 +6,12 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import BodyFilterConfig
-from aabb_body_filter.msg import AABB
+from aabb_body_filter.msg import AABB, AABBArray
 
 from .malloc_tuning import keep_freed_memory
 from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics, tf_listener
-from .ros_conversions import (aabb_min_size, arrival, cloud_layout, cloud_like, found_transform, rospy_time,
-                              scan_info, scan_like)
+from .ros_conversions import (aabb_min_size, arrival, cloud_layout, cloud_like, found_transform, link_box_arrays,
+                              rospy_time, scan_info, scan_like)
 
 
 class BodyFilter:
@@ -27,6 +27,7 @@ class BodyFilter:
         self.scan_removed_pub = rospy.Publisher("scan_removed", LaserScan, queue_size=2) \
             if config.publish_removed else None
         rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=_core.AABB_QUEUE)
+        rospy.Subscriber("aabb_links", AABBArray, self.on_link_boxes, queue_size=_core.AABB_QUEUE)
         rospy.Subscriber("cloud_in", PointCloud2, self.on_cloud, queue_size=config.queue_size,
                          buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("scan_in", LaserScan, self.on_scan, queue_size=config.queue_size)
@@ -34,6 +35,10 @@ class BodyFilter:
     def on_aabb(self, msg):
         proceed(self.session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, *aabb_min_size(msg),
                                       arrival=arrival(msg)))
+
+    def on_link_boxes(self, msg):
+        proceed(self.session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
+                                            arrival=arrival(msg)))
 
     def on_cloud(self, cloud):
         layout = cloud_layout(cloud)

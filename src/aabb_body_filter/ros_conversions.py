@@ -5,7 +5,7 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 
-from .transforms import quaternion_matrices
+from .transforms import matrix_quaternions, quaternion_matrices
 
 
 def transform_matrices(transforms):
@@ -53,6 +53,33 @@ def aabb_min_size(msg):
     """(aabb_min, aabb_size) of an AABB message as numpy vectors."""
     return (np.array([msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z]),
             np.array([msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z]))
+
+
+def link_box_arrays(msg):
+    """An AABBArray as FilterSession.add_link_boxes takes it: names, mins, sizes, positions, orientations."""
+    boxes = msg.boxes
+    return ([b.link for b in boxes],
+            np.array([(b.aabb_min.x, b.aabb_min.y, b.aabb_min.z) for b in boxes], float).reshape(-1, 3),
+            np.array([(b.aabb_size.x, b.aabb_size.y, b.aabb_size.z) for b in boxes], float).reshape(-1, 3),
+            np.array([(b.pose.position.x, b.pose.position.y, b.pose.position.z) for b in boxes], float).reshape(-1, 3),
+            np.array([(b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w)
+                      for b in boxes], float).reshape(-1, 4))
+
+
+def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, base_from_links):
+    """An AABBArray: per link its box (corner, size in its frame) and its pose (base <- link, 4x4)."""
+    msg = array_cls()
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    quaternions = matrix_quaternions(np.asarray(base_from_links)[:, :3, :3])
+    for name, lo, size, m, q in zip(links, mins, sizes, base_from_links, quaternions):
+        b = box_cls(link=name)
+        b.aabb_min.x, b.aabb_min.y, b.aabb_min.z = (float(v) for v in lo)
+        b.aabb_size.x, b.aabb_size.y, b.aabb_size.z = (float(v) for v in size)
+        b.pose.position.x, b.pose.position.y, b.pose.position.z = (float(v) for v in m[:3, 3])
+        b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w = (float(v) for v in q)
+        msg.boxes.append(b)
+    return msg
 
 
 def cloud_layout(cloud):

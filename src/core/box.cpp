@@ -1,5 +1,6 @@
 #include "aabb_body_filter/box.hpp"
 
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -28,15 +29,47 @@ void validateRigid(const Eigen::Matrix4d& m)
   if (orthonormal_error > kRigidTolerance || r.determinant() < 0)
     throw std::invalid_argument("box transform is not rigid: its rotation is not orthonormal with determinant +1");
 }
+
+
+void validateCorners(const Eigen::Vector3d& min, const Eigen::Vector3d& max)
+{
+  if (!min.allFinite() || !max.allFinite())
+    throw std::invalid_argument("box corners must be finite, got min " + str(min) + " max " + str(max));
+  if ((min.array() > max.array()).any())
+    throw std::invalid_argument("box min " + str(min) + " exceeds max " + str(max) + " on some axis");
+}
 }  // namespace
+
+void validatePart(const BoxPart& part)
+{
+  validateCorners(part.min, part.max);
+  validateRigid(part.part_from_box.matrix());
+}
 
 void validateBox(const Box& box)
 {
-  if (!box.min.allFinite() || !box.max.allFinite())
-    throw std::invalid_argument("box corners must be finite, got min " + str(box.min) + " max " + str(box.max));
-  if ((box.min.array() > box.max.array()).any())
-    throw std::invalid_argument("box min " + str(box.min) + " exceeds max " + str(box.max) + " on some axis");
+  validateCorners(box.min, box.max);
   validateRigid(box.box_from_cloud.matrix());
+  for (const BoxPart& part : box.parts)
+    validatePart(part);
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> boundsOfParts(const std::vector<BoxPart>& parts)
+{
+  if (parts.empty())
+    throw std::invalid_argument("no parts to bound");
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const BoxPart& part : parts)
+  {
+    validatePart(part);
+    const Eigen::Isometry3d box_from_part = part.part_from_box.inverse();
+    // An oriented box's exact bounds: its centre +- |R| half-extents.
+    const Eigen::Vector3d centre = box_from_part * ((part.min + part.max) / 2);
+    const Eigen::Vector3d half = box_from_part.linear().cwiseAbs() * ((part.max - part.min) / 2);
+    lo = lo.cwiseMin(centre - half);
+    hi = hi.cwiseMax(centre + half);
+  }
+  return {lo, hi};
 }
 
 Box makeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud)

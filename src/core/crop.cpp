@@ -19,20 +19,40 @@ struct BoxTest
 };
 
 template <typename Scalar>
-std::vector<BoxTest<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
+BoxTest<Scalar> prepareTest(const Eigen::Isometry3d& frame_from_cloud, const Eigen::Vector3d& min,
+                            const Eigen::Vector3d& max)
 {
-  std::vector<BoxTest<Scalar>> tests(boxes.size());
+  BoxTest<Scalar> test;
+  const auto& m = frame_from_cloud.matrix();
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+      test.r[i][j] = Scalar(m(i, j));
+    test.t[i] = Scalar(m(i, 3));
+    test.lo[i] = Scalar(min[i]);
+    test.hi[i] = Scalar(max[i]);
+  }
+  return test;
+}
+
+// A box and its parts, each test mapping cloud points into its own frame.
+template <typename Scalar>
+struct BoxTests
+{
+  BoxTest<Scalar> bound;
+  std::vector<BoxTest<Scalar>> parts;
+};
+
+template <typename Scalar>
+std::vector<BoxTests<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
+{
+  std::vector<BoxTests<Scalar>> tests(boxes.size());
   for (std::size_t k = 0; k < boxes.size(); ++k)
   {
-    const auto& m = boxes[k].box_from_cloud.matrix();
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0; j < 3; ++j)
-        tests[k].r[i][j] = Scalar(m(i, j));
-      tests[k].t[i] = Scalar(m(i, 3));
-      tests[k].lo[i] = Scalar(boxes[k].min[i]);
-      tests[k].hi[i] = Scalar(boxes[k].max[i]);
-    }
+    const Box& box = boxes[k];
+    tests[k].bound = prepareTest<Scalar>(box.box_from_cloud, box.min, box.max);
+    for (const BoxPart& part : box.parts)
+      tests[k].parts.push_back(prepareTest<Scalar>(part.part_from_box * box.box_from_cloud, part.min, part.max));
   }
   return tests;
 }
@@ -66,6 +86,60 @@ __attribute__((target_clones("avx2", "default"))) void markInside(const uint8_t*
   }
 }
 
+// As markInside, for points already gathered into x, y, z arrays (the candidates of a box's parts).
+template <typename Scalar>
+__attribute__((target_clones("avx2", "default"))) void markInsideGathered(const Scalar* x, const Scalar* y,
+                                                                          const Scalar* z, uint32_t n,
+                                                                          const BoxTest<Scalar> b, uint8_t* inside)
+{
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    const Scalar qx = b.r[0][0] * x[i] + b.r[0][1] * y[i] + b.r[0][2] * z[i] + b.t[0];
+    const Scalar qy = b.r[1][0] * x[i] + b.r[1][1] * y[i] + b.r[1][2] * z[i] + b.t[1];
+    const Scalar qz = b.r[2][0] * x[i] + b.r[2][1] * y[i] + b.r[2][2] * z[i] + b.t[2];
+    inside[i] |= (qx >= b.lo[0]) & (qx <= b.hi[0]) & (qy >= b.lo[1]) & (qy <= b.hi[1]) & (qz >= b.lo[2]) &
+                 (qz <= b.hi[2]);
+  }
+}
+
+// Marks the points of a chunk inside a box with parts: the bound first, then the parts for the
+// points inside it only.
+template <typename Scalar>
+struct PartsScratch
+{
+  uint8_t candidate[kChunkPoints], hit[kChunkPoints];
+  uint32_t index[kChunkPoints];
+  Scalar x[kChunkPoints], y[kChunkPoints], z[kChunkPoints];
+};
+
+template <typename Scalar>
+void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                     const BoxTests<Scalar>& box, PartsScratch<Scalar>& s, uint8_t* inside)
+{
+  std::memset(s.candidate, 0, n);
+  markInside<Scalar>(chunk, n, step, xyz, box.bound, s.candidate);
+  uint32_t c = 0;
+  for (uint32_t i = 0; i < n; ++i)  // branch-free gather of the candidates' indices
+  {
+    s.index[c] = i;
+    c += s.candidate[i];
+  }
+  if (c == 0)
+    return;
+  for (uint32_t j = 0; j < c; ++j)
+  {
+    const uint8_t* p = chunk + s.index[j] * step;
+    s.x[j] = load<Scalar>(p + xyz.x);
+    s.y[j] = load<Scalar>(p + xyz.y);
+    s.z[j] = load<Scalar>(p + xyz.z);
+  }
+  std::memset(s.hit, 0, c);
+  for (const BoxTest<Scalar>& part : box.parts)
+    markInsideGathered<Scalar>(s.x, s.y, s.z, c, part, s.hit);
+  for (uint32_t j = 0; j < c; ++j)
+    inside[s.index[j]] |= s.hit[j];
+}
+
 template <typename Scalar>
 inline void setXyzNaN(uint8_t* point, const XyzAccess& xyz)
 {
@@ -84,6 +158,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   const bool organized = layout.height > 1 && options.keep_organized;
   uint8_t inside[kChunkPoints];
   uint32_t removed_index[kChunkPoints];  // indices within the chunk, ascending
+  PartsScratch<Scalar> scratch;
 
   uint8_t* out_cursor = out;
   uint8_t* removed_cursor = removed_out;
@@ -98,7 +173,10 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
       const uint8_t* chunk = row_in + std::size_t(first) * step;
       std::memset(inside, 0, n);
       for (const auto& box : tests)
-        markInside<Scalar>(chunk, n, step, xyz, box, inside);
+        if (box.parts.empty())
+          markInside<Scalar>(chunk, n, step, xyz, box.bound, inside);
+        else
+          markInsideParts<Scalar>(chunk, n, step, xyz, box, scratch, inside);
       uint32_t m = 0;
       for (uint32_t i = 0; i < n; ++i)  // branch-free append
       {

@@ -118,8 +118,45 @@ Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, co
     return {Verdict::Drop, "invalid_aabb",
             lines(jumped, throttled("invalid_aabb", "body_filter: ignoring invalid AABB: " + problem))};
   }
+  if (link_boxes_seen_)
+    return {Verdict::Ok, "superseded", jumped};
+  return store(StampedBox{stamp_ns, frame_id, min, min + size, {}}, arrival, jumped);
+}
+
+Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_id, const std::vector<LinkBox>& links,
+                                    const std::optional<Arrival>& arrival)
+{
+  std::string problem = linkBoxesProblem(frame_id, links);
+  StampedBox box{stamp_ns, frame_id, {}, {}, {}};
+  if (problem.empty())
+  {
+    box.parts = partsOf(links);
+    std::tie(box.min, box.max) = boundsOfParts(box.parts);
+    if (!box.min.allFinite() || !box.max.allFinite())
+      problem = "the link boxes' bounds overflow";
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string jumped = arrive(arrival, nullptr);
+  if (!problem.empty())
+  {
+    counters_.dropped("invalid_aabb");
+    return {Verdict::Drop, "invalid_aabb",
+            lines(jumped, throttled("invalid_aabb", "body_filter: ignoring invalid per-link AABBs: " + problem))};
+  }
+  if (!link_boxes_seen_)
+  {
+    link_boxes_seen_ = true;
+    history_ = BoxHistory(config_->aabbHistoryNs());  // no whole-robot box mixed into the link boxes
+    jumped = lines(jumped, "body_filter: per-link AABBs arrive (" + std::to_string(links.size()) +
+                               " links); filtering with them and ignoring whole-robot AABBs from now on");
+  }
+  return store(std::move(box), arrival, jumped);
+}
+
+Outcome FilterSession::store(StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped)
+{
   // One box from the future would outlive every box after it in the history: never store it.
-  const int64_t ahead = arrival && arrival->now_ns > 0 ? stamp_ns - arrival->now_ns : 0;
+  const int64_t ahead = arrival && arrival->now_ns > 0 ? box.stamp_ns - arrival->now_ns : 0;
   if (ahead > config_->maxClockSkewNs())
   {
     counters_.dropped("future_aabb");
@@ -127,7 +164,7 @@ Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, co
                                    ahead * 1e-9, config_->max_clock_skew);
     return {Verdict::Drop, "future_aabb", lines(jumped, throttled("future_aabb", "body_filter: " + why))};
   }
-  history_.add(StampedBox{stamp_ns, frame_id, min, min + size});
+  history_.add(box);
   return {Verdict::Ok, "", jumped};
 }
 
@@ -379,7 +416,7 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
   CloudResult result;
   std::vector<Box> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-    boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]]});
+    boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]], plan.boxes[k].parts});
   const std::shared_ptr<const FilterConfig> config = settings();
   try
   {
@@ -408,7 +445,7 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   std::vector<ScanBox> boxes;
   for (std::size_t k = 0; k < plan.boxes.size(); ++k)
     boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]],
-                            poses.transforms[plan.last_query[k]]});
+                            poses.transforms[plan.last_query[k]], plan.boxes[k].parts});
   const std::shared_ptr<const FilterConfig> config = settings();
   const float removed_value = config->scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
                                                                   : std::numeric_limits<float>::quiet_NaN();

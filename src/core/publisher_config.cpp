@@ -23,8 +23,11 @@ void read(const ParamReader& p, PublisherConfig& c)
   c.padding = p.numberMap("padding", c.padding, 0, kMaxPadding, "m");
   c.padding_scale = p.number("padding_scale", c.padding_scale, 0, kMaxPaddingScale, "");
   c.publish_marker = p.boolean("publish_marker", c.publish_marker);
+  c.boxes = p.choice("boxes", c.boxes, {"robot", "links"});
   if (c.mode == "points" && c.frames.empty())
     rejectParam("frames", ParamValue::list({}), "at least one frame in ~mode 'points' (the frames the box encloses)");
+  if (c.mode == "points" && c.boxes == "links")
+    rejectParam("boxes", ParamValue::of(c.boxes), "'robot' in ~mode 'points' (frame origins have no link boxes)");
 }
 }  // namespace
 
@@ -52,15 +55,16 @@ const std::vector<std::string>& PublisherConfig::tunableNames()
 const std::vector<std::string>& PublisherConfig::parameterNames()
 {
   static const std::vector<std::string> names = {"base_frame", "rate",      "mode",    "frames",        "links",
-                                                 "ignore_links", "tolerance", "padding", "padding_scale", "publish_marker"};
+                                                 "ignore_links", "tolerance", "padding", "padding_scale", "publish_marker",
+                                                 "boxes"};
   return names;
 }
 
 std::string PublisherConfig::describe() const
 {
   char text[256];
-  std::snprintf(text, sizeof text, "mode %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, padding_scale %g",
-                mode.c_str(), base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2], padding_scale);
+  std::snprintf(text, sizeof text, "mode %s, boxes %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, padding_scale %g",
+                mode.c_str(), boxes.c_str(), base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2], padding_scale);
   return text;
 }
 

@@ -1,9 +1,9 @@
 #include "aabb_body_filter/scan_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "aabb_body_filter/box.hpp"
 
 namespace aabb_body_filter
 {
@@ -17,11 +17,16 @@ void validate(const ScanLayout& layout, const std::vector<ScanBox>& boxes)
     throw std::invalid_argument("scan range_min must be finite and not above range_max");
   for (const ScanBox& b : boxes)
   {
-    Box first{b.min, b.max, b.box_from_scan_first};
-    Box last{b.min, b.max, b.box_from_scan_last};
+    Box first{b.min, b.max, b.box_from_scan_first, b.parts};
+    Box last{b.min, b.max, b.box_from_scan_last, {}};
     validateBox(first);
     validateBox(last);
   }
+}
+
+bool within(const Eigen::Vector3d& q, const Eigen::Vector3d& min, const Eigen::Vector3d& max)
+{
+  return (q.array() >= min.array()).all() && (q.array() <= max.array()).all();
 }
 
 // box <- scan at fraction f of the scan: translation linear, rotation slerp.
@@ -60,7 +65,10 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     {
       const ScanBox& b = boxes[k];
       const Eigen::Vector3d q = (moving[k] ? interpolate(b, f) : b.box_from_scan_first) * p;
-      inside = (q.array() >= b.min.array()).all() && (q.array() <= b.max.array()).all();
+      inside = within(q, b.min, b.max);
+      if (inside && !b.parts.empty())
+        inside = std::any_of(b.parts.begin(), b.parts.end(),
+                             [&](const BoxPart& part) { return within(part.part_from_box * q, part.min, part.max); });
     }
     if (inside != invert)
     {

@@ -56,6 +56,8 @@ private:
     }
     // MessageEvent callbacks: the publisher's name comes with each message (for header.seq gaps).
     aabb_sub_ = nh.subscribe("aabb", kAabbQueue, &BodyFilterNodelet::guarded<AABB, &BodyFilterNodelet::onAabb>, this);
+    links_sub_ = nh.subscribe("aabb_links", kAabbQueue,
+                              &BodyFilterNodelet::guarded<AABBArray, &BodyFilterNodelet::onLinkBoxes>, this);
     cloud_sub_ = nh.subscribe("cloud_in", config.queue_size,
                               &BodyFilterNodelet::guarded<sensor_msgs::PointCloud2, &BodyFilterNodelet::onCloud>, this);
     scan_sub_ = nh.subscribe("scan_in", config.queue_size,
@@ -121,6 +123,13 @@ private:
     const AABB& msg = *event.getMessage();
     proceed(session_->addAabb(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, aabbMin(msg), aabbSize(msg),
                               arrivalOf(event)));
+  }
+
+  void onLinkBoxes(const ros::MessageEvent<const AABBArray>& event)
+  {
+    const AABBArray& msg = *event.getMessage();
+    proceed(session_->addLinkBoxes(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, linkBoxesOf(msg),
+                                   arrivalOf(event)));
   }
 
   void onCloud(const ros::MessageEvent<const sensor_msgs::PointCloud2>& event)
@@ -213,7 +222,7 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher pub_, removed_pub_, scan_pub_, scan_removed_pub_;
-  ros::Subscriber aabb_sub_, cloud_sub_, scan_sub_;
+  ros::Subscriber aabb_sub_, links_sub_, cloud_sub_, scan_sub_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   ros::WallTimer diagnostics_timer_;
   boost::recursive_mutex reconfigure_mutex_;

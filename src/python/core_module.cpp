@@ -81,11 +81,37 @@ PYBIND11_MODULE(_core, m)
 {
   m.doc() = "ROS-free core of aabb_body_filter: crops PointCloud2 buffers against boxes.";
 
+  py::class_<BoxPart>(m, "BoxPart", "A box inside a Box (a link's): corners in its own frame and part <- box.")
+      .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& part_from_box) {
+             return BoxPart{min, max, makeBox(min, max, part_from_box).box_from_cloud};
+           }),
+           py::arg("min"), py::arg("max"), py::arg("part_from_box") = Eigen::Matrix4d::Identity())
+      .def_property_readonly("min", [](const BoxPart& p) { return Eigen::Vector3d(p.min); })
+      .def_property_readonly("max", [](const BoxPart& p) { return Eigen::Vector3d(p.max); })
+      .def_property_readonly("part_from_box", [](const BoxPart& p) { return Eigen::Matrix4d(p.part_from_box.matrix()); });
+
+  m.def(
+      "bounds_of_parts",
+      [](const std::vector<BoxPart>& parts) {
+        const auto [lo, hi] = boundsOfParts(parts);
+        return py::make_tuple(lo, hi);
+      },
+      py::arg("parts"), "(min, max) in the box frame bounding the parts exactly.");
+
   py::class_<Box>(m, "Box", "An axis-aligned box in its own frame and the transform box <- cloud.")
-      .def(py::init(&makeBox), py::arg("min"), py::arg("max"), py::arg("box_from_cloud") = Eigen::Matrix4d::Identity(),
+      .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud,
+                       const std::vector<BoxPart>& parts) {
+             Box box = makeBox(min, max, box_from_cloud);
+             box.parts = parts;
+             return box;
+           }),
+           py::arg("min"), py::arg("max"), py::arg("box_from_cloud") = Eigen::Matrix4d::Identity(),
+           py::arg("parts") = std::vector<BoxPart>{},
            "min, max: inclusive corners in the box frame (metres). box_from_cloud: 4x4 rigid transform mapping\n"
-           "cloud-frame points into the box frame (as pcl::CropBox::setTransform). Raises ValueError for\n"
-           "non-finite or inverted corners or a non-rigid transform.")
+           "cloud-frame points into the box frame (as pcl::CropBox::setTransform). parts: a point is inside only\n"
+           "when inside one of them too. Raises ValueError for non-finite or inverted corners or a non-rigid\n"
+           "transform.")
+      .def_readonly("parts", &Box::parts)
       .def_property_readonly("min", [](const Box& b) { return Eigen::Vector3d(b.min); })
       .def_property_readonly("max", [](const Box& b) { return Eigen::Vector3d(b.max); })
       .def_property_readonly("box_from_cloud", [](const Box& b) { return Eigen::Matrix4d(b.box_from_cloud.matrix()); })
@@ -97,7 +123,7 @@ PYBIND11_MODULE(_core, m)
 
   py::class_<StampedBox>(m, "StampedBox", "An AABB as the history keeps it: stamp (ns), frame, corners (m).")
       .def(py::init([](int64_t stamp_ns, std::string frame_id, Eigen::Vector3d min, Eigen::Vector3d max) {
-             return StampedBox{stamp_ns, std::move(frame_id), min, max};
+             return StampedBox{stamp_ns, std::move(frame_id), min, max, {}};
            }),
            py::arg("stamp_ns"), py::arg("frame_id"), py::arg("min"), py::arg("max"))
       .def_readonly("stamp_ns", &StampedBox::stamp_ns)
@@ -126,16 +152,18 @@ PYBIND11_MODULE(_core, m)
 
   py::class_<ScanBox>(m, "ScanBox",
                       "A box (corners in its frame, m) and box <- scan when the first and the last beam were measured.")
-      .def(py::init([](Eigen::Vector3d min, Eigen::Vector3d max, Eigen::Matrix4d first, Eigen::Matrix4d last) {
+      .def(py::init([](Eigen::Vector3d min, Eigen::Vector3d max, Eigen::Matrix4d first, Eigen::Matrix4d last,
+                       const std::vector<BoxPart>& parts) {
              ScanBox b;
              b.min = min;
              b.max = max;
              b.box_from_scan_first = makeBox(min, max, first).box_from_cloud;
              b.box_from_scan_last = makeBox(min, max, last).box_from_cloud;
+             b.parts = parts;
              return b;
            }),
            py::arg("min"), py::arg("max"), py::arg("box_from_scan_first") = Eigen::Matrix4d::Identity(),
-           py::arg("box_from_scan_last") = Eigen::Matrix4d::Identity(),
+           py::arg("box_from_scan_last") = Eigen::Matrix4d::Identity(), py::arg("parts") = std::vector<BoxPart>{},
            "Raises ValueError for non-finite or inverted corners or a non-rigid transform.");
 
   m.def("filter_scan", &filterScanPy, py::arg("ranges"), py::arg("angle_min"), py::arg("angle_increment"),

@@ -113,6 +113,31 @@ std::chrono::steady_clock::time_point steadyTime(std::optional<double> s)
   return std::chrono::steady_clock::time_point(
       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*s)));
 }
+using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Eigen::VectorXd row(const Rows& a, py::ssize_t i, py::ssize_t columns)
+{
+  Eigen::VectorXd v(columns);
+  for (py::ssize_t j = 0; j < columns; ++j)
+    v[j] = a.at(i, j);
+  return v;
+}
+
+std::vector<LinkBox> toLinkBoxes(const std::vector<std::string>& links, const Rows& mins, const Rows& sizes,
+                                 const Rows& positions, const Rows& orientations)
+{
+  const auto n = py::ssize_t(links.size());
+  for (const auto& [a, columns, name] : {std::make_tuple(&mins, 3, "mins"), std::make_tuple(&sizes, 3, "sizes"),
+                                         std::make_tuple(&positions, 3, "positions"),
+                                         std::make_tuple(&orientations, 4, "orientations")})
+    if (a->ndim() != 2 || a->shape(0) != n || a->shape(1) != columns)
+      throw py::value_error(std::string(name) + " must have one row of " + std::to_string(columns) +
+                            " numbers per link");
+  std::vector<LinkBox> boxes(links.size());
+  for (py::ssize_t i = 0; i < n; ++i)
+    boxes[i] = LinkBox{links[i], row(mins, i, 3), row(sizes, i, 3), row(positions, i, 3), row(orientations, i, 4)};
+  return boxes;
+}
 }  // namespace
 
 void bindSession(py::module& m)
@@ -207,6 +232,7 @@ void bindSession(py::module& m)
       .def_readonly("padding", &PublisherConfig::padding)
       .def_readonly("padding_scale", &PublisherConfig::padding_scale)
       .def_readonly("publish_marker", &PublisherConfig::publish_marker)
+      .def_readonly("boxes", &PublisherConfig::boxes)
       .def(
           "retuned", [](const PublisherConfig& c, const py::dict& changes) { return c.retuned(toParams(changes)); },
           py::arg("changes"), "As FilterConfig.retuned.")
@@ -314,6 +340,19 @@ void bindSession(py::module& m)
            py::arg("size"), py::arg("arrival") = py::none(),
            "Stores a box (min corner and size, metres); returns its Outcome. Without an Arrival the clock\n"
            "checks (future_aabb, jumps back of ROS time) are skipped.")
+      .def(
+          "add_link_boxes",
+          [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const std::vector<std::string>& links,
+             const Rows& mins, const Rows& sizes, const Rows& positions, const Rows& orientations,
+             const std::optional<Arrival>& arrival) {
+            return s.addLinkBoxes(stamp_ns, frame_id, toLinkBoxes(links, mins, sizes, positions, orientations),
+                                  arrival);
+          },
+          py::arg("stamp_ns"), py::arg("frame_id"), py::arg("links"), py::arg("mins"), py::arg("sizes"),
+          py::arg("positions"), py::arg("orientations"), py::arg("arrival") = py::none(),
+          "Stores one box per link (an AABBArray): mins, sizes (N, 3) in each link's frame, the links' poses\n"
+          "in frame_id as positions (N, 3) and quaternions (N, 4, x y z w). Returns its Outcome; from the\n"
+          "first one on, add_aabb's boxes are ignored.")
       .def(
           "plan_cloud",
           [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,

@@ -11,6 +11,7 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include "aabb_body_filter/AABB.h"
+#include "aabb_body_filter/AABBArray.h"
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
 #include "aabb_body_filter/filter_session.hpp"
@@ -25,6 +26,20 @@ inline Eigen::Vector3d aabbSize(const AABB& msg) { return {msg.aabb_size.x, msg.
 inline std::string aabbProblem(const AABB& msg)
 {
   return aabbProblem(msg.header.frame_id, aabbMin(msg), aabbSize(msg));
+}
+
+inline std::vector<LinkBox> linkBoxesOf(const AABBArray& msg)
+{
+  std::vector<LinkBox> links;
+  links.reserve(msg.boxes.size());
+  for (const LinkAABB& b : msg.boxes)
+  {
+    const auto& p = b.pose.position;
+    const auto& q = b.pose.orientation;
+    links.push_back(LinkBox{b.link, {b.aabb_min.x, b.aabb_min.y, b.aabb_min.z},
+                            {b.aabb_size.x, b.aabb_size.y, b.aabb_size.z}, {p.x, p.y, p.z}, {q.x, q.y, q.z, q.w}});
+  }
+  return links;
 }
 
 inline CloudLayout layoutOf(const sensor_msgs::PointCloud2& cloud)
