@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """body_filter against a plain rospy relay, in the same run on one roscore: the 2048x128 Ouster
 cloud (12.6 MB) at 10 Hz through each. Reports the latency each adds per cloud, what body_filter
-adds over the relay as a ratio of the core's own time on that cloud, and the CPU share of each."""
+adds over the relay as a ratio of the core's own time on that cloud, and the CPU share of each; and
+body_filter with the same body as 30 per-link boxes (AABBArray) against it with one box."""
 import json
 import statistics
 import sys
@@ -17,8 +18,10 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter import _core
-from aabb_body_filter.msg import AABB
+from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
 from aabb_body_filter.node_support import CLOUD_BUFF_SIZE
+from aabb_body_filter.ros_conversions import make_link_boxes
+from aabb_body_filter.transforms import homogeneous
 from ros_processes import Processes, cpu_seconds, node_pid, resident_mb
 
 CLOUDS = 100
@@ -57,6 +60,22 @@ def static_transform(box):
     return t
 
 
+def body_link_boxes(box):
+    """The benchmark box as 30 link boxes (as bench/lidar_clouds.hpp's bodyLinkBoxes): a 5 x 3 x 2
+    grid of boxes, each turned a little about its centre. (mins, sizes, base <- link poses)."""
+    lo, hi = np.array(box["min"]), np.array(box["max"])
+    cell = (hi - lo) / [5, 3, 2]
+    axis = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    poses = []
+    for i, j, l in np.ndindex(5, 3, 2):
+        a = 0.1 * (i + j + l)
+        rotation = np.eye(3) + np.sin(a) * k + (1 - np.cos(a)) * k @ k  # Rodrigues
+        poses.append(homogeneous(rotation, lo + cell * [i + 0.5, j + 0.5, l + 0.5]))
+    half = 0.45 * cell
+    return np.tile(-half, (30, 1)), np.tile(2 * half, (30, 1)), np.array(poses)
+
+
 class Probe:
     """Publishes the cloud and records when each stamp comes back on each output topic."""
 
@@ -85,29 +104,38 @@ def main():
         time.sleep(3.0)
         procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=filter_bench",
                     "cloud_in:=/bench/to_filter", "cloud_out:=/bench/filtered")
+        procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=links_bench",
+                    "cloud_in:=/bench/to_links", "cloud_out:=/bench/links_filtered")
         procs.start("/usr/bin/python3", str(Path(__file__).parent / "relay.py"), "__name:=relay_bench",
                     "cloud_in:=/bench/to_relay", "cloud_out:=/bench/relayed")
         rospy.init_node("body_filter_bench", disable_signals=True)
         tf = tf2_ros.StaticTransformBroadcaster()
         tf.sendTransform(static_transform(box))
-        probe = Probe(["/bench/filtered", "/bench/relayed"])
+        probe = Probe(["/bench/filtered", "/bench/relayed", "/bench/links_filtered"])
         diagnostics = {}
         rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: diagnostics.update(
             {kv.key: kv.value for st in m.status if "filter_bench" in st.name for kv in st.values}))
         inputs = {"relay": rospy.Publisher("/bench/to_relay", PointCloud2, queue_size=1),
-                  "body_filter": rospy.Publisher("/bench/to_filter", PointCloud2, queue_size=1)}
+                  "body_filter": rospy.Publisher("/bench/to_filter", PointCloud2, queue_size=1),
+                  "link boxes": rospy.Publisher("/bench/to_links", PointCloud2, queue_size=1)}
         boxes = rospy.Publisher("/aabb", AABB, queue_size=10)
-        pids = {"body_filter": node_pid("filter_bench"), "relay": node_pid("relay_bench")}
-        while any(p.get_num_connections() < 1 for p in inputs.values()) or boxes.get_num_connections() < 1:
+        link_boxes = rospy.Publisher("/aabb_links", AABBArray, queue_size=10)
+        pids = {"body_filter": node_pid("filter_bench"), "relay": node_pid("relay_bench"),
+                "link boxes": node_pid("links_bench")}
+        while any(p.get_num_connections() < 1 for p in list(inputs.values()) + [boxes, link_boxes]):
             time.sleep(0.1)
         time.sleep(1.0)
         aabb = AABB()
         aabb.header.frame_id = "base_link"
         aabb.aabb_min.x, aabb.aabb_min.y, aabb.aabb_min.z = box["min"]
         aabb.aabb_size.x, aabb.aabb_size.y, aabb.aabb_size.z = np.subtract(box["max"], box["min"])
-        # One node at a time, so that neither takes the other's core.
-        results = {name: run_phase(topic, pids[name], probe, inputs[name], boxes, aabb, cloud)
-                   for name, topic in (("relay", "/bench/relayed"), ("body_filter", "/bench/filtered"))}
+        links = make_link_boxes(AABBArray, LinkAABB, "base_link", rospy.Time(), ["link%d" % i for i in range(30)],
+                                *body_link_boxes(box))
+        # One node at a time, so that none takes another's core.
+        results = {name: run_phase(topic, pids[name], probe, inputs[name], *box_input)
+                   for name, topic, box_input in (("relay", "/bench/relayed", (boxes, aabb, cloud)),
+                                                  ("body_filter", "/bench/filtered", (boxes, aabb, cloud)),
+                                                  ("link boxes", "/bench/links_filtered", (link_boxes, links, cloud)))}
         print("cloud 2048x128 Ouster (12.6 MB) at %.0f Hz, %d per node: core alone %.2f ms"
               % (RATE, CLOUDS, core_s * 1e3))
         for name, (received, median, cpu, rss) in results.items():
@@ -118,13 +146,16 @@ def main():
               % (diagnostics.get("mean processing time (ms)"), diagnostics.get("max processing time (ms)")))
         extra = results["body_filter"][1] - results["relay"][1]
         print("  body_filter adds %.1f ms over the relay = %.2fx the core's own time" % (extra * 1e3, extra / core_s))
+        print("  with 30 per-link boxes instead of one box: median latency %.1f ms vs %.1f ms = %.2fx"
+              % (results["link boxes"][1] * 1e3, results["body_filter"][1] * 1e3,
+                 results["link boxes"][1] / results["body_filter"][1]))
     finally:
         procs.stop()
 
 
 def run_phase(topic, pid, probe, clouds, boxes, aabb, cloud):
-    """Publishes CLOUDS clouds at RATE; returns (received, median latency s, CPU share, [RSS MB after 10
-    clouds, after all]) for one node."""
+    """Publishes CLOUDS clouds at RATE, each with the box message `aabb` (AABB or AABBArray) at its
+    stamp; returns (received, median latency s, CPU share, [RSS MB after 10 clouds, after all]) for one node."""
     probe.sent.clear()
     cpu0, t0 = cpu_seconds(pid), time.monotonic()
     rss = []

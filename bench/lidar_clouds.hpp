@@ -88,4 +88,24 @@ inline aabb_body_filter::Box bodyBox()
   return box;
 }
 
+// The body box as 30 link boxes (a 5 x 3 x 2 grid of boxes, each turned a little about its own
+// centre), with the bounds of all of them: what per-link boxes of a robot look like to the core.
+inline aabb_body_filter::Box bodyLinkBoxes()
+{
+  aabb_body_filter::Box body = bodyBox();
+  const Eigen::Vector3d cell = (body.max - body.min).cwiseQuotient(Eigen::Vector3d(5, 3, 2));
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 2; ++k)
+      {
+        Eigen::Isometry3d box_from_link = Eigen::Isometry3d::Identity();
+        box_from_link.translate(body.min + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5)));
+        box_from_link.rotate(Eigen::AngleAxisd(0.1 * (i + j + k), Eigen::Vector3d(1, 1, 0).normalized()));
+        const Eigen::Vector3d half = 0.45 * cell;
+        body.parts.push_back(aabb_body_filter::BoxPart{-half, half, box_from_link.inverse()});
+      }
+  std::tie(body.min, body.max) = aabb_body_filter::boundsOfParts(body.parts);
+  return body;
+}
+
 }  // namespace bench

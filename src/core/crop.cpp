@@ -88,9 +88,11 @@ __attribute__((target_clones("avx2", "default"))) void markInside(const uint8_t*
 
 // As markInside, for points already gathered into x, y, z arrays (the candidates of a box's parts).
 template <typename Scalar>
-__attribute__((target_clones("avx2", "default"))) void markInsideGathered(const Scalar* x, const Scalar* y,
-                                                                          const Scalar* z, uint32_t n,
-                                                                          const BoxTest<Scalar> b, uint8_t* inside)
+__attribute__((target_clones("avx2", "default"))) void markInsideGathered(const Scalar* __restrict__ x,
+                                                                          const Scalar* __restrict__ y,
+                                                                          const Scalar* __restrict__ z, uint32_t n,
+                                                                          const BoxTest<Scalar> b,
+                                                                          uint8_t* __restrict__ inside)
 {
   for (uint32_t i = 0; i < n; ++i)
   {
