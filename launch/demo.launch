@@ -1,9 +1,10 @@
 <!-- The demo: a walking hexapod with a head-mounted simulated lidar, filtered end to end.
-     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] -->
+     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] [boxes:=links] -->
 <launch>
   <arg name="duration" default="20" doc="seconds of filtered clouds before the report"/>
   <arg name="output_dir" default="/tmp/aabb_body_filter_demo" doc="where report.txt, report.json and demo.png go"/>
   <arg name="rviz" default="false" doc="also open rviz with rviz/demo.rviz"/>
+  <arg name="boxes" default="robot" doc="robot: one AABB of the robot; links: one box per link"/>
   <arg name="width" default="1024"/>
   <arg name="height" default="64"/>
   <arg name="report_required" default="true" doc="end the launch when the report is written"/>
@@ -22,12 +23,14 @@
   <include file="$(find aabb_body_filter)/launch/body_filter.launch">
     <arg name="cloud_in" value="lidar/points"/>
     <arg name="cloud_out" value="lidar/points_filtered"/>
+    <arg name="boxes" value="$(arg boxes)"/>
   </include>
   <rosparam command="load" ns="aabb_publisher" file="$(find aabb_body_filter)/config/hexapod.yaml"/>
 
   <node pkg="aabb_body_filter" type="demo_report" name="demo_report" output="screen" required="$(arg report_required)">
     <param name="duration" value="$(arg duration)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="boxes" value="$(arg boxes)"/>
     <remap from="points" to="lidar/points"/>
     <remap from="robot_hits" to="simulated_lidar/robot_hits"/>
     <remap from="points_filtered" to="lidar/points_filtered"/>

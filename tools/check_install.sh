@@ -6,8 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 package=$PWD
-work=$package/build/install_check
-rm -rf "$work"
+# Outside the package: `roslaunch aabb_body_filter X.launch` searches the whole package tree for X.
+work=$(mktemp -d "${TMPDIR:-/tmp}/aabb_body_filter_install_check.XXXXXX")
+trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/ws/src/aabb_body_filter"
 git ls-files -z | (cd "$package" && xargs -0 cp --parents -t "$work/ws/src/aabb_body_filter")
 cd "$work/ws"

@@ -184,6 +184,11 @@ void bindSession(py::module& m)
           },
           py::arg("name"), py::arg("fallback"), py::arg("allow_empty") = true)
       .def(
+          "choice",
+          [](const GivenParams& g, const std::string& name, const std::string& fallback,
+             const std::vector<std::string>& choices) { return g.reader().choice(name, fallback, choices); },
+          py::arg("name"), py::arg("fallback"), py::arg("choices"))
+      .def(
           "texts",
           [](const GivenParams& g, const std::string& name, const std::vector<std::string>& fallback) {
             return g.reader().texts(name, fallback);

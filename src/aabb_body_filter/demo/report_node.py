@@ -37,6 +37,7 @@ class DemoReport:
         self.duration = p.number("duration", 20.0, 1.0, 86400.0, "s")
         self.output_dir = os.path.abspath(p.text("output_dir", "demo_output", allow_empty=False))
         self.base = p.text("base_frame", "base_link", allow_empty=False)
+        self.boxes_mode = p.choice("boxes", "robot", ["robot", "links"])
         self.score = Score()
         self.lock = threading.Lock()
         self.pending = OrderedDict()  # stamp -> [raw, truth, receive time]
@@ -96,7 +97,8 @@ class DemoReport:
         summary = self.score.summary()
         summary.update({"dropped: %s" % k: v for k, v in sorted(self.drops.items())})
         os.makedirs(self.output_dir, exist_ok=True)
-        lines = ["aabb_body_filter demo: %.0f s of simulated lidar on the walking hexapod" % self.duration]
+        lines = ["aabb_body_filter demo: %.0f s of simulated lidar on the walking hexapod, boxes: %s"
+                 % (self.duration, self.boxes_mode)]
         lines += ["  %-34s %s" % (k, ("%.2f" % v) if isinstance(v, float) else v) for k, v in summary.items()]
         picture = os.path.join(self.output_dir, "demo.png")
         try:
