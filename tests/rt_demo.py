@@ -12,7 +12,8 @@ import rostest
 # right under it: every crate and wall is outside. The lidar sits about 0.3 m above that ground and
 # its lowest beam points at most 40 degrees down (22.5 of field of view plus 17 of head tilt), so
 # ground inside the footprint is seen only by the lowest few beams over part of the sweep, and the
-# body hides most of it: far below 2% of all environment returns.
+# body hides most of it: far below 2% of all environment returns. With one box per link (the test's
+# ~env_removed_bound_percent) only the ground right at the feet is left inside a box.
 ENV_REMOVED_BOUND_PERCENT = 2.0
 
 
@@ -20,16 +21,21 @@ class DemoTest(unittest.TestCase):
     def test_report(self):
         folder = rospy.get_param("~output_dir")
         path = os.path.join(folder, "report.json")
+        started = time.time()
+
+        def written():  # by this run, not an earlier one
+            return os.path.exists(path) and os.path.getmtime(path) >= started
         deadline = time.monotonic() + float(rospy.get_param("~timeout", 120))
-        while not os.path.exists(path) and time.monotonic() < deadline and not rospy.is_shutdown():
+        while not written() and time.monotonic() < deadline and not rospy.is_shutdown():
             time.sleep(0.5)
-        self.assertTrue(os.path.exists(path), "the demo wrote no report")
+        self.assertTrue(written(), "the demo wrote no report")
         with open(path) as f:
             report = json.load(f)
         self.assertGreaterEqual(report["clouds filtered"], 5)
         self.assertGreater(report["robot returns in input"], 1000, "the lidar should see the robot")
         self.assertEqual(report["robot returns left in output"], 0)
-        self.assertLess(report["environment removed (%)"], ENV_REMOVED_BOUND_PERCENT)
+        self.assertLessEqual(report["environment removed (%)"],
+                             rospy.get_param("~env_removed_bound_percent", ENV_REMOVED_BOUND_PERCENT))
         self.assertGreater(report["points out"], 0.8 * report["points in"])
         for reason in ("no_aabb", "stale_aabb", "tf", "malformed_cloud", "invalid_aabb"):
             self.assertIn("dropped: " + reason, report)

@@ -145,8 +145,9 @@ Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_i
   }
   if (!link_boxes_seen_)
   {
+    // The whole-robot boxes stored so far stay: a sweep that began before the first link boxes
+    // is still covered at its start.
     link_boxes_seen_ = true;
-    history_ = BoxHistory(config_->aabbHistoryNs());  // no whole-robot box mixed into the link boxes
     jumped = lines(jumped, "body_filter: per-link AABBs arrive (" + std::to_string(links.size()) +
                                " links); filtering with them and ignoring whole-robot AABBs from now on");
   }

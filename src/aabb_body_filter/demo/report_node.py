@@ -99,7 +99,7 @@ class DemoReport:
         os.makedirs(self.output_dir, exist_ok=True)
         lines = ["aabb_body_filter demo: %.0f s of simulated lidar on the walking hexapod, boxes: %s"
                  % (self.duration, self.boxes_mode)]
-        lines += ["  %-34s %s" % (k, ("%.2f" % v) if isinstance(v, float) else v) for k, v in summary.items()]
+        lines += ["  %-34s %s" % (k, ("%.3g" % v) if isinstance(v, float) else v) for k, v in summary.items()]
         picture = os.path.join(self.output_dir, "demo.png")
         try:
             self.draw(picture)
