@@ -85,4 +85,15 @@ private:
 // Rejects the first parameter in `changes` that is not one of `tunable` (set only at start-up).
 void rejectUntunable(const ParamMap& changes, const std::vector<std::string>& tunable);
 
+// `config` with what `given` holds read into it by read(reader, config), which keeps the value of
+// each parameter absent; with `tunable`, only those may be given. Throws ParamError.
+template <typename Config, typename Read>
+Config readInto(Config config, const ParamMap& given, Read read, const std::vector<std::string>* tunable = nullptr)
+{
+  if (tunable)
+    rejectUntunable(given, *tunable);
+  read(ParamReader(given), config);
+  return config;
+}
+
 }  // namespace aabb_body_filter

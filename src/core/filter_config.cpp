@@ -30,19 +30,11 @@ void read(const ParamReader& p, FilterConfig& c)
 }
 }  // namespace
 
-FilterConfig FilterConfig::fromParams(const ParamMap& given)
-{
-  FilterConfig c;
-  read(ParamReader(given), c);
-  return c;
-}
+FilterConfig FilterConfig::fromParams(const ParamMap& given) { return readInto(FilterConfig(), given, read); }
 
 FilterConfig FilterConfig::retuned(const ParamMap& changes) const
 {
-  rejectUntunable(changes, tunableNames());
-  FilterConfig c = *this;
-  read(ParamReader(changes), c);
-  return c;
+  return readInto(*this, changes, read, &tunableNames());
 }
 
 const std::vector<std::string>& FilterConfig::tunableNames()

@@ -31,19 +31,11 @@ void read(const ParamReader& p, PublisherConfig& c)
 }
 }  // namespace
 
-PublisherConfig PublisherConfig::fromParams(const ParamMap& given)
-{
-  PublisherConfig c;
-  read(ParamReader(given), c);
-  return c;
-}
+PublisherConfig PublisherConfig::fromParams(const ParamMap& given) { return readInto(PublisherConfig(), given, read); }
 
 PublisherConfig PublisherConfig::retuned(const ParamMap& changes) const
 {
-  rejectUntunable(changes, tunableNames());
-  PublisherConfig c = *this;
-  read(ParamReader(changes), c);
-  return c;
+  return readInto(*this, changes, read, &tunableNames());
 }
 
 const std::vector<std::string>& PublisherConfig::tunableNames()
