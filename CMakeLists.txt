@@ -9,6 +9,7 @@ find_package(catkin REQUIRED COMPONENTS
   nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
+find_package(assimp REQUIRED)  # meshes, as rviz reads them
 find_python_and_pybind11()
 
 catkin_python_setup()
@@ -35,6 +36,13 @@ pybind11_add_module(_tf src/ros_glue/tf_module.cpp)
 target_include_directories(_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(_tf PRIVATE ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
 set_target_properties(_tf PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
+# Mesh files through assimp (ROS-free, apart from the core): aabb_body_filter._mesh.
+pybind11_add_module(_mesh src/mesh/mesh_bounds.cpp src/mesh/mesh_module.cpp)
+target_include_directories(_mesh SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR} ${ASSIMP_INCLUDE_DIRS})
+target_link_libraries(_mesh PRIVATE ${ASSIMP_LIBRARIES})
+set_target_properties(_mesh PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # Nodelet: ROS glue around the same core.
@@ -71,7 +79,7 @@ install(TARGETS aabb_body_filter_core aabb_body_filter_rviz aabb_body_filter_nod
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 # (pybind11_add_module makes these targets; catkin_lint does not know it)
 #catkin_lint: ignore_once undefined_target
-install(TARGETS _core _tf LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS _core _tf _mesh LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES rviz_plugin/plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/rviz_plugin)
@@ -95,7 +103,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
     COMMAND "${CMAKE_COMMAND} -E make_directory ${PYTEST_RESULTS}"
             "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests --junitxml=${PYTEST_RESULTS}/pytest-tests.xml"
-    DEPENDENCIES _core _pcl_reference _tf ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
+    DEPENDENCIES _core _pcl_reference _tf _mesh ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)

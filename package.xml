@@ -22,6 +22,7 @@
 
   <!-- used inside the nodelet, the rviz display and the bindings only -->
   <build_depend>pybind11-dev</build_depend>
+  <depend>assimp</depend>
   <build_depend>python3-dev</build_depend>
   <build_depend>libpcl-all-dev</build_depend>
   <build_depend>qtbase5-dev</build_depend>
@@ -52,7 +53,6 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-collada</exec_depend>
 
   <!-- tests and the demo -->
   <test_depend>rostest</test_depend>

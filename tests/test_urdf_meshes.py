@@ -1,9 +1,11 @@
-"""Meshes (STL binary and ASCII, DAE) by the bounds of their vertices, URIs, and URDF errors."""
+"""Meshes (STL binary and ASCII, DAE, OBJ; through assimp) by the bounds of their vertices, URIs,
+and URDF errors."""
 import struct
 
 import numpy as np
 import pytest
 
+from aabb_body_filter import _mesh
 from aabb_body_filter.aabb_geometry import ShapeSet
 from aabb_body_filter.mesh_bounds import MeshError, resolve_uri, vertex_bounds
 from aabb_body_filter.urdf_model import UrdfError, collision_shapes, parse_urdf
@@ -63,15 +65,41 @@ def test_dae_vertex_bounds_apply_unit_and_node_transform(tmp_path):
     np.testing.assert_allclose(hi, [0.11, 0.02, 0])
 
 
+def test_dae_up_axis_is_ignored_as_rviz_does(tmp_path):
+    write_dae(tmp_path / "m.dae", TRIANGLES.reshape(-1, 3))
+    text = (tmp_path / "m.dae").read_text().replace("Z_UP", "Y_UP")
+    (tmp_path / "y.dae").write_text(text)
+    lo, hi = vertex_bounds(str(tmp_path / "y.dae"))
+    np.testing.assert_allclose([lo, hi], [[0, 0, -3], [1, 2, 0]], atol=1e-6)
+
+
+def test_obj_vertex_bounds(tmp_path):
+    # Franka's and UFactory's descriptions ship OBJ collision meshes
+    lines = ["o part"] + ["v %g %g %g" % tuple(v) for v in TRIANGLES.reshape(-1, 3)] + ["f 1 2 3", "f 4 5 6"]
+    (tmp_path / "m.obj").write_text("\n".join(lines) + "\n")
+    lo, hi = vertex_bounds(str(tmp_path / "m.obj"))
+    np.testing.assert_allclose([lo, hi], [[0, 0, -3], [1, 2, 0]], atol=1e-6)
+
+
+def test_vertex_bounds_under_a_transform_and_scale(tmp_path):
+    write_binary_stl(tmp_path / "m.stl", TRIANGLES)
+    m = np.eye(4)
+    m[:3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # 90 degrees about z
+    m[:3, 3] = [0, 0, 1]
+    lo, hi = _mesh.vertex_bounds(str(tmp_path / "m.stl"), frame_from_mesh=m, scale=[2, 1, 1])
+    vertices = TRIANGLES.reshape(-1, 3) * [2, 1, 1] @ m[:3, :3].T + m[:3, 3]
+    np.testing.assert_allclose([lo, hi], [vertices.min(axis=0), vertices.max(axis=0)], atol=1e-6)
+
+
 def test_mesh_errors(tmp_path):
     with pytest.raises(MeshError, match="does not exist"):
         vertex_bounds(str(tmp_path / "missing.stl"))
     (tmp_path / "bad.stl").write_bytes(b"\x00\x01garbage")
-    with pytest.raises(MeshError, match="not a binary STL"):
+    with pytest.raises(MeshError, match="cannot read mesh .*bad.stl"):
         vertex_bounds(str(tmp_path / "bad.stl"))
-    (tmp_path / "m.obj").write_text("v 0 0 0")
-    with pytest.raises(MeshError, match="not supported"):
-        vertex_bounds(str(tmp_path / "m.obj"))
+    (tmp_path / "m.xyz123").write_text("v 0 0 0")
+    with pytest.raises(MeshError, match="cannot read mesh"):
+        vertex_bounds(str(tmp_path / "m.xyz123"))
 
 
 def test_uris():
