@@ -63,6 +63,8 @@ endif()
 set(CMAKE_AUTOMOC ON)
 add_library(aabb_body_filter_rviz
   rviz_plugin/aabb_display.h rviz_plugin/aabb_display.cpp
+  rviz_plugin/aabb_array_display.h rviz_plugin/aabb_array_display.cpp
+  rviz_plugin/box_appearance.h rviz_plugin/box_appearance.cpp
   rviz_plugin/aabb_visual.h rviz_plugin/aabb_visual.cpp)
 target_include_directories(aabb_body_filter_rviz PRIVATE include)
 target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

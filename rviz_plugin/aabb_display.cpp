@@ -3,27 +3,14 @@
 #include <OgreSceneNode.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <rviz/frame_manager.h>
-#include <rviz/properties/bool_property.h>
-#include <rviz/properties/color_property.h>
-#include <rviz/properties/float_property.h>
 
 #include "../src/ros_glue/conversions.h"
-#include "aabb_body_filter/node_settings.hpp"
 #include "aabb_visual.h"
+#include "box_appearance.h"
 
 namespace aabb_body_filter
 {
-AabbDisplay::AabbDisplay()
-{
-  color_property_ = new rviz::ColorProperty("Color", QColor(kAabbRgb[0], kAabbRgb[1], kAabbRgb[2]), "Colour of the box and its edges.", this,
-                                            SLOT(updateAppearance()));
-  alpha_property_ = new rviz::FloatProperty("Alpha", kAabbAlpha, "Opacity of the box faces: 0 invisible, 1 opaque.", this,
-                                            SLOT(updateAppearance()));
-  alpha_property_->setMin(0.0);
-  alpha_property_->setMax(1.0);
-  edges_property_ = new rviz::BoolProperty("Show Edges", true, "Draw the 12 edges of the box as opaque lines.",
-                                           this, SLOT(updateAppearance()));
-}
+AabbDisplay::AabbDisplay() : appearance_(new BoxAppearance(this, this, SLOT(updateAppearance()))) {}
 
 AabbDisplay::~AabbDisplay() = default;
 
@@ -58,9 +45,7 @@ void AabbDisplay::updateAppearance()
 {
   if (!visual_)
     return;
-  const QColor c = color_property_->getColor();
-  visual_->setColor(c.redF(), c.greenF(), c.blueF(), alpha_property_->getFloat());
-  visual_->setEdgesVisible(edges_property_->getBool());
+  appearance_->applyTo(*visual_);
   context_->queueRender();
 }
 

@@ -8,16 +8,10 @@
 #include <rviz/message_filter_display.h>
 #endif
 
-namespace rviz
-{
-class BoolProperty;
-class ColorProperty;
-class FloatProperty;
-}  // namespace rviz
-
 namespace aabb_body_filter
 {
 class AabbVisual;
+class BoxAppearance;
 
 class AabbDisplay : public rviz::MessageFilterDisplay<aabb_body_filter::AABB>
 {
@@ -38,9 +32,7 @@ private:
   void processMessage(const aabb_body_filter::AABB::ConstPtr& msg) override;
 
   std::unique_ptr<AabbVisual> visual_;
-  rviz::ColorProperty* color_property_;
-  rviz::FloatProperty* alpha_property_;
-  rviz::BoolProperty* edges_property_;
+  std::unique_ptr<BoxAppearance> appearance_;
 };
 
 }  // namespace aabb_body_filter

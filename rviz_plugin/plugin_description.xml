@@ -3,4 +3,8 @@
     <description>Draws an aabb_body_filter/AABB as a transparent cuboid with its edges.</description>
     <message_type>aabb_body_filter/AABB</message_type>
   </class>
+  <class name="aabb_body_filter/AABBArray" type="aabb_body_filter::AabbArrayDisplay" base_class_type="rviz::Display">
+    <description>Draws an aabb_body_filter/AABBArray (per-link boxes) as transparent cuboids, each at its link's pose.</description>
+    <message_type>aabb_body_filter/AABBArray</message_type>
+  </class>
 </library>

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest node: rviz (under Xvfb) draws the AABB display where tf puts the box, and nothing for an
-invalid AABB or a box without transform. Screenshots are kept as PNG in ~screenshot_dir."""
+invalid AABB or a box without transform; the AABBArray display draws each link box turned as its
+link. Screenshots are kept as PNG in ~screenshot_dir."""
 import os
 import subprocess
 import time
@@ -13,7 +14,7 @@ import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 
-from aabb_body_filter.msg import AABB
+from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
 
 BACKGROUND = np.array([48, 48, 48]) / 255.0
 PIXELS_PER_METRE = 100  # TopDownOrtho scale in tests/rviz/aabb_test.rviz
@@ -38,12 +39,18 @@ def render_centre(image):
     return (rows.min() + rows.max()) // 2, (cols.min() + cols.max()) // 2
 
 
-def greenness(image, centre, dx_m, dy_m, half=20):
-    """Mean of G - max(R, B) over a square patch around a point given in metres from the view centre."""
+def colourfulness(image, centre, dx_m, dy_m, channel, half=20):
+    """Mean of one channel minus the larger other one over a square patch around a point given in
+    metres from the view centre (channel 1: green, 2: blue)."""
     r = int(centre[0] - dy_m * PIXELS_PER_METRE)  # y up in the top-down view
     c = int(centre[1] + dx_m * PIXELS_PER_METRE)
     patch = image[r - half:r + half, c - half:c + half]
-    return float(np.mean(patch[..., 1] - np.maximum(patch[..., 0], patch[..., 2])))
+    others = [k for k in range(3) if k != channel]
+    return float(np.mean(patch[..., channel] - np.maximum(patch[..., others[0]], patch[..., others[1]])))
+
+
+def greenness(image, centre, dx_m, dy_m, half=20):
+    return colourfulness(image, centre, dx_m, dy_m, 1, half)
 
 
 class RvizDisplayTest(unittest.TestCase):
@@ -58,6 +65,7 @@ class RvizDisplayTest(unittest.TestCase):
         t.transform.rotation.w = 1.0
         cls.tf.sendTransform(t)
         cls.pub = rospy.Publisher("/aabb_test", AABB, queue_size=1, latch=True)
+        cls.links_pub = rospy.Publisher("/aabb_links_test", AABBArray, queue_size=1, latch=True)
 
     def show(self, aabb, name, want_box, timeout=60.0):
         """Publishes until the screenshot shows (or still lacks) the box; returns the greenness values."""
@@ -98,6 +106,49 @@ class RvizDisplayTest(unittest.TestCase):
         self.show(self.aabb(), "valid_again", want_box=True)
         lost = self.show(self.aabb(frame="nowhere"), "no_transform", want_box=False)
         self.assertLess(lost["inside"], 0.05, "a box without transform was drawn")
+
+
+    def link_boxes(self, norm=1.0):
+        """In base_link (1 m along x of map): a 1.0 x 0.3 box turned 45 degrees about z at (-1, 1), and
+        a 0.4 x 0.4 one at (-1, -1); in map they are centred at (0, 1) and (0, -1)."""
+        msg = AABBArray()
+        msg.header.frame_id = "base_link"
+        for y, size, yaw in ((1.0, (1.0, 0.3), np.pi / 4), (-1.0, (0.4, 0.4), 0.0)):
+            b = LinkAABB(link="link%d" % len(msg.boxes))
+            b.pose.position.x, b.pose.position.y = -1.0, y
+            b.pose.orientation.z, b.pose.orientation.w = norm * np.sin(yaw / 2), norm * np.cos(yaw / 2)
+            b.aabb_min.x, b.aabb_min.y, b.aabb_min.z = -size[0] / 2, -size[1] / 2, -0.1
+            b.aabb_size.x, b.aabb_size.y, b.aabb_size.z = size[0], size[1], 0.2
+            msg.boxes.append(b)
+        return msg
+
+    def show_links(self, msg, name, want_boxes, timeout=60.0):
+        path = os.path.join(self.folder, "rviz_links_%s.png" % name)
+        end = time.monotonic() + timeout
+        while True:
+            msg.header.stamp = rospy.Time.now()
+            self.links_pub.publish(msg)
+            time.sleep(1.0)
+            image = screenshot(path)
+            centre = render_centre(image)
+            if centre is not None:
+                values = {name: colourfulness(image, centre, x, y, 2, half=6) for name, (x, y) in {
+                    "turned": (0.0, 1.0), "along": (0.3, 1.3), "across": (0.3, 0.7), "square": (0.0, -1.0),
+                    "between": (0.0, 0.0)}.items()}
+                if (values["turned"] > 0.2) == want_boxes or time.monotonic() > end:
+                    return values
+            elif time.monotonic() > end:
+                self.fail("no rviz render panel in the screenshot %s" % path)
+
+    def test_link_boxes_drawn_turned_at_their_poses(self):
+        shown = self.show_links(self.link_boxes(), "valid", want_boxes=True)
+        for where in ("turned", "along", "square"):
+            self.assertGreater(shown[where], 0.2, "no link box colour at %s: %s" % (where, shown))
+        # inside the turned box's axis-aligned bounds but outside the box itself
+        self.assertLess(shown["across"], 0.05, "the turned box is drawn unturned: %s" % shown)
+        self.assertLess(shown["between"], 0.05, "colour between the link boxes: %s" % shown)
+        hidden = self.show_links(self.link_boxes(norm=2.0), "invalid", want_boxes=False)
+        self.assertLess(hidden["turned"], 0.05, "link boxes with a bad quaternion were drawn")
 
 
 if __name__ == "__main__":
