@@ -10,37 +10,11 @@ from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
 
-from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
 from .node_support import load_config, serve_reconfigure, start_diagnostics
+from .robot_boxes import BodyModel, BoxMaker
 from .ros_conversions import make_aabb, make_link_boxes, rospy_time
 from .tf_feed import TfFeed
-from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
-
-
-class BodyModel:
-    """What the box encloses: collision shapes of links (geometry) or frame origins (points)."""
-
-    def __init__(self, config, urdf_xml, package_path):
-        root = parse_urdf(urdf_xml)
-        if config.mode == "points":
-            self.shapes = None
-            self.frames = list(config.frames)
-            return
-        known = set(link_names(root))
-        unknown = [l for l in list(config.links) + list(config.ignore_links) + list(config.padding) if l not in known]
-        if unknown:
-            raise UrdfError("~links/~ignore_links/~padding name links not in the URDF: %s" % ", ".join(unknown))
-        links = config.links or links_with_collision(root)
-        links = [l for l in links if l not in set(config.ignore_links)]
-        self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding))
-        if len(self.shapes) == 0:
-            raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
-        self.frames = self.shapes.links
-
-    def bounds(self, base_from_frames, padding_scale):
-        if self.shapes is None:
-            return points_bounds(base_from_frames[:, :3, 3])
-        return self.shapes.bounds(base_from_frames, padding_scale)
+from .urdf_model import UrdfError
 
 
 class AabbPublisher:
@@ -52,11 +26,11 @@ class AabbPublisher:
         self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) if config.boxes == "links" else None
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
-        self.last_stamp = None
+        self.maker = BoxMaker(model)
         feed.on_jump(self.forget)
 
     def forget(self, _seconds_back):
-        self.last_stamp = None
+        self.maker.forget()
         self.counters.time_jumped_back()
 
     def tunables(self):
@@ -74,25 +48,23 @@ class AabbPublisher:
         """A box when the robot state changed since the last one."""
         self.feed.check_clock()
         cpu = time.thread_time()
-        matrices, stamp_ns, missing = self.feed.buffer.common_poses(self.config.base_frame, self.model.frames)
+        config = self.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
+        now = rospy.get_rostime()
+        boxes, missing = self.maker.make(config, self.feed.buffer, now.to_nsec())
         if missing:
             self.counters.missing(sorted(missing))
             rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB that "
-                                   "would leave them out (%s)" % (self.config.base_frame, ", ".join(sorted(missing)),
+                                   "would leave them out (%s)" % (config.base_frame, ", ".join(sorted(missing)),
                                                                   next(iter(missing.values()))))
             return
-        now = rospy.get_rostime()
-        stamp = now if stamp_ns == 0 else rospy_time(stamp_ns)  # every frame static: the box holds now
-        if stamp == self.last_stamp:
+        if boxes is None:
             return  # no new robot state since the last box
-        config = self.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
-        lo, hi = self.model.bounds(matrices, config.padding_scale)
-        aabb_min, aabb_size = apply_tolerance(lo, hi, config.tolerance)
-        msg = make_aabb(AABB, config.base_frame, stamp, aabb_min, aabb_size)
-        self.last_stamp = stamp
+        stamp = rospy_time(boxes.stamp_ns)
+        msg = make_aabb(AABB, config.base_frame, stamp, boxes.aabb_min, boxes.aabb_size)
         try:
             if self.links_pub is not None:  # first: a filter taking both then never mixes in the union
-                self.links_pub.publish(self.link_boxes(config, stamp, matrices))
+                self.links_pub.publish(make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, self.model.frames,
+                                                       boxes.link_mins, boxes.link_sizes, boxes.base_from_links))
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
                 self.marker_pub.publish(box_marker(msg))
@@ -100,13 +72,6 @@ class AabbPublisher:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
         self.counters.published(time.thread_time() - cpu, (now - stamp).to_sec())
-
-    def link_boxes(self, config, stamp, base_from_links):
-        """Every counted link's box in its own frame, padded as the robot's box, with its pose."""
-        lo, hi = self.model.shapes.link_bounds(config.padding_scale)
-        mins, sizes = apply_tolerance(lo, hi, config.tolerance)
-        return make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, self.model.frames, mins, sizes,
-                               base_from_links)
 
     def run(self):
         """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this

@@ -1,0 +1,74 @@
+"""What aabb_publisher computes for one robot state, ROS-free so that the node and the offline bag
+tool make the same boxes: the AABB of the counted links (or frames) and, with ~boxes links, one box
+per link in its own frame with the link's pose."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
+from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
+
+
+class BodyModel:
+    """What the box encloses: collision shapes of links (geometry) or frame origins (points)."""
+
+    def __init__(self, config, urdf_xml, package_path):
+        root = parse_urdf(urdf_xml)
+        if config.mode == "points":
+            self.shapes = None
+            self.frames = list(config.frames)
+            return
+        known = set(link_names(root))
+        unknown = [l for l in list(config.links) + list(config.ignore_links) + list(config.padding) if l not in known]
+        if unknown:
+            raise UrdfError("~links/~ignore_links/~padding name links not in the URDF: %s" % ", ".join(unknown))
+        links = config.links or links_with_collision(root)
+        links = [l for l in links if l not in set(config.ignore_links)]
+        self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding))
+        if len(self.shapes) == 0:
+            raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
+        self.frames = self.shapes.links
+
+    def bounds(self, base_from_frames, padding_scale):
+        if self.shapes is None:
+            return points_bounds(base_from_frames[:, :3, 3])
+        return self.shapes.bounds(base_from_frames, padding_scale)
+
+
+@dataclass
+class RobotBoxes:
+    stamp_ns: int
+    aabb_min: np.ndarray
+    aabb_size: np.ndarray
+    link_mins: np.ndarray = None  # (links, 3), in each link's frame; None without ~boxes links
+    link_sizes: np.ndarray = None
+    base_from_links: np.ndarray = None  # (links, 4, 4)
+
+
+class BoxMaker:
+    """Boxes from a tf buffer (aabb_body_filter._tf.TransformBuffer), once per new robot state."""
+
+    def __init__(self, model):
+        self.model = model
+        self.last_stamp_ns = None
+
+    def forget(self):
+        self.last_stamp_ns = None
+
+    def make(self, config, buffer, now_ns):
+        """(RobotBoxes or None when the robot state is the one of the last boxes, {} ) or (None,
+        {frame: why} for the frames without a transform)."""
+        matrices, stamp_ns, missing = buffer.common_poses(config.base_frame, self.model.frames)
+        if missing:
+            return None, missing
+        stamp_ns = now_ns if stamp_ns == 0 else stamp_ns  # every frame static: the box holds now
+        if stamp_ns == self.last_stamp_ns:
+            return None, {}
+        self.last_stamp_ns = stamp_ns
+        lo, hi = self.model.bounds(matrices, config.padding_scale)
+        boxes = RobotBoxes(stamp_ns, *apply_tolerance(lo, hi, config.tolerance))
+        if config.boxes == "links":
+            link_lo, link_hi = self.model.shapes.link_bounds(config.padding_scale)
+            boxes.link_mins, boxes.link_sizes = apply_tolerance(link_lo, link_hi, config.tolerance)
+            boxes.base_from_links = matrices
+        return boxes, {}
