@@ -73,7 +73,7 @@ add_dependencies(aabb_body_filter_rviz ${PROJECT_NAME}_generate_messages_cpp)
 set(CMAKE_AUTOMOC OFF)
 
 catkin_install_python(PROGRAMS
-  scripts/aabb_publisher scripts/body_filter scripts/demo_report scripts/hexapod_gait scripts/simulated_lidar
+  scripts/aabb_publisher scripts/body_filter scripts/demo_report scripts/filter_bag scripts/hexapod_gait scripts/simulated_lidar
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS aabb_body_filter_core aabb_body_filter_rviz aabb_body_filter_nodelet

@@ -53,10 +53,11 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
 
   <!-- tests and the demo -->
   <test_depend>rostest</test_depend>
-  <test_depend>rosbag</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-matplotlib</test_depend>

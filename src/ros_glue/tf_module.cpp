@@ -116,6 +116,25 @@ public:
     return py::make_tuple(matrices, common, missing);
   }
 
+  // target <- source at a time as body_filter takes it: (tx, ty, tz, qx, qy, qz, qw), or tf2's
+  // reason why not (a str).
+  py::object lookup(const std::string& target, const std::string& source, int64_t stamp_ns) const
+  {
+    geometry_msgs::TransformStamped t;
+    try
+    {
+      py::gil_scoped_release release;
+      t = core_.lookupTransform(target, source, rosTime(stamp_ns));
+    }
+    catch (const tf2::TransformException& e)
+    {
+      return py::str(e.what());
+    }
+    const auto& p = t.transform.translation;
+    const auto& q = t.transform.rotation;
+    return py::make_tuple(p.x, p.y, p.z, q.x, q.y, q.z, q.w);
+  }
+
 private:
   tf2::BufferCore core_;
 };
@@ -135,5 +154,8 @@ PYBIND11_MODULE(_tf, m)
       .def("clear", &TransformBuffer::clear, "Forgets every transform but the static ones (as tf2 does).")
       .def("common_poses", &TransformBuffer::commonPoses, py::arg("target"), py::arg("sources"),
            "target <- each source at one common time: (matrices (N, 4, 4), stamp ns, 0 when every one is\n"
-           "static, {frame: why it is missing}); the matrices are only valid when nothing is missing.");
+           "static, {frame: why it is missing}); the matrices are only valid when nothing is missing.")
+      .def("lookup", &TransformBuffer::lookup, py::arg("target"), py::arg("source"), py::arg("stamp_ns"),
+           "target <- source at stamp_ns (0: the newest) as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw),\n"
+           "or tf2's reason why there is none (a str).");
 }

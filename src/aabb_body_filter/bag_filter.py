@@ -1,0 +1,162 @@
+"""filter_bag's pipeline: a recorded bag through the live nodes' code, in record-time order.
+
+Boxes come from aabb_publisher's BoxMaker on a tf2 buffer filled with the bag's /tf and /tf_static,
+one turn every 1 / ~rate of bag time as the node's loop (or from the bag's own box messages); clouds
+and scans go through one FilterSession per topic, each message handled as body_filter handles it on
+arrival: boxes chosen from those published before it, transforms waited for up to ~tf_timeout of bag
+time. Every other message is copied as it was read, raw."""
+import collections
+
+from aabb_body_filter import _core, _tf
+
+from .robot_boxes import BoxMaker
+from .ros_conversions import cloud_layout, cloud_like, link_box_arrays, scan_info, scan_like
+from .transforms import matrix_quaternions
+
+TF_TOPICS = {"/tf": False, "/tf_static": True}
+CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
+AABB, LINKS = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray"
+PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed boxes
+
+
+class Pending:
+    """A message planned on arrival and waiting for its transforms until `deadline_ns` of bag time."""
+
+    def __init__(self, topic, msg, plan, info, connection, record_time, deadline_ns):
+        self.topic, self.msg, self.plan, self.info = topic, msg, plan, info
+        self.connection, self.record_time, self.deadline_ns = connection, record_time, deadline_ns
+
+
+class BagFilter:
+    """filtered: {topic: message type} to filter; suffix: '' replaces them, else the filtered messages
+    go to topic + suffix beside the originals. model None: boxes from the bag's box topics."""
+
+    def __init__(self, publisher_config, filter_config, model, filtered, suffix=""):
+        self.publisher_config = publisher_config
+        self.filter_config = filter_config
+        self.filtered = dict(filtered)
+        self.suffix = suffix
+        self.sessions = {topic: _core.FilterSession(filter_config) for topic in self.filtered}
+        self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS)
+        self.maker = BoxMaker(model) if model is not None else None
+        self.period_ns = int(round(1e9 / publisher_config.rate))
+        self.next_turn_ns = None
+        self.box_seq = 0
+        self.pending = collections.deque()
+        self.warnings = collections.Counter()  # the lines the live nodes would log, and how often
+
+    def run(self, messages, write):
+        """messages: (topic, (datatype, data, md5sum, position, pytype), record time, connection
+        header) in record-time order, as rosbag's read_messages(raw=True, return_connection_header=True)
+        gives them; write(topic, raw, record time, connection header) is called for every output message."""
+        for topic, raw, t, connection in messages:
+            now = t.to_nsec()
+            self._turn_until(now)
+            self._settle(now, write)
+            if topic in TF_TOPICS:
+                self.buffer.add_message(raw[1], connection.get("callerid", ""), TF_TOPICS[topic])
+                self._settle(now, write)
+            elif self.maker is None and raw[0] in (AABB, LINKS):
+                self._add_recorded_boxes(raw, connection, now)
+            if topic in self.filtered:
+                if self.suffix:
+                    write(topic, raw, t, connection)
+                self._arrive(topic, raw, t, connection, now, write)
+            else:
+                write(topic, raw, t, connection)
+        self._settle(None, write)
+
+    def reports(self):
+        """{topic: (level, summary, [(key, value)])} as each topic's diagnostics would say."""
+        return {topic: session.report() for topic, session in self.sessions.items()}
+
+    # aabb_publisher's loop: one turn every 1 / ~rate of bag time, from the first message on.
+    def _turn_until(self, now_ns):
+        if self.maker is None:
+            return
+        if self.next_turn_ns is None:
+            self.next_turn_ns = now_ns
+        while self.next_turn_ns <= now_ns:
+            self._turn(self.next_turn_ns)
+            self.next_turn_ns += self.period_ns
+
+    def _turn(self, turn_ns):
+        config = self.publisher_config
+        boxes, missing = self.maker.make(config, self.buffer, turn_ns)
+        if boxes is None:
+            return
+        self.box_seq += 1
+        arrival = _core.Arrival(now_ns=turn_ns, publisher=PUBLISHER, seq=self.box_seq)
+        for session in self.sessions.values():
+            if boxes.base_from_links is not None:  # link boxes first, as the node publishes them
+                m = boxes.base_from_links
+                self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, list(self.maker.model.frames),
+                                                 boxes.link_mins, boxes.link_sizes, m[:, :3, 3],
+                                                 matrix_quaternions(m[:, :3, :3]), arrival=arrival))
+            self._log(session.add_aabb(boxes.stamp_ns, config.base_frame, boxes.aabb_min, boxes.aabb_size,
+                                       arrival=arrival))
+
+    def _add_recorded_boxes(self, raw, connection, now_ns):
+        msg = raw[4]()
+        msg.deserialize(raw[1])
+        arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
+        for session in self.sessions.values():
+            if raw[0] == LINKS:
+                outcome = session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
+                                                 arrival=arrival)
+            else:
+                lo = (msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z)
+                outcome = session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, lo,
+                                           (msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z), arrival=arrival)
+            self._log(outcome)
+
+    # body_filter's callback, split where the live node waits for tf.
+    def _arrive(self, topic, raw, t, connection, now_ns, write):
+        session = self.sessions[topic]
+        msg = raw[4]()
+        msg.deserialize(raw[1])
+        arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
+        if raw[0] == CLOUD:
+            info = cloud_layout(msg)
+            plan = session.plan_cloud(msg.header.stamp.to_nsec(), msg.header.frame_id, info, msg.data, arrival=arrival)
+        else:
+            info = scan_info(msg)
+            plan = session.plan_scan(info, arrival=arrival)
+        self._log(plan.outcome)
+        if plan.outcome.verdict == "pass":
+            write(topic + self.suffix, raw, t, connection)
+        elif plan.outcome.verdict == "ok":
+            deadline = now_ns + int(round(self.filter_config.tf_timeout * 1e9))
+            self.pending.append(Pending(topic, msg, plan, info, connection, t, deadline))
+            self._settle(now_ns, write)
+
+    def _settle(self, now_ns, write):
+        """Filters the pending messages whose transforms are all there, or whose wait is over (now_ns
+        None: the bag ended), in arrival order, as the node's single callback thread does."""
+        while self.pending:
+            item = self.pending[0]
+            found = [self.buffer.lookup(q.target_frame, q.source_frame, q.stamp_ns) for q in item.plan.queries]
+            ready = all(not isinstance(f, str) for f in found)
+            if not ready and now_ns is not None and now_ns < item.deadline_ns:
+                return
+            self.pending.popleft()
+            first_missing = next((i for i, f in enumerate(found) if isinstance(f, str)), len(found))
+            self._filter(item, found[:first_missing + 1], write)
+
+    def _filter(self, item, found, write):
+        session = self.sessions[item.topic]
+        msg = item.msg
+        if isinstance(item.info, _core.CloudLayout):
+            outcome, r = session.filter_cloud(item.plan, found, item.info, msg.data)
+            out = None if r is None else cloud_like(msg, r["data"], r["width"], r["height"], r["row_step"],
+                                                      r["is_dense"])
+        else:
+            outcome, ranges, _ = session.filter_scan(item.plan, found, item.info, msg.ranges)
+            out = None if ranges is None else scan_like(msg, ranges.tolist())
+        self._log(outcome)
+        if out is not None:
+            write(item.topic + self.suffix, out, item.record_time, item.connection)
+
+    def _log(self, outcome):
+        if outcome.warning:
+            self.warnings[outcome.warning] += 1

@@ -1,0 +1,109 @@
+"""filter_bag without a master: a robot's bag filtered offline, everything else copied byte for byte,
+the counters, and every error before anything is written."""
+import json
+import os
+
+import numpy as np
+import pytest
+import rosbag
+import yaml
+
+from aabb_body_filter.filter_bag_cli import main
+from robot_bags import START, write_robot_bag
+
+URDF = os.path.join(os.path.dirname(__file__), "urdf", "one_leg.urdf")
+
+
+def messages(path, raw=True):
+    with rosbag.Bag(path) as bag:
+        return [(topic, msg if not raw else msg[1], t.to_nsec()) for topic, msg, t in bag.read_messages(raw=raw)]
+
+
+def test_filters_clouds_and_scans_and_copies_the_rest(tmp_path):
+    bag = str(tmp_path / "in.bag")
+    cloud = write_robot_bag(bag)
+    out, report = str(tmp_path / "out.bag"), str(tmp_path / "report.json")
+    assert main([bag, out, "--urdf", URDF, "--report", report, "--quiet"]) == 0
+    before, after = messages(bag), messages(out)
+    others = [m for m in before if m[0] not in ("/points", "/scan")]
+    assert [m for m in after if m[0] not in ("/points", "/scan")] == others  # same bytes, same record times
+    clouds_in = [m for m in messages(bag, raw=False) if m[0] == "/points"]
+    clouds_out = {t: msg for topic, msg, t in messages(out, raw=False) if topic == "/points"}
+    far = cloud.points()[0].tobytes()
+    removed = 0
+    for _, msg, t in clouds_in:
+        if t not in clouds_out:  # the first ones, before aabb_publisher's first box
+            assert t < (START + 0.5) * 1e9
+            continue
+        got = clouds_out[t]
+        rows = np.frombuffer(got.data, np.uint8).reshape(-1, got.point_step)
+        assert rows[0].tobytes() == far and got.header == msg.header and got.fields == msg.fields
+        assert all(any((r == c).all() for c in cloud.points()) for r in rows)  # kept points are input points
+        removed += msg.width - got.width
+    assert removed > 0
+    scans_out = [msg for topic, msg, _ in messages(out, raw=False) if topic == "/scan"]
+    assert any(np.isnan(s.ranges).any() for s in scans_out) and all(
+        np.isnan(s.ranges).sum() < len(s.ranges) for s in scans_out)
+    counters = json.loads(open(report).read())["topics"]
+    assert set(counters) == {"/points", "/scan"}
+    points = counters["/points"]
+    assert int(points["clouds in"]) == len(clouds_in)
+    assert int(points["clouds out"]) == len(clouds_out)
+    assert int(points["clouds in"]) - int(points["clouds out"]) == int(points["dropped: no_aabb"])
+    assert not [f for f in os.listdir(tmp_path) if f.endswith(".partial")]
+
+
+def test_suffix_keeps_the_originals(tmp_path):
+    bag = str(tmp_path / "in.bag")
+    write_robot_bag(bag, seconds=1.0, scans=False)
+    out = str(tmp_path / "out.bag")
+    assert main([bag, out, "--urdf", URDF, "--suffix", "_filtered", "--topics", "/points", "--quiet"]) == 0
+    after = messages(out)
+    assert [m for m in after if m[0] != "/points_filtered"] == messages(bag)
+    assert len([m for m in after if m[0] == "/points_filtered"]) > 0
+    with rosbag.Bag(out) as b:
+        assert b.get_type_and_topic_info().topics["/points_filtered"].msg_type == "sensor_msgs/PointCloud2"
+
+
+def test_recorded_boxes_are_used_when_asked(tmp_path):
+    from aabb_body_filter.msg import AABB
+    import rospy
+    boxes = []
+    for k in range(20):
+        box = AABB()
+        box.header.frame_id, box.header.stamp = "base_link", rospy.Time.from_sec(START + 0.05 * k)
+        box.aabb_min.x = box.aabb_min.y = box.aabb_min.z = -10.0
+        box.aabb_size.x = box.aabb_size.y = box.aabb_size.z = 20.0
+        boxes.append(("/aabb", box, box.header.stamp))
+    bag = str(tmp_path / "in.bag")
+    write_robot_bag(bag, seconds=1.0, scans=False, extra=boxes)
+    out = str(tmp_path / "out.bag")
+    assert main([bag, out, "--use-recorded-boxes", "--quiet"]) == 0
+    clouds = [msg for topic, msg, _ in messages(out, raw=False) if topic == "/points"]
+    assert clouds and all(c.width == 0 for c in clouds)  # the recorded box holds everything
+
+
+@pytest.mark.parametrize("make_args, message", [
+    (lambda d: [d["bag"], d["out"], "--urdf", d["missing"]], "cannot read the URDF"),
+    (lambda d: [d["unindexed"], d["out"], "--urdf", URDF], "not indexed"),
+    (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--topics", "/joint_states"], "not PointCloud2 or LaserScan"),
+    (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--params", d["bad_params"]],
+     "~tf_timeout: got 'soon' (a string); expected a number in [0.0, 10.0] s"),
+    (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--params", d["unknown_params"]], "unknown parameters"),
+    (lambda d: [d["bag"], d["out"], "--urdf", d["other_robot"]], "never name"),
+    (lambda d: [d["bag"], d["out"], "--use-recorded-boxes"], "no aabb_body_filter/AABB"),
+])
+def test_errors_come_before_any_output(tmp_path, capsys, make_args, message):
+    d = {"bag": str(tmp_path / "in.bag"), "out": str(tmp_path / "out.bag"), "missing": str(tmp_path / "none.urdf"),
+         "unindexed": str(tmp_path / "cut.bag"), "bad_params": str(tmp_path / "bad.yaml"),
+         "unknown_params": str(tmp_path / "unknown.yaml"), "other_robot": str(tmp_path / "other.urdf")}
+    write_robot_bag(d["bag"], seconds=0.5)
+    data = open(d["bag"], "rb").read()
+    open(d["unindexed"], "wb").write(data[:len(data) // 2])
+    yaml.safe_dump({"tf_timeout": "soon"}, open(d["bad_params"], "w"))
+    yaml.safe_dump({"tf_timout": 0.1}, open(d["unknown_params"], "w"))
+    open(d["other_robot"], "w").write('<robot name="r"><link name="arm"><collision><geometry><box size="1 1 1"/>'
+                                      '</geometry></collision></link></robot>')
+    assert main(make_args(d) + ["--quiet"]) == 1
+    assert message in capsys.readouterr().err
+    assert sorted(os.listdir(tmp_path)) == sorted(["in.bag", "cut.bag", "bad.yaml", "unknown.yaml", "other.urdf"])
