@@ -109,7 +109,7 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
-    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan demo_links launch_files link_boxes reconfigure
+    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan demo_links filter_bag_equivalence launch_files link_boxes reconfigure
         nodelet_equivalence time_robustness demo)
       add_rostest(tests/${test_file}.test)
     endforeach()
