@@ -9,8 +9,9 @@ import collections
 
 from aabb_body_filter import _core, _tf
 
+from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker
-from .ros_conversions import cloud_layout, cloud_like, link_box_arrays, scan_info, scan_like
+from .ros_conversions import link_box_arrays, scan_info, scan_like
 from .transforms import matrix_quaternions
 
 TF_TOPICS = {"/tf": False, "/tf_static": True}
@@ -20,10 +21,11 @@ PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed box
 
 
 class Pending:
-    """A message planned on arrival and waiting for its transforms until `deadline_ns` of bag time."""
+    """A message planned on arrival and waiting for its transforms until `deadline_ns` of bag time;
+    msg: a CloudBytes or a LaserScan."""
 
-    def __init__(self, topic, msg, plan, info, connection, record_time, deadline_ns):
-        self.topic, self.msg, self.plan, self.info = topic, msg, plan, info
+    def __init__(self, topic, raw, msg, plan, connection, record_time, deadline_ns):
+        self.topic, self.raw, self.msg, self.plan = topic, raw, msg, plan
         self.connection, self.record_time, self.deadline_ns = connection, record_time, deadline_ns
 
 
@@ -113,21 +115,22 @@ class BagFilter:
     # body_filter's callback, split where the live node waits for tf.
     def _arrive(self, topic, raw, t, connection, now_ns, write):
         session = self.sessions[topic]
-        msg = raw[4]()
-        msg.deserialize(raw[1])
-        arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
+        callerid = connection.get("callerid", "")
         if raw[0] == CLOUD:
-            info = cloud_layout(msg)
-            plan = session.plan_cloud(msg.header.stamp.to_nsec(), msg.header.frame_id, info, msg.data, arrival=arrival)
+            msg = parse_cloud(raw[1])  # clouds are big: their bytes go to the core as they are
+            plan = session.plan_cloud(msg.stamp_ns, msg.frame_id, msg.layout, msg.data,
+                                      arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.seq))
         else:
-            info = scan_info(msg)
-            plan = session.plan_scan(info, arrival=arrival)
+            msg = raw[4]()
+            msg.deserialize(raw[1])
+            plan = session.plan_scan(scan_info(msg),
+                                     arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.header.seq))
         self._log(plan.outcome)
         if plan.outcome.verdict == "pass":
             write(topic + self.suffix, raw, t, connection)
         elif plan.outcome.verdict == "ok":
             deadline = now_ns + int(round(self.filter_config.tf_timeout * 1e9))
-            self.pending.append(Pending(topic, msg, plan, info, connection, t, deadline))
+            self.pending.append(Pending(topic, raw, msg, plan, connection, t, deadline))
             self._settle(now_ns, write)
 
     def _settle(self, now_ns, write):
@@ -146,12 +149,13 @@ class BagFilter:
     def _filter(self, item, found, write):
         session = self.sessions[item.topic]
         msg = item.msg
-        if isinstance(item.info, _core.CloudLayout):
-            outcome, r = session.filter_cloud(item.plan, found, item.info, msg.data)
-            out = None if r is None else cloud_like(msg, r["data"], r["width"], r["height"], r["row_step"],
-                                                      r["is_dense"])
+        if item.raw[0] == CLOUD:
+            outcome, r = session.filter_cloud(item.plan, found, msg.layout, msg.data)
+            out = None if r is None else (
+                CLOUD, msg.with_points(r["data"], r["width"], r["height"], r["row_step"], r["is_dense"]),
+                item.raw[2], None, item.raw[4])
         else:
-            outcome, ranges, _ = session.filter_scan(item.plan, found, item.info, msg.ranges)
+            outcome, ranges, _ = session.filter_scan(item.plan, found, scan_info(msg), msg.ranges)
             out = None if ranges is None else scan_like(msg, ranges.tolist())
         self._log(outcome)
         if out is not None:

@@ -14,6 +14,7 @@ import yaml
 from aabb_body_filter import _core
 
 from .bag_filter import AABB, CLOUD, LINKS, SCAN, TF_TOPICS, BagFilter
+from .malloc_tuning import keep_freed_memory
 from .robot_boxes import BodyModel
 from .urdf_model import UrdfError
 
@@ -181,7 +182,10 @@ def filter_bag(args):
                     for item in bag.read_messages(raw=True, return_connection_header=True):
                         progress.update(len(item[1][1]))
                         yield item
-                pipeline.run(read(), write)
+                try:
+                    pipeline.run(read(), write)
+                except ValueError as exc:  # a message whose bytes are not what its connection says
+                    raise FilterBagError("%s: %s" % (args.input, exc)) from None
             os.replace(partial, args.output)
         except BaseException:
             os.unlink(partial)
@@ -226,6 +230,7 @@ def print_summary(report, out):
 
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    keep_freed_memory()
     try:
         report = filter_bag(args)
     except FilterBagError as exc:
