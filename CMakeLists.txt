@@ -25,10 +25,12 @@ catkin_package(
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs dynamic_reconfigure
   DEPENDS EIGEN3)
 
-# The core, `aabb_body_filter._core` and `_pcl_reference`, beside the generated messages.
+# The core, `aabb_body_filter._core`, `_mesh` (meshes through assimp) and `_pcl_reference`,
+# beside the generated messages.
 set(AABB_PYTHON_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 add_subdirectory(src/core)
 add_subdirectory(src/python)
+add_subdirectory(src/mesh)
 add_subdirectory(src/pcl_reference)
 
 # tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
@@ -36,13 +38,6 @@ pybind11_add_module(_tf src/ros_glue/tf_module.cpp)
 target_include_directories(_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(_tf PRIVATE ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
 set_target_properties(_tf PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
-
-# Mesh files through assimp (ROS-free, apart from the core): aabb_body_filter._mesh.
-pybind11_add_module(_mesh src/mesh/mesh_bounds.cpp src/mesh/mesh_module.cpp)
-target_include_directories(_mesh SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR} ${ASSIMP_INCLUDE_DIRS})
-target_link_libraries(_mesh PRIVATE ${ASSIMP_LIBRARIES})
-set_target_properties(_mesh PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # Nodelet: ROS glue around the same core.
