@@ -107,3 +107,38 @@ def test_errors_come_before_any_output(tmp_path, capsys, make_args, message):
     assert main(make_args(d) + ["--quiet"]) == 1
     assert message in capsys.readouterr().err
     assert sorted(os.listdir(tmp_path)) == sorted(["in.bag", "cut.bag", "bad.yaml", "unknown.yaml", "other.urdf"])
+
+
+def run_cli(args, stderr_tty):
+    """filter_bag in a child process, its stderr a terminal or a pipe; returns (exit code, stderr)."""
+    import pty
+    import subprocess
+    import sys
+    command = [sys.executable, "-c", "import sys; from aabb_body_filter.filter_bag_cli import main; sys.exit(main())"]
+    if not stderr_tty:
+        p = subprocess.run(command + args, capture_output=True, timeout=60)
+        return p.returncode, p.stderr
+    master, slave = pty.openpty()
+    p = subprocess.Popen(command + args, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    err = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:  # the child closed the terminal
+            break
+        if not chunk:
+            break
+        err += chunk
+    os.close(master)
+    return p.wait(timeout=60), err
+
+
+def test_progress_bar_on_a_terminal_only(tmp_path):
+    bag = str(tmp_path / "in.bag")
+    write_robot_bag(bag, seconds=1.0)
+    args = [bag, str(tmp_path / "out.bag"), "--urdf", URDF]
+    code, err = run_cli(args, stderr_tty=True)
+    assert code == 0 and b"msg/s" in err and b"MB/s" in err and b"100%" in err
+    code, err = run_cli(args, stderr_tty=False)
+    assert code == 0 and err == b""

@@ -19,3 +19,5 @@ echo "=== BodyFilterNodelet vs a pcl_ros-style CropBox nodelet vs the rospy node
 (cd bench && /usr/bin/python3 bench_nodelet.py ../"$out" ../"$out"/nodelet_manager.log)
 echo "=== LaserScan: 1081 beams at 40 Hz, 2880 beams at 20 Hz (rospy node and nodelet) ==="
 (cd bench && /usr/bin/python3 bench_scan.py)
+echo "=== filter_bag vs a plain copy of the same bag (100 Ouster clouds, tf and joint states) ==="
+(cd bench && /usr/bin/python3 bench_filter_bag.py ../"$out")
