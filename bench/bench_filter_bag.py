@@ -75,6 +75,10 @@ def main(folder):
             "--report", paths["report.json"], "--quiet"]
     times = {"copy": [], "filter_bag": []}
     for _ in range(2):  # alternating, so that neither has the page cache to itself
+        for name in ("copy.bag", "filtered.bag"):  # both write a new file, as a user's run does
+            if os.path.exists(paths[name]):
+                os.unlink(paths[name])
+        os.sync()
         started = time.perf_counter()
         copy_bag(paths["in.bag"], paths["copy.bag"])
         times["copy"].append(time.perf_counter() - started)

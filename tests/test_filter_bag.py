@@ -50,7 +50,7 @@ def test_filters_clouds_and_scans_and_copies_the_rest(tmp_path):
     assert int(points["clouds in"]) == len(clouds_in)
     assert int(points["clouds out"]) == len(clouds_out)
     assert int(points["clouds in"]) - int(points["clouds out"]) == int(points["dropped: no_aabb"])
-    assert not [f for f in os.listdir(tmp_path) if f.endswith(".partial")]
+    assert not [f for f in os.listdir(tmp_path) if "partial" in f]
 
 
 def test_suffix_keeps_the_originals(tmp_path):

@@ -3,8 +3,8 @@ nodes' policy (aabb_publisher's boxes, body_filter's filtering). See README, "fi
 import argparse
 import json
 import os
+import itertools
 import sys
-import tempfile
 import time
 
 import rosbag
@@ -163,9 +163,7 @@ def filter_bag(args):
         filtered = topics_to_filter(bag, args.topics)
         model = check_sources(bag, args, publisher_config)
         pipeline = BagFilter(publisher_config, filter_config, model, filtered, args.suffix)
-        folder = os.path.dirname(os.path.abspath(args.output))
-        fd, partial = tempfile.mkstemp(prefix=os.path.basename(args.output) + ".", suffix=".partial", dir=folder)
-        os.close(fd)
+        partial = partial_name(args.output)
         progress = Progress(bag.get_message_count(), not args.quiet)
         started = time.monotonic()
         try:
@@ -188,13 +186,24 @@ def filter_bag(args):
                     raise FilterBagError("%s: %s" % (args.input, exc)) from None
             os.replace(partial, args.output)
         except BaseException:
-            os.unlink(partial)
+            if os.path.exists(partial):
+                os.unlink(partial)
             raise
         finally:
             progress.close()
         seconds = time.monotonic() - started
         duration = bag.get_end_time() - bag.get_start_time() if bag.get_message_count() else 0.0
     return summary(pipeline, filtered, seconds, duration, progress.bytes)
+
+
+def partial_name(output):
+    """A name beside `output` that no file has: created by rosbag itself, as truncating an existing
+    file makes ext4 write the whole bag out to disk when it is closed."""
+    folder, name = os.path.split(os.path.abspath(output))
+    for k in itertools.count():
+        partial = os.path.join(folder, ".%s.%d.%d.partial" % (name, os.getpid(), k))
+        if not os.path.exists(partial):
+            return partial
 
 
 def bag_compression(bag):

@@ -120,6 +120,8 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
 {
   std::memset(s.candidate, 0, n);
   markInside<Scalar>(chunk, n, step, xyz, box.bound, s.candidate);
+  if (!std::memchr(s.candidate, 1, n))
+    return;  // most chunks: nothing near the robot
   uint32_t c = 0;
   for (uint32_t i = 0; i < n; ++i)  // branch-free gather of the candidates' indices
   {
