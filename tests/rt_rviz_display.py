@@ -67,23 +67,30 @@ class RvizDisplayTest(unittest.TestCase):
         cls.pub = rospy.Publisher("/aabb_test", AABB, queue_size=1, latch=True)
         cls.links_pub = rospy.Publisher("/aabb_links_test", AABBArray, queue_size=1, latch=True)
 
-    def show(self, aabb, name, want_box, timeout=60.0):
-        """Publishes until the screenshot shows (or still lacks) the box; returns the greenness values."""
-        path = os.path.join(self.folder, "rviz_%s.png" % name)
+    def show_until(self, pub, msg, path, measure, shown, timeout=60.0):
+        """Publishes msg until shown(values) holds for the screenshot's values = measure(image, centre),
+        or the timeout passed; returns the values."""
         end = time.monotonic() + timeout
         while True:
-            aabb.header.stamp = rospy.Time.now()
-            self.pub.publish(aabb)
+            msg.header.stamp = rospy.Time.now()
+            pub.publish(msg)
             time.sleep(1.0)
-            image = screenshot(path)
+            image = screenshot(os.path.join(self.folder, path))
             centre = render_centre(image)
             if centre is not None:
-                values = {"inside": greenness(image, centre, 1.0, 0.0), "origin": greenness(image, centre, 0.0, 0.0),
-                          "beside": greenness(image, centre, 1.0, 1.2)}
-                if (values["inside"] > 0.2) == want_box or time.monotonic() > end:
+                values = measure(image, centre)
+                if shown(values) or time.monotonic() > end:
                     return values
             elif time.monotonic() > end:
                 self.fail("no rviz render panel in the screenshot %s" % path)
+
+    def show(self, aabb, name, want_box):
+        """Publishes until the screenshot shows (or still lacks) the box; returns the greenness values."""
+        def measure(image, centre):
+            return {"inside": greenness(image, centre, 1.0, 0.0), "origin": greenness(image, centre, 0.0, 0.0),
+                    "beside": greenness(image, centre, 1.0, 1.2)}
+        return self.show_until(self.pub, aabb, "rviz_%s.png" % name, measure,
+                               lambda values: (values["inside"] > 0.2) == want_box)
 
     def aabb(self, frame="base_link"):
         msg = AABB()
@@ -122,23 +129,13 @@ class RvizDisplayTest(unittest.TestCase):
             msg.boxes.append(b)
         return msg
 
-    def show_links(self, msg, name, want_boxes, timeout=60.0):
-        path = os.path.join(self.folder, "rviz_links_%s.png" % name)
-        end = time.monotonic() + timeout
-        while True:
-            msg.header.stamp = rospy.Time.now()
-            self.links_pub.publish(msg)
-            time.sleep(1.0)
-            image = screenshot(path)
-            centre = render_centre(image)
-            if centre is not None:
-                values = {name: colourfulness(image, centre, x, y, 2, half=6) for name, (x, y) in {
-                    "turned": (0.0, 1.0), "along": (0.3, 1.3), "across": (0.3, 0.7), "square": (0.0, -1.0),
-                    "between": (0.0, 0.0)}.items()}
-                if (values["turned"] > 0.2) == want_boxes or time.monotonic() > end:
-                    return values
-            elif time.monotonic() > end:
-                self.fail("no rviz render panel in the screenshot %s" % path)
+    def show_links(self, msg, name, want_boxes):
+        def measure(image, centre):
+            return {where: colourfulness(image, centre, x, y, 2, half=6) for where, (x, y) in {
+                "turned": (0.0, 1.0), "along": (0.3, 1.3), "across": (0.3, 0.7), "square": (0.0, -1.0),
+                "between": (0.0, 0.0)}.items()}
+        return self.show_until(self.links_pub, msg, "rviz_links_%s.png" % name, measure,
+                               lambda values: (values["turned"] > 0.2) == want_boxes)
 
     def test_link_boxes_drawn_turned_at_their_poses(self):
         shown = self.show_links(self.link_boxes(), "valid", want_boxes=True)
