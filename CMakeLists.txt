@@ -59,7 +59,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(aabb_body_filter_rviz
   rviz_plugin/aabb_display.h rviz_plugin/aabb_display.cpp
   rviz_plugin/aabb_array_display.h rviz_plugin/aabb_array_display.cpp
-  rviz_plugin/box_appearance.h rviz_plugin/box_appearance.cpp
+  rviz_plugin/boxes_view.h rviz_plugin/boxes_view.cpp
   rviz_plugin/aabb_visual.h rviz_plugin/aabb_visual.cpp)
 target_include_directories(aabb_body_filter_rviz PRIVATE include)
 target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -104,8 +104,8 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
-    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan demo_links filter_bag_equivalence launch_files link_boxes reconfigure
-        nodelet_equivalence time_robustness demo)
+    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan demo
+        demo_links filter_bag_equivalence launch_files link_boxes nodelet_equivalence reconfigure time_robustness)
       add_rostest(tests/${test_file}.test)
     endforeach()
   endif()

@@ -21,7 +21,6 @@ from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
 from aabb_body_filter.node_support import CLOUD_BUFF_SIZE
 from aabb_body_filter.ros_conversions import make_link_boxes
-from aabb_body_filter.transforms import homogeneous
 from ros_processes import Processes, cpu_seconds, node_pid, resident_mb
 
 CLOUDS = 100
@@ -62,18 +61,15 @@ def static_transform(box):
 
 def body_link_boxes(box):
     """The benchmark box as 30 link boxes (as bench/lidar_clouds.hpp's bodyLinkBoxes): a 5 x 3 x 2
-    grid of boxes, each turned a little about its centre. (mins, sizes, base <- link poses)."""
+    grid of boxes, each turned a little about its centre. (mins, sizes, positions, quaternions x y z w)."""
     lo, hi = np.array(box["min"]), np.array(box["max"])
     cell = (hi - lo) / [5, 3, 2]
     axis = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    poses = []
-    for i, j, l in np.ndindex(5, 3, 2):
-        a = 0.1 * (i + j + l)
-        rotation = np.eye(3) + np.sin(a) * k + (1 - np.cos(a)) * k @ k  # Rodrigues
-        poses.append(homogeneous(rotation, lo + cell * [i + 0.5, j + 0.5, l + 0.5]))
+    cells = np.array(list(np.ndindex(5, 3, 2)), float)
+    angles = 0.1 * cells.sum(axis=1)
+    quaternions = np.column_stack([np.outer(np.sin(angles / 2), axis), np.cos(angles / 2)])
     half = 0.45 * cell
-    return np.tile(-half, (30, 1)), np.tile(2 * half, (30, 1)), np.array(poses)
+    return np.tile(-half, (30, 1)), np.tile(2 * half, (30, 1)), lo + cell * (cells + 0.5), quaternions
 
 
 class Probe:

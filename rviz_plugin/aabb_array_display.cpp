@@ -1,23 +1,22 @@
 #include "aabb_array_display.h"
 
-#include <OgreSceneNode.h>
 #include <pluginlib/class_list_macros.hpp>
-#include <rviz/frame_manager.h>
 
 #include "../src/ros_glue/conversions.h"
-#include "aabb_visual.h"
-#include "box_appearance.h"
+#include "boxes_view.h"
 
 namespace aabb_body_filter
 {
-AabbArrayDisplay::AabbArrayDisplay() : appearance_(new BoxAppearance(this, this, SLOT(updateAppearance()))) {}
+AabbArrayDisplay::AabbArrayDisplay() : view_(new BoxesView(this, SLOT(updateAppearance()))) {}
 
 AabbArrayDisplay::~AabbArrayDisplay() = default;
 
 void AabbArrayDisplay::onInitialize()
 {
   MFDClass::onInitialize();
-  // As the AABB display: a message tf cannot place hides the boxes, in the GUI thread.
+  view_->attach(context_->getSceneManager(), scene_node_);
+  // A message whose frame tf cannot place is dropped by the filter: stop drawing the last boxes too.
+  // The signal may come from tf's thread; Ogre is touched only in the GUI thread.
   tf_filter_->registerFailureCallback([this](const aabb_body_filter::AABBArray::ConstPtr&, tf2_ros::FilterFailureReason) {
     QMetaObject::invokeMethod(this, "hideBoxes", Qt::QueuedConnection);
   });
@@ -25,67 +24,39 @@ void AabbArrayDisplay::onInitialize()
 
 void AabbArrayDisplay::hideBoxes()
 {
-  for (auto& visual : visuals_)
-    visual->setVisible(false);
+  view_->hide();
   context_->queueRender();
 }
 
 void AabbArrayDisplay::reset()
 {
   MFDClass::reset();
-  visuals_.clear();
+  view_->clear();
 }
 
 void AabbArrayDisplay::updateAppearance()
 {
-  for (auto& visual : visuals_)
-    appearance_->applyTo(*visual);
+  view_->updateAppearance();
   context_->queueRender();
 }
 
 void AabbArrayDisplay::processMessage(const aabb_body_filter::AABBArray::ConstPtr& msg)
 {
-  const std::string problem = linkBoxesProblem(msg->header.frame_id, linkBoxesOf(*msg));
-  if (!problem.empty())
+  std::vector<PlacedBox> boxes;
+  for (const LinkAABB& b : msg->boxes)
   {
-    setStatus(rviz::StatusProperty::Error, "AABBArray", QString("Invalid per-link AABBs: %1").arg(problem.c_str()));
-    hideBoxes();
-    return;
-  }
-  Ogre::Vector3 frame_position;
-  Ogre::Quaternion frame_orientation;
-  if (!context_->getFrameManager()->getTransform(msg->header, frame_position, frame_orientation))
-  {
-    setStatus(rviz::StatusProperty::Error, "Transform",
-              QString("No transform from [%1] to [%2]").arg(msg->header.frame_id.c_str(), qPrintable(fixed_frame_)));
-    hideBoxes();
-    return;
-  }
-  setStatus(rviz::StatusProperty::Ok, "AABBArray", QString("%1 link boxes").arg(msg->boxes.size()));
-  while (visuals_.size() < msg->boxes.size())
-  {
-    visuals_.emplace_back(new AabbVisual(context_->getSceneManager(), scene_node_));
-    appearance_->applyTo(*visuals_.back());
-  }
-  for (std::size_t i = 0; i < visuals_.size(); ++i)
-  {
-    AabbVisual& visual = *visuals_[i];
-    if (i >= msg->boxes.size())
-    {
-      visual.setVisible(false);
-      continue;
-    }
-    const LinkAABB& b = msg->boxes[i];
     const auto& p = b.pose.position;
     const auto& q = b.pose.orientation;
-    Ogre::Quaternion link_orientation(q.w, q.x, q.y, q.z);
-    link_orientation.normalise();
-    visual.setFramePose(frame_position + frame_orientation * Ogre::Vector3(p.x, p.y, p.z),
-                        frame_orientation * link_orientation);
-    visual.setBox(Ogre::Vector3(b.aabb_min.x, b.aabb_min.y, b.aabb_min.z),
-                  Ogre::Vector3(b.aabb_size.x, b.aabb_size.y, b.aabb_size.z));
-    visual.setVisible(true);
+    PlacedBox box;
+    box.position = Ogre::Vector3(p.x, p.y, p.z);
+    box.orientation = Ogre::Quaternion(q.w, q.x, q.y, q.z);
+    box.orientation.normalise();  // a unit quaternion to float precision (checked), exactly one here
+    box.min = Ogre::Vector3(b.aabb_min.x, b.aabb_min.y, b.aabb_min.z);
+    box.size = Ogre::Vector3(b.aabb_size.x, b.aabb_size.y, b.aabb_size.z);
+    boxes.push_back(box);
   }
+  view_->show(context_, msg->header, linkBoxesProblem(msg->header.frame_id, linkBoxesOf(*msg)), boxes, "AABBArray",
+              QString("%1 link boxes").arg(msg->boxes.size()));
 }
 
 }  // namespace aabb_body_filter

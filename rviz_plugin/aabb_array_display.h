@@ -4,7 +4,6 @@
 
 #ifndef Q_MOC_RUN
 #include <memory>
-#include <vector>
 
 #include <aabb_body_filter/AABBArray.h>
 #include <rviz/message_filter_display.h>
@@ -12,8 +11,7 @@
 
 namespace aabb_body_filter
 {
-class AabbVisual;
-class BoxAppearance;
+class BoxesView;
 
 class AabbArrayDisplay : public rviz::MessageFilterDisplay<aabb_body_filter::AABBArray>
 {
@@ -33,8 +31,7 @@ private Q_SLOTS:
 private:
   void processMessage(const aabb_body_filter::AABBArray::ConstPtr& msg) override;
 
-  std::vector<std::unique_ptr<AabbVisual>> visuals_;
-  std::unique_ptr<BoxAppearance> appearance_;
+  std::unique_ptr<BoxesView> view_;
 };
 
 }  // namespace aabb_body_filter

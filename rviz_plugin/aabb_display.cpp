@@ -1,78 +1,53 @@
 #include "aabb_display.h"
 
-#include <OgreSceneNode.h>
 #include <pluginlib/class_list_macros.hpp>
-#include <rviz/frame_manager.h>
 
 #include "../src/ros_glue/conversions.h"
-#include "aabb_visual.h"
-#include "box_appearance.h"
+#include "boxes_view.h"
 
 namespace aabb_body_filter
 {
-AabbDisplay::AabbDisplay() : appearance_(new BoxAppearance(this, this, SLOT(updateAppearance()))) {}
+AabbDisplay::AabbDisplay() : view_(new BoxesView(this, SLOT(updateAppearance()))) {}
 
 AabbDisplay::~AabbDisplay() = default;
 
 void AabbDisplay::onInitialize()
 {
   MFDClass::onInitialize();
-  visual_.reset(new AabbVisual(context_->getSceneManager(), scene_node_));
-  visual_->setVisible(false);
-  updateAppearance();
-  // A box whose frame tf cannot place is dropped by the filter: stop drawing the last one too.
+  view_->attach(context_->getSceneManager(), scene_node_);
+  // A message whose frame tf cannot place is dropped by the filter: stop drawing the last boxes too.
   // The signal may come from tf's thread; Ogre is touched only in the GUI thread.
   tf_filter_->registerFailureCallback([this](const aabb_body_filter::AABB::ConstPtr&, tf2_ros::FilterFailureReason) {
-    QMetaObject::invokeMethod(this, "hideBox", Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, "hideBoxes", Qt::QueuedConnection);
   });
 }
 
-void AabbDisplay::hideBox()
+void AabbDisplay::hideBoxes()
 {
-  if (visual_)
-    visual_->setVisible(false);
+  view_->hide();
   context_->queueRender();
 }
 
 void AabbDisplay::reset()
 {
   MFDClass::reset();
-  if (visual_)
-    visual_->setVisible(false);
+  view_->clear();
 }
 
 void AabbDisplay::updateAppearance()
 {
-  if (!visual_)
-    return;
-  appearance_->applyTo(*visual_);
+  view_->updateAppearance();
   context_->queueRender();
 }
 
 void AabbDisplay::processMessage(const aabb_body_filter::AABB::ConstPtr& msg)
 {
-  const std::string problem = aabbProblem(*msg);
-  if (!problem.empty())
-  {
-    setStatus(rviz::StatusProperty::Error, "AABB", QString("Invalid AABB: %1").arg(problem.c_str()));
-    visual_->setVisible(false);
-    return;
-  }
-  Ogre::Vector3 position;
-  Ogre::Quaternion orientation;
-  if (!context_->getFrameManager()->getTransform(msg->header, position, orientation))
-  {
-    setStatus(rviz::StatusProperty::Error, "Transform",
-              QString("No transform from [%1] to [%2]").arg(msg->header.frame_id.c_str(), qPrintable(fixed_frame_)));
-    visual_->setVisible(false);
-    return;
-  }
-  setStatus(rviz::StatusProperty::Ok, "AABB",
-            QString("size %1 x %2 x %3 m").arg(msg->aabb_size.x).arg(msg->aabb_size.y).arg(msg->aabb_size.z));
-  visual_->setFramePose(position, orientation);
-  visual_->setBox(Ogre::Vector3(msg->aabb_min.x, msg->aabb_min.y, msg->aabb_min.z),
-                  Ogre::Vector3(msg->aabb_size.x, msg->aabb_size.y, msg->aabb_size.z));
-  visual_->setVisible(true);
+  const auto& s = msg->aabb_size;
+  PlacedBox box;
+  box.min = Ogre::Vector3(msg->aabb_min.x, msg->aabb_min.y, msg->aabb_min.z);
+  box.size = Ogre::Vector3(s.x, s.y, s.z);
+  view_->show(context_, msg->header, aabbProblem(*msg), {box}, "AABB",
+              QString("size %1 x %2 x %3 m").arg(s.x).arg(s.y).arg(s.z));
 }
 
 }  // namespace aabb_body_filter

@@ -10,8 +10,7 @@
 
 namespace aabb_body_filter
 {
-class AabbVisual;
-class BoxAppearance;
+class BoxesView;
 
 class AabbDisplay : public rviz::MessageFilterDisplay<aabb_body_filter::AABB>
 {
@@ -26,13 +25,12 @@ protected:
 
 private Q_SLOTS:
   void updateAppearance();
-  void hideBox();
+  void hideBoxes();
 
 private:
   void processMessage(const aabb_body_filter::AABB::ConstPtr& msg) override;
 
-  std::unique_ptr<AabbVisual> visual_;
-  std::unique_ptr<BoxAppearance> appearance_;
+  std::unique_ptr<BoxesView> view_;
 };
 
 }  // namespace aabb_body_filter

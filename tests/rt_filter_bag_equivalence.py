@@ -41,8 +41,9 @@ class FilterBagEquivalenceTest(unittest.TestCase):
         subprocess.run(["rosbag", "play", "--clock", "--hz", "1000", "-r", str(RATE), "-q", "-d", "2", bag],
                        check=True, timeout=2 + SECONDS / RATE + 60)
         time.sleep(1.0)
-        subprocess.run(["rosrun", "aabb_body_filter", "filter_bag", bag, out, "--urdf", rospy.get_param("~urdf"),
-                        "--params", rospy.get_param("~params"), "--quiet"], check=True, timeout=120)
+        # no --urdf: the robot_description of the running master, as the live nodes read it
+        subprocess.run(["rosrun", "aabb_body_filter", "filter_bag", bag, out, "--params", rospy.get_param("~params"),
+                        "--quiet"], check=True, timeout=120)
         offline = {"/points": {}, "/scan": {}}
         with rosbag.Bag(out) as b:
             for topic, msg, _ in b.read_messages(topics=list(offline)):

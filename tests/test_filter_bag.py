@@ -19,6 +19,11 @@ def messages(path, raw=True):
         return [(topic, msg if not raw else msg[1], t.to_nsec()) for topic, msg, t in bag.read_messages(raw=raw)]
 
 
+def connection_headers(path):
+    with rosbag.Bag(path) as bag:
+        return {m.topic: m.connection_header for m in bag.read_messages(return_connection_header=True)}
+
+
 def test_filters_clouds_and_scans_and_copies_the_rest(tmp_path):
     bag = str(tmp_path / "in.bag")
     cloud = write_robot_bag(bag)
@@ -27,6 +32,7 @@ def test_filters_clouds_and_scans_and_copies_the_rest(tmp_path):
     before, after = messages(bag), messages(out)
     others = [m for m in before if m[0] not in ("/points", "/scan")]
     assert [m for m in after if m[0] not in ("/points", "/scan")] == others  # same bytes, same record times
+    assert connection_headers(out) == connection_headers(bag)
     clouds_in = [m for m in messages(bag, raw=False) if m[0] == "/points"]
     clouds_out = {t: msg for topic, msg, t in messages(out, raw=False) if topic == "/points"}
     far = cloud.points()[0].tobytes()
@@ -92,11 +98,14 @@ def test_recorded_boxes_are_used_when_asked(tmp_path):
     (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--params", d["unknown_params"]], "unknown parameters"),
     (lambda d: [d["bag"], d["out"], "--urdf", d["other_robot"]], "never name"),
     (lambda d: [d["bag"], d["out"], "--use-recorded-boxes"], "no aabb_body_filter/AABB"),
+    (lambda d: [d["bag"], d["out"], "--urdf", d["mesh_robot"]], "link 'base_link': mesh file:///nowhere/gone.stl"),
+    (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--suffix", " filtered"], "not a legal topic name"),
 ])
 def test_errors_come_before_any_output(tmp_path, capsys, make_args, message):
     d = {"bag": str(tmp_path / "in.bag"), "out": str(tmp_path / "out.bag"), "missing": str(tmp_path / "none.urdf"),
          "unindexed": str(tmp_path / "cut.bag"), "bad_params": str(tmp_path / "bad.yaml"),
-         "unknown_params": str(tmp_path / "unknown.yaml"), "other_robot": str(tmp_path / "other.urdf")}
+         "unknown_params": str(tmp_path / "unknown.yaml"), "other_robot": str(tmp_path / "other.urdf"),
+         "mesh_robot": str(tmp_path / "mesh.urdf")}
     write_robot_bag(d["bag"], seconds=0.5)
     data = open(d["bag"], "rb").read()
     open(d["unindexed"], "wb").write(data[:len(data) // 2])
@@ -104,9 +113,12 @@ def test_errors_come_before_any_output(tmp_path, capsys, make_args, message):
     yaml.safe_dump({"tf_timout": 0.1}, open(d["unknown_params"], "w"))
     open(d["other_robot"], "w").write('<robot name="r"><link name="arm"><collision><geometry><box size="1 1 1"/>'
                                       '</geometry></collision></link></robot>')
+    open(d["mesh_robot"], "w").write('<robot name="r"><link name="base_link"><collision><geometry>'
+                                     '<mesh filename="file:///nowhere/gone.stl"/></geometry></collision></link></robot>')
     assert main(make_args(d) + ["--quiet"]) == 1
     assert message in capsys.readouterr().err
-    assert sorted(os.listdir(tmp_path)) == sorted(["in.bag", "cut.bag", "bad.yaml", "unknown.yaml", "other.urdf"])
+    assert sorted(os.listdir(tmp_path)) == sorted(["in.bag", "cut.bag", "bad.yaml", "unknown.yaml", "other.urdf",
+                                                   "mesh.urdf"])
 
 
 def run_cli(args, stderr_tty):

@@ -326,3 +326,18 @@ def test_session_retune_takes_effect_on_the_next_cloud_and_keeps_a_rejected_chan
         session.retune({"invert": False, "on_missing_aabb": "sometimes"})
     assert session.config.invert and kept() == [0.0]  # nothing of the rejected change was applied
 
+
+
+def test_invert_applies_to_scans_too():
+    s = session(invert=True)
+    s.add_aabb(S, "base_link", [1.0, -0.5, -0.1], [2.0, 1.0, 0.2])
+    n = 181
+    ranges = np.full(n, 2.0, np.float32)
+    info = _core.ScanInfo(stamp_ns=S, frame_id="laser", ranges=n, intensities=0, angle_min=-np.pi / 2,
+                          angle_increment=np.pi / (n - 1), time_increment=0.0, range_min=0.1, range_max=30.0)
+    plan = s.plan_scan(info)
+    outcome, out, _ = s.filter_scan(plan, [as_found(np.eye(4))] * len(plan.queries), info, ranges)
+    angles = -np.pi / 2 + np.arange(n) * np.pi / (n - 1)
+    inside = np.abs(2.0 * np.sin(angles)) <= 0.5
+    assert outcome.verdict == "ok" and 0 < inside.sum() < n
+    np.testing.assert_array_equal(np.isnan(out), ~inside)  # only the beams in the box are kept

@@ -5,7 +5,7 @@ import pytest
 
 from aabb_body_filter import _core
 from aabb_body_filter.aabb_geometry import ShapeExtent, ShapeSet
-from aabb_body_filter.transforms import apply, matrix_quaternions, pose, quaternion_matrices
+from aabb_body_filter.transforms import apply, pose, quaternion_matrices
 from clouds import Cloud, inside_reference, with_xyz_nan
 from transforms_for_tests import as_found
 
@@ -65,7 +65,7 @@ def test_a_box_of_parts_removes_what_lies_in_a_part(layout, height, invert):
 def session_with_links(mins, sizes, poses, frame="base_link", names=None):
     s = _core.FilterSession(_core.FilterConfig.from_params({}))
     names = names or ["link%d" % i for i in range(len(mins))]
-    q = matrix_quaternions(poses[:, :3, :3])
+    q = _core.rotation_quaternions(poses[:, :3, :3])
     return s, s.add_link_boxes(1000, frame, names, mins, sizes, poses[:, :3, 3], q)
 
 
@@ -141,12 +141,13 @@ def test_link_bounds_are_each_links_shapes_in_its_own_frame():
     np.testing.assert_allclose(hi, [[0.55, 0.2, 0.14], [0.05, 0.05, 0.12]])
 
 
-def test_matrix_quaternions_give_back_the_rotations():
+def test_rotation_quaternions_give_back_the_rotations():
     rng = np.random.default_rng(0)
     q = rng.normal(size=(500, 4))
     q /= np.linalg.norm(q, axis=1)[:, None]
     turns = [pose(roll=np.pi), pose(pitch=np.pi), pose(yaw=np.pi), np.eye(4)]
     m = np.concatenate([quaternion_matrices(q), np.array(turns)[:, :3, :3]])
-    back = matrix_quaternions(m)
+    back = _core.rotation_quaternions(m)
     np.testing.assert_allclose(quaternion_matrices(back), m, atol=1e-12)
     np.testing.assert_allclose(np.linalg.norm(back, axis=1), 1.0)
+    assert (back[:, 3] >= 0).all()

@@ -124,6 +124,14 @@ def test_mesh_in_urdf_is_scaled_and_posed(tmp_path):
     np.testing.assert_allclose(hi, [0, 2, 1], atol=1e-12)
 
 
+def test_a_mirrored_mesh_is_bounded_where_it_is(tmp_path):
+    write_binary_stl(tmp_path / "m.stl", TRIANGLES)  # x [0, 1], y [0, 2], z [-3, 0]
+    root = parse_urdf(mesh_urdf("package://robot/m.stl", scale="-1 1 1").replace('rpy="0 0 1.5707963267948966"', ""))
+    shapes = ShapeSet(collision_shapes(root, ["base_link"], {"robot": str(tmp_path)}.__getitem__))
+    lo, hi = shapes.bounds([np.eye(4)])
+    np.testing.assert_allclose([lo, hi], [[-1, 0, -2], [0, 2, 1]], atol=1e-12)
+
+
 def test_missing_mesh_names_link_and_file(tmp_path):
     root = parse_urdf(mesh_urdf("file://%s/gone.stl" % tmp_path))
     with pytest.raises(UrdfError, match=r"link 'base_link': mesh file://.*gone.stl: .*does not exist"):

@@ -11,8 +11,7 @@ from aabb_body_filter import _core, _tf
 
 from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker
-from .ros_conversions import link_box_arrays, scan_info, scan_like
-from .transforms import matrix_quaternions
+from .ros_conversions import aabb_min_size, link_box_arrays, scan_info, scan_like
 
 TF_TOPICS = {"/tf": False, "/tf_static": True}
 CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
@@ -22,10 +21,10 @@ PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed box
 
 class Pending:
     """A message planned on arrival and waiting for its transforms until `deadline_ns` of bag time;
-    msg: a CloudBytes or a LaserScan."""
+    msg: a CloudBytes (info its layout) or a LaserScan (info its ScanInfo)."""
 
-    def __init__(self, topic, raw, msg, plan, connection, record_time, deadline_ns):
-        self.topic, self.raw, self.msg, self.plan = topic, raw, msg, plan
+    def __init__(self, topic, raw, msg, info, plan, connection, record_time, deadline_ns):
+        self.topic, self.raw, self.msg, self.info, self.plan = topic, raw, msg, info, plan
         self.connection, self.record_time, self.deadline_ns = connection, record_time, deadline_ns
 
 
@@ -54,7 +53,7 @@ class BagFilter:
         for topic, raw, t, connection in messages:
             now = t.to_nsec()
             self._turn_until(now)
-            self._settle(now, write)
+            self._settle(now, write, tf_changed=False)  # the waits that ended before this message
             if topic in TF_TOPICS:
                 self.buffer.add_message(raw[1], connection.get("callerid", ""), TF_TOPICS[topic])
                 self._settle(now, write)
@@ -90,11 +89,10 @@ class BagFilter:
         self.box_seq += 1
         arrival = _core.Arrival(now_ns=turn_ns, publisher=PUBLISHER, seq=self.box_seq)
         for session in self.sessions.values():
-            if boxes.base_from_links is not None:  # link boxes first, as the node publishes them
-                m = boxes.base_from_links
-                self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, list(self.maker.model.frames),
-                                                 boxes.link_mins, boxes.link_sizes, m[:, :3, 3],
-                                                 matrix_quaternions(m[:, :3, :3]), arrival=arrival))
+            if boxes.link_mins is not None:  # link boxes first, as the node publishes them
+                self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, self.maker.model.frames,
+                                                 boxes.link_mins, boxes.link_sizes, boxes.link_positions,
+                                                 boxes.link_orientations, arrival=arrival))
             self._log(session.add_aabb(boxes.stamp_ns, config.base_frame, boxes.aabb_min, boxes.aabb_size,
                                        arrival=arrival))
 
@@ -107,9 +105,8 @@ class BagFilter:
                 outcome = session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
                                                  arrival=arrival)
             else:
-                lo = (msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z)
-                outcome = session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, lo,
-                                           (msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z), arrival=arrival)
+                outcome = session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, *aabb_min_size(msg),
+                                           arrival=arrival)
             self._log(outcome)
 
     # body_filter's callback, split where the live node waits for tf.
@@ -118,31 +115,37 @@ class BagFilter:
         callerid = connection.get("callerid", "")
         if raw[0] == CLOUD:
             msg = parse_cloud(raw[1])  # clouds are big: their bytes go to the core as they are
-            plan = session.plan_cloud(msg.stamp_ns, msg.frame_id, msg.layout, msg.data,
+            info = msg.layout
+            plan = session.plan_cloud(msg.stamp_ns, msg.frame_id, info, msg.data,
                                       arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.seq))
         else:
             msg = raw[4]()
             msg.deserialize(raw[1])
-            plan = session.plan_scan(scan_info(msg),
-                                     arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.header.seq))
+            info = scan_info(msg)
+            plan = session.plan_scan(info, arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.header.seq))
         self._log(plan.outcome)
         if plan.outcome.verdict == "pass":
             write(topic + self.suffix, raw, t, connection)
         elif plan.outcome.verdict == "ok":
             deadline = now_ns + int(round(self.filter_config.tf_timeout * 1e9))
-            self.pending.append(Pending(topic, raw, msg, plan, connection, t, deadline))
+            self.pending.append(Pending(topic, raw, msg, info, plan, connection, t, deadline))
             self._settle(now_ns, write)
 
-    def _settle(self, now_ns, write):
+    def _settle(self, now_ns, write, tf_changed=True):
         """Filters the pending messages whose transforms are all there, or whose wait is over (now_ns
-        None: the bag ended), in arrival order, as the node's single callback thread does."""
+        None: the bag ended), in arrival order, as the node's single callback thread does. Without
+        tf_changed, the first message is only looked at again when its wait is over."""
         while self.pending:
             item = self.pending[0]
+            over = now_ns is None or now_ns >= item.deadline_ns
+            if not (tf_changed or over):
+                return
             found = [self.buffer.lookup(q.target_frame, q.source_frame, q.stamp_ns) for q in item.plan.queries]
             ready = all(not isinstance(f, str) for f in found)
-            if not ready and now_ns is not None and now_ns < item.deadline_ns:
+            if not (ready or over):
                 return
             self.pending.popleft()
+            tf_changed = True  # the next one was not looked at with this buffer yet
             first_missing = next((i for i, f in enumerate(found) if isinstance(f, str)), len(found))
             self._filter(item, found[:first_missing + 1], write)
 
@@ -150,12 +153,12 @@ class BagFilter:
         session = self.sessions[item.topic]
         msg = item.msg
         if item.raw[0] == CLOUD:
-            outcome, r = session.filter_cloud(item.plan, found, msg.layout, msg.data)
+            outcome, r = session.filter_cloud(item.plan, found, item.info, msg.data)
             out = None if r is None else (
                 CLOUD, msg.with_points(r["data"], r["width"], r["height"], r["row_step"], r["is_dense"]),
                 item.raw[2], None, item.raw[4])
         else:
-            outcome, ranges, _ = session.filter_scan(item.plan, found, scan_info(msg), msg.ranges)
+            outcome, ranges, _ = session.filter_scan(item.plan, found, item.info, msg.ranges)
             out = None if ranges is None else scan_like(msg, ranges.tolist())
         self._log(outcome)
         if out is not None:

@@ -1,13 +1,14 @@
 """filter_bag: removes the robot from the clouds and scans of a recorded bag, offline, with the live
 nodes' policy (aabb_publisher's boxes, body_filter's filtering). See README, "filter_bag"."""
 import argparse
+import itertools
 import json
 import os
-import itertools
 import sys
 import time
 
 import rosbag
+import rosgraph.names
 import rospkg
 import yaml
 
@@ -93,17 +94,21 @@ def open_bag(path):
         raise FilterBagError("cannot read %s: %s" % (path, exc)) from None
 
 
-def topics_to_filter(bag, wanted):
+def topics_to_filter(bag, wanted, suffix):
     types = {topic: info.msg_type for topic, info in bag.get_type_and_topic_info().topics.items()}
     if wanted:
         wrong = [t for t in wanted if types.get(t) not in (CLOUD, SCAN)]
         if wrong:
             raise FilterBagError("not PointCloud2 or LaserScan topics of the bag: %s" % ", ".join(
                 "%s (%s)" % (t, types.get(t, "absent")) for t in wrong))
-        return {t: types[t] for t in wanted}
-    found = {t: ty for t, ty in types.items() if ty in (CLOUD, SCAN)}
+        found = {t: types[t] for t in wanted}
+    else:
+        found = {t: ty for t, ty in types.items() if ty in (CLOUD, SCAN)}
     if not found:
         raise FilterBagError("the bag has no PointCloud2 or LaserScan topic")
+    illegal = [t + suffix for t in found if not rosgraph.names.is_legal_name(t + suffix)]
+    if illegal:
+        raise FilterBagError("--suffix '%s': %s is not a legal topic name" % (suffix, ", ".join(illegal)))
     return found
 
 
@@ -160,7 +165,7 @@ def filter_bag(args):
     bag = open_bag(args.input)
     with bag:
         publisher_config, filter_config = load_params(args.params)
-        filtered = topics_to_filter(bag, args.topics)
+        filtered = topics_to_filter(bag, args.topics, args.suffix)
         model = check_sources(bag, args, publisher_config)
         pipeline = BagFilter(publisher_config, filter_config, model, filtered, args.suffix)
         partial = partial_name(args.output)

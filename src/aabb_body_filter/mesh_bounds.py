@@ -26,10 +26,10 @@ def resolve_uri(uri, package_path):
     return uri
 
 
-def vertex_bounds(path):
-    """(min, max) of a mesh file's vertices in its own frame, metres before URDF scale."""
+def vertex_bounds(path, scale=(1.0, 1.0, 1.0)):
+    """(min, max) of a mesh file's vertices in its own frame, metres, scaled by the URDF's scale."""
     try:
-        lo, hi = _mesh.vertex_bounds(path)
+        lo, hi = _mesh.vertex_bounds(path, scale=scale)
     except ValueError as exc:
         raise MeshError(str(exc)) from None
     return np.asarray(lo), np.asarray(hi)

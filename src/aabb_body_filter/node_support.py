@@ -64,15 +64,16 @@ def serve_reconfigure(config_type, node, current, retune):
     """dynamic_reconfigure of a node's tunable parameters, started after they passed the core's checks.
     current() -> {name: value} in force; retune(values) applies them, checked by the core (ValueError
     when start-up would reject them, and nothing changes). The answer is always what is in force."""
-    started = []
+    started = False
 
     def on_request(config, _level):
+        nonlocal started
         if started:  # the server's first call only reads the parameters the node started with
             try:
                 rospy.loginfo("%s: retuned: %s" % (node, retune({name: config[name] for name in current()})))
             except ValueError as exc:
                 rospy.logerr("%s: dynamic_reconfigure: %s; keeping the previous values" % (node, exc))
-        started.append(True)
+        started = True
         config.update(current())
         return config
     return ReconfigureServer(config_type, on_request)

@@ -5,6 +5,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from aabb_body_filter import _core
+
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
@@ -40,9 +42,12 @@ class RobotBoxes:
     stamp_ns: int
     aabb_min: np.ndarray
     aabb_size: np.ndarray
-    link_mins: np.ndarray = None  # (links, 3), in each link's frame; None without ~boxes links
+    # With ~boxes links, per link of model.frames (else None): its box in its own frame, (links, 3)
+    # each, and its pose in the base frame, positions (links, 3) and quaternions x y z w (links, 4).
+    link_mins: np.ndarray = None
     link_sizes: np.ndarray = None
-    base_from_links: np.ndarray = None  # (links, 4, 4)
+    link_positions: np.ndarray = None
+    link_orientations: np.ndarray = None
 
 
 class BoxMaker:
@@ -51,6 +56,7 @@ class BoxMaker:
     def __init__(self, model):
         self.model = model
         self.last_stamp_ns = None
+        self._link_boxes = (None, None)  # ((padding_scale, tolerance), (mins, sizes)): they change only with those
 
     def forget(self):
         self.last_stamp_ns = None
@@ -68,7 +74,14 @@ class BoxMaker:
         lo, hi = self.model.bounds(matrices, config.padding_scale)
         boxes = RobotBoxes(stamp_ns, *apply_tolerance(lo, hi, config.tolerance))
         if config.boxes == "links":
-            link_lo, link_hi = self.model.shapes.link_bounds(config.padding_scale)
-            boxes.link_mins, boxes.link_sizes = apply_tolerance(link_lo, link_hi, config.tolerance)
-            boxes.base_from_links = matrices
+            boxes.link_mins, boxes.link_sizes = self._link_boxes_in_own_frames(config)
+            boxes.link_positions = matrices[:, :3, 3]
+            boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])
         return boxes, {}
+
+    def _link_boxes_in_own_frames(self, config):
+        key = (config.padding_scale, tuple(config.tolerance))
+        if self._link_boxes[0] != key:
+            lo, hi = self.model.shapes.link_bounds(config.padding_scale)
+            self._link_boxes = (key, apply_tolerance(lo, hi, config.tolerance))
+        return self._link_boxes[1]

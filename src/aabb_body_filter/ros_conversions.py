@@ -5,7 +5,7 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 
-from .transforms import matrix_quaternions, quaternion_matrices
+from .transforms import quaternion_matrices
 
 
 def transform_matrices(transforms):
@@ -66,17 +66,17 @@ def link_box_arrays(msg):
                       for b in boxes], float).reshape(-1, 4))
 
 
-def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, base_from_links):
-    """An AABBArray: per link its box (corner, size in its frame) and its pose (base <- link, 4x4)."""
+def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, positions, orientations):
+    """An AABBArray: per link its box (corner, size in its frame) and its pose in frame_id (position,
+    quaternion x y z w)."""
     msg = array_cls()
     msg.header.frame_id = frame_id
     msg.header.stamp = stamp
-    quaternions = matrix_quaternions(np.asarray(base_from_links)[:, :3, :3])
-    for name, lo, size, m, q in zip(links, mins, sizes, base_from_links, quaternions):
+    for name, lo, size, p, q in zip(links, mins, sizes, positions, orientations):
         b = box_cls(link=name)
         b.aabb_min.x, b.aabb_min.y, b.aabb_min.z = (float(v) for v in lo)
         b.aabb_size.x, b.aabb_size.y, b.aabb_size.z = (float(v) for v in size)
-        b.pose.position.x, b.pose.position.y, b.pose.position.z = (float(v) for v in m[:3, 3])
+        b.pose.position.x, b.pose.position.y, b.pose.position.z = (float(v) for v in p)
         b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w = (float(v) for v in q)
         msg.boxes.append(b)
     return msg

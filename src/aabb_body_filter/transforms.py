@@ -16,32 +16,6 @@ def quaternion_matrices(q):
     ], axis=1).reshape(-1, 3, 3)
 
 
-def matrix_quaternions(r):
-    """Unit quaternions (N, 4) as x, y, z, w of rotation matrices (N, 3, 3), w >= 0; each from the
-    largest of w, x, y, z so that none divides by a small number."""
-    r = np.asarray(r, dtype=float).reshape(-1, 3, 3)
-    trace = np.einsum("nii->n", r)
-    diagonal = np.einsum("nii->ni", r)
-    candidates = np.stack([1 + trace, 1 + 2 * diagonal[:, 0] - trace, 1 + 2 * diagonal[:, 1] - trace,
-                           1 + 2 * diagonal[:, 2] - trace], axis=1)  # 4 w^2, 4 x^2, 4 y^2, 4 z^2
-    pick = np.argmax(candidates, axis=1)
-    q = np.empty((len(r), 4))  # w, x, y, z
-    for k in range(4):
-        n = pick == k
-        if not n.any():
-            continue
-        m = r[n]
-        s = 2.0 * np.sqrt(candidates[n, k])
-        zy, yz, xz, zx, yx, xy = m[:, 2, 1], m[:, 1, 2], m[:, 0, 2], m[:, 2, 0], m[:, 1, 0], m[:, 0, 1]
-        cols = {0: (s / 4, (zy - yz) / s, (xz - zx) / s, (yx - xy) / s),
-                1: ((zy - yz) / s, s / 4, (xy + yx) / s, (xz + zx) / s),
-                2: ((xz - zx) / s, (xy + yx) / s, s / 4, (yz + zy) / s),
-                3: ((yx - xy) / s, (xz + zx) / s, (yz + zy) / s, s / 4)}[k]
-        q[n] = np.stack(cols, axis=1)
-    q *= np.where(q[:, :1] < 0, -1.0, 1.0)
-    return q[:, [1, 2, 3, 0]]
-
-
 def rpy_matrix(roll, pitch, yaw):
     """Rotation of URDF's rpy: fixed axes X (roll), then Y (pitch), then Z (yaw)."""
     cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)

@@ -56,13 +56,12 @@ def _shape(link, origin, geometry, what, package_path):
         uri = shape.get("filename")
         if not uri:
             raise UrdfError("%s: mesh without filename" % what)
-        scale = np.abs(_floats(shape.get("scale", "1 1 1"), 3, what + " mesh scale"))
+        scale = _floats(shape.get("scale", "1 1 1"), 3, what + " mesh scale")  # negative: mirrored
         try:
-            lo, hi = vertex_bounds(resolve_uri(uri, package_path))
+            lo, hi = vertex_bounds(resolve_uri(uri, package_path), scale)
         except MeshError as exc:
             raise UrdfError("link '%s': mesh %s: %s" % (link, uri, exc)) from None
-        centre = homogeneous(translation=scale * (lo + hi) / 2.0)
-        return ShapeExtent(link, origin @ centre, scale * (hi - lo) / 2.0)
+        return ShapeExtent(link, origin @ homogeneous(translation=(lo + hi) / 2.0), (hi - lo) / 2.0)
     raise UrdfError("%s: unknown shape <%s>" % (what, shape.tag))
 
 

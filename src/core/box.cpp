@@ -30,7 +30,6 @@ void validateRigid(const Eigen::Matrix4d& m)
     throw std::invalid_argument("box transform is not rigid: its rotation is not orthonormal with determinant +1");
 }
 
-
 void validateCorners(const Eigen::Vector3d& min, const Eigen::Vector3d& max)
 {
   if (!min.allFinite() || !max.allFinite())

@@ -128,8 +128,6 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
     s.index[c] = i;
     c += s.candidate[i];
   }
-  if (c == 0)
-    return;
   for (uint32_t j = 0; j < c; ++j)
   {
     const uint8_t* p = chunk + s.index[j] * step;

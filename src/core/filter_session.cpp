@@ -100,9 +100,8 @@ std::shared_ptr<const FilterConfig> FilterSession::settings() const
 
 FilterConfig FilterSession::retune(const ParamMap& changes)
 {
-  auto retuned = std::make_shared<const FilterConfig>(settings()->retuned(changes));
-  std::lock_guard<std::mutex> lock(mutex_);
-  config_ = retuned;
+  std::lock_guard<std::mutex> lock(mutex_);  // two requests at once: neither is lost
+  config_ = std::make_shared<const FilterConfig>(config_->retuned(changes));
   return *config_;
 }
 

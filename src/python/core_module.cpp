@@ -98,6 +98,32 @@ PYBIND11_MODULE(_core, m)
       },
       py::arg("parts"), "(min, max) in the box frame bounding the parts exactly.");
 
+  m.def(
+      "rotation_quaternions",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& rotations) {
+        if (rotations.ndim() != 3 || rotations.shape(1) != 3 || rotations.shape(2) != 3)
+          throw py::value_error("rotations must have the shape (N, 3, 3)");
+        const py::ssize_t n = rotations.shape(0);
+        py::array_t<double> out({n, py::ssize_t(4)});
+        const auto r = rotations.unchecked<3>();
+        auto q = out.mutable_unchecked<2>();
+        for (py::ssize_t i = 0; i < n; ++i)
+        {
+          Eigen::Matrix3d m;
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+              m(a, b) = r(i, a, b);
+          Eigen::Quaterniond e(m);
+          e.normalize();
+          if (e.w() < 0)
+            e.coeffs() = -e.coeffs();
+          for (int k = 0; k < 4; ++k)
+            q(i, k) = e.coeffs()[k];  // Eigen keeps x, y, z, w
+        }
+        return out;
+      },
+      py::arg("rotations"), "Unit quaternions (N, 4) as x, y, z, w (w >= 0) of rotation matrices (N, 3, 3).");
+
   py::class_<Box>(m, "Box", "An axis-aligned box in its own frame and the transform box <- cloud.")
       .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud,
                        const std::vector<BoxPart>& parts) {

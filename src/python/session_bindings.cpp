@@ -113,6 +113,7 @@ std::chrono::steady_clock::time_point steadyTime(std::optional<double> s)
   return std::chrono::steady_clock::time_point(
       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*s)));
 }
+
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 Eigen::VectorXd row(const Rows& a, py::ssize_t i, py::ssize_t columns)

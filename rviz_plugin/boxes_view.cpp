@@ -1,0 +1,92 @@
+#include "boxes_view.h"
+
+#include <rviz/display.h>
+#include <rviz/display_context.h>
+#include <rviz/frame_manager.h>
+#include <rviz/properties/bool_property.h>
+#include <rviz/properties/color_property.h>
+#include <rviz/properties/float_property.h>
+
+#include "aabb_body_filter/node_settings.hpp"
+#include "aabb_visual.h"
+
+namespace aabb_body_filter
+{
+BoxesView::BoxesView(rviz::Display* display, const char* slot) : display_(display)
+{
+  color_ = new rviz::ColorProperty("Color", QColor(kAabbRgb[0], kAabbRgb[1], kAabbRgb[2]),
+                                   "Colour of the box and its edges.", display, slot);
+  alpha_ = new rviz::FloatProperty("Alpha", kAabbAlpha, "Opacity of the box faces: 0 invisible, 1 opaque.", display,
+                                   slot);
+  alpha_->setMin(0.0);
+  alpha_->setMax(1.0);
+  edges_ = new rviz::BoolProperty("Show Edges", true, "Draw the 12 edges of the box as opaque lines.", display, slot);
+}
+
+BoxesView::~BoxesView() = default;
+
+void BoxesView::attach(Ogre::SceneManager* scene_manager, Ogre::SceneNode* parent)
+{
+  scene_manager_ = scene_manager;
+  parent_ = parent;
+}
+
+void BoxesView::show(rviz::DisplayContext* context, const std_msgs::Header& header, const std::string& problem,
+                     const std::vector<PlacedBox>& boxes, const QString& what, const QString& ok_text)
+{
+  if (!problem.empty())
+  {
+    display_->setStatus(rviz::StatusProperty::Error, what, QString("Invalid %1: %2").arg(what, problem.c_str()));
+    hide();
+    return;
+  }
+  Ogre::Vector3 frame_position;
+  Ogre::Quaternion frame_orientation;
+  if (!context->getFrameManager()->getTransform(header, frame_position, frame_orientation))
+  {
+    display_->setStatus(rviz::StatusProperty::Error, "Transform",
+                        QString("No transform from [%1] to [%2]")
+                            .arg(header.frame_id.c_str(), context->getFrameManager()->getFixedFrame().c_str()));
+    hide();
+    return;
+  }
+  display_->setStatus(rviz::StatusProperty::Ok, what, ok_text);
+  while (visuals_.size() < boxes.size())
+  {
+    visuals_.emplace_back(new AabbVisual(scene_manager_, parent_));
+    applyAppearance(*visuals_.back());
+  }
+  for (std::size_t i = 0; i < visuals_.size(); ++i)
+  {
+    AabbVisual& visual = *visuals_[i];
+    visual.setVisible(i < boxes.size());
+    if (i >= boxes.size())
+      continue;
+    const PlacedBox& b = boxes[i];
+    visual.setFramePose(frame_position + frame_orientation * b.position, frame_orientation * b.orientation);
+    visual.setBox(b.min, b.size);
+  }
+}
+
+void BoxesView::hide()
+{
+  for (auto& visual : visuals_)
+    visual->setVisible(false);
+}
+
+void BoxesView::clear() { visuals_.clear(); }
+
+void BoxesView::updateAppearance()
+{
+  for (auto& visual : visuals_)
+    applyAppearance(*visual);
+}
+
+void BoxesView::applyAppearance(AabbVisual& visual) const
+{
+  const QColor c = color_->getColor();
+  visual.setColor(c.redF(), c.greenF(), c.blueF(), alpha_->getFloat());
+  visual.setEdgesVisible(edges_->getBool());
+}
+
+}  // namespace aabb_body_filter
