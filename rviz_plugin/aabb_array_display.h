@@ -2,36 +2,19 @@
 // link's pose in the message's frame, placed through rviz's frame manager.
 #pragma once
 
-#ifndef Q_MOC_RUN
-#include <memory>
-
 #include <aabb_body_filter/AABBArray.h>
-#include <rviz/message_filter_display.h>
-#endif
+
+#include "boxes_view.h"
 
 namespace aabb_body_filter
 {
-class BoxesView;
-
-class AabbArrayDisplay : public rviz::MessageFilterDisplay<aabb_body_filter::AABBArray>
+class AabbArrayDisplay : public BoxesDisplay<AABBArray>
 {
-  Q_OBJECT
 public:
-  AabbArrayDisplay();
-  ~AabbArrayDisplay() override;
+  AabbArrayDisplay() : BoxesDisplay<AABBArray>("AABBArray") {}
 
 protected:
-  void onInitialize() override;
-  void reset() override;
-
-private Q_SLOTS:
-  void updateAppearance();
-  void hideBoxes();
-
-private:
-  void processMessage(const aabb_body_filter::AABBArray::ConstPtr& msg) override;
-
-  std::unique_ptr<BoxesView> view_;
+  Drawing draw(const AABBArray& msg) const override;
 };
 
 }  // namespace aabb_body_filter

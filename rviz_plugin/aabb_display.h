@@ -1,36 +1,19 @@
 // rviz display of aabb_body_filter/AABB: a transparent cuboid placed through rviz's frame manager.
 #pragma once
 
-#ifndef Q_MOC_RUN
-#include <memory>
-
 #include <aabb_body_filter/AABB.h>
-#include <rviz/message_filter_display.h>
-#endif
+
+#include "boxes_view.h"
 
 namespace aabb_body_filter
 {
-class BoxesView;
-
-class AabbDisplay : public rviz::MessageFilterDisplay<aabb_body_filter::AABB>
+class AabbDisplay : public BoxesDisplay<AABB>
 {
-  Q_OBJECT
 public:
-  AabbDisplay();
-  ~AabbDisplay() override;
+  AabbDisplay() : BoxesDisplay<AABB>("AABB") {}
 
 protected:
-  void onInitialize() override;
-  void reset() override;
-
-private Q_SLOTS:
-  void updateAppearance();
-  void hideBoxes();
-
-private:
-  void processMessage(const aabb_body_filter::AABB::ConstPtr& msg) override;
-
-  std::unique_ptr<BoxesView> view_;
+  Drawing draw(const AABB& msg) const override;
 };
 
 }  // namespace aabb_body_filter

@@ -12,48 +12,50 @@
 
 namespace aabb_body_filter
 {
-BoxesView::BoxesView(rviz::Display* display, const char* slot) : display_(display)
+BoxesView::BoxesView(rviz::Display* display, const QString& what) : display_(display), what_(what)
 {
   color_ = new rviz::ColorProperty("Color", QColor(kAabbRgb[0], kAabbRgb[1], kAabbRgb[2]),
-                                   "Colour of the box and its edges.", display, slot);
+                                   "Colour of the box and its edges.", display, SLOT(updateAppearance()), this);
   alpha_ = new rviz::FloatProperty("Alpha", kAabbAlpha, "Opacity of the box faces: 0 invisible, 1 opaque.", display,
-                                   slot);
+                                   SLOT(updateAppearance()), this);
   alpha_->setMin(0.0);
   alpha_->setMax(1.0);
-  edges_ = new rviz::BoolProperty("Show Edges", true, "Draw the 12 edges of the box as opaque lines.", display, slot);
+  edges_ = new rviz::BoolProperty("Show Edges", true, "Draw the 12 edges of the box as opaque lines.", display,
+                                  SLOT(updateAppearance()), this);
 }
 
 BoxesView::~BoxesView() = default;
 
-void BoxesView::attach(Ogre::SceneManager* scene_manager, Ogre::SceneNode* parent)
+void BoxesView::attach(rviz::DisplayContext* context, Ogre::SceneNode* parent)
 {
-  scene_manager_ = scene_manager;
+  context_ = context;
   parent_ = parent;
 }
 
-void BoxesView::show(rviz::DisplayContext* context, const std_msgs::Header& header, const std::string& problem,
-                     const std::vector<PlacedBox>& boxes, const QString& what, const QString& ok_text)
+void BoxesView::show(const std_msgs::Header& header, const Drawing& drawing)
 {
-  if (!problem.empty())
+  if (!drawing.problem.empty())
   {
-    display_->setStatus(rviz::StatusProperty::Error, what, QString("Invalid %1: %2").arg(what, problem.c_str()));
+    display_->setStatus(rviz::StatusProperty::Error, what_,
+                        QString("Invalid %1: %2").arg(what_, drawing.problem.c_str()));
     hide();
     return;
   }
   Ogre::Vector3 frame_position;
   Ogre::Quaternion frame_orientation;
-  if (!context->getFrameManager()->getTransform(header, frame_position, frame_orientation))
+  if (!context_->getFrameManager()->getTransform(header, frame_position, frame_orientation))
   {
     display_->setStatus(rviz::StatusProperty::Error, "Transform",
                         QString("No transform from [%1] to [%2]")
-                            .arg(header.frame_id.c_str(), context->getFrameManager()->getFixedFrame().c_str()));
+                            .arg(header.frame_id.c_str(), context_->getFrameManager()->getFixedFrame().c_str()));
     hide();
     return;
   }
-  display_->setStatus(rviz::StatusProperty::Ok, what, ok_text);
+  display_->setStatus(rviz::StatusProperty::Ok, what_, drawing.status);
+  const std::vector<PlacedBox>& boxes = drawing.boxes;
   while (visuals_.size() < boxes.size())
   {
-    visuals_.emplace_back(new AabbVisual(scene_manager_, parent_));
+    visuals_.emplace_back(new AabbVisual(context_->getSceneManager(), parent_));
     applyAppearance(*visuals_.back());
   }
   for (std::size_t i = 0; i < visuals_.size(); ++i)
@@ -72,6 +74,8 @@ void BoxesView::hide()
 {
   for (auto& visual : visuals_)
     visual->setVisible(false);
+  if (context_)
+    context_->queueRender();
 }
 
 void BoxesView::clear() { visuals_.clear(); }
@@ -80,6 +84,8 @@ void BoxesView::updateAppearance()
 {
   for (auto& visual : visuals_)
     applyAppearance(*visual);
+  if (context_)
+    context_->queueRender();
 }
 
 void BoxesView::applyAppearance(AabbVisual& visual) const

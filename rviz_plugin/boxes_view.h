@@ -1,28 +1,25 @@
-// What the box displays share: the Color / Alpha / Show Edges properties and the cuboids of one
-// message, placed where tf puts the message's frame, with the display's status saying why not.
+// What the box displays share: the Color / Alpha / Show Edges properties, the cuboids of one
+// message placed where tf puts the message's frame (the display's status saying why not), and the
+// display itself (BoxesDisplay), which only needs to say which boxes a message holds.
 #pragma once
 
+#ifndef Q_MOC_RUN
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <OgreQuaternion.h>
 #include <OgreVector3.h>
+#include <QObject>
 #include <QString>
+#include <rviz/message_filter_display.h>
 #include <std_msgs/Header.h>
-
-namespace Ogre
-{
-class SceneManager;
-class SceneNode;
-}  // namespace Ogre
+#endif
 
 namespace rviz
 {
 class BoolProperty;
 class ColorProperty;
-class Display;
-class DisplayContext;
 class FloatProperty;
 }  // namespace rviz
 
@@ -39,32 +36,77 @@ struct PlacedBox
   Ogre::Vector3 size = Ogre::Vector3::ZERO;
 };
 
-class BoxesView
+// What a display draws for one message: its boxes, or why none (problem non-empty).
+struct Drawing
 {
-public:
-  // Adds the properties to `display`; a change calls its `slot` (which calls updateAppearance).
-  BoxesView(rviz::Display* display, const char* slot);
-  ~BoxesView();
+  std::string problem;
+  std::vector<PlacedBox> boxes;
+  QString status;  // the status text when drawn
+};
 
-  void attach(Ogre::SceneManager* scene_manager, Ogre::SceneNode* parent);
-  // Draws `boxes` in header's frame, or hides them and sets the status `what` to the error:
-  // `problem` (why the message is invalid) or a missing transform; else to `ok_text`.
-  void show(rviz::DisplayContext* context, const std_msgs::Header& header, const std::string& problem,
-            const std::vector<PlacedBox>& boxes, const QString& what, const QString& ok_text);
-  void hide();
+class BoxesView : public QObject
+{
+  Q_OBJECT
+public:
+  // Adds the properties to `display`; `what` names its status ("AABB", "AABBArray").
+  BoxesView(rviz::Display* display, const QString& what);
+  ~BoxesView() override;
+
+  void attach(rviz::DisplayContext* context, Ogre::SceneNode* parent);
+  // Draws the boxes in header's frame, or hides them and sets the status to the error: the
+  // drawing's problem or a missing transform.
+  void show(const std_msgs::Header& header, const Drawing& drawing);
   void clear();
+
+public Q_SLOTS:
+  void hide();
   void updateAppearance();
 
 private:
   void applyAppearance(AabbVisual& visual) const;
 
   rviz::Display* display_;
+  QString what_;
   rviz::ColorProperty* color_;
   rviz::FloatProperty* alpha_;
   rviz::BoolProperty* edges_;
-  Ogre::SceneManager* scene_manager_ = nullptr;
+  rviz::DisplayContext* context_ = nullptr;
   Ogre::SceneNode* parent_ = nullptr;
   std::vector<std::unique_ptr<AabbVisual>> visuals_;
+};
+
+// An rviz display of a box message; a subclass says what one message draws.
+template <typename Message>
+class BoxesDisplay : public rviz::MessageFilterDisplay<Message>
+{
+public:
+  explicit BoxesDisplay(const QString& what) : view_(new BoxesView(this, what)) {}
+
+protected:
+  virtual Drawing draw(const Message& msg) const = 0;
+
+  void onInitialize() override
+  {
+    rviz::MessageFilterDisplay<Message>::onInitialize();
+    view_->attach(this->context_, this->scene_node_);
+    // A message whose frame tf cannot place is dropped by the filter: stop drawing the last boxes
+    // too. The signal may come from tf's thread; Ogre is touched only in the GUI thread.
+    this->tf_filter_->registerFailureCallback(
+        [this](const typename Message::ConstPtr&, tf2_ros::FilterFailureReason) {
+          QMetaObject::invokeMethod(view_.get(), "hide", Qt::QueuedConnection);
+        });
+  }
+
+  void reset() override
+  {
+    rviz::MessageFilterDisplay<Message>::reset();
+    view_->clear();
+  }
+
+private:
+  void processMessage(const typename Message::ConstPtr& msg) override { view_->show(msg->header, draw(*msg)); }
+
+  std::unique_ptr<BoxesView> view_;
 };
 
 }  // namespace aabb_body_filter

@@ -125,19 +125,26 @@ def test_the_time_field_gives_the_sweep():
     assert "no AABB received yet" in plan.outcome.warning, "the drop is logged too"
 
 
-def test_scans_ask_for_the_first_and_last_beam_and_are_filtered():
-    s = session(publish_removed=True)
+def half_circle_scan(s, time_increment):
+    """A 181-beam scan of returns at 2 m through session s, with a box [1, 3] x [-0.5, 0.5] in front
+    of it: (plan, outcome, ranges out, removed ranges, the beams whose return is in the box)."""
     s.add_aabb(S, "base_link", [1.0, -0.5, -0.1], [2.0, 1.0, 0.2])
     n = 181
     ranges = np.full(n, 2.0, np.float32)
     info = _core.ScanInfo(stamp_ns=S, frame_id="laser", ranges=n, intensities=0, angle_min=-np.pi / 2,
-                          angle_increment=np.pi / (n - 1), time_increment=1e-4, range_min=0.1, range_max=30.0)
+                          angle_increment=np.pi / (n - 1), time_increment=time_increment, range_min=0.1,
+                          range_max=30.0)
     plan = s.plan_scan(info)
-    assert [q.stamp_ns for q in plan.queries] == [S, S + 18_000_000]
-    identity = as_found(np.eye(4))
-    outcome, out, removed = s.filter_scan(plan, [identity, identity], info, ranges, return_removed=True)
+    outcome, out, removed = s.filter_scan(plan, [as_found(np.eye(4))] * len(plan.queries), info, ranges,
+                                          return_removed=True)
     angles = -np.pi / 2 + np.arange(n) * np.pi / (n - 1)
-    inside = np.abs(2.0 * np.sin(angles)) <= 0.5
+    return plan, outcome, out, removed, np.abs(2.0 * np.sin(angles)) <= 0.5
+
+
+def test_scans_ask_for_the_first_and_last_beam_and_are_filtered():
+    plan, outcome, out, removed, inside = half_circle_scan(session(publish_removed=True), 1e-4)
+    ranges = np.full(len(out), 2.0, np.float32)
+    assert [q.stamp_ns for q in plan.queries] == [S, S + 18_000_000]
     assert outcome.verdict == "ok"
     np.testing.assert_array_equal(np.isnan(out), inside)
     np.testing.assert_array_equal(removed[inside], ranges[inside])
@@ -329,15 +336,6 @@ def test_session_retune_takes_effect_on_the_next_cloud_and_keeps_a_rejected_chan
 
 
 def test_invert_applies_to_scans_too():
-    s = session(invert=True)
-    s.add_aabb(S, "base_link", [1.0, -0.5, -0.1], [2.0, 1.0, 0.2])
-    n = 181
-    ranges = np.full(n, 2.0, np.float32)
-    info = _core.ScanInfo(stamp_ns=S, frame_id="laser", ranges=n, intensities=0, angle_min=-np.pi / 2,
-                          angle_increment=np.pi / (n - 1), time_increment=0.0, range_min=0.1, range_max=30.0)
-    plan = s.plan_scan(info)
-    outcome, out, _ = s.filter_scan(plan, [as_found(np.eye(4))] * len(plan.queries), info, ranges)
-    angles = -np.pi / 2 + np.arange(n) * np.pi / (n - 1)
-    inside = np.abs(2.0 * np.sin(angles)) <= 0.5
-    assert outcome.verdict == "ok" and 0 < inside.sum() < n
+    _, outcome, out, _, inside = half_circle_scan(session(invert=True), 0.0)
+    assert outcome.verdict == "ok" and 0 < inside.sum() < len(out)
     np.testing.assert_array_equal(np.isnan(out), ~inside)  # only the beams in the box are kept
