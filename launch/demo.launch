@@ -11,7 +11,11 @@
 
   <param name="robot_description" textfile="$(find aabb_body_filter)/urdf/hexapod.urdf"/>
   <node pkg="aabb_body_filter" type="hexapod_gait" name="hexapod_gait"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <!-- every joint state of the gait (50 Hz) on tf: at its default 50 Hz limit robot_state_publisher drops
+       those that come a little early, and the legs move twice as far between two robot states -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="200.0"/>
+  </node>
 
   <node pkg="aabb_body_filter" type="simulated_lidar" name="simulated_lidar">
     <rosparam command="load" file="$(find aabb_body_filter)/config/demo_scene.yaml"/>

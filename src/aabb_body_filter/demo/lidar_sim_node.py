@@ -29,6 +29,8 @@ class SimulatedLidar:
         self.rate = p.number("rate", 10.0, 0.1, 100.0, "Hz")
         self.substeps = p.integer("substeps", 8, 1, 1024)
         self.latency = p.number("latency", 0.05, 0.0, 10.0, "s")
+        self.warmup = p.number("warmup", 1.0, 0.0, 60.0, "s")
+        self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
         self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
         fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
         root = parse_urdf(rospy.get_param("robot_description"))
@@ -70,6 +72,12 @@ class SimulatedLidar:
             distance, robot_hit, column_ns = self.sweep(start)
         except tf2_ros.TransformException as exc:
             rospy.logwarn_throttle(5.0, "simulated_lidar: robot pose not available yet: %s" % exc)
+            return
+        # Sweeps start once the robot has been up ~warmup: the demo measures filtering, not which
+        # node of a launch came up first (a sweep older than every AABB is filtered with the first
+        # one after it, where a moving leg may no longer be).
+        self.robot_up_since = self.robot_up_since or start
+        if (start - self.robot_up_since).to_sec() < self.warmup:
             return
         pts = ouster_points(self.directions, distance, column_ns)
         self.pub.publish(self.message(start, pts.tobytes(), *LAYOUTS["ouster"], False))
