@@ -8,5 +8,6 @@ ignore_links: []                 # e.g. the lidar's own link
 tolerance: [0.05, 0.05, 0.05]    # metres, added in total along x, y, z (half on each side)
 padding: {}                      # {link: metres} added on every side of that link's shapes
 padding_scale: 1.0               # multiplies every link's padding (0-10)
+max_clock_skew: 2.0              # s: transforms stamped later than this after ROS time now are left out
 publish_marker: true
 boxes: robot                     # robot: the AABB; links: also one box per link on aabb_links (geometry mode)

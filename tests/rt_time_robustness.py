@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest node, in simulated time that it drives itself: absolute per-point times, a box stamped an
 hour ahead and jumps back of ROS time (a looped bag, a restarted simulator), for the rospy node, the
-nodelet and aabb_publisher. Wall-clock waits only: rospy.sleep raises when time jumps back."""
+nodelet and aabb_publisher (also given a transform from before a jump that arrives after it).
+Wall-clock waits only: rospy.sleep raises when time jumps back."""
 import threading
 import time
 import unittest
@@ -9,8 +10,10 @@ import unittest
 import numpy as np
 import rospy
 import rostest
+from geometry_msgs.msg import TransformStamped
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
+from tf2_msgs.msg import TFMessage
 
 from aabb_body_filter.msg import AABB
 from filter_test_helpers import (aabb, broadcast_lidar_pose, cloud_message, Diagnostics, FilterUnderTest, make_cloud,
@@ -70,6 +73,13 @@ class Robot:
             time.sleep(0.05)
 
 
+def leg_transform(stamp):
+    t = TransformStamped()
+    t.header.frame_id, t.child_frame_id, t.header.stamp = "base_link", "leg", stamp
+    t.transform.translation.x, t.transform.rotation.w = 0.2, 1.0
+    return t
+
+
 class TimeRobustnessTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -80,6 +90,7 @@ class TimeRobustnessTest(unittest.TestCase):
         cls.robot = Robot(cls.filters.values())
         cls.published_boxes = Topic("/publisher/aabb", AABB)
         cls.publisher_diagnostics = Diagnostics("/publisher/aabb_publisher", "aabb_publisher")
+        cls.late_tf = rospy.Publisher("/tf", TFMessage, queue_size=10)
 
     def filter_all(self, kept, why):
         """Sends one cloud to each filter, stamped just before now; asserts which points come out."""
@@ -117,17 +128,20 @@ class TimeRobustnessTest(unittest.TestCase):
             self.clock.jump_back(back)
             jumped_to = rospy.Time.from_sec(self.clock.now)
             self.robot.box = box
-            time.sleep(0.5)
+            time.sleep(0.2)
+            # a leg transform sent before the jump that arrives after it
+            self.late_tf.publish(TFMessage([leg_transform(jumped_to + rospy.Duration(back - 0.1))]))
+            fresh = rospy.Time.now() + rospy.Duration(0.1)  # robot states after the late transform came
+            time.sleep(0.3)
             self.filter_all(kept, "0.5 s after a jump back of %.0f s" % back)
-            # aabb_publisher goes on, with boxes of the robot state after the jump
+            # aabb_publisher goes on, with boxes of the robot states after the jump and the late transform
+            def fresh_box():
+                return any(fresh <= m.header.stamp < fresh + rospy.Duration(2.0)
+                           for m in self.published_boxes.messages[boxes_before:])
             end = time.monotonic() + 2.0
-            while time.monotonic() < end and not any(
-                    jumped_to <= m.header.stamp < jumped_to + rospy.Duration(2.0)
-                    for m in self.published_boxes.messages[boxes_before:]):
+            while time.monotonic() < end and not fresh_box():
                 time.sleep(0.05)
-            self.assertTrue(any(jumped_to <= m.header.stamp < jumped_to + rospy.Duration(2.0)
-                                for m in self.published_boxes.messages[boxes_before:]),
-                            "aabb_publisher stopped after a jump back of %.0f s" % back)
+            self.assertTrue(fresh_box(), "aabb_publisher stopped after a jump back of %.0f s" % back)
             boxes_before = len(self.published_boxes.messages)
 
         # Diagnostics go on through the jumps and count them.
@@ -137,6 +151,8 @@ class TimeRobustnessTest(unittest.TestCase):
         self.assertGreater(self.publisher_diagnostics.wait_for_more(seen_publisher + 2), seen_publisher + 2)
         self.assertGreaterEqual(
             self.publisher_diagnostics.wait_until("ROS time jumps back", lambda v: v >= 2), 2, "aabb_publisher")
+        self.assertGreaterEqual(self.publisher_diagnostics.wait_until(
+            "transforms stamped beyond ~max_clock_skew", lambda v: v >= 1), 1, "the late leg transform of 30 s ahead")
         # right after a jump tf is empty and boxes are missing (WARN): it is forgotten after the window
         end = time.monotonic() + 8.0
         while self.publisher_diagnostics.level != 0 and time.monotonic() < end:

@@ -60,6 +60,7 @@ PUBLISHER_CASES = [
     ({"padding": {"leg": "x"}},
      "~padding: got {leg: 'x'} (a dict); expected a dict of names to numbers in [0.0, 10.0] m"),
     ({"padding": [0.1]}, "~padding: got [0.1] (a list); expected a dict of names to numbers in [0.0, 10.0] m"),
+    ({"max_clock_skew": "2"}, "~max_clock_skew: got '2' (a string); expected a number in [0.0, 3600.0] s"),
     ({"mode": "points"},
      "~frames: got [] (a list); expected at least one frame in ~mode 'points' (the frames the box encloses)"),
 ]
@@ -74,9 +75,10 @@ def test_publisher_parameter_errors(given, line):
 
 def test_publisher_accepted_values():
     c = _core.PublisherConfig.from_params({"tolerance": [0, 1, 0.5], "padding": {"leg": 0.02}, "mode": "points",
-                                           "frames": ["foot"], "rate": 50})
+                                           "frames": ["foot"], "rate": 50, "max_clock_skew": 0.5})
     assert (c.tolerance, c.padding, c.mode, c.frames, c.rate) == ([0.0, 1.0, 0.5], {"leg": 0.02}, "points",
                                                                   ["foot"], 50.0)
+    assert (c.max_clock_skew, c.max_clock_skew_ns) == (0.5, 500_000_000)
 
 
 def test_any_node_reads_its_parameters_with_the_same_checks():

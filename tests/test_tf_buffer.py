@@ -28,7 +28,7 @@ def transform(parent, child, t, x=0.0, yaw=0.0):
 
 def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
     b = _tf.TransformBuffer(10.0)
-    assert b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True) == 0
+    assert b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True) == (0, 0)
     for t in (10.0, 10.1, 10.2):  # leg up to 10.2, arm only up to 10.1
         b.add_message(raw(transform("base", "leg", t, x=t - 10.0)), "rsp", False)
         if t < 10.2:
@@ -57,6 +57,20 @@ def test_clear_keeps_static_transforms_and_bad_bytes_are_a_value_error():
     assert list(b.common_poses("base", ["leg"])[2]) == ["leg"]
     with pytest.raises(ValueError, match="TFMessage"):
         b.add_message(b"\x05\x00\x00\x00", "rsp", False)
+
+
+def test_moving_transforms_stamped_after_newest_are_skipped_and_counted():
+    """A transform sent before ROS time jumped back must not stay every frame's newest pose."""
+    b = _tf.TransformBuffer(10.0)
+    b.add_message(raw(transform("base", "head", 50.0)), "rsp", True)  # static: its stamp says nothing
+    assert b.add_message(raw(transform("base", "leg", 20.0), transform("base", "arm", 11.0)), "rsp", False,
+                         newest_ns=12 * S) == (0, 1)
+    assert b.add_message(raw(transform("base", "leg", 11.0, x=1.0)), "rsp", False, newest_ns=12 * S) == (0, 0)
+    matrices, stamp, missing = b.common_poses("base", ["head", "leg", "arm"])
+    assert (stamp, missing) == (11 * S, {})
+    np.testing.assert_allclose(matrices[1][:3, 3], [1.0, 0, 0])
+    assert b.add_message(raw(transform("base", "leg", 20.0)), "rsp", False) == (0, 0), "0: no limit"
+    assert b.common_poses("base", ["leg"])[1] == 20 * S
 
 
 def test_a_jump_back_is_told_from_threads_reading_the_clock_in_turn():

@@ -1,6 +1,7 @@
 // aabb_publisher's parameters: names, defaults, units and ranges, checked once.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct PublisherConfig
   std::vector<double> tolerance = {0.05, 0.05, 0.05};  // m, total padding along x, y, z
   std::map<std::string, double> padding;              // m, per link, on every side
   double padding_scale = 1.0;                         // multiplies every link's padding
+  double max_clock_skew = 2.0;                        // s, how far after ROS time now a transform may be stamped
 
   bool publish_marker = true;
   std::string boxes = "robot";  // "robot": the AABB; "links": also one box per link on aabb_links
@@ -32,6 +34,7 @@ struct PublisherConfig
   PublisherConfig retuned(const ParamMap& changes) const;
   static const std::vector<std::string>& tunableNames();
   std::string describe() const;
+  int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }
 };
 
 }  // namespace aabb_body_filter

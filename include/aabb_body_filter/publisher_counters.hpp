@@ -26,6 +26,8 @@ public:
   // No box could be made: these frames have no transform to the base frame.
   void missing(const std::vector<std::string>& frames);
   void timeJumpedBack();
+  // Transforms ignored for being stamped more than ~max_clock_skew after ROS time now.
+  void transformsAhead(std::size_t count);
   DiagnosticReport report(Clock::time_point now);
 
 private:
@@ -39,6 +41,7 @@ private:
   std::vector<std::string> missing_frames_;  // at the latest turn without a box
   bool missing_now_ = false;                 // that turn was the latest
   std::size_t time_jumps_ = 0;
+  std::size_t transforms_ahead_ = 0;
   RecentWindow<Totals> window_;
 };
 

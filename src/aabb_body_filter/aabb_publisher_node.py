@@ -28,6 +28,7 @@ class AabbPublisher:
         self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)
         feed.on_jump(self.forget)
+        feed.on_ahead(self.counters.transforms_ahead)
 
     def forget(self, _seconds_back):
         self.maker.forget()
@@ -120,7 +121,7 @@ def main():
         sys.exit(1)
     rospy.loginfo("aabb_publisher: %s, %d frames%s" % (config.describe(), len(model.frames),
                   "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
-    node = AabbPublisher(config, model, TfFeed("aabb_publisher"))
+    node = AabbPublisher(config, model, TfFeed("aabb_publisher", config.max_clock_skew_ns))
     start_diagnostics("aabb_publisher", node.counters.report)
     node.reconfigure = serve_reconfigure(AabbPublisherConfig, "aabb_publisher", node.tunables, node.retune)
     node.run()

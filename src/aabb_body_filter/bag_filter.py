@@ -55,7 +55,7 @@ class BagFilter:
             self._turn_until(now)
             self._settle(now, write, tf_changed=False)  # the waits that ended before this message
             if topic in TF_TOPICS:
-                self.buffer.add_message(raw[1], connection.get("callerid", ""), TF_TOPICS[topic])
+                self._add_tf(raw, connection, TF_TOPICS[topic], now)
                 self._settle(now, write)
             elif self.maker is None and raw[0] in (AABB, LINKS):
                 self._add_recorded_boxes(raw, connection, now)
@@ -95,6 +95,16 @@ class BagFilter:
                                                  boxes.link_orientations, arrival=arrival))
             self._log(session.add_aabb(boxes.stamp_ns, config.base_frame, boxes.aabb_min, boxes.aabb_size,
                                        arrival=arrival))
+
+    def _add_tf(self, raw, connection, is_static, now_ns):
+        """As aabb_publisher's tf feed when boxes are made here (transforms stamped beyond its
+        ~max_clock_skew left out); as body_filter's tf2 listener with recorded boxes."""
+        skew_ns = self.publisher_config.max_clock_skew_ns if self.maker is not None else None
+        _, ahead = self.buffer.add_message(raw[1], connection.get("callerid", ""), is_static,
+                                           newest_ns=0 if skew_ns is None else now_ns + skew_ns)
+        if ahead:
+            self.warnings["aabb_publisher: ignoring transform(s) stamped more than ~max_clock_skew %.3f s after ROS "
+                          "time now" % (skew_ns * 1e-9)] += ahead
 
     def _add_recorded_boxes(self, raw, connection, now_ns):
         msg = raw[4]()

@@ -10,6 +10,7 @@ constexpr double kMaxRate = 1000.0;    // Hz: beyond any joint state stream
 constexpr double kMinRate = 0.1;       // Hz
 constexpr double kMaxPadding = 10.0;   // m
 constexpr double kMaxPaddingScale = 10.0;
+constexpr double kMaxClockSkew = 3600.0;  // s, as body_filter's
 
 void read(const ParamReader& p, PublisherConfig& c)
 {
@@ -22,6 +23,7 @@ void read(const ParamReader& p, PublisherConfig& c)
   c.tolerance = p.numbers("tolerance", c.tolerance, 3, 0, kMaxPadding, "m");
   c.padding = p.numberMap("padding", c.padding, 0, kMaxPadding, "m");
   c.padding_scale = p.number("padding_scale", c.padding_scale, 0, kMaxPaddingScale, "");
+  c.max_clock_skew = p.number("max_clock_skew", c.max_clock_skew, 0, kMaxClockSkew, "s");
   c.publish_marker = p.boolean("publish_marker", c.publish_marker);
   c.boxes = p.choice("boxes", c.boxes, {"robot", "links"});
   if (c.mode == "points" && c.frames.empty())
@@ -47,16 +49,17 @@ const std::vector<std::string>& PublisherConfig::tunableNames()
 const std::vector<std::string>& PublisherConfig::parameterNames()
 {
   static const std::vector<std::string> names = {"base_frame", "rate",      "mode",    "frames",        "links",
-                                                 "ignore_links", "tolerance", "padding", "padding_scale", "publish_marker",
-                                                 "boxes"};
+                                                 "ignore_links", "tolerance", "padding", "padding_scale", "max_clock_skew",
+                                                 "publish_marker", "boxes"};
   return names;
 }
 
 std::string PublisherConfig::describe() const
 {
   char text[256];
-  std::snprintf(text, sizeof text, "mode %s, boxes %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, padding_scale %g",
-                mode.c_str(), boxes.c_str(), base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2], padding_scale);
+  std::snprintf(text, sizeof text, "mode %s, boxes %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, padding_scale %g, max_clock_skew %.3f s",
+                mode.c_str(), boxes.c_str(), base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2], padding_scale,
+                max_clock_skew);
   return text;
 }
 

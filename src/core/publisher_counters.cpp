@@ -53,6 +53,8 @@ void PublisherCounters::missing(const std::vector<std::string>& frames)
 
 void PublisherCounters::timeJumpedBack() { ++time_jumps_; }
 
+void PublisherCounters::transformsAhead(std::size_t count) { transforms_ahead_ += count; }
+
 DiagnosticReport PublisherCounters::report(Clock::time_point now)
 {
   const auto [then, span] = window_.advance(now, totals_);
@@ -99,6 +101,7 @@ DiagnosticReport PublisherCounters::report(Clock::time_point now)
       {"late turns", std::to_string(totals_.late)},
       {"frames missing", missing_now_ ? joined(missing_frames_, 20) : "none"},
       {"ROS time jumps back", std::to_string(time_jumps_)},
+      {"transforms stamped beyond ~max_clock_skew", std::to_string(transforms_ahead_)},
   };
   return r;
 }

@@ -237,6 +237,8 @@ void bindSession(py::module& m)
       .def_readonly("tolerance", &PublisherConfig::tolerance)
       .def_readonly("padding", &PublisherConfig::padding)
       .def_readonly("padding_scale", &PublisherConfig::padding_scale)
+      .def_readonly("max_clock_skew", &PublisherConfig::max_clock_skew)
+      .def_property_readonly("max_clock_skew_ns", &PublisherConfig::maxClockSkewNs)
       .def_readonly("publish_marker", &PublisherConfig::publish_marker)
       .def_readonly("boxes", &PublisherConfig::boxes)
       .def(
@@ -300,6 +302,7 @@ void bindSession(py::module& m)
       .def("published", &PublisherCounters::published, py::arg("cpu_seconds"), py::arg("state_age_s"))
       .def("missing", &PublisherCounters::missing, py::arg("frames"))
       .def("time_jumped_back", &PublisherCounters::timeJumpedBack)
+      .def("transforms_ahead", &PublisherCounters::transformsAhead, py::arg("count"))
       .def(
           "report",
           [](PublisherCounters& c, std::optional<double> now_s) { return reportTuple(c.report(steadyTime(now_s))); },

@@ -43,8 +43,11 @@ class TransformBuffer
 public:
   explicit TransformBuffer(double cache_seconds) : core_(ros::Duration(cache_seconds)) {}
 
-  // Adds every transform of one serialized TFMessage; returns how many were refused (tf2 logs why).
-  std::size_t addMessage(const py::bytes& raw, const std::string& authority, bool is_static)
+  // Adds the transforms of one serialized TFMessage; returns (how many tf2 refused (it logs why),
+  // how many moving ones were skipped for being stamped after newest_ns). newest_ns 0: no limit.
+  // A transform stamped well after ROS time now was sent before ROS time jumped back (or by a clock
+  // ahead): kept, it would be every frame's newest pose for a whole loop of a bag.
+  py::tuple addMessage(const py::bytes& raw, const std::string& authority, bool is_static, int64_t newest_ns)
   {
     const std::string bytes = raw;
     tf2_msgs::TFMessage msg;
@@ -58,10 +61,15 @@ public:
     {
       throw py::value_error(std::string("not a serialized tf2_msgs/TFMessage: ") + e.what());
     }
-    std::size_t refused = 0;
+    std::size_t refused = 0, ahead = 0;
     for (const auto& t : msg.transforms)
-      refused += core_.setTransform(t, authority, is_static) ? 0 : 1;
-    return refused;
+    {
+      if (!is_static && newest_ns != 0 && int64_t(t.header.stamp.toNSec()) > newest_ns)
+        ++ahead;
+      else
+        refused += core_.setTransform(t, authority, is_static) ? 0 : 1;
+    }
+    return py::make_tuple(refused, ahead);
   }
 
   void clear() { core_.clear(); }
@@ -149,8 +157,10 @@ PYBIND11_MODULE(_tf, m)
   py::class_<TransformBuffer>(m, "TransformBuffer")
       .def(py::init<double>(), py::arg("cache_seconds"))
       .def("add_message", &TransformBuffer::addMessage, py::arg("raw"), py::arg("authority"), py::arg("is_static"),
-           "Adds a serialized tf2_msgs/TFMessage; returns how many transforms tf2 refused. ValueError if the\n"
-           "bytes are no TFMessage.")
+           py::arg("newest_ns") = 0,
+           "Adds a serialized tf2_msgs/TFMessage but its moving transforms stamped after newest_ns (0: no limit);\n"
+           "returns (how many tf2 refused, how many were stamped after newest_ns). ValueError if the bytes are\n"
+           "no TFMessage.")
       .def("clear", &TransformBuffer::clear, "Forgets every transform but the static ones (as tf2 does).")
       .def("common_poses", &TransformBuffer::commonPoses, py::arg("target"), py::arg("sources"),
            "target <- each source at one common time: (matrices (N, 4, 4), stamp ns, 0 when every one is\n"
