@@ -92,13 +92,14 @@ class TimeRobustnessTest(unittest.TestCase):
         cls.publisher_diagnostics = Diagnostics("/publisher/aabb_publisher", "aabb_publisher")
         cls.late_tf = rospy.Publisher("/tf", TFMessage, queue_size=10)
 
-    def filter_all(self, kept, why):
-        """Sends one cloud to each filter, stamped just before now; asserts which points come out."""
+    def filter_all(self, kept, why, frame="lidar_link"):
+        """Sends one cloud to each filter, stamped just before now; asserts which points come out. In
+        the frame `leg` (swinging 0.3 rad at most) the points fall in the same boxes."""
         for name, f in self.filters.items():
             stamp = rospy.Time.now() - rospy.Duration(0.05)
             cloud = make_cloud("hesai", POINTS)
             cloud.set_field("timestamp", stamp.to_sec() + np.array(OFFSETS))
-            f.clouds.publish(cloud_message(cloud, "lidar_link", stamp))
+            f.clouds.publish(cloud_message(cloud, frame, stamp))
             out = f.out.wait_for(stamp, timeout=2.0)
             self.assertIsNotNone(out, "%s: %s: no cloud out" % (name, why))
             self.assertEqual(out.data, cloud.points()[kept].tobytes(), "%s: %s: wrong points kept" % (name, why))
@@ -134,6 +135,8 @@ class TimeRobustnessTest(unittest.TestCase):
             fresh = rospy.Time.now() + rospy.Duration(0.1)  # robot states after the late transform came
             time.sleep(0.3)
             self.filter_all(kept, "0.5 s after a jump back of %.0f s" % back)
+            # the late leg transform is not kept as the leg's newest pose (tf2 would refuse the new ones)
+            self.filter_all(kept, "in the leg's frame after a jump back of %.0f s" % back, frame="leg")
             # aabb_publisher goes on, with boxes of the robot states after the jump and the late transform
             def fresh_box():
                 return any(fresh <= m.header.stamp < fresh + rospy.Duration(2.0)

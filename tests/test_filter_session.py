@@ -229,6 +229,21 @@ def test_a_jump_back_of_ros_time_forgets_the_boxes_with_one_warning():
     assert values(s.report())["ROS time jumps back"] == "1"
 
 
+def test_transforms_left_out_of_tf_for_being_ahead_are_counted_with_one_warning_per_period():
+    s = session(max_clock_skew=0.5)
+    assert s.config.max_clock_skew_ns == 500_000_000
+    first = s.transforms_ahead(2)
+    assert first == ("body_filter: ignoring 2 transform(s) stamped more than ~max_clock_skew 0.500 s after ROS time "
+                     "now (sent before ROS time jumped back, or by a clock ahead)")
+    assert s.transforms_ahead(1) == "", "throttled"
+    assert values(s.report())["transforms stamped beyond ~max_clock_skew"] == "3"
+    c = _core.PublisherCounters(rate_hz=20.0)
+    c.transforms_ahead(4)
+    assert dict(c.report()[2])["transforms stamped beyond ~max_clock_skew"] == "4"
+    assert _core.transforms_ahead_warning("aabb_publisher", 4, 2.0).startswith(
+        "aabb_publisher: ignoring 4 transform(s) stamped more than ~max_clock_skew 2.000 s")
+
+
 def test_gaps_in_header_seq_are_counted_as_lost_to_the_queue():
     s = session()
     _, layout, data = cloud()

@@ -7,8 +7,8 @@ from geometry_msgs.msg import Transform
 from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB
-from aabb_body_filter.ros_conversions import (aabb_min_size, cloud_layout, cloud_like, found_transform, make_aabb,
-                                              scan_info, scan_like, transform_matrices, transform_matrix)
+from aabb_body_filter.ros_conversions import (aabb_min_size, cloud_layout, cloud_like, make_aabb, scan_info, scan_like,
+                                              transform_matrices, transform_matrix)
 from aabb_body_filter.transforms import rpy_matrix
 
 
@@ -43,10 +43,6 @@ def test_aabb_messages():
     lo, size = aabb_min_size(msg)
     np.testing.assert_array_equal(lo, [-1, -2, -3])
     np.testing.assert_array_equal(size, [2, 4, 6])
-
-
-def test_transforms_go_to_the_session_as_tf2_gives_them():
-    assert found_transform(transform((0.1, 0.2, 0.3, 0.9), (1, 2, 3))) == (1, 2, 3, 0.1, 0.2, 0.3, 0.9)
 
 
 def test_cloud_layout_and_copy_keep_everything_but_the_data():

@@ -45,6 +45,8 @@ public:
   // Messages that never reached the filter (a gap in the publisher's header.seq): in and dropped (queue).
   void lost(std::size_t messages);
   void timeJumpedBack();
+  // Transforms tf left out for being stamped more than ~max_clock_skew after ROS time now.
+  void transformsAhead(std::size_t count);
   DiagnosticReport report(Clock::time_point now);
 
 private:
@@ -56,7 +58,7 @@ private:
   Totals totals_;
   std::size_t points_in_ = 0, points_out_ = 0;
   double seconds_total_ = 0, seconds_max_ = 0;
-  std::size_t time_jumps_ = 0;
+  std::size_t time_jumps_ = 0, transforms_ahead_ = 0;
   RecentWindow<Totals> window_;
 };
 

@@ -137,6 +137,10 @@ public:
   ScanResult filterScan(const Plan& plan, const std::vector<FoundTransform>& found, const ScanInfo& scan,
                         const float* ranges, float* out, float* removed_out = nullptr);
 
+  // The adapter's tf left out `count` transforms stamped more than ~max_clock_skew after ROS time
+  // now: counted; returns the line to log ('' when throttled).
+  std::string transformsAhead(std::size_t count);
+
   DiagnosticReport report();
 
 private:

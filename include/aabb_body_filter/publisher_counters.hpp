@@ -26,7 +26,7 @@ public:
   // No box could be made: these frames have no transform to the base frame.
   void missing(const std::vector<std::string>& frames);
   void timeJumpedBack();
-  // Transforms ignored for being stamped more than ~max_clock_skew after ROS time now.
+  // Transforms left out for being stamped more than ~max_clock_skew after ROS time now.
   void transformsAhead(std::size_t count);
   DiagnosticReport report(Clock::time_point now);
 

@@ -2,8 +2,10 @@
 // the clock in turn (ROS-free; every node that keeps time-stamped state uses it).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 namespace aabb_body_filter
 {
@@ -17,5 +19,9 @@ public:
 private:
   std::optional<int64_t> latest_;
 };
+
+// The warning of a node that left out `count` transforms stamped more than ~max_clock_skew after
+// ROS time now (sent before a jump back and arrived after it, or by a clock ahead).
+std::string transformsAheadWarning(const std::string& node, std::size_t count, double max_clock_skew_s);
 
 }  // namespace aabb_body_filter

@@ -28,11 +28,15 @@ class AabbPublisher:
         self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)
         feed.on_jump(self.forget)
-        feed.on_ahead(self.counters.transforms_ahead)
+        feed.on_ahead(self.transforms_ahead)
 
     def forget(self, _seconds_back):
         self.maker.forget()
         self.counters.time_jumped_back()
+
+    def transforms_ahead(self, count):
+        self.counters.transforms_ahead(count)
+        rospy.logwarn_throttle(5.0, _core.transforms_ahead_warning("aabb_publisher", count, self.config.max_clock_skew))
 
     def tunables(self):
         """The tunable parameters as dynamic_reconfigure names them (~tolerance one value per axis)."""

@@ -1,7 +1,6 @@
 """body_filter: removes the robot's own points from clouds and scans. The policy is the core's
 FilterSession; this rospy adapter reads parameters, looks up transforms, converts and publishes."""
 import rospy
-import tf2_ros
 from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
@@ -9,17 +8,18 @@ from aabb_body_filter.cfg import BodyFilterConfig
 from aabb_body_filter.msg import AABB, AABBArray
 
 from .malloc_tuning import keep_freed_memory
-from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics, tf_listener
-from .ros_conversions import (aabb_min_size, arrival, cloud_layout, cloud_like, found_transform, link_box_arrays,
-                              rospy_time, scan_info, scan_like)
+from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics
+from .ros_conversions import aabb_min_size, arrival, cloud_layout, cloud_like, link_box_arrays, scan_info, scan_like
+from .tf_feed import TfFeed
 
 
 class BodyFilter:
-    def __init__(self, session, tf_buffer):
+    def __init__(self, session, feed):
         self.session = session
-        self.buffer = tf_buffer
+        self.feed = feed
+        feed.on_ahead(lambda count: log(session.transforms_ahead(count)))
         config = session.config
-        self.timeout = rospy.Duration(config.tf_timeout)
+        self.timeout_ns = int(round(config.tf_timeout * 1e9))
         self.pub = rospy.Publisher("cloud_out", PointCloud2, queue_size=2)
         self.scan_pub = rospy.Publisher("scan_out", LaserScan, queue_size=2)
         self.removed_pub = rospy.Publisher("cloud_removed", PointCloud2, queue_size=2) \
@@ -76,20 +76,20 @@ class BodyFilter:
         """The plan's transforms from tf2, in order, up to the first that cannot be had (its error)."""
         found = []
         for q in plan.queries:
-            try:
-                t = self.buffer.lookup_transform(q.target_frame, q.source_frame, rospy_time(q.stamp_ns), self.timeout)
-                found.append(found_transform(t.transform))
-            except (tf2_ros.TransformException, rospy.ROSTimeMovedBackwardsException) as exc:
-                # tf2_ros waits with rospy.Rate, which raises when ROS time jumps back meanwhile
-                found.append(str(exc) or type(exc).__name__)
+            found.append(self.feed.lookup(q.target_frame, q.source_frame, q.stamp_ns, self.timeout_ns))
+            if isinstance(found[-1], str):
                 break
         return found
 
 
+def log(warning):
+    if warning:
+        rospy.logwarn(warning)
+
+
 def proceed(outcome, pass_through=None):
     """Logs the outcome's warning, publishes the input unfiltered when it says 'pass'; True to go on."""
-    if outcome.warning:
-        rospy.logwarn(outcome.warning)
+    log(outcome.warning)
     if outcome.verdict == "pass" and pass_through is not None:
         pass_through()
     return outcome.verdict == "ok"
@@ -100,7 +100,7 @@ def main():
     config = load_config(_core.FilterConfig, "body_filter")
     rospy.loginfo("body_filter: %s" % config.describe())
     keep_freed_memory()
-    node = BodyFilter(_core.FilterSession(config), tf_listener())
+    node = BodyFilter(_core.FilterSession(config), TfFeed("body_filter", config.max_clock_skew_ns))
     start_diagnostics("body_filter", node.session.report)
     node.reconfigure = serve_reconfigure(BodyFilterConfig, "body_filter", node.tunables,
                                          lambda values: node.session.retune(values).describe())

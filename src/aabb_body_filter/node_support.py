@@ -1,11 +1,10 @@
-"""What the rospy nodes share: parameters checked by the core, tf2, diagnostics through time jumps."""
+"""What the rospy nodes share: parameters checked by the core, diagnostics through time jumps."""
 import sys
 import threading
 import time
 
 import diagnostic_updater
 import rospy
-import tf2_ros
 from dynamic_reconfigure.server import Server as ReconfigureServer
 
 from aabb_body_filter import _core
@@ -25,12 +24,6 @@ def load_config(config_class, node):
 def private_params():
     """The node's private parameters, to be read with the core's checks (_core.ParamReader)."""
     return _core.ParamReader(rospy.get_param("~", {}))
-
-
-def tf_listener():
-    buffer = tf2_ros.Buffer(cache_time=rospy.Duration(_core.TF_CACHE_SECONDS))
-    buffer.listener = tf2_ros.TransformListener(buffer)  # kept alive with the buffer
-    return buffer
 
 
 def start_diagnostics(task, report):

@@ -23,12 +23,6 @@ def transform_matrix(transform):
     return transform_matrices([transform])[0]
 
 
-def found_transform(transform):
-    """A geometry_msgs/Transform as FilterSession takes it: (tx, ty, tz, qx, qy, qz, qw)."""
-    t, q = transform.translation, transform.rotation
-    return t.x, t.y, t.z, q.x, q.y, q.z, q.w
-
-
 def rospy_time(ns):
     return rospy.Time(*divmod(ns, 10 ** 9))
 

@@ -1,13 +1,16 @@
-"""tf2 from /tf and /tf_static for a node that needs many frames' poses at once: the raw
-TFMessages go straight into a C++ tf2::BufferCore (aabb_body_filter._tf), and a jump back of ROS
-time clears it, as tf2_ros's listener does. Transforms stamped more than max_clock_skew after ROS
-time now are left out: /tf and /clock come on different connections, so a transform sent before a
-jump back can arrive after it, and would then be every frame's newest pose until time caught up."""
+"""tf2 from /tf and /tf_static for the rospy nodes: the raw TFMessages go straight into a C++
+tf2::BufferCore (aabb_body_filter._tf), and a jump back of ROS time clears it, as tf2_ros's
+listener does. Transforms stamped more than max_clock_skew after ROS time now are left out: /tf
+and /clock come on different connections, so a transform sent before a jump back can arrive after
+it, and tf2 would then keep it as the frame's newest pose (and refuse the new ones older than it
+by more than the cache) until time caught up."""
 import threading
 
 import rospy
 
 from aabb_body_filter import _core, _tf
+
+WAIT_SLICE = 0.01  # s of wall time between looks at the clock while waiting for a transform
 
 
 class TfFeed:
@@ -16,7 +19,7 @@ class TfFeed:
         self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS)
         self.max_clock_skew_ns = max_clock_skew_ns
         self._clock = _core.TimeJumpWatch()
-        self._lock = threading.Lock()  # a jump's clear and the adds around it happen in turn
+        self._added = threading.Condition()  # a jump's clear and the adds around it happen in turn
         self._on_jump = []
         self._on_ahead = []
         # queue_size None: no transform is dropped, as with tf2_ros.TransformListener
@@ -33,9 +36,23 @@ class TfFeed:
 
     def check_clock(self):
         """Clears the buffer and tells the hooks when ROS time jumped back since the last check."""
-        with self._lock:
+        with self._added:
             back = self._observe(rospy.get_rostime().to_nsec())
         self._tell_jump(back)
+
+    def lookup(self, target, source, stamp_ns, timeout_ns):
+        """target <- source at stamp_ns as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw), waiting
+        up to timeout_ns of ROS time for tf to have it (as tf2_ros's lookup_transform); or why not (a str)."""
+        start = rospy.get_rostime().to_nsec()
+        with self._added:
+            while True:
+                found = self.buffer.lookup(target, source, stamp_ns)
+                now = rospy.get_rostime().to_nsec()
+                if not isinstance(found, str) or now - start >= timeout_ns or rospy.is_shutdown():
+                    return found
+                if now < start:
+                    return "ROS time jumped back while waiting for %s <- %s: %s" % (target, source, found)
+                self._added.wait(WAIT_SLICE)  # woken by every tf message
 
     def _observe(self, now_ns):
         back = self._clock.observe(now_ns)
@@ -53,7 +70,7 @@ class TfFeed:
 
     def _on_tf(self, msg, is_static):
         ahead = 0
-        with self._lock:
+        with self._added:
             now = rospy.get_rostime().to_nsec()
             back = self._observe(now)
             try:
@@ -61,10 +78,8 @@ class TfFeed:
                                                    newest_ns=now + self.max_clock_skew_ns if now else 0)
             except ValueError as exc:
                 rospy.logerr_throttle(5.0, "%s: ignoring a tf message: %s" % (self.node, exc))
+            self._added.notify_all()
         self._tell_jump(back)
         if ahead:
-            rospy.logwarn_throttle(5.0, "%s: ignoring %d transform(s) stamped more than ~max_clock_skew %.3f s after "
-                                   "ROS time now (sent before ROS time jumped back, or by a clock ahead)"
-                                   % (self.node, ahead, self.max_clock_skew_ns * 1e-9))
             for hook in self._on_ahead:
                 hook(ahead)

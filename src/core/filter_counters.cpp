@@ -84,6 +84,8 @@ void FilterCounters::lost(std::size_t messages)
 
 void FilterCounters::timeJumpedBack() { ++time_jumps_; }
 
+void FilterCounters::transformsAhead(std::size_t count) { transforms_ahead_ += count; }
+
 DiagnosticReport FilterCounters::report(Clock::time_point now)
 {
   const auto [then, span] = window_.advance(now, totals_);
@@ -141,6 +143,7 @@ DiagnosticReport FilterCounters::report(Clock::time_point now)
       {"mean processing time (ms)", fixed(filtered ? 1e3 * seconds_total_ / filtered : 0.0)},
       {"max processing time (ms)", fixed(1e3 * seconds_max_)},
       {"ROS time jumps back", std::to_string(time_jumps_)},
+      {"transforms stamped beyond ~max_clock_skew", std::to_string(transforms_ahead_)},
   };
   for (const std::string& reason : dropReasons())
     r.values.emplace_back("dropped: " + reason, std::to_string(totals_.drops[reason]));

@@ -468,6 +468,13 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   return result;
 }
 
+std::string FilterSession::transformsAhead(std::size_t count)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_.transformsAhead(count);
+  return throttled("transforms_ahead", transformsAheadWarning("body_filter", count, config_->max_clock_skew));
+}
+
 DiagnosticReport FilterSession::report()
 {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -1,5 +1,7 @@
 #include "aabb_body_filter/time_jump.hpp"
 
+#include <cstdio>
+
 namespace aabb_body_filter
 {
 namespace
@@ -16,6 +18,16 @@ int64_t TimeJumpWatch::observe(int64_t now_ns)
   if (!latest_ || now_ns > *latest_ || back > kJumpBackNs)
     latest_ = now_ns;
   return back > kJumpBackNs ? back : 0;
+}
+
+std::string transformsAheadWarning(const std::string& node, std::size_t count, double max_clock_skew_s)
+{
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%s: ignoring %zu transform(s) stamped more than ~max_clock_skew %.3f s after ROS time now (sent "
+                "before ROS time jumped back, or by a clock ahead)",
+                node.c_str(), count, max_clock_skew_s);
+  return text;
 }
 
 }  // namespace aabb_body_filter

@@ -9,12 +9,12 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "../ros_glue/conversions.h"
 #include "aabb_body_filter/BodyFilterConfig.h"
 #include "aabb_body_filter/node_settings.hpp"
 #include "cloud_pool.h"
+#include "tf_listener.h"
 
 namespace aabb_body_filter
 {
@@ -46,7 +46,11 @@ private:
     tf_timeout_ = ros::Duration(config.tf_timeout);
     publish_removed_ = config.publish_removed;
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(kTfCacheSeconds));
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    tf_listener_ = std::make_unique<TfListener>(*tf_buffer_, config.maxClockSkewNs(), [this](std::size_t count) {
+      const std::string warning = session_->transformsAhead(count);
+      if (!warning.empty())
+        NODELET_WARN("%s", warning.c_str());
+    });
     pub_ = nh.advertise<sensor_msgs::PointCloud2>("cloud_out", 2);
     scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_out", 2);
     if (config.publish_removed)
@@ -220,7 +224,7 @@ private:
   bool publish_removed_ = false;
   CloudPool out_pool_, removed_pool_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListener> tf_listener_;
   ros::Publisher pub_, removed_pub_, scan_pub_, scan_removed_pub_;
   ros::Subscriber aabb_sub_, links_sub_, cloud_sub_, scan_sub_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;

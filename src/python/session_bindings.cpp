@@ -211,6 +211,7 @@ void bindSession(py::module& m)
       .def_readonly("max_aabb_age", &FilterConfig::max_aabb_age)
       .def_readonly("aabb_history", &FilterConfig::aabb_history)
       .def_readonly("max_clock_skew", &FilterConfig::max_clock_skew)
+      .def_property_readonly("max_clock_skew_ns", &FilterConfig::maxClockSkewNs)
       .def_readonly("on_missing_aabb", &FilterConfig::on_missing_aabb)
       .def_readonly("invert", &FilterConfig::invert)
       .def_readonly("keep_organized", &FilterConfig::keep_organized)
@@ -307,6 +308,9 @@ void bindSession(py::module& m)
           "report",
           [](PublisherCounters& c, std::optional<double> now_s) { return reportTuple(c.report(steadyTime(now_s))); },
           py::arg("now_s") = py::none(), "(level, summary, [(key, value)]) at a steady-clock time in s (default: now).");
+
+  m.def("transforms_ahead_warning", &transformsAheadWarning, py::arg("node"), py::arg("count"),
+        py::arg("max_clock_skew_s"), "The warning of a node whose tf left out transforms stamped beyond ~max_clock_skew.");
 
   py::class_<TimeJumpWatch>(m, "TimeJumpWatch", "Tells a jump back of ROS time from threads reading the clock in turn.")
       .def(py::init<>())
@@ -415,6 +419,10 @@ void bindSession(py::module& m)
           py::arg("plan"), py::arg("found"), py::arg("scan"), py::arg("ranges"), py::arg("return_removed") = false,
           "Returns (Outcome, ranges, removed ranges (NaN for kept beams)) as float32 arrays, None unless\n"
           "'ok' (removed also None without return_removed).")
+      .def(
+          "transforms_ahead", &FilterSession::transformsAhead, py::arg("count"),
+          "The adapter's tf left out count transforms stamped beyond ~max_clock_skew: counted; returns the\n"
+          "line to log ('' when throttled).")
       .def(
           "report", [](FilterSession& s) { return reportTuple(s.report()); },
           "(level 0/1/2, summary, [(key, value)]) as diagnostic_msgs/DiagnosticStatus.");

@@ -15,6 +15,8 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "tf_intake.h"
+
 namespace py = pybind11;
 
 namespace aabb_body_filter
@@ -43,10 +45,7 @@ class TransformBuffer
 public:
   explicit TransformBuffer(double cache_seconds) : core_(ros::Duration(cache_seconds)) {}
 
-  // Adds the transforms of one serialized TFMessage; returns (how many tf2 refused (it logs why),
-  // how many moving ones were skipped for being stamped after newest_ns). newest_ns 0: no limit.
-  // A transform stamped well after ROS time now was sent before ROS time jumped back (or by a clock
-  // ahead): kept, it would be every frame's newest pose for a whole loop of a bag.
+  // Adds the transforms of one serialized TFMessage (addTransforms); returns (refused, ahead).
   py::tuple addMessage(const py::bytes& raw, const std::string& authority, bool is_static, int64_t newest_ns)
   {
     const std::string bytes = raw;
@@ -61,15 +60,8 @@ public:
     {
       throw py::value_error(std::string("not a serialized tf2_msgs/TFMessage: ") + e.what());
     }
-    std::size_t refused = 0, ahead = 0;
-    for (const auto& t : msg.transforms)
-    {
-      if (!is_static && newest_ns != 0 && int64_t(t.header.stamp.toNSec()) > newest_ns)
-        ++ahead;
-      else
-        refused += core_.setTransform(t, authority, is_static) ? 0 : 1;
-    }
-    return py::make_tuple(refused, ahead);
+    const TfIntake intake = addTransforms(core_, msg, authority, is_static, newest_ns);
+    return py::make_tuple(intake.refused, intake.ahead);
   }
 
   void clear() { core_.clear(); }

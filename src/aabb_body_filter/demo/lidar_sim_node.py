@@ -12,9 +12,11 @@ import rospy
 import tf2_ros
 from sensor_msgs.msg import PointCloud2, PointField
 
+from aabb_body_filter import _core
+
 from .lidar_sim import beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
 from ..lidar_layouts import LAYOUTS
-from ..node_support import private_params, tf_listener
+from ..node_support import private_params
 from ..ros_conversions import transform_matrix
 from ..urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
 
@@ -40,7 +42,8 @@ class SimulatedLidar:
         self.links = sorted({s.link for s in self.shapes})
         self.scene = scene_from_config(rospy.get_param("~scene"))
         self.directions = beam_directions(self.width, self.height, fov)
-        self.buffer = tf_listener()
+        self.buffer = tf2_ros.Buffer(cache_time=rospy.Duration(_core.TF_CACHE_SECONDS))
+        self.listener = tf2_ros.TransformListener(self.buffer)
         self.pub = rospy.Publisher("points", PointCloud2, queue_size=2)
         self.truth_pub = rospy.Publisher("~robot_hits", PointCloud2, queue_size=2)
         rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps"
