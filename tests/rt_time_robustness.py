@@ -62,10 +62,10 @@ class Robot:
     def _run(self):
         k = 0
         while not rospy.is_shutdown():
-            now = rospy.Time.now()
-            if self.box is not None and not now.is_zero():
+            now, box = rospy.Time.now(), self.box  # box read once: the test sets it meanwhile
+            if box is not None and not now.is_zero():
                 for pub in self.box_pubs:
-                    pub.publish(aabb(*self.box, now))
+                    pub.publish(aabb(*box, now))
             js = JointState(name=["hip"], position=[0.3 * np.sin(0.1 * k)])
             js.header.stamp = now
             self.joints.publish(js)
