@@ -137,7 +137,7 @@ class BagFilter:
         if plan.outcome.verdict == "pass":
             write(topic + self.suffix, raw, t, connection)
         elif plan.outcome.verdict == "ok":
-            deadline = now_ns + int(round(self.filter_config.tf_timeout * 1e9))
+            deadline = now_ns + self.filter_config.tf_timeout_ns
             self.pending.append(Pending(topic, raw, msg, info, plan, connection, t, deadline))
             self._settle(now_ns, write)
 

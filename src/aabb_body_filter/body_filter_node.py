@@ -19,7 +19,7 @@ class BodyFilter:
         self.feed = feed
         feed.on_ahead(lambda count: log(session.transforms_ahead(count)))
         config = session.config
-        self.timeout_ns = int(round(config.tf_timeout * 1e9))
+        self.timeout_ns = config.tf_timeout_ns
         self.pub = rospy.Publisher("cloud_out", PointCloud2, queue_size=2)
         self.scan_pub = rospy.Publisher("scan_out", LaserScan, queue_size=2)
         self.removed_pub = rospy.Publisher("cloud_removed", PointCloud2, queue_size=2) \

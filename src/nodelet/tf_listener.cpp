@@ -43,7 +43,7 @@ void TfListener::onMessage(const ros::MessageEvent<const tf2_msgs::TFMessage>& e
                            now ? now + max_clock_skew_ns_ : 0);
   }
   if (back)
-    ROS_WARN("body_filter: ROS time jumped back %.3f s; cleared the tf buffer", back * 1e-9);
+    ROS_WARN("body_filter: ROS time jumped back %.3f s; cleared the tf buffer and starting afresh", back * 1e-9);
   if (intake.ahead)
     on_ahead_(intake.ahead);
 }
