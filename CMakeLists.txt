@@ -36,7 +36,9 @@ add_subdirectory(src/pcl_reference)
 # tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
 pybind11_add_module(_tf src/ros_glue/tf_module.cpp src/ros_glue/tf_intake.cpp)
 target_include_directories(_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(_tf PRIVATE ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
+target_include_directories(_tf PRIVATE include)
+target_link_libraries(_tf PRIVATE aabb_body_filter_core ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES}
+  ${rostime_LIBRARIES})
 set_target_properties(_tf PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 

@@ -59,6 +59,26 @@ def test_filters_clouds_and_scans_and_copies_the_rest(tmp_path):
     assert not [f for f in os.listdir(tmp_path) if "partial" in f]
 
 
+def test_a_transform_stamped_beyond_the_skew_is_left_out_as_aabb_publisher_does(tmp_path):
+    import rospy
+    from tf2_msgs.msg import TFMessage
+    from robot_bags import transform
+    clean, ahead = str(tmp_path / "clean.bag"), str(tmp_path / "ahead.bag")
+    write_robot_bag(clean, seconds=2.0, scans=False)
+    recorded = rospy.Time.from_sec(START + 1.005)  # the leg's pose 10 s ahead: kept, no new box for 10 s
+    write_robot_bag(ahead, seconds=2.0, scans=False, extra=[
+        ("/tf", TFMessage([transform("base_link", "leg", recorded + rospy.Duration(10.0), (0.2, 0, 0))]), recorded)])
+    outputs = []
+    for bag in (clean, ahead):
+        out, report = bag + ".out", bag + ".json"
+        assert main([bag, out, "--urdf", URDF, "--report", report, "--quiet"]) == 0
+        outputs.append([m for m in messages(out) if m[0] == "/points"])
+        warnings = json.loads(open(report).read())["warnings"]
+    assert outputs[0] == outputs[1] and len(outputs[0]) > 10
+    assert any(w.startswith("aabb_publisher: ignoring 1 transform(s) stamped more than ~max_clock_skew 2.000 s")
+               for w in warnings), warnings
+
+
 def test_suffix_keeps_the_originals(tmp_path):
     bag = str(tmp_path / "in.bag")
     write_robot_bag(bag, seconds=1.0, scans=False)

@@ -27,8 +27,8 @@ def transform(parent, child, t, x=0.0, yaw=0.0):
 
 
 def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
-    b = _tf.TransformBuffer(10.0)
-    assert b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True) == (0, 0)
+    b = _tf.TransformBuffer(10.0, S)
+    assert b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True) == (0, 0, 0)
     for t in (10.0, 10.1, 10.2):  # leg up to 10.2, arm only up to 10.1
         b.add_message(raw(transform("base", "leg", t, x=t - 10.0)), "rsp", False)
         if t < 10.2:
@@ -41,7 +41,7 @@ def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
 
 
 def test_static_frames_only_have_no_stamp_and_missing_ones_are_named():
-    b = _tf.TransformBuffer(10.0)
+    b = _tf.TransformBuffer(10.0, S)
     b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)
     assert b.common_poses("base", ["head"])[1] == 0
     _, _, missing = b.common_poses("base", ["head", "foot"])
@@ -49,7 +49,7 @@ def test_static_frames_only_have_no_stamp_and_missing_ones_are_named():
 
 
 def test_clear_keeps_static_transforms_and_bad_bytes_are_a_value_error():
-    b = _tf.TransformBuffer(10.0)
+    b = _tf.TransformBuffer(10.0, S)
     b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)
     b.add_message(raw(transform("base", "leg", 5.0)), "rsp", False)
     b.clear()
@@ -59,18 +59,28 @@ def test_clear_keeps_static_transforms_and_bad_bytes_are_a_value_error():
         b.add_message(b"\x05\x00\x00\x00", "rsp", False)
 
 
-def test_moving_transforms_stamped_after_newest_are_skipped_and_counted():
+def test_moving_transforms_stamped_beyond_the_skew_are_left_out_and_counted():
     """A transform sent before ROS time jumped back must not stay every frame's newest pose."""
-    b = _tf.TransformBuffer(10.0)
-    b.add_message(raw(transform("base", "head", 50.0)), "rsp", True)  # static: its stamp says nothing
+    b = _tf.TransformBuffer(10.0, S)  # ~max_clock_skew 1 s
+    b.add_message(raw(transform("base", "head", 50.0)), "rsp", True, now_ns=11 * S)  # static: its stamp says nothing
     assert b.add_message(raw(transform("base", "leg", 20.0), transform("base", "arm", 11.0)), "rsp", False,
-                         newest_ns=12 * S) == (0, 1)
-    assert b.add_message(raw(transform("base", "leg", 11.0, x=1.0)), "rsp", False, newest_ns=12 * S) == (0, 0)
+                         now_ns=11 * S) == (0, 0, 1)
+    assert b.add_message(raw(transform("base", "leg", 11.0, x=1.0)), "rsp", False, now_ns=11 * S) == (0, 0, 0)
     matrices, stamp, missing = b.common_poses("base", ["head", "leg", "arm"])
     assert (stamp, missing) == (11 * S, {})
     np.testing.assert_allclose(matrices[1][:3, 3], [1.0, 0, 0])
-    assert b.add_message(raw(transform("base", "leg", 20.0)), "rsp", False) == (0, 0), "0: no limit"
+    assert b.add_message(raw(transform("base", "leg", 20.0)), "rsp", False) == (0, 0, 0), "now 0: no checks"
     assert b.common_poses("base", ["leg"])[1] == 20 * S
+
+
+def test_a_jump_back_between_messages_clears_all_but_the_static_transforms():
+    b = _tf.TransformBuffer(10.0, S)
+    b.add_message(raw(transform("base", "head", 0.0)), "rsp", True, now_ns=100 * S)
+    b.add_message(raw(transform("base", "leg", 100.0)), "rsp", False, now_ns=100 * S)
+    assert b.add_message(raw(transform("base", "leg", 70.0)), "rsp", False, now_ns=70 * S) == (30 * S, 0, 0)
+    assert b.common_poses("base", ["head", "leg"])[1:] == (70 * S, {}), "the old leg is gone, the head stays"
+    assert b.check_clock(40 * S) == 30 * S and list(b.common_poses("base", ["leg"])[2]) == ["leg"]
+    assert b.check_clock(40 * S + S // 20) == 0, "threads reading the clock in turn: no jump"
 
 
 def test_a_jump_back_is_told_from_threads_reading_the_clock_in_turn():

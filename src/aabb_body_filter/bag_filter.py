@@ -38,7 +38,7 @@ class BagFilter:
         self.filtered = dict(filtered)
         self.suffix = suffix
         self.sessions = {topic: _core.FilterSession(filter_config) for topic in self.filtered}
-        self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS)
+        self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS, publisher_config.max_clock_skew_ns)
         self.maker = BoxMaker(model) if model is not None else None
         self.period_ns = int(round(1e9 / publisher_config.rate))
         self.next_turn_ns = None
@@ -98,13 +98,12 @@ class BagFilter:
 
     def _add_tf(self, raw, connection, is_static, now_ns):
         """As aabb_publisher's tf feed when boxes are made here (transforms stamped beyond its
-        ~max_clock_skew left out); as body_filter's tf2 listener with recorded boxes."""
-        skew_ns = self.publisher_config.max_clock_skew_ns if self.maker is not None else None
-        _, ahead = self.buffer.add_message(raw[1], connection.get("callerid", ""), is_static,
-                                           newest_ns=0 if skew_ns is None else now_ns + skew_ns)
+        ~max_clock_skew left out); unchecked with recorded boxes."""
+        _, _, ahead = self.buffer.add_message(raw[1], connection.get("callerid", ""), is_static,
+                                              now_ns=now_ns if self.maker is not None else 0)
         if ahead:
-            self.warnings["aabb_publisher: ignoring transform(s) stamped more than ~max_clock_skew %.3f s after ROS "
-                          "time now" % (skew_ns * 1e-9)] += ahead
+            self._log_line(_core.transforms_ahead_warning("aabb_publisher", ahead,
+                                                          self.publisher_config.max_clock_skew))
 
     def _add_recorded_boxes(self, raw, connection, now_ns):
         msg = raw[4]()
@@ -175,5 +174,8 @@ class BagFilter:
             write(item.topic + self.suffix, out, item.record_time, item.connection)
 
     def _log(self, outcome):
-        if outcome.warning:
-            self.warnings[outcome.warning] += 1
+        self._log_line(outcome.warning)
+
+    def _log_line(self, line):
+        if line:
+            self.warnings[line] += 1

@@ -1,9 +1,6 @@
 """tf2 from /tf and /tf_static for the rospy nodes: the raw TFMessages go straight into a C++
-tf2::BufferCore (aabb_body_filter._tf), and a jump back of ROS time clears it, as tf2_ros's
-listener does. Transforms stamped more than max_clock_skew after ROS time now are left out: /tf
-and /clock come on different connections, so a transform sent before a jump back can arrive after
-it, and tf2 would then keep it as the frame's newest pose (and refuse the new ones older than it
-by more than the cache) until time caught up."""
+tf2::BufferCore (aabb_body_filter._tf), taken in as every adapter does (src/ros_glue/tf_intake.h:
+cleared on a jump back of ROS time, transforms stamped beyond max_clock_skew left out)."""
 import threading
 
 import rospy
@@ -16,10 +13,8 @@ WAIT_SLICE = 0.01  # s of wall time between looks at the clock while waiting for
 class TfFeed:
     def __init__(self, node, max_clock_skew_ns):
         self.node = node
-        self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS)
-        self.max_clock_skew_ns = max_clock_skew_ns
-        self._clock = _core.TimeJumpWatch()
-        self._added = threading.Condition()  # a jump's clear and the adds around it happen in turn
+        self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS, max_clock_skew_ns)
+        self._added = threading.Condition()  # notified at every message, for the waiting lookups
         self._on_jump = []
         self._on_ahead = []
         # queue_size None: no transform is dropped, as with tf2_ros.TransformListener
@@ -36,9 +31,7 @@ class TfFeed:
 
     def check_clock(self):
         """Clears the buffer and tells the hooks when ROS time jumped back since the last check."""
-        with self._added:
-            back = self._observe(rospy.get_rostime().to_nsec())
-        self._tell_jump(back)
+        self._tell_jump(self.buffer.check_clock(rospy.get_rostime().to_nsec()))
 
     def lookup(self, target, source, stamp_ns, timeout_ns):
         """target <- source at stamp_ns as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw), waiting
@@ -54,12 +47,6 @@ class TfFeed:
                     return "ROS time jumped back while waiting for %s <- %s: %s" % (target, source, found)
                 self._added.wait(WAIT_SLICE)  # woken by every tf message
 
-    def _observe(self, now_ns):
-        back = self._clock.observe(now_ns)
-        if back:
-            self.buffer.clear()
-        return back
-
     def _tell_jump(self, back):
         if not back:
             return
@@ -69,15 +56,13 @@ class TfFeed:
             hook(back * 1e-9)
 
     def _on_tf(self, msg, is_static):
-        ahead = 0
+        back = ahead = 0
+        try:
+            back, _, ahead = self.buffer.add_message(msg._buff, msg._connection_header.get("callerid", ""), is_static,
+                                                     now_ns=rospy.get_rostime().to_nsec())
+        except ValueError as exc:
+            rospy.logerr_throttle(5.0, "%s: ignoring a tf message: %s" % (self.node, exc))
         with self._added:
-            now = rospy.get_rostime().to_nsec()
-            back = self._observe(now)
-            try:
-                _, ahead = self.buffer.add_message(msg._buff, msg._connection_header.get("callerid", ""), is_static,
-                                                   newest_ns=now + self.max_clock_skew_ns if now else 0)
-            except ValueError as exc:
-                rospy.logerr_throttle(5.0, "%s: ignoring a tf message: %s" % (self.node, exc))
             self._added.notify_all()
         self._tell_jump(back)
         if ahead:

@@ -1,7 +1,5 @@
 #include "tf_listener.h"
 
-#include "../ros_glue/tf_intake.h"
-
 namespace aabb_body_filter
 {
 namespace
@@ -10,14 +8,14 @@ constexpr uint32_t kTfQueue = 100;  // as tf2_ros::TransformListener
 }  // namespace
 
 TfListener::TfListener(tf2_ros::Buffer& buffer, int64_t max_clock_skew_ns, std::function<void(std::size_t)> on_ahead)
-  : buffer_(buffer), max_clock_skew_ns_(max_clock_skew_ns), on_ahead_(std::move(on_ahead))
+  : intake_(buffer, max_clock_skew_ns), on_ahead_(std::move(on_ahead))
 {
   nh_.setCallbackQueue(&queue_);
   tf_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
       "/tf", kTfQueue, [this](const ros::MessageEvent<const tf2_msgs::TFMessage>& e) { onMessage(e, false); });
   static_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
       "/tf_static", kTfQueue, [this](const ros::MessageEvent<const tf2_msgs::TFMessage>& e) { onMessage(e, true); });
-  buffer_.setUsingDedicatedThread(true);  // lookups with a timeout wait for this thread
+  buffer.setUsingDedicatedThread(true);  // lookups with a timeout wait for this thread
   spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
   spinner_->start();
 }
@@ -31,21 +29,13 @@ TfListener::~TfListener()
 
 void TfListener::onMessage(const ros::MessageEvent<const tf2_msgs::TFMessage>& event, bool is_static)
 {
-  TfIntake intake;
-  int64_t back = 0;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const int64_t now = int64_t(ros::Time::now().toNSec());
-    back = clock_.observe(now);
-    if (back)
-      buffer_.clear();
-    intake = addTransforms(buffer_, *event.getMessage(), event.getPublisherName(), is_static,
-                           now ? now + max_clock_skew_ns_ : 0);
-  }
-  if (back)
-    ROS_WARN("body_filter: ROS time jumped back %.3f s; cleared the tf buffer and starting afresh", back * 1e-9);
-  if (intake.ahead)
-    on_ahead_(intake.ahead);
+  const TfIntake::Added added =
+      intake_.add(*event.getMessage(), event.getPublisherName(), is_static, int64_t(ros::Time::now().toNSec()));
+  if (added.jumped_back_ns)
+    ROS_WARN("body_filter: ROS time jumped back %.3f s; cleared the tf buffer and starting afresh",
+             added.jumped_back_ns * 1e-9);
+  if (added.ahead)
+    on_ahead_(added.ahead);
 }
 
 }  // namespace aabb_body_filter

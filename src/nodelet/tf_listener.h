@@ -1,21 +1,19 @@
 // The nodelet's tf: /tf and /tf_static into a tf2_ros::Buffer on a thread of their own (as
-// tf2_ros::TransformListener does, so a callback waiting for a transform never blocks them), the
-// buffer cleared when ROS time jumps back, and transforms stamped more than ~max_clock_skew after
-// ROS time now left out (tf_intake.h).
+// tf2_ros::TransformListener does, so a callback waiting for a transform never blocks them), each
+// message taken in as every adapter does (tf_intake.h).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <mutex>
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
-#include "aabb_body_filter/time_jump.hpp"
+#include "../ros_glue/tf_intake.h"
 
 namespace aabb_body_filter
 {
@@ -29,11 +27,8 @@ public:
 private:
   void onMessage(const ros::MessageEvent<const tf2_msgs::TFMessage>& event, bool is_static);
 
-  tf2_ros::Buffer& buffer_;
-  const int64_t max_clock_skew_ns_;
+  TfIntake intake_;
   const std::function<void(std::size_t)> on_ahead_;
-  std::mutex mutex_;  // a jump's clear and the adds around it happen in turn
-  TimeJumpWatch clock_;
   ros::CallbackQueue queue_;
   ros::NodeHandle nh_;
   ros::Subscriber tf_sub_, static_sub_;

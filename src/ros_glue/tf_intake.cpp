@@ -2,18 +2,34 @@
 
 namespace aabb_body_filter
 {
-TfIntake addTransforms(tf2::BufferCore& buffer, const tf2_msgs::TFMessage& msg, const std::string& authority,
-                       bool is_static, int64_t newest_ns)
+TfIntake::Added TfIntake::add(const tf2_msgs::TFMessage& msg, const std::string& authority, bool is_static,
+                              int64_t now_ns)
 {
-  TfIntake intake;
+  std::lock_guard<std::mutex> lock(mutex_);
+  Added added;
+  added.jumped_back_ns = observe(now_ns);
   for (const auto& t : msg.transforms)
   {
-    if (!is_static && newest_ns != 0 && int64_t(t.header.stamp.toNSec()) > newest_ns)
-      ++intake.ahead;
-    else if (!buffer.setTransform(t, authority, is_static))
-      ++intake.refused;
+    if (!is_static && now_ns != 0 && int64_t(t.header.stamp.toNSec()) > now_ns + max_clock_skew_ns_)
+      ++added.ahead;
+    else if (!buffer_.setTransform(t, authority, is_static))
+      ++added.refused;
   }
-  return intake;
+  return added;
+}
+
+int64_t TfIntake::checkClock(int64_t now_ns)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return observe(now_ns);
+}
+
+int64_t TfIntake::observe(int64_t now_ns)
+{
+  const int64_t back = clock_.observe(now_ns);
+  if (back)
+    buffer_.clear();
+  return back;
 }
 
 }  // namespace aabb_body_filter

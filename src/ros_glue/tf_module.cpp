@@ -43,10 +43,13 @@ void writeMatrix(const geometry_msgs::Transform& t, double* m)
 class TransformBuffer
 {
 public:
-  explicit TransformBuffer(double cache_seconds) : core_(ros::Duration(cache_seconds)) {}
+  TransformBuffer(double cache_seconds, int64_t max_clock_skew_ns)
+    : core_(ros::Duration(cache_seconds)), intake_(core_, max_clock_skew_ns)
+  {
+  }
 
-  // Adds the transforms of one serialized TFMessage (addTransforms); returns (refused, ahead).
-  py::tuple addMessage(const py::bytes& raw, const std::string& authority, bool is_static, int64_t newest_ns)
+  // Adds one serialized TFMessage as TfIntake::add; returns (jumped back ns, refused, ahead).
+  py::tuple addMessage(const py::bytes& raw, const std::string& authority, bool is_static, int64_t now_ns)
   {
     const std::string bytes = raw;
     tf2_msgs::TFMessage msg;
@@ -60,9 +63,11 @@ public:
     {
       throw py::value_error(std::string("not a serialized tf2_msgs/TFMessage: ") + e.what());
     }
-    const TfIntake intake = addTransforms(core_, msg, authority, is_static, newest_ns);
-    return py::make_tuple(intake.refused, intake.ahead);
+    const TfIntake::Added added = intake_.add(msg, authority, is_static, now_ns);
+    return py::make_tuple(added.jumped_back_ns, added.refused, added.ahead);
   }
+
+  int64_t checkClock(int64_t now_ns) { return intake_.checkClock(now_ns); }
 
   void clear() { core_.clear(); }
 
@@ -137,6 +142,7 @@ public:
 
 private:
   tf2::BufferCore core_;
+  TfIntake intake_;
 };
 
 }  // namespace
@@ -147,12 +153,15 @@ PYBIND11_MODULE(_tf, m)
   using aabb_body_filter::TransformBuffer;
   m.doc() = "A tf2::BufferCore fed with serialized TFMessages, asked for many poses at once.";
   py::class_<TransformBuffer>(m, "TransformBuffer")
-      .def(py::init<double>(), py::arg("cache_seconds"))
+      .def(py::init<double, int64_t>(), py::arg("cache_seconds"), py::arg("max_clock_skew_ns"))
       .def("add_message", &TransformBuffer::addMessage, py::arg("raw"), py::arg("authority"), py::arg("is_static"),
-           py::arg("newest_ns") = 0,
-           "Adds a serialized tf2_msgs/TFMessage but its moving transforms stamped after newest_ns (0: no limit);\n"
-           "returns (how many tf2 refused, how many were stamped after newest_ns). ValueError if the bytes are\n"
-           "no TFMessage.")
+           py::arg("now_ns") = 0,
+           "Adds a serialized tf2_msgs/TFMessage received at ROS time now_ns: cleared first when ROS time\n"
+           "jumped back since the last message or check, and its moving transforms stamped more than\n"
+           "max_clock_skew_ns after now_ns left out (now_ns 0: no checks). Returns (ns jumped back or 0, how\n"
+           "many tf2 refused, how many were left out). ValueError if the bytes are no TFMessage.")
+      .def("check_clock", &TransformBuffer::checkClock, py::arg("now_ns"),
+           "Clears the buffer when ROS time jumped back since the last message or check; returns how far (ns) or 0.")
       .def("clear", &TransformBuffer::clear, "Forgets every transform but the static ones (as tf2 does).")
       .def("common_poses", &TransformBuffer::commonPoses, py::arg("target"), py::arg("sources"),
            "target <- each source at one common time: (matrices (N, 4, 4), stamp ns, 0 when every one is\n"
