@@ -30,13 +30,14 @@ catkin_package(
 set(AABB_PYTHON_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 add_subdirectory(src/core)
 add_subdirectory(src/python)
+add_subdirectory(src/core_testing)
 add_subdirectory(src/mesh)
 add_subdirectory(src/pcl_reference)
 
 # tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
 pybind11_add_module(_tf src/ros_glue/tf_module.cpp src/ros_glue/tf_intake.cpp)
 target_include_directories(_tf SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_include_directories(_tf PRIVATE include)
+target_include_directories(_tf PRIVATE include src)
 target_link_libraries(_tf PRIVATE aabb_body_filter_core ${tf2_LIBRARIES} ${roscpp_serialization_LIBRARIES}
   ${rostime_LIBRARIES})
 set_target_properties(_tf PROPERTIES
@@ -45,7 +46,7 @@ set_target_properties(_tf PROPERTIES
 # Nodelet: ROS glue around the same core.
 add_library(aabb_body_filter_nodelet src/nodelet/body_filter_nodelet.cpp src/nodelet/tf_listener.cpp
   src/ros_glue/tf_intake.cpp)
-target_include_directories(aabb_body_filter_nodelet PRIVATE include)
+target_include_directories(aabb_body_filter_nodelet PRIVATE include src)
 target_include_directories(aabb_body_filter_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_nodelet aabb_body_filter_core ${catkin_LIBRARIES})
 add_dependencies(aabb_body_filter_nodelet ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -60,11 +61,11 @@ else()
 endif()
 set(CMAKE_AUTOMOC ON)
 add_library(aabb_body_filter_rviz
-  rviz_plugin/aabb_display.h rviz_plugin/aabb_display.cpp
-  rviz_plugin/aabb_array_display.h rviz_plugin/aabb_array_display.cpp
-  rviz_plugin/boxes_view.h rviz_plugin/boxes_view.cpp
-  rviz_plugin/aabb_visual.h rviz_plugin/aabb_visual.cpp)
-target_include_directories(aabb_body_filter_rviz PRIVATE include)
+  rviz_plugin/aabb_display.hpp rviz_plugin/aabb_display.cpp
+  rviz_plugin/aabb_array_display.hpp rviz_plugin/aabb_array_display.cpp
+  rviz_plugin/boxes_view.hpp rviz_plugin/boxes_view.cpp
+  rviz_plugin/aabb_visual.hpp rviz_plugin/aabb_visual.cpp)
+target_include_directories(aabb_body_filter_rviz PRIVATE include src .)
 target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_rviz aabb_body_filter_core ${catkin_LIBRARIES} ${QT_WIDGETS})
 add_dependencies(aabb_body_filter_rviz ${PROJECT_NAME}_generate_messages_cpp)
@@ -103,7 +104,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
     COMMAND "${CMAKE_COMMAND} -E make_directory ${PYTEST_RESULTS}"
             "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests --junitxml=${PYTEST_RESULTS}/pytest-tests.xml"
-    DEPENDENCIES _core _pcl_reference _tf _mesh ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
+    DEPENDENCIES _core _core_testing _pcl_reference _tf _mesh ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
@@ -111,5 +112,17 @@ if(CATKIN_ENABLE_TESTING)
         demo_links filter_bag_equivalence launch_files link_boxes nodelet_equivalence reconfigure time_robustness)
       add_rostest(tests/${test_file}.test)
     endforeach()
+  endif()
+endif()
+
+# The core's own tests (gtest), one file per unit: `make test` runs them, and again under the
+# sanitizers (tools/run_sanitizers.sh); `catkin_make run_tests` too.
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(core_tests
+    tests/core/test_aabb_check.cpp tests/core/test_box_history.cpp tests/core/test_field_range.cpp
+    tests/core/test_filter_counters.cpp tests/core/test_filter_session.cpp tests/core/test_param_table.cpp
+    tests/core/test_rotation.cpp tests/core/test_time_jump.cpp)
+  if(TARGET core_tests)
+    target_link_libraries(core_tests aabb_body_filter_core ${GTEST_MAIN_LIBRARIES})
   endif()
 endif()

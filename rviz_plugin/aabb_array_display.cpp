@@ -1,8 +1,8 @@
-#include "aabb_array_display.h"
+#include "rviz_plugin/aabb_array_display.hpp"
 
 #include <pluginlib/class_list_macros.hpp>
 
-#include "../src/ros_glue/conversions.h"
+#include "ros_glue/conversions.hpp"
 
 namespace aabb_body_filter
 {

@@ -1,4 +1,4 @@
-#include "aabb_visual.h"
+#include "rviz_plugin/aabb_visual.hpp"
 
 #include <OgreSceneManager.h>
 #include <OgreSceneNode.h>

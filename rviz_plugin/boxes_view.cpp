@@ -1,4 +1,4 @@
-#include "boxes_view.h"
+#include "rviz_plugin/boxes_view.hpp"
 
 #include <rviz/display.h>
 #include <rviz/display_context.h>
@@ -8,7 +8,7 @@
 #include <rviz/properties/float_property.h>
 
 #include "aabb_body_filter/node_settings.hpp"
-#include "aabb_visual.h"
+#include "rviz_plugin/aabb_visual.hpp"
 
 namespace aabb_body_filter
 {

@@ -5,11 +5,11 @@ import numpy as np
 import rospy
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB
 from clouds import Cloud
+from transforms_for_tests import transform_stamped
 
 
 def cloud_message(cloud, frame, stamp, is_dense=True):
@@ -96,11 +96,7 @@ def wait_for_subscribers(pub, timeout=10.0):
 def broadcast_lidar_pose(offset=(0.0, 0.0, 0.0), pitch=0.0):
     """Publishes base_link -> lidar_link (static); keep the returned broadcaster alive."""
     broadcaster = tf2_ros.StaticTransformBroadcaster()
-    t = TransformStamped()
-    t.header.frame_id, t.child_frame_id = "base_link", "lidar_link"
-    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = offset
-    t.transform.rotation.y, t.transform.rotation.w = np.sin(pitch / 2), np.cos(pitch / 2)
-    broadcaster.sendTransform(t)
+    broadcaster.sendTransform(transform_stamped("base_link", "lidar_link", xyz=offset, pitch=pitch))
     return broadcaster
 
 

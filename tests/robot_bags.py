@@ -4,11 +4,11 @@ two tf updates."""
 import numpy as np
 import rosbag
 import rospy
-from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState, LaserScan
 from tf2_msgs.msg import TFMessage
 
 from filter_test_helpers import cloud_message, make_cloud
+from transforms_for_tests import transform_stamped
 
 START = 1000.0
 TF_PERIOD, SENSOR_PERIOD, SENSOR_OFFSET = 0.02, 0.1, 0.01
@@ -19,14 +19,7 @@ LIDAR_PITCH = 1.0  # rad, looking down at the robot from the mast
 
 
 def transform(parent, child, stamp, xyz=(0, 0, 0), pitch=0.0, yaw=0.0):
-    t = TransformStamped()
-    t.header.frame_id, t.child_frame_id, t.header.stamp = parent, child, stamp
-    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = xyz
-    # yaw after pitch: q = q_yaw * q_pitch
-    cp, sp, cy, sy = np.cos(pitch / 2), np.sin(pitch / 2), np.cos(yaw / 2), np.sin(yaw / 2)
-    t.transform.rotation.x, t.transform.rotation.y = -sy * sp, cy * sp
-    t.transform.rotation.z, t.transform.rotation.w = sy * cp, cy * cp
-    return t
+    return transform_stamped(parent, child, stamp, xyz, pitch=pitch, yaw=yaw)
 
 
 def leg_pitch(t):

@@ -13,12 +13,12 @@ import numpy as np
 import rosbag
 import rospy
 import rostest
-from geometry_msgs.msg import TransformStamped
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import PointCloud2
 from tf2_msgs.msg import TFMessage
 
 from filter_test_helpers import cloud_message, make_cloud
+from transforms_for_tests import transform_stamped
 
 START, SECONDS, CLOUD_PERIOD = 1000.0, 8.0, 0.1  # longer than ~aabb_history
 LOOPS = 3
@@ -27,11 +27,7 @@ OUTPUTS = {"rospy node": "/py/points_filtered", "nodelet": "/cpp/points_filtered
 
 
 def transform(parent, child, stamp, xyz=(0, 0, 0), pitch=0.0):
-    t = TransformStamped()
-    t.header.frame_id, t.child_frame_id, t.header.stamp = parent, child, stamp
-    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = xyz
-    t.transform.rotation.y, t.transform.rotation.w = np.sin(pitch / 2), np.cos(pitch / 2)
-    return t
+    return transform_stamped(parent, child, stamp, xyz, pitch=pitch)
 
 
 def write_bag(path, cloud):

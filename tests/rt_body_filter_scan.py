@@ -8,10 +8,10 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import LaserScan
 
 from filter_test_helpers import FilterUnderTest, aabb
+from transforms_for_tests import transform_stamped
 
 FILTERS = ("/py", "/cpp")
 N = 181
@@ -30,12 +30,7 @@ def base_from_laser(yaw):
 
 
 def transform(stamp, yaw):
-    t = TransformStamped()
-    t.header.frame_id, t.header.stamp, t.child_frame_id = "base_link", stamp, "laser"
-    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = OFFSET
-    # Rz(yaw) * Rx(pi) as a quaternion
-    t.transform.rotation.x, t.transform.rotation.y = math.cos(yaw / 2), math.sin(yaw / 2)
-    return t
+    return transform_stamped("base_link", "laser", stamp, OFFSET, roll=math.pi, yaw=yaw)  # Rz(yaw) * Rx(pi)
 
 
 def beams_in_box(ranges, angles, yaws):

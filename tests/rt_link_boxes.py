@@ -13,8 +13,9 @@ from sensor_msgs.msg import JointState, PointCloud2
 
 from aabb_body_filter.msg import AABB, AABBArray
 from aabb_body_filter.ros_conversions import link_box_arrays, transform_matrix
-from aabb_body_filter.transforms import apply, homogeneous, quaternion_matrices
+from aabb_body_filter.transforms import apply, homogeneous
 from filter_test_helpers import Topic, broadcast_lidar_pose, cloud_message, make_cloud, wait_for_subscribers
+from transforms_for_tests import quaternion_matrices
 
 TOLERANCE = 0.05  # aabb_publisher's default, in total per axis
 MARGIN = 0.005  # m: test points keep this far from every box face

@@ -12,9 +12,9 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
-from geometry_msgs.msg import TransformStamped
 
 from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
+from transforms_for_tests import transform_stamped
 
 BACKGROUND = np.array([48, 48, 48]) / 255.0
 PIXELS_PER_METRE = 100  # TopDownOrtho scale in tests/rviz/aabb_test.rviz
@@ -59,11 +59,8 @@ class RvizDisplayTest(unittest.TestCase):
         cls.folder = rospy.get_param("~screenshot_dir")
         os.makedirs(cls.folder, exist_ok=True)
         cls.tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.frame_id, t.child_frame_id = "map", "base_link"
-        t.transform.translation.x = 1.0  # the box frame sits 1 m along x of the fixed frame
-        t.transform.rotation.w = 1.0
-        cls.tf.sendTransform(t)
+        # the box frame sits 1 m along x of the fixed frame
+        cls.tf.sendTransform(transform_stamped("map", "base_link", xyz=(1.0, 0.0, 0.0)))
         cls.pub = rospy.Publisher("/aabb_test", AABB, queue_size=1, latch=True)
         cls.links_pub = rospy.Publisher("/aabb_links_test", AABBArray, queue_size=1, latch=True)
 

@@ -10,13 +10,13 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from geometry_msgs.msg import TransformStamped
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
 from aabb_body_filter.msg import AABB
 from filter_test_helpers import (aabb, broadcast_lidar_pose, cloud_message, Diagnostics, FilterUnderTest, make_cloud,
+from transforms_for_tests import transform_stamped
                                  Topic)
 
 B1 = ([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])
@@ -74,10 +74,7 @@ class Robot:
 
 
 def leg_transform(stamp):
-    t = TransformStamped()
-    t.header.frame_id, t.child_frame_id, t.header.stamp = "base_link", "leg", stamp
-    t.transform.translation.x, t.transform.rotation.w = 0.2, 1.0
-    return t
+    return transform_stamped("base_link", "leg", stamp, (0.2, 0.0, 0.0))
 
 
 class TimeRobustnessTest(unittest.TestCase):

@@ -180,23 +180,3 @@ def test_matches_pcl_cropbox():
     np.testing.assert_array_equal(np.sort(pcl), ours)
     r = _core.crop(**kw, boxes=[b], return_removed=True)
     assert r["removed_data"] == cloud.points()[np.sort(pcl)].tobytes()
-
-
-def test_field_range_reads_per_point_time():
-    rng = np.random.default_rng(14)
-    cloud = Cloud("ouster", 64, 4, rng, row_padding=4)
-    t = np.arange(256, dtype="<u4") * 1000 + 5
-    pts = cloud.points().copy()
-    pts[:, 20:24] = t.view(np.uint8).reshape(-1, 4)
-    rows = cloud.buffer.reshape(4, cloud.row_step)
-    rows[:, : 64 * 48] = pts.reshape(4, -1)
-    assert _core.field_range(**cloud.kwargs(), name="t") == (5.0, 255005.0)
-    velodyne = Cloud("velodyne", 3, 1, rng)
-    vp = velodyne.points().copy()
-    vp[:, 18:22] = np.array([-0.05, np.nan, -0.01], dtype="<f4").view(np.uint8).reshape(-1, 4)
-    velodyne.buffer[:] = vp.reshape(-1)
-    lo, hi = _core.field_range(**velodyne.kwargs(), name="time")
-    assert (lo, hi) == (pytest.approx(-0.05), pytest.approx(-0.01))
-    assert _core.field_range(**Cloud("ouster", 0, 1, rng).kwargs(), name="t") is None
-    with pytest.raises(ValueError, match="no 'stamp' field"):
-        _core.field_range(**cloud.kwargs(), name="stamp")

@@ -29,15 +29,15 @@ def values(report):
 
 def test_a_cloud_is_filtered_with_the_transform_it_asks_for():
     s = session()
-    assert s.add_aabb(10 * S, "base_link", BOX_MIN, BOX_SIZE).verdict == "ok"
+    assert s.add_aabb(10 * S, "base_link", BOX_MIN, BOX_SIZE).verdict == _core.Verdict.OK
     c, layout, data = cloud()
     plan = s.plan_cloud(10 * S, "lidar", layout, data)
-    assert plan.outcome.verdict == "ok"
+    assert plan.outcome.verdict == _core.Verdict.OK
     assert [(q.target_frame, q.source_frame, q.stamp_ns) for q in plan.queries] == [("base_link", "lidar", 10 * S)]
     # base <- lidar with the lidar at x = -4.5: lidar (5, 0, 0) is base (0.5, 0, 0), inside the box; the
     # other two points lie near base x = -4.5, outside. An identity transform would keep only the second.
     outcome, r = s.filter_cloud(plan, [as_found(pose(translation=(-4.5, 0, 0)))], layout, data)
-    assert outcome.verdict == "ok" and r["width"] == 2
+    assert outcome.verdict == _core.Verdict.OK and r["width"] == 2
     assert r["data"] == c.points()[[0, 2]].tobytes()
 
 
@@ -55,16 +55,16 @@ def test_no_box_stale_box_and_pass_through():
     _, layout, data = cloud()
     s = session()
     plan = s.plan_cloud(S, "lidar", layout, data)
-    assert (plan.outcome.verdict, plan.outcome.reason, plan.queries) == ("drop", "no_aabb", [])
+    assert (plan.outcome.verdict, plan.outcome.reason, plan.queries) == (_core.Verdict.DROP, _core.Reason.NO_AABB, [])
     assert "no AABB received yet" in plan.outcome.warning
     s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
     plan = s.plan_cloud(5 * S, "lidar", layout, data)
-    assert (plan.outcome.verdict, plan.outcome.reason) == ("drop", "stale_aabb")
+    assert (plan.outcome.verdict, plan.outcome.reason) == (_core.Verdict.DROP, _core.Reason.STALE_AABB)
     assert values(s.report())["dropped: stale_aabb"] == "1"
 
     passing = session(on_missing_aabb="pass")
     plan = passing.plan_cloud(S, "lidar", layout, data)
-    assert (plan.outcome.verdict, plan.outcome.reason) == ("pass", "no_aabb")
+    assert (plan.outcome.verdict, plan.outcome.reason) == (_core.Verdict.PASS, _core.Reason.NO_AABB)
     assert "UNFILTERED" in plan.outcome.warning
     assert values(passing.report())["clouds passed unfiltered"] == "1"
     with pytest.raises(RuntimeError):
@@ -78,11 +78,11 @@ def test_invalid_boxes_are_dropped_and_counted():
                                  ("base_link", BOX_MIN, [1, -1, 1], "negative"),
                                  ("base_link", [1e308, 0, 0], [1.7e308, 1, 1], "overflows")]:
         outcome = s.add_aabb(S, frame, lo, size)
-        assert (outcome.verdict, outcome.reason) == ("drop", "invalid_aabb")
-        assert why in _core.aabb_problem(frame, lo, size)
+        assert (outcome.verdict, outcome.reason) == (_core.Verdict.DROP, _core.Reason.INVALID_AABB)
+        assert why in session().add_aabb(S, frame, lo, size).warning  # a fresh session: not throttled
     assert values(s.report())["dropped: invalid_aabb"] == "4"
     _, layout, data = cloud()
-    assert s.plan_cloud(S, "lidar", layout, data).outcome.reason == "no_aabb"
+    assert s.plan_cloud(S, "lidar", layout, data).outcome.reason == _core.Reason.NO_AABB
 
 
 def test_a_missing_or_broken_transform_drops_the_cloud():
@@ -91,12 +91,12 @@ def test_a_missing_or_broken_transform_drops_the_cloud():
     _, layout, data = cloud()
     plan = s.plan_cloud(S, "lidar", layout, data)
     outcome, r = s.filter_cloud(plan, ["lookup would require extrapolation"], layout, data)
-    assert (outcome.verdict, outcome.reason, r) == ("drop", "tf", None)
+    assert (outcome.verdict, outcome.reason, r) == (_core.Verdict.DROP, _core.Reason.TF, None)
     assert "base_link <- lidar at 1.000" in outcome.warning and "extrapolation" in outcome.warning
     outcome, _ = s.filter_cloud(plan, [(0, 0, 0, 0, 0, 0, 0)], layout, data)  # a quaternion without direction
-    assert outcome.reason == "tf"
+    assert outcome.reason == _core.Reason.TF
     outcome, _ = s.filter_cloud(plan, [], layout, data)
-    assert outcome.reason == "tf"
+    assert outcome.reason == _core.Reason.TF
     assert outcome.warning == "", "the second warning of a kind within 5 s is throttled"
     assert values(s.report())["dropped: tf"] == "3"
 
@@ -106,7 +106,7 @@ def test_a_malformed_cloud_is_dropped_before_any_transform_is_asked_for():
     s.add_aabb(S, "base_link", BOX_MIN, BOX_SIZE)
     _, layout, data = cloud()
     plan = s.plan_cloud(S, "lidar", layout, data[:-1])
-    assert (plan.outcome.verdict, plan.outcome.reason, plan.queries) == ("drop", "malformed_cloud", [])
+    assert (plan.outcome.verdict, plan.outcome.reason, plan.queries) == (_core.Verdict.DROP, _core.Reason.MALFORMED_CLOUD, [])
     assert "data length" in plan.outcome.warning
 
 
@@ -145,7 +145,7 @@ def test_scans_ask_for_the_first_and_last_beam_and_are_filtered():
     plan, outcome, out, removed, inside = half_circle_scan(session(publish_removed=True), 1e-4)
     ranges = np.full(len(out), 2.0, np.float32)
     assert [q.stamp_ns for q in plan.queries] == [S, S + 18_000_000]
-    assert outcome.verdict == "ok"
+    assert outcome.verdict == _core.Verdict.OK
     np.testing.assert_array_equal(np.isnan(out), inside)
     np.testing.assert_array_equal(removed[inside], ranges[inside])
     assert np.isnan(removed[~inside]).all()
@@ -163,49 +163,24 @@ def test_malformed_scans(change, why):
                   time_increment=0.0, range_min=0.0, range_max=10.0)
     fields.update(change)
     plan = s.plan_scan(_core.ScanInfo(**fields))
-    assert (plan.outcome.verdict, plan.outcome.reason) == ("drop", "malformed_scan")
+    assert (plan.outcome.verdict, plan.outcome.reason) == (_core.Verdict.DROP, _core.Reason.MALFORMED_SCAN)
     assert why in plan.outcome.warning
-
-
-def test_diagnostics_judge_a_recent_window():
-    c = _core.FilterCounters(window_s=5.0, start_s=0.0)
-    assert c.report(0.0)[:2] == (0, "starting")
-    for _ in range(10):
-        c.message_in()
-        c.filtered(100, 90, 0.002)
-    c.message_in()
-    c.dropped("tf")
-    level, summary, kv = c.report(1.0)
-    assert (level, summary) == (1, "1 of 11 messages dropped in the last 1.0 s (tf)")
-    assert dict(kv)["input rate (Hz)"] == "11.000" and dict(kv)["points out"] == "900"
-    for t in range(2, 8):
-        c.message_in()
-        c.filtered(100, 90, 0.002)
-        level, summary, _ = c.report(float(t))
-    assert (level, summary) == (0, "filtering"), "the drop at start-up is forgotten after the window"
-    for t in range(8, 15):
-        c.message_in()
-        c.dropped("stale_aabb")
-        level, summary, _ = c.report(float(t))
-    assert (level, summary) == (2, "every message dropped in the last 5.0 s (stale_aabb)")
-    level, summary, _ = c.report(30.0)
-    assert level == 1 and summary.startswith("no clouds or scans received")
 
 
 def test_a_box_from_the_future_is_dropped_and_does_not_poison_the_history():
     s = session(max_clock_skew=2.0)
     now = _core.Arrival(now_ns=100 * S)
     outcome = s.add_aabb(3700 * S, "base_link", BOX_MIN, BOX_SIZE, arrival=now)
-    assert (outcome.verdict, outcome.reason) == ("drop", "future_aabb")
+    assert (outcome.verdict, outcome.reason) == (_core.Verdict.DROP, _core.Reason.FUTURE_AABB)
     assert "3600.000 s after ROS time now" in outcome.warning
-    assert s.add_aabb(int(101.5 * S), "base_link", BOX_MIN, BOX_SIZE, arrival=now).verdict == "ok"
+    assert s.add_aabb(int(101.5 * S), "base_link", BOX_MIN, BOX_SIZE, arrival=now).verdict == _core.Verdict.OK
     _, layout, data = cloud()
     # The boxes after it still count: 20 Hz for a second, then a cloud at the last one.
     for k in range(20):
         t = 100 * S + k * S // 20
-        assert s.add_aabb(t, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=t)).verdict == "ok"
+        assert s.add_aabb(t, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=t)).verdict == _core.Verdict.OK
     plan = s.plan_cloud(100 * S + 19 * S // 20, "lidar", layout, data, arrival=_core.Arrival(now_ns=101 * S))
-    assert plan.outcome.verdict == "ok"
+    assert plan.outcome.verdict == _core.Verdict.OK
     assert values(s.report())["dropped: future_aabb"] == "1"
 
 
@@ -216,13 +191,13 @@ def test_a_jump_back_of_ros_time_forgets_the_boxes_with_one_warning():
         s.add_aabb(t * S, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=t * S))
     # Time jumps back 30 s: the old boxes are not used, though max_aabb_age would allow them.
     plan = s.plan_cloud(72 * S, "lidar", layout, data, arrival=_core.Arrival(now_ns=72 * S))
-    assert (plan.outcome.verdict, plan.outcome.reason) == ("drop", "no_aabb")
+    assert (plan.outcome.verdict, plan.outcome.reason) == (_core.Verdict.DROP, _core.Reason.NO_AABB)
     assert "ROS time jumped back 30.000 s" in plan.outcome.warning and "forgetting 3 stored AABB(s)" in plan.outcome.warning
     assert "no AABB received yet" in plan.outcome.warning, "throttles are forgotten too"
     outcome = s.add_aabb(72 * S, "base_link", BOX_MIN, BOX_SIZE, arrival=_core.Arrival(now_ns=72 * S))
-    assert outcome.verdict == "ok" and outcome.warning == "", "one warning per jump"
+    assert outcome.verdict == _core.Verdict.OK and outcome.warning == "", "one warning per jump"
     plan = s.plan_cloud(72 * S, "lidar", layout, data, arrival=_core.Arrival(now_ns=72 * S + S // 10))
-    assert plan.outcome.verdict == "ok" and [q.stamp_ns for q in plan.queries] == [72 * S]
+    assert plan.outcome.verdict == _core.Verdict.OK and [q.stamp_ns for q in plan.queries] == [72 * S]
     assert values(s.report())["ROS time jumps back"] == "1"
     # Threads reading the clock in turn step back a little: no jump.
     s.plan_cloud(72 * S, "lidar", layout, data, arrival=_core.Arrival(now_ns=72 * S + S // 20))
@@ -287,7 +262,7 @@ def test_absolute_times_far_from_the_stamp_are_a_malformed_cloud():
     c.set_field("timestamp", [1.7e9, 1.7e9, 1.7e9])
     lay = _core.CloudLayout(fields=c.fields, width=3, height=1, point_step=c.point_step, row_step=c.row_step)
     plan = s.plan_cloud(10 ** 6 * S, "lidar", lay, c.buffer.tobytes())
-    assert plan.outcome.reason == "malformed_cloud" and "neither times from the stamp" in plan.outcome.warning
+    assert plan.outcome.reason == _core.Reason.MALFORMED_CLOUD and "neither times from the stamp" in plan.outcome.warning
 
 
 def test_claimed_rows_without_bytes_are_rejected_at_once():
@@ -296,14 +271,7 @@ def test_claimed_rows_without_bytes_are_rejected_at_once():
     c, _, _ = cloud()
     lay = _core.CloudLayout(fields=c.fields, width=0, height=4_000_000_000, point_step=c.point_step, row_step=0)
     plan = s.plan_cloud(S, "lidar", lay, b"")
-    assert plan.outcome.reason == "malformed_cloud" and "row_step 0" in plan.outcome.warning
-
-
-def test_what_happens_before_the_first_report_counts():
-    c = _core.FilterCounters(window_s=5.0, start_s=0.0)
-    c.message_in()
-    c.dropped("no_aabb")
-    assert c.report(1.0)[:2] == (2, "every message dropped in the last 1.0 s (no_aabb)")
+    assert plan.outcome.reason == _core.Reason.MALFORMED_CLOUD and "row_step 0" in plan.outcome.warning
 
 
 def test_aabb_publisher_diagnostics():
@@ -352,5 +320,5 @@ def test_session_retune_takes_effect_on_the_next_cloud_and_keeps_a_rejected_chan
 
 def test_invert_applies_to_scans_too():
     _, outcome, out, _, inside = half_circle_scan(session(invert=True), 0.0)
-    assert outcome.verdict == "ok" and 0 < inside.sum() < len(out)
+    assert outcome.verdict == _core.Verdict.OK and 0 < inside.sum() < len(out)
     np.testing.assert_array_equal(np.isnan(out), ~inside)  # only the beams in the box are kept

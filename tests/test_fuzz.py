@@ -92,10 +92,10 @@ def test_the_cloud_path_never_raises_and_counts_every_cloud(cloud, time_field, s
     cl = _core.CloudLayout(**layout)
     arrival = _core.Arrival(now_ns=now, publisher="/lidar", seq=seq)
     plan = s.plan_cloud(stamp, "lidar", cl, data, arrival=arrival)
-    assert plan.outcome.verdict in ("ok", "drop")
-    if plan.outcome.verdict == "ok":
+    assert plan.outcome.verdict in (_core.Verdict.OK, _core.Verdict.DROP)
+    if plan.outcome.verdict == _core.Verdict.OK:
         outcome, r = s.filter_cloud(plan, [as_found(np.eye(4))] * len(plan.queries), cl, data)
-        assert outcome.verdict == "ok", outcome.warning
+        assert outcome.verdict == _core.Verdict.OK, outcome.warning
         stored = _core.Box(min=lo, max=lo + size)  # the message's min and size, as the session keeps them
         assert r["data"] == _core.crop(data=data, **layout, boxes=[stored], keep_organized=True)["data"]
     v = dict(s.report()[2])
@@ -116,12 +116,12 @@ def test_the_scan_path_never_raises(n, intensities, numbers, stamp, box):
                           angle_increment=angle_increment, time_increment=time_increment, range_min=range_min,
                           range_max=range_max)
     plan = s.plan_scan(info)
-    assert plan.outcome.verdict in ("ok", "drop")
-    if plan.outcome.verdict == "ok":
+    assert plan.outcome.verdict in (_core.Verdict.OK, _core.Verdict.DROP)
+    if plan.outcome.verdict == _core.Verdict.OK:
         ranges = np.random.default_rng(n).uniform(-1, 5, n).astype(np.float32)
         outcome, out, _ = s.filter_scan(plan, [as_found(np.eye(4))] * len(plan.queries), info, ranges)
-        assert outcome.verdict in ("ok", "drop")
-        if outcome.verdict == "ok":
+        assert outcome.verdict in (_core.Verdict.OK, _core.Verdict.DROP)
+        if outcome.verdict == _core.Verdict.OK:
             assert out.shape == (n,)
             kept = ~np.isnan(out)
             np.testing.assert_array_equal(out[kept], ranges[kept])

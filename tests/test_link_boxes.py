@@ -3,11 +3,11 @@ bounds in aabb_publisher's geometry, quaternions of the link poses."""
 import numpy as np
 import pytest
 
-from aabb_body_filter import _core
+from aabb_body_filter import _core, _core_testing
 from aabb_body_filter.aabb_geometry import ShapeExtent, ShapeSet
-from aabb_body_filter.transforms import apply, pose, quaternion_matrices
+from aabb_body_filter.transforms import apply, pose
 from clouds import Cloud, inside_reference, with_xyz_nan
-from transforms_for_tests import as_found
+from transforms_for_tests import as_found, quaternion_matrices
 
 LAYOUTS = ["velodyne", "ouster", "xyz_float64"]
 
@@ -27,13 +27,13 @@ def parts_of(mins, sizes, poses):
 def test_bounds_of_parts_hold_every_corner_and_touch_each_face():
     rng = np.random.default_rng(3)
     mins, sizes, poses = random_links(rng, 7)
-    lo, hi = _core.bounds_of_parts(parts_of(mins, sizes, poses))
+    lo, hi = _core_testing.bounds_of_parts(parts_of(mins, sizes, poses))
     corners = np.concatenate([apply(m, [lo_ + size * [i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
                               for lo_, size, m in zip(mins, sizes, poses)])
     np.testing.assert_allclose(corners.min(axis=0), lo, atol=1e-12)
     np.testing.assert_allclose(corners.max(axis=0), hi, atol=1e-12)
     with pytest.raises(ValueError):
-        _core.bounds_of_parts([])
+        _core_testing.bounds_of_parts([])
 
 
 @pytest.mark.parametrize("layout", LAYOUTS)
@@ -45,7 +45,7 @@ def test_a_box_of_parts_removes_what_lies_in_a_part(layout, height, invert):
     parts = parts_of(mins, sizes, poses)
     cloud_from_base = pose(yaw=0.3, pitch=0.2, translation=(0.5, 0.0, -0.2))
     base_from_cloud = np.linalg.inv(cloud_from_base)
-    lo, hi = _core.bounds_of_parts(parts)
+    lo, hi = _core_testing.bounds_of_parts(parts)
     box = _core.Box(min=lo, max=hi, box_from_cloud=base_from_cloud, parts=parts)
     cloud = Cloud(layout, 4096 // height, height, rng, spread=1.5)
     cloud.set_xyz(apply(cloud_from_base, rng.uniform(-1.5, 1.5, (4096, 3))))
@@ -73,7 +73,7 @@ def filter_points(session, xyz, cloud_from_base=np.eye(4)):
     layout = _core.CloudLayout([("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], len(xyz), 1, 12, 12 * len(xyz))
     data = np.asarray(xyz, np.float32).tobytes()
     plan = session.plan_cloud(1000, "lidar", layout, data)
-    assert plan.outcome.verdict == "ok", plan.outcome.warning
+    assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
     assert [(q.target_frame, q.source_frame) for q in plan.queries] == [("base_link", "lidar")]  # one lookup
     outcome, r = session.filter_cloud(plan, [as_found(np.linalg.inv(cloud_from_base))], layout, data)
     return np.frombuffer(r["data"], np.float32).reshape(-1, 3)
@@ -85,7 +85,7 @@ def test_session_removes_points_in_any_link_box_and_keeps_those_between():
     sizes = np.array([[0.2, 0.2, 0.2]] * 2)
     poses = np.array([pose(yaw=np.pi / 4, translation=(x, 0, 0)) for x in (0.0, 1.0)])
     session, outcome = session_with_links(mins, sizes, poses)
-    assert outcome.verdict == "ok"
+    assert outcome.verdict == _core.Verdict.OK
     cloud_from_base = pose(roll=0.5, translation=(0.2, 0.3, 0.1))
     base_points = np.array([[0, 0, 0], [1, 0, 0], [0.5, 0, 0], [0.13, 0, 0], [0.0, 0.0, 0.05]])
     kept = filter_points(session, apply(cloud_from_base, base_points), cloud_from_base)
@@ -98,7 +98,7 @@ def test_link_boxes_win_over_whole_robot_boxes():
     session, first = session_with_links(mins, sizes, np.array([np.eye(4)]))
     assert "per-link" in first.warning
     outcome = session.add_aabb(1000, "base_link", [-5, -5, -5], [10, 10, 10])
-    assert (outcome.verdict, outcome.reason) == ("ok", "superseded")
+    assert (outcome.verdict, outcome.reason) == (_core.Verdict.OK, _core.Reason.SUPERSEDED)
     assert filter_points(session, [[0, 0, 0], [1, 0, 0]]).tolist() == [[1, 0, 0]]
 
 
@@ -112,7 +112,7 @@ def test_bad_link_boxes_are_dropped_naming_the_link(change, problem):
     s = _core.FilterSession(_core.FilterConfig.from_params({}))
     m, size, p, q = change(np.zeros((1, 3)), np.ones((1, 3)), np.zeros((1, 3)), np.array([[0, 0, 0, 1.0]]))
     outcome = s.add_link_boxes(1000, "base_link", ["link0"][:len(m)], m, size, p, q)
-    assert (outcome.verdict, outcome.reason) == ("drop", "invalid_aabb")
+    assert (outcome.verdict, outcome.reason) == (_core.Verdict.DROP, _core.Reason.INVALID_AABB)
     assert problem in outcome.warning
     with pytest.raises(ValueError):
         s.add_link_boxes(1000, "base_link", ["a", "b"], m, size, p, q)  # rows do not match the links
@@ -121,7 +121,7 @@ def test_bad_link_boxes_are_dropped_naming_the_link(change, problem):
 def test_scan_beams_in_a_part_are_removed_and_between_parts_kept():
     parts = [_core.BoxPart(min=[-0.1, -0.1, -0.1], max=[0.1, 0.1, 0.1], part_from_box=np.linalg.inv(pose(translation=(x, 0, 0))))
              for x in (1.0, 3.0)]
-    lo, hi = _core.bounds_of_parts(parts)
+    lo, hi = _core_testing.bounds_of_parts(parts)
     box = _core.ScanBox(min=lo, max=hi, parts=parts)
     ranges = np.array([1.0, 2.0, 3.0, 4.0], np.float32)  # all along x: angle 0
     out, removed, count = _core.filter_scan(ranges=ranges, angle_min=0.0, angle_increment=0.0, range_min=0.1,

@@ -1,9 +1,7 @@
 """Parameters are checked once, in the core: a wrong type or range is one line naming it, never coerced."""
 import math
-import pathlib
 
 import pytest
-import yaml
 
 from aabb_body_filter import _core
 
@@ -37,9 +35,10 @@ def test_filter_defaults_and_accepted_values():
     c = _core.FilterConfig.from_params({})
     assert (c.scan_duration, c.sweep_stamp, c.tf_timeout, c.max_aabb_age, c.aabb_history, c.max_clock_skew,
             c.on_missing_aabb, c.invert, c.keep_organized, c.publish_removed, c.queue_size, c.scan_removed_value,
-            c.time_field) == (0.1, "start", 0.1, 1.0, 5.0, 2.0, "drop", False, True, False, 1, "nan", "")
+            c.time_field) == (0.1, _core.Sweep.START, 0.1, 1.0, 5.0, 2.0, _core.OnMissing.DROP, False, True, False, 1,
+                              _core.ScanRemoved.NAN, "")
     c = _core.FilterConfig.from_params({"max_aabb_age": 2, "invert": True, "queue_size": 3, "sweep_stamp": "end"})
-    assert (c.max_aabb_age, c.invert, c.queue_size, c.sweep_stamp) == (2.0, True, 3, "end")
+    assert (c.max_aabb_age, c.invert, c.queue_size, c.sweep_stamp) == (2.0, True, 3, _core.Sweep.END)
     assert set(_core.FilterConfig.parameter_names()) == {
         "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "max_aabb_age", "aabb_history",
         "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value"}
@@ -76,7 +75,7 @@ def test_publisher_parameter_errors(given, line):
 def test_publisher_accepted_values():
     c = _core.PublisherConfig.from_params({"tolerance": [0, 1, 0.5], "padding": {"leg": 0.02}, "mode": "points",
                                            "frames": ["foot"], "rate": 50, "max_clock_skew": 0.5})
-    assert (c.tolerance, c.padding, c.mode, c.frames, c.rate) == ([0.0, 1.0, 0.5], {"leg": 0.02}, "points",
+    assert (c.tolerance, c.padding, c.mode, c.frames, c.rate) == ([0.0, 1.0, 0.5], {"leg": 0.02}, _core.Source.POINTS,
                                                                   ["foot"], 50.0)
     assert (c.max_clock_skew, c.max_clock_skew_ns) == (0.5, 500_000_000)
 
@@ -91,18 +90,10 @@ def test_any_node_reads_its_parameters_with_the_same_checks():
         p.number("width", 0.5, 0.0, 1.0, "m")
 
 
-@pytest.mark.parametrize("config_class, path", [(_core.FilterConfig, "body_filter.yaml"),
-                                                (_core.PublisherConfig, "aabb_publisher.yaml")])
-def test_the_shipped_config_files_name_every_parameter_with_its_default(config_class, path):
-    given = yaml.safe_load((pathlib.Path(__file__).parent.parent / "config" / path).read_text())
-    assert set(given) == set(config_class.parameter_names())
-    assert config_class.from_params(given).describe() == config_class.from_params({}).describe()
-
-
 def test_retuned_changes_only_what_is_tunable_with_the_start_up_checks():
     config = _core.FilterConfig.from_params({"queue_size": 3, "time_field": "t"})
     tuned = config.retuned({"invert": True, "max_aabb_age": 0.25, "on_missing_aabb": "pass"})
-    assert (tuned.invert, tuned.max_aabb_age, tuned.on_missing_aabb) == (True, 0.25, "pass")
+    assert (tuned.invert, tuned.max_aabb_age, tuned.on_missing_aabb) == (True, 0.25, _core.OnMissing.PASS)
     assert (tuned.queue_size, tuned.time_field) == (3, "t")  # the rest as started
     assert not config.invert  # a new configuration; the old one is unchanged
     for changes, line in [({"invert": "yes"}, "~invert: got 'yes' (a string); expected true or false (a bool)"),

@@ -4,10 +4,10 @@ import io
 import numpy as np
 import pytest
 import rospy
-from geometry_msgs.msg import TransformStamped
 from tf2_msgs.msg import TFMessage
 
 from aabb_body_filter import _core, _tf
+from transforms_for_tests import transform_stamped
 
 S = 10 ** 9
 
@@ -19,11 +19,7 @@ def raw(*transforms):
 
 
 def transform(parent, child, t, x=0.0, yaw=0.0):
-    m = TransformStamped()
-    m.header.frame_id, m.child_frame_id, m.header.stamp = parent, child, rospy.Time(*divmod(round(t * S), S))
-    m.transform.translation.x = x
-    m.transform.rotation.z, m.transform.rotation.w = np.sin(yaw / 2), np.cos(yaw / 2)
-    return m
+    return transform_stamped(parent, child, rospy.Time(*divmod(round(t * S), S)), (x, 0.0, 0.0), yaw=yaw)
 
 
 def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
@@ -81,10 +77,3 @@ def test_a_jump_back_between_messages_clears_all_but_the_static_transforms():
     assert b.common_poses("base", ["head", "leg"])[1:] == (70 * S, {}), "the old leg is gone, the head stays"
     assert b.check_clock(40 * S) == 30 * S and list(b.common_poses("base", ["leg"])[2]) == ["leg"]
     assert b.check_clock(40 * S + S // 20) == 0, "threads reading the clock in turn: no jump"
-
-
-def test_a_jump_back_is_told_from_threads_reading_the_clock_in_turn():
-    w = _core.TimeJumpWatch()
-    assert [w.observe(t) for t in (0, 100 * S, 101 * S, 101 * S - S // 20)] == [0, 0, 0, 0]
-    assert w.observe(71 * S) == 30 * S
-    assert w.observe(71 * S + 1) == 0, "after a jump the new time is the reference"

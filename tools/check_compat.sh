@@ -38,7 +38,7 @@ cat >"$pkg/__init__.py" <<PY
 __path__.append("$PWD/src/aabb_body_filter")
 exec(open("$PWD/src/aabb_body_filter/__init__.py").read())
 PY
-tests=(test_aabb_geometry test_box_history test_core_bad_input test_core_scan test_demo_score test_filter_session test_link_boxes
+tests=(test_aabb_geometry test_core_bad_input test_core_scan test_demo_score test_filter_session test_link_boxes
        test_fuzz test_params test_raycast test_urdf_meshes)
 [ -e "$pkg"/_pcl_reference*.so ] && tests+=(test_core_crop test_core_properties)
 files=()

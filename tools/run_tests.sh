@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every test: pytest (pure Python and the bindings, no roscore), the core's tests again under
+# Runs every test: the core's own tests (gtest), pytest (pure Python and the bindings, no roscore),
+# the core's tests again under
 # ASan + UBSan, the core with Ubuntu 20.04's toolchain (tools/check_compat.sh), the install space
 # (tools/check_install.sh), then each rostest.
 # Exits non-zero when any test fails.
@@ -27,6 +28,11 @@ status=0
 echo "=== catkin_lint (errors fail) ==="
 catkin_lint -W1 . 2>&1 | grep -v "is executable but not installed" || true
 catkin_lint -W0 -q . >/dev/null 2>&1 || { echo "FAILED: catkin_lint"; status=1; }
+
+echo "=== the core's tests (gtest) ==="
+{ make -C build -j"$(nproc)" core_tests >build/test_results/core_tests.build.log 2>&1 &&
+  build/devel/lib/aabb_body_filter/core_tests --gtest_output=xml:build/test_results/core_tests.xml; } ||
+  { tail -20 build/test_results/core_tests.build.log; echo "FAILED: core tests"; status=1; }
 
 echo "=== pytest ==="
 /usr/bin/python3 -m pytest -q -p no:cacheprovider --junitxml=build/test_results/pytest.xml tests || status=1

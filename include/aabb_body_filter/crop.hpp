@@ -39,4 +39,9 @@ CropResult cropCloud(const uint8_t* data, std::size_t data_size, const CloudLayo
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out,
                      uint8_t* removed_out = nullptr);
 
+// The layouts of what cropCloud wrote: the kept points (as the input's, reshaped) and the removed
+// ones (compacted, height 1, not dense).
+CloudLayout keptLayout(const CloudLayout& in, const CropResult& r);
+CloudLayout removedLayout(const CloudLayout& in, const CropResult& r);
+
 }  // namespace aabb_body_filter

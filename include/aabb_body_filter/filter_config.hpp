@@ -1,40 +1,31 @@
-// body_filter's parameters: names, defaults, units and ranges, checked once for every adapter.
+// body_filter's parameters: declared once, in FilterConfig::table() (filter_config.cpp).
 #pragma once
 
 #include <cstdint>
 #include <string>
-#include <vector>
 
-#include "aabb_body_filter/params.hpp"
+#include "aabb_body_filter/modes.hpp"
+#include "aabb_body_filter/param_table.hpp"
 
 namespace aabb_body_filter
 {
-struct FilterConfig
+struct FilterConfig : Configuration<FilterConfig>
 {
-  double scan_duration = 0.1;  // s, length of one sweep
-  std::string sweep_stamp = "start";  // the stamp is the sweep's "start" (ouster-ros) or "end" (velodyne)
-  std::string time_field;      // per-point time field giving the sweep's span; empty: scan_duration
-  double tf_timeout = 0.1;     // s
-  double max_aabb_age = 1.0;   // s, how far from the sweep a box may be
-  double aabb_history = 5.0;   // s, boxes kept back from the newest
-  double max_clock_skew = 2.0; // s, how far after ROS time now a box may be stamped
-  std::string on_missing_aabb = "drop";  // "drop" or "pass" (unfiltered, with a warning)
+  double scan_duration = 0.1;  // s
+  Sweep sweep_stamp = Sweep::Start;
+  std::string time_field;
+  double tf_timeout = 0.1;      // s
+  double max_aabb_age = 1.0;    // s
+  double aabb_history = 5.0;    // s
+  double max_clock_skew = 2.0;  // s
+  OnMissing on_missing_aabb = OnMissing::Drop;
   bool invert = false;
   bool keep_organized = true;
   bool publish_removed = false;
   int queue_size = 1;
-  std::string scan_removed_value = "nan";  // "nan" or "inf"
+  ScanRemoved scan_removed_value = ScanRemoved::Nan;
 
-  // Throws ParamError naming the first parameter of the wrong type or out of range.
-  static FilterConfig fromParams(const ParamMap& given);
-  // The private parameter names fromParams reads.
-  static const std::vector<std::string>& parameterNames();
-  // This configuration with `changes` applied, by the same checks; only tunableNames() may change
-  // while the node runs (dynamic_reconfigure). Throws ParamError.
-  FilterConfig retuned(const ParamMap& changes) const;
-  static const std::vector<std::string>& tunableNames();
-  // One line with every value and its unit, for the start-up log.
-  std::string describe() const;
+  static const ParamTable<FilterConfig>& table();
 
   int64_t scanDurationNs() const { return int64_t(scan_duration * 1e9); }
   int64_t maxAabbAgeNs() const { return int64_t(max_aabb_age * 1e9); }

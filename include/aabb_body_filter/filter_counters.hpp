@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/recent_window.hpp"
 
 namespace aabb_body_filter
@@ -28,9 +29,6 @@ struct DiagnosticReport
   std::vector<std::pair<std::string, std::string>> values;
 };
 
-// The reasons a message (or a box) is dropped, in the order the diagnostics list them.
-const std::vector<std::string>& dropReasons();
-
 class FilterCounters
 {
 public:
@@ -40,8 +38,8 @@ public:
   void messageIn();
   void filtered(std::size_t points_in, std::size_t points_out, double seconds);
   void passed();
-  // A message, or with reason invalid_aabb or future_aabb a box.
-  void dropped(const std::string& reason);
+  // A message, or with a box reason (isBoxReason) a box.
+  void dropped(Reason reason);
   // Messages that never reached the filter (a gap in the publisher's header.seq): in and dropped (queue).
   void lost(std::size_t messages);
   void timeJumpedBack();
@@ -53,7 +51,7 @@ private:
   struct Totals
   {
     std::size_t in = 0, out = 0, passed = 0, dropped = 0, boxes_dropped = 0;
-    std::map<std::string, std::size_t> drops;
+    std::map<Reason, std::size_t> drops;
   };
   Totals totals_;
   std::size_t points_in_ = 0, points_out_ = 0;

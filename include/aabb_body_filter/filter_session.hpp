@@ -6,7 +6,7 @@
 //   plan = session.planCloud(...)           // which transforms are needed, or why not to filter
 //   found = adapter's tf2 lookups of plan.queries, in order (stop at the first failure)
 //   result = session.filterCloud(plan, found, ...)   // the filtered cloud and its outcome
-// Every method is thread-safe: boxes may arrive while a cloud is being filtered.
+// Every public method is thread-safe: boxes may arrive while a cloud is being filtered.
 #pragma once
 
 #include <chrono>
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <functional>
 
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/box_history.hpp"
@@ -27,7 +28,9 @@
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/filter_config.hpp"
 #include "aabb_body_filter/filter_counters.hpp"
+#include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/time_jump.hpp"
+#include "aabb_body_filter/tuning.hpp"
 
 namespace aabb_body_filter
 {
@@ -47,18 +50,16 @@ struct FoundTransform
   std::string error;  // empty when found
 };
 
-enum class Verdict
-{
-  Ok,    // go on: look up the queries (plan), publish the filtered message (result), box stored
-  Pass,  // publish the input unfiltered (~on_missing_aabb: pass)
-  Drop,  // publish nothing; counted under `reason`
-};
+// The queries' transforms in order, up to and with the first that cannot be had: the ones after it
+// would only be waited for in vain. `lookUp` is the adapter's tf2 (it may wait).
+std::vector<FoundTransform> lookUpInOrder(const std::vector<TransformQuery>& queries,
+                                          const std::function<FoundTransform(const TransformQuery&)>& lookUp);
 
 // What becomes of one message; `warning` is a line to log now (empty: none, or throttled).
 struct Outcome
 {
   Verdict verdict = Verdict::Ok;
-  std::string reason;
+  Reason reason = Reason::None;
   std::string warning;
 };
 
@@ -104,23 +105,29 @@ struct ScanResult
   std::size_t removed = 0;  // beams, with Verdict::Ok
 };
 
+// Locking: one mutex guards the session's state (history_, counters_, throttles, clock_, last_seq_,
+// link_boxes_seen_). Public methods take it, never around the work on a cloud's points. Private
+// methods that touch that state take the held lock (`const Guard&`) as their first argument; the
+// others touch none of it. The configuration has its own lock (Tuning).
 class FilterSession
 {
 public:
   explicit FilterSession(const FilterConfig& config);
-  FilterConfig config() const { return *settings(); }
+  FilterConfig config() const { return *tuning_.current(); }
   // Applies changes to the tunable parameters (FilterConfig::retuned) from the next message on, or
   // throws ParamError and keeps the configuration. Returns the configuration now in force.
-  FilterConfig retune(const ParamMap& changes);
+  FilterConfig retune(const ParamMap& changes) { return tuning_.retune(changes); }
+  // One dynamic_reconfigure call (Tuning::reconfigure).
+  ReconfigureAnswer reconfigure(const ParamMap& requested) { return tuning_.reconfigure(requested); }
 
   // Without an Arrival (offline, tests) the clock and sequence checks are skipped.
   //
-  // Stores a box, or drops it: invalid_aabb, or future_aabb when stamped more than
+  // Stores a box, or drops it: InvalidAabb, or FutureAabb when stamped more than
   // ~max_clock_skew after ROS time now.
   Outcome addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
                   const Eigen::Vector3d& size, const std::optional<Arrival>& arrival = std::nullopt);
   // Stores one box per link (an AABBArray), or drops them as addAabb. Per-link boxes win: from the
-  // first one stored on, addAabb's boxes are ignored (`Outcome.reason` "superseded").
+  // first one stored on, addAabb's boxes are ignored (Reason::Superseded).
   Outcome addLinkBoxes(int64_t stamp_ns, const std::string& frame_id, const std::vector<LinkBox>& links,
                        const std::optional<Arrival>& arrival = std::nullopt);
 
@@ -144,42 +151,39 @@ public:
   DiagnosticReport report();
 
 private:
+  using Guard = std::lock_guard<std::mutex>;
   struct Span
   {
     int64_t start = 0, end = 0;  // ns
-    std::string warning;         // why ~time_field could not be used
-  };
-  struct Poses
-  {
-    std::vector<Eigen::Isometry3d> transforms;  // one per query
-    Outcome failure;                            // Verdict::Drop when one is missing or unusable
+    std::string missing_field;   // ~time_field, when the cloud has no such field
   };
   // The sweep's span; throws std::invalid_argument for a malformed cloud.
-  Span sweepSpan(int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data, std::size_t size);
-  Plan planCloudSpan(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout, const uint8_t* data,
-                     std::size_t size);
-  Plan planScanBeams(const ScanInfo& scan);
-  Plan select(int64_t start, int64_t end, const char* kind);
+  static Span sweepSpan(const FilterConfig& config, int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data,
+                        std::size_t size);
+  // The transforms each box needs, box <- sensor at its time clamped into the span.
+  static void queryCloudPoses(Plan& plan, const Span& span, const std::string& frame_id);
+  static void queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id);
+  // Why the plan's transforms cannot be used ('' when they can), and them.
+  static std::string posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
+                             std::vector<Eigen::Isometry3d>& poses);
+  Plan select(const Guard&, const FilterConfig& config, int64_t start, int64_t end, const char* kind);
   // Counts a message in (kind "cloud" or "scan"; none for a box) and the ones its publisher's
   // header.seq says were lost; on a jump back of ROS time forgets every time-stamped state.
-  // Returns the lines to log. Called with the lock held.
-  std::string arrive(const std::optional<Arrival>& arrival, const char* kind);
-  std::string forgetTheFuture(int64_t back_ns, int64_t now_ns);
+  // Returns the lines to log.
+  std::string arrive(const Guard&, const std::optional<Arrival>& arrival, const char* kind);
+  std::string forgetTheFuture(const Guard&, int64_t back_ns, int64_t now_ns);
   // addAabb and addLinkBoxes once the box is valid: the clock check, then the history.
-  Outcome store(StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped);
-  Outcome drop(const std::string& reason, const std::string& why, const char* kind);
-  Poses posesOf(const Plan& plan, const std::vector<FoundTransform>& found, const char* kind);
-  std::string throttled(const std::string& key, const std::string& text);
-  // The configuration in force, unchanged for as long as the caller holds it.
-  std::shared_ptr<const FilterConfig> settings() const;
+  Outcome store(const Guard&, StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped);
+  Outcome drop(const Guard&, Reason reason, const std::string& why, const char* kind);
+  std::string throttled(const Guard&, const std::string& key, const std::string& text);
 
+  Tuning<FilterConfig> tuning_;
   mutable std::mutex mutex_;  // guards what follows
-  std::shared_ptr<const FilterConfig> config_;
   BoxHistory history_;
   FilterCounters counters_;
   std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;
   TimeJumpWatch clock_;
-  std::map<std::string, uint32_t> last_seq_;   // per message kind and publisher
+  std::map<std::string, uint32_t> last_seq_;  // per message kind and publisher
   bool link_boxes_seen_ = false;
 };
 

@@ -19,11 +19,11 @@ from .urdf_model import UrdfError
 
 class AabbPublisher:
     def __init__(self, config, model, feed):
-        self.config = config
+        self.tuning = _core.PublisherTuning(config)
         self.model = model
         self.feed = feed
         self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
-        self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) if config.boxes == "links" else None
+        self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) if config.boxes == _core.Boxes.LINKS else None
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)
@@ -36,24 +36,14 @@ class AabbPublisher:
 
     def transforms_ahead(self, count):
         self.counters.transforms_ahead(count)
-        rospy.logwarn_throttle(5.0, _core.transforms_ahead_warning("aabb_publisher", count, self.config.max_clock_skew))
-
-    def tunables(self):
-        """The tunable parameters as dynamic_reconfigure names them (~tolerance one value per axis)."""
-        values = {"tolerance_" + axis: v for axis, v in zip("xyz", self.config.tolerance)}
-        values["padding_scale"] = self.config.padding_scale
-        return values
-
-    def retune(self, values):
-        self.config = self.config.retuned({"tolerance": [values["tolerance_" + axis] for axis in "xyz"],
-                                           "padding_scale": values["padding_scale"]})
-        return self.config.describe()
+        rospy.logwarn_throttle(5.0, _core.transforms_ahead_warning("aabb_publisher", count,
+                                                                   self.tuning.config.max_clock_skew))
 
     def turn(self):
         """A box when the robot state changed since the last one."""
         self.feed.check_clock()
         cpu = time.thread_time()
-        config = self.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
+        config = self.tuning.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
         now = rospy.get_rostime()
         boxes, missing = self.maker.make(config, self.feed.buffer, now.to_nsec())
         if missing:
@@ -82,8 +72,9 @@ class AabbPublisher:
     def run(self):
         """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this
         loop starts its rate afresh instead."""
-        period = 1.0 / self.config.rate
-        rate = rospy.Rate(self.config.rate)
+        config = self.tuning.config
+        period = 1.0 / config.rate
+        rate = rospy.Rate(config.rate)
         while not rospy.is_shutdown():
             started = time.monotonic()
             self.turn()
@@ -95,7 +86,7 @@ class AabbPublisher:
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:
-                rate = rospy.Rate(self.config.rate)
+                rate = rospy.Rate(config.rate)
             except rospy.ROSInterruptException:
                 return
 
@@ -127,5 +118,5 @@ def main():
                   "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
     node = AabbPublisher(config, model, TfFeed("aabb_publisher", config.max_clock_skew_ns))
     start_diagnostics("aabb_publisher", node.counters.report)
-    node.reconfigure = serve_reconfigure(AabbPublisherConfig, "aabb_publisher", node.tunables, node.retune)
+    node.reconfigure = serve_reconfigure(AabbPublisherConfig, "aabb_publisher", node.tuning.reconfigure)
     node.run()

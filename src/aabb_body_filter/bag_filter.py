@@ -17,6 +17,8 @@ TF_TOPICS = {"/tf": False, "/tf_static": True}
 CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
 AABB, LINKS = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray"
 PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed boxes
+# A message as rosbag's read_messages(raw=True) gives it (and Bag.write(raw=True) takes it).
+RawMessage = collections.namedtuple("RawMessage", "datatype data md5sum position pytype")
 
 
 class Pending:
@@ -51,13 +53,14 @@ class BagFilter:
         header) in record-time order, as rosbag's read_messages(raw=True, return_connection_header=True)
         gives them; write(topic, raw, record time, connection header) is called for every output message."""
         for topic, raw, t, connection in messages:
+            raw = RawMessage(*raw)
             now = t.to_nsec()
             self._turn_until(now)
             self._settle(now, write, tf_changed=False)  # the waits that ended before this message
             if topic in TF_TOPICS:
                 self._add_tf(raw, connection, TF_TOPICS[topic], now)
                 self._settle(now, write)
-            elif self.maker is None and raw[0] in (AABB, LINKS):
+            elif self.maker is None and raw.datatype in (AABB, LINKS):
                 self._add_recorded_boxes(raw, connection, now)
             if topic in self.filtered:
                 if self.suffix:
@@ -99,18 +102,18 @@ class BagFilter:
     def _add_tf(self, raw, connection, is_static, now_ns):
         """As aabb_publisher's tf feed when boxes are made here (transforms stamped beyond its
         ~max_clock_skew left out); unchecked with recorded boxes."""
-        _, _, ahead = self.buffer.add_message(raw[1], connection.get("callerid", ""), is_static,
+        _, _, ahead = self.buffer.add_message(raw.data, connection.get("callerid", ""), is_static,
                                               now_ns=now_ns if self.maker is not None else 0)
         if ahead:
             self._log_line(_core.transforms_ahead_warning("aabb_publisher", ahead,
                                                           self.publisher_config.max_clock_skew))
 
     def _add_recorded_boxes(self, raw, connection, now_ns):
-        msg = raw[4]()
-        msg.deserialize(raw[1])
+        msg = raw.pytype()
+        msg.deserialize(raw.data)
         arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
         for session in self.sessions.values():
-            if raw[0] == LINKS:
+            if raw.datatype == LINKS:
                 outcome = session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
                                                  arrival=arrival)
             else:
@@ -122,20 +125,20 @@ class BagFilter:
     def _arrive(self, topic, raw, t, connection, now_ns, write):
         session = self.sessions[topic]
         callerid = connection.get("callerid", "")
-        if raw[0] == CLOUD:
-            msg = parse_cloud(raw[1])  # clouds are big: their bytes go to the core as they are
+        if raw.datatype == CLOUD:
+            msg = parse_cloud(raw.data)  # clouds are big: their bytes go to the core as they are
             info = msg.layout
             plan = session.plan_cloud(msg.stamp_ns, msg.frame_id, info, msg.data,
                                       arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.seq))
         else:
-            msg = raw[4]()
-            msg.deserialize(raw[1])
+            msg = raw.pytype()
+            msg.deserialize(raw.data)
             info = scan_info(msg)
             plan = session.plan_scan(info, arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.header.seq))
         self._log(plan.outcome)
-        if plan.outcome.verdict == "pass":
+        if plan.outcome.verdict == _core.Verdict.PASS:
             write(topic + self.suffix, raw, t, connection)
-        elif plan.outcome.verdict == "ok":
+        elif plan.outcome.verdict == _core.Verdict.OK:
             deadline = now_ns + self.filter_config.tf_timeout_ns
             self.pending.append(Pending(topic, raw, msg, info, plan, connection, t, deadline))
             self._settle(now_ns, write)
@@ -149,23 +152,22 @@ class BagFilter:
             over = now_ns is None or now_ns >= item.deadline_ns
             if not (tf_changed or over):
                 return
-            found = [self.buffer.lookup(q.target_frame, q.source_frame, q.stamp_ns) for q in item.plan.queries]
-            ready = all(not isinstance(f, str) for f in found)
+            found = _core.look_up_in_order(item.plan.queries,
+                                           lambda q: self.buffer.lookup(q.target_frame, q.source_frame, q.stamp_ns))
+            ready = not found or not isinstance(found[-1], str)
             if not (ready or over):
                 return
             self.pending.popleft()
             tf_changed = True  # the next one was not looked at with this buffer yet
-            first_missing = next((i for i, f in enumerate(found) if isinstance(f, str)), len(found))
-            self._filter(item, found[:first_missing + 1], write)
+            self._filter(item, found, write)
 
     def _filter(self, item, found, write):
         session = self.sessions[item.topic]
         msg = item.msg
-        if item.raw[0] == CLOUD:
+        if item.raw.datatype == CLOUD:
             outcome, r = session.filter_cloud(item.plan, found, item.info, msg.data)
-            out = None if r is None else (
-                CLOUD, msg.with_points(r["data"], r["width"], r["height"], r["row_step"], r["is_dense"]),
-                item.raw[2], None, item.raw[4])
+            out = None if r is None else item.raw._replace(
+                data=msg.with_points(r["data"], r["width"], r["height"], r["row_step"], r["is_dense"]), position=None)
         else:
             outcome, ranges, _ = session.filter_scan(item.plan, found, item.info, msg.ranges)
             out = None if ranges is None else scan_like(msg, ranges.tolist())

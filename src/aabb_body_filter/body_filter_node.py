@@ -68,18 +68,9 @@ class BodyFilter:
         if self.scan_removed_pub is not None:
             self.scan_removed_pub.publish(scan_like(scan, removed.tolist()))
 
-    def tunables(self):
-        config = self.session.config
-        return {name: getattr(config, name) for name in _core.FilterConfig.tunable_names()}
-
     def look_up(self, plan):
-        """The plan's transforms from tf2, in order, up to the first that cannot be had (its error)."""
-        found = []
-        for q in plan.queries:
-            found.append(self.feed.lookup(q.target_frame, q.source_frame, q.stamp_ns, self.timeout_ns))
-            if isinstance(found[-1], str):
-                break
-        return found
+        return _core.look_up_in_order(plan.queries, lambda q: self.feed.lookup(q.target_frame, q.source_frame,
+                                                                               q.stamp_ns, self.timeout_ns))
 
 
 def log(warning):
@@ -90,9 +81,9 @@ def log(warning):
 def proceed(outcome, pass_through=None):
     """Logs the outcome's warning, publishes the input unfiltered when it says 'pass'; True to go on."""
     log(outcome.warning)
-    if outcome.verdict == "pass" and pass_through is not None:
+    if outcome.verdict == _core.Verdict.PASS and pass_through is not None:
         pass_through()
-    return outcome.verdict == "ok"
+    return outcome.verdict == _core.Verdict.OK
 
 
 def main():
@@ -102,6 +93,5 @@ def main():
     keep_freed_memory()
     node = BodyFilter(_core.FilterSession(config), TfFeed("body_filter", config.max_clock_skew_ns))
     start_diagnostics("body_filter", node.session.report)
-    node.reconfigure = serve_reconfigure(BodyFilterConfig, "body_filter", node.tunables,
-                                         lambda values: node.session.retune(values).describe())
+    node.reconfigure = serve_reconfigure(BodyFilterConfig, "body_filter", node.session.reconfigure)
     rospy.spin()

@@ -53,20 +53,16 @@ def _publish_through_time_jumps(updater):
     threading.Thread(target=loop, name="diagnostics", daemon=True).start()
 
 
-def serve_reconfigure(config_type, node, current, retune):
+def serve_reconfigure(config_type, node, reconfigure):
     """dynamic_reconfigure of a node's tunable parameters, started after they passed the core's checks.
-    current() -> {name: value} in force; retune(values) applies them, checked by the core (ValueError
-    when start-up would reject them, and nothing changes). The answer is always what is in force."""
-    started = False
-
+    reconfigure(requested) is the core's (FilterSession or a Tuning): it checks the request as at
+    start-up and answers (values in force, line to log, refused); the answer is what is in force."""
     def on_request(config, _level):
-        nonlocal started
-        if started:  # the server's first call only reads the parameters the node started with
-            try:
-                rospy.loginfo("%s: retuned: %s" % (node, retune({name: config[name] for name in current()})))
-            except ValueError as exc:
-                rospy.logerr("%s: dynamic_reconfigure: %s; keeping the previous values" % (node, exc))
-        started = True
-        config.update(current())
+        values, line, refused = reconfigure(dict(config))
+        if refused:
+            rospy.logerr("%s: %s" % (node, line))
+        elif line:
+            rospy.loginfo("%s: %s" % (node, line))
+        config.update(values)
         return config
     return ReconfigureServer(config_type, on_request)

@@ -16,7 +16,7 @@ class BodyModel:
 
     def __init__(self, config, urdf_xml, package_path):
         root = parse_urdf(urdf_xml)
-        if config.mode == "points":
+        if config.mode == _core.Source.POINTS:
             self.shapes = None
             self.frames = list(config.frames)
             return
@@ -73,7 +73,7 @@ class BoxMaker:
         self.last_stamp_ns = stamp_ns
         lo, hi = self.model.bounds(matrices, config.padding_scale)
         boxes = RobotBoxes(stamp_ns, *apply_tolerance(lo, hi, config.tolerance))
-        if config.boxes == "links":
+        if config.boxes == _core.Boxes.LINKS:
             boxes.link_mins, boxes.link_sizes = self._link_boxes_in_own_frames(config)
             boxes.link_positions = matrices[:, :3, 3]
             boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])

@@ -5,17 +5,12 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 
-from .transforms import quaternion_matrices
-
 
 def transform_matrices(transforms):
     """(N, 4, 4) matrices of geometry_msgs/Transforms (target <- source, as tf2 gives them), in one pass."""
     q = [(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w) for t in transforms]
-    m = np.zeros((len(q), 4, 4))
-    m[:, :3, :3] = quaternion_matrices(q)
-    m[:, :3, 3] = [(t.translation.x, t.translation.y, t.translation.z) for t in transforms]
-    m[:, 3, 3] = 1.0
-    return m
+    p = [(t.translation.x, t.translation.y, t.translation.z) for t in transforms]
+    return _core.pose_matrices(np.reshape(p, (-1, 3)), np.reshape(q, (-1, 4)))
 
 
 def transform_matrix(transform):

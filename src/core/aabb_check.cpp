@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "aabb_body_filter/rotation.hpp"
+
 namespace aabb_body_filter
 {
 std::string aabbProblem(const std::string& frame_id, const Eigen::Vector3d& min, const Eigen::Vector3d& size)
@@ -55,11 +57,7 @@ std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links)
   std::vector<BoxPart> parts;
   for (const LinkBox& l : links)
   {
-    const Eigen::Vector4d q = l.orientation_xyzw.normalized();
-    Eigen::Isometry3d frame_from_link = Eigen::Isometry3d::Identity();
-    frame_from_link.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
-    frame_from_link.translation() = l.position;
-    parts.push_back(BoxPart{l.min, l.min + l.size, frame_from_link.inverse()});
+    parts.push_back(BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse()});
   }
   return parts;
 }

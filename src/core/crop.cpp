@@ -255,4 +255,24 @@ CropResult cropCloud(const uint8_t* data, std::size_t data_size, const CloudLayo
   return cropTyped<float>(data, layout, xyz, boxes, options, out, removed_out);
 }
 
+CloudLayout keptLayout(const CloudLayout& in, const CropResult& r)
+{
+  CloudLayout out = in;
+  out.width = r.width;
+  out.height = r.height;
+  out.row_step = r.row_step;
+  out.is_dense = r.is_dense;
+  return out;
+}
+
+CloudLayout removedLayout(const CloudLayout& in, const CropResult& r)
+{
+  CloudLayout out = in;
+  out.width = uint32_t(r.removed_points);
+  out.height = 1;
+  out.row_step = uint32_t(r.removed_points * in.point_step);
+  out.is_dense = false;
+  return out;
+}
+
 }  // namespace aabb_body_filter

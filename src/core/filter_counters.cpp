@@ -3,30 +3,23 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "aabb_body_filter/text_format.hpp"
+
 namespace aabb_body_filter
 {
 namespace
 {
-bool isBoxReason(const std::string& reason) { return reason == "invalid_aabb" || reason == "future_aabb"; }
-
-std::string fixed(double v, int digits = 3)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
 // "tf" or "tf, no_aabb": the reasons that grew between two totals, most frequent first.
-std::string grownReasons(const std::map<std::string, std::size_t>& now, const std::map<std::string, std::size_t>& then,
+std::string grownReasons(const std::map<Reason, std::size_t>& now, const std::map<Reason, std::size_t>& then,
                          bool boxes = false)
 {
-  std::vector<std::pair<std::size_t, std::string>> grown;
+  std::vector<std::pair<std::size_t, std::string>> grown;  // sorted by count, then name
   for (const auto& [reason, count] : now)
   {
     const auto it = then.find(reason);
     const std::size_t before = it == then.end() ? 0 : it->second;
     if (count > before && isBoxReason(reason) == boxes)
-      grown.emplace_back(count - before, reason);
+      grown.emplace_back(count - before, nameOf(reason));
   }
   std::sort(grown.rbegin(), grown.rend());
   std::string s;
@@ -36,16 +29,9 @@ std::string grownReasons(const std::map<std::string, std::size_t>& now, const st
 }
 }  // namespace
 
-const std::vector<std::string>& dropReasons()
-{
-  static const std::vector<std::string> reasons = {"no_aabb", "stale_aabb", "invalid_aabb", "future_aabb", "tf",
-                                                   "malformed_cloud", "malformed_scan", "queue"};
-  return reasons;
-}
-
 FilterCounters::FilterCounters(double window_s, Clock::time_point start) : window_(window_s, start)
 {
-  for (const std::string& reason : dropReasons())
+  for (Reason reason : kDropReasons)
     totals_.drops[reason] = 0;
 }
 
@@ -66,7 +52,7 @@ void FilterCounters::passed()
   ++totals_.passed;
 }
 
-void FilterCounters::dropped(const std::string& reason)
+void FilterCounters::dropped(Reason reason)
 {
   ++totals_.drops[reason];
   if (isBoxReason(reason))
@@ -79,7 +65,7 @@ void FilterCounters::lost(std::size_t messages)
 {
   totals_.in += messages;
   totals_.dropped += messages;
-  totals_.drops["queue"] += messages;
+  totals_.drops[Reason::Queue] += messages;
 }
 
 void FilterCounters::timeJumpedBack() { ++time_jumps_; }
@@ -145,8 +131,8 @@ DiagnosticReport FilterCounters::report(Clock::time_point now)
       {"ROS time jumps back", std::to_string(time_jumps_)},
       {"transforms stamped beyond ~max_clock_skew", std::to_string(transforms_ahead_)},
   };
-  for (const std::string& reason : dropReasons())
-    r.values.emplace_back("dropped: " + reason, std::to_string(totals_.drops[reason]));
+  for (Reason reason : kDropReasons)
+    r.values.emplace_back(std::string("dropped: ") + nameOf(reason), std::to_string(totals_.drops[reason]));
   return r;
 }
 

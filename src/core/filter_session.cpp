@@ -8,6 +8,7 @@
 
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/field_range.hpp"
+#include "aabb_body_filter/rotation.hpp"
 #include "aabb_body_filter/scan_filter.hpp"
 
 namespace aabb_body_filter
@@ -36,15 +37,6 @@ std::string unusable(const FoundTransform& t)
   if (!std::isfinite(norm) || norm < 1e-6 || !t.translation.allFinite())
     return "the transform has a non-finite translation or a quaternion without direction";
   return "";
-}
-
-Eigen::Isometry3d toIsometry(const FoundTransform& t)
-{
-  const Eigen::Vector4d q = t.rotation_xyzw.normalized();
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  m.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
-  m.translation() = t.translation;
-  return m;
 }
 
 // Per-point times as seconds from the stamp, read the way the drivers write them: times from the
@@ -87,39 +79,36 @@ double secondsSince(Clock::time_point started)
 }
 }  // namespace
 
-FilterSession::FilterSession(const FilterConfig& config)
-    : config_(std::make_shared<const FilterConfig>(config)), history_(config.aabbHistoryNs())
+std::vector<FoundTransform> lookUpInOrder(const std::vector<TransformQuery>& queries,
+                                          const std::function<FoundTransform(const TransformQuery&)>& lookUp)
 {
+  std::vector<FoundTransform> found;
+  for (const TransformQuery& q : queries)
+  {
+    found.push_back(lookUp(q));
+    if (!found.back().error.empty())
+      break;
+  }
+  return found;
 }
 
-std::shared_ptr<const FilterConfig> FilterSession::settings() const
-{
-  std::lock_guard<std::mutex> lock(mutex_);
-  return config_;
-}
-
-FilterConfig FilterSession::retune(const ParamMap& changes)
-{
-  std::lock_guard<std::mutex> lock(mutex_);  // two requests at once: neither is lost
-  config_ = std::make_shared<const FilterConfig>(config_->retuned(changes));
-  return *config_;
-}
+FilterSession::FilterSession(const FilterConfig& config) : tuning_(config), history_(config.aabbHistoryNs()) {}
 
 Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
                                const Eigen::Vector3d& size, const std::optional<Arrival>& arrival)
 {
   const std::string problem = aabbProblem(frame_id, min, size);
-  std::lock_guard<std::mutex> lock(mutex_);
-  const std::string jumped = arrive(arrival, nullptr);
+  Guard guard(mutex_);
+  const std::string jumped = arrive(guard, arrival, nullptr);
   if (!problem.empty())
   {
-    counters_.dropped("invalid_aabb");
-    return {Verdict::Drop, "invalid_aabb",
-            lines(jumped, throttled("invalid_aabb", "body_filter: ignoring invalid AABB: " + problem))};
+    counters_.dropped(Reason::InvalidAabb);
+    return {Verdict::Drop, Reason::InvalidAabb,
+            lines(jumped, throttled(guard, "invalid_aabb", "body_filter: ignoring invalid AABB: " + problem))};
   }
   if (link_boxes_seen_)
-    return {Verdict::Ok, "superseded", jumped};
-  return store(StampedBox{stamp_ns, frame_id, min, min + size, {}}, arrival, jumped);
+    return {Verdict::Ok, Reason::Superseded, jumped};
+  return store(guard, StampedBox{stamp_ns, frame_id, min, min + size, {}}, arrival, jumped);
 }
 
 Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_id, const std::vector<LinkBox>& links,
@@ -134,13 +123,13 @@ Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_i
     if (!box.min.allFinite() || !box.max.allFinite())
       problem = "the link boxes' bounds overflow";
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::string jumped = arrive(arrival, nullptr);
+  Guard guard(mutex_);
+  std::string jumped = arrive(guard, arrival, nullptr);
   if (!problem.empty())
   {
-    counters_.dropped("invalid_aabb");
-    return {Verdict::Drop, "invalid_aabb",
-            lines(jumped, throttled("invalid_aabb", "body_filter: ignoring invalid per-link AABBs: " + problem))};
+    counters_.dropped(Reason::InvalidAabb);
+    return {Verdict::Drop, Reason::InvalidAabb,
+            lines(jumped, throttled(guard, "invalid_aabb", "body_filter: ignoring invalid per-link AABBs: " + problem))};
   }
   if (!link_boxes_seen_)
   {
@@ -150,32 +139,34 @@ Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_i
     jumped = lines(jumped, "body_filter: per-link AABBs arrive (" + std::to_string(links.size()) +
                                " links); filtering with them and ignoring whole-robot AABBs from now on");
   }
-  return store(std::move(box), arrival, jumped);
+  return store(guard, std::move(box), arrival, jumped);
 }
 
-Outcome FilterSession::store(StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped)
+Outcome FilterSession::store(const Guard& guard, StampedBox box, const std::optional<Arrival>& arrival,
+                             const std::string& jumped)
 {
+  const std::shared_ptr<const FilterConfig> config = tuning_.current();
   // One box from the future would outlive every box after it in the history: never store it.
   const int64_t ahead = arrival && arrival->now_ns > 0 ? box.stamp_ns - arrival->now_ns : 0;
-  if (ahead > config_->maxClockSkewNs())
+  if (ahead > config->maxClockSkewNs())
   {
-    counters_.dropped("future_aabb");
+    counters_.dropped(Reason::FutureAabb);
     const std::string why = format("ignoring an AABB stamped %.3f s after ROS time now (beyond ~max_clock_skew %.3f s)",
-                                   ahead * 1e-9, config_->max_clock_skew);
-    return {Verdict::Drop, "future_aabb", lines(jumped, throttled("future_aabb", "body_filter: " + why))};
+                                   ahead * 1e-9, config->max_clock_skew);
+    return {Verdict::Drop, Reason::FutureAabb, lines(jumped, throttled(guard, "future_aabb", "body_filter: " + why))};
   }
   history_.add(box);
-  return {Verdict::Ok, "", jumped};
+  return {Verdict::Ok, Reason::None, jumped};
 }
 
-std::string FilterSession::arrive(const std::optional<Arrival>& arrival, const char* kind)
+std::string FilterSession::arrive(const Guard& guard, const std::optional<Arrival>& arrival, const char* kind)
 {
   if (kind)
     counters_.messageIn();
   if (!arrival)
     return "";
   const int64_t back = clock_.observe(arrival->now_ns);
-  std::string log = back ? forgetTheFuture(back, arrival->now_ns) : "";
+  std::string log = back ? forgetTheFuture(guard, back, arrival->now_ns) : "";
   if (!kind || arrival->publisher.empty())
     return log;
   const std::string key = std::string(kind) + " from " + arrival->publisher;
@@ -186,12 +177,11 @@ std::string FilterSession::arrive(const std::optional<Arrival>& arrival, const c
     if (step > 1 && step <= kMaxSeqGap)
     {
       counters_.lost(step - 1);
-      log = lines(log, throttled("queue " + key, "body_filter: " + std::to_string(step - 1) + " " + kind +
-                                                     "(s) from " + arrival->publisher +
-                                                     " lost before the filter (header.seq " +
-                                                     std::to_string(last->second) + " -> " +
-                                                     std::to_string(arrival->seq) + "): the filter falls behind; "
-                                                     "counted as dropped (queue)"));
+      log = lines(log, throttled(guard, "queue " + key,
+                                 "body_filter: " + std::to_string(step - 1) + " " + kind + "(s) from " +
+                                     arrival->publisher + " lost before the filter (header.seq " +
+                                     std::to_string(last->second) + " -> " + std::to_string(arrival->seq) +
+                                     "): the filter falls behind; counted as dropped (queue)"));
     }
   }
   last_seq_[key] = arrival->seq;
@@ -200,32 +190,28 @@ std::string FilterSession::arrive(const std::optional<Arrival>& arrival, const c
 
 // ROS time jumped back (a looped bag, a restarted simulator): every box and throttle is from a
 // future that will not come, so it is all forgotten at once.
-std::string FilterSession::forgetTheFuture(int64_t back_ns, int64_t now_ns)
+std::string FilterSession::forgetTheFuture(const Guard&, int64_t back_ns, int64_t now_ns)
 {
   const std::size_t boxes = history_.size();
   const std::string text = "body_filter: ROS time jumped back " +
-                           format("%.3f s (to %.3f); ", back_ns * 1e-9, now_ns * 1e-9) +
-                           "forgetting " + std::to_string(boxes) + " stored AABB(s) and starting afresh";
-  history_ = BoxHistory(config_->aabbHistoryNs());
+                           format("%.3f s (to %.3f); ", back_ns * 1e-9, now_ns * 1e-9) + "forgetting " +
+                           std::to_string(boxes) + " stored AABB(s) and starting afresh";
+  history_ = BoxHistory(tuning_.current()->aabbHistoryNs());
   last_warning_.clear();
   last_seq_.clear();
   counters_.timeJumpedBack();
   return text;
 }
 
-FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layout, const uint8_t* data,
-                                             std::size_t size)
+FilterSession::Span FilterSession::sweepSpan(const FilterConfig& config, int64_t t, const CloudLayout& layout,
+                                             const uint8_t* data, std::size_t size)
 {
   Span span;
-  const std::shared_ptr<const FilterConfig> config = settings();
-  const std::string& name = config->time_field;
+  const std::string& name = config.time_field;
   const auto field = std::find_if(layout.fields.begin(), layout.fields.end(),
                                   [&](const PointField& f) { return f.name == name; });
   if (!name.empty() && field == layout.fields.end())
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    span.warning = throttled("time_field", "body_filter: the cloud has no '" + name + "' field; using ~scan_duration");
-  }
+    span.missing_field = name;
   else if (!name.empty())
   {
     const FieldRange r = fieldRange(data, size, layout, name);
@@ -241,8 +227,8 @@ FilterSession::Span FilterSession::sweepSpan(int64_t t, const CloudLayout& layou
       return span;
     }
   }
-  const int64_t duration = config->scanDurationNs();
-  span.start = config->sweep_stamp == "start" ? t : t - duration;
+  const int64_t duration = config.scanDurationNs();
+  span.start = config.sweep_stamp == Sweep::Start ? t : t - duration;
   span.end = span.start + duration;
   return span;
 }
@@ -251,38 +237,44 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
                               const uint8_t* data, std::size_t size, const std::optional<Arrival>& arrival)
 {
   const Clock::time_point started = Clock::now();
-  std::string arrived;
+  const std::shared_ptr<const FilterConfig> config = tuning_.current();
+  Span span;
+  std::string malformed;
+  try
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    arrived = arrive(arrival, "cloud");
+    validateLayout(layout, size);  // before anyone waits for a transform
+    span = sweepSpan(*config, stamp_ns, layout, data, size);
   }
-  Plan plan = planCloudSpan(stamp_ns, frame_id, layout, data, size);
+  catch (const std::invalid_argument& e)
+  {
+    malformed = e.what();
+  }
+  Guard guard(mutex_);
+  const std::string arrived = arrive(guard, arrival, "cloud");
+  Plan plan;
+  if (!malformed.empty())
+    plan.outcome = drop(guard, Reason::MalformedCloud, "malformed cloud: " + malformed, "cloud");
+  else
+  {
+    const std::string no_field = span.missing_field.empty()
+                                     ? ""
+                                     : throttled(guard, "time_field", "body_filter: the cloud has no '" +
+                                                                          span.missing_field +
+                                                                          "' field; using ~scan_duration");
+    plan = select(guard, *config, span.start, span.end, "cloud");
+    plan.outcome.warning = lines(no_field, plan.outcome.warning);  // both when the cloud is dropped too
+    if (plan.outcome.verdict == Verdict::Ok)
+      queryCloudPoses(plan, span, frame_id);
+  }
   plan.started = started;
   plan.outcome.warning = lines(arrived, plan.outcome.warning);
   return plan;
 }
 
-Plan FilterSession::planCloudSpan(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
-                                  const uint8_t* data, std::size_t size)
+// The lidar may move during the sweep too: each box is posed at its own time clamped into the
+// sweep (the box before the sweep at its start).
+void FilterSession::queryCloudPoses(Plan& plan, const Span& span, const std::string& frame_id)
 {
-  Span span;
-  try
-  {
-    validateLayout(layout, size);  // before anyone waits for a transform
-    span = sweepSpan(stamp_ns, layout, data, size);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    Plan plan;
-    plan.outcome = drop("malformed_cloud", std::string("malformed cloud: ") + e.what(), "cloud");
-    return plan;
-  }
-  Plan plan = select(span.start, span.end, "cloud");
-  plan.outcome.warning = lines(span.warning, plan.outcome.warning);  // both when the cloud is dropped too
-  if (plan.outcome.verdict != Verdict::Ok)
-    return plan;
-  // The lidar may move during the sweep too: each box is posed at its own time clamped into the
-  // sweep (the box before the sweep at its start).
   std::map<std::pair<std::string, int64_t>, std::size_t> index;
   for (const StampedBox& box : plan.boxes)
   {
@@ -297,25 +289,12 @@ Plan FilterSession::planCloudSpan(int64_t stamp_ns, const std::string& frame_id,
     plan.first_query.push_back(it->second);
   }
   plan.last_query = plan.first_query;
-  return plan;
 }
 
 Plan FilterSession::planScan(const ScanInfo& scan, const std::optional<Arrival>& arrival)
 {
   const Clock::time_point started = Clock::now();
-  std::string arrived;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    arrived = arrive(arrival, "scan");
-  }
-  Plan plan = planScanBeams(scan);
-  plan.started = started;
-  plan.outcome.warning = lines(arrived, plan.outcome.warning);
-  return plan;
-}
-
-Plan FilterSession::planScanBeams(const ScanInfo& scan)
-{
+  const std::shared_ptr<const FilterConfig> config = tuning_.current();
   const double duration = double(scan.ranges > 0 ? scan.ranges - 1 : 0) * scan.time_increment;
   std::string problem;
   if (scan.intensities != 0 && scan.intensities != scan.ranges)
@@ -325,18 +304,27 @@ Plan FilterSession::planScanBeams(const ScanInfo& scan)
     problem = "non-finite angle_min or angle_increment";
   else if (!std::isfinite(duration) || std::abs(duration) > kMaxSpan)
     problem = format("time_increment %g s over %g beams is no scan", scan.time_increment, double(scan.ranges));
+  Guard guard(mutex_);
+  const std::string arrived = arrive(guard, arrival, "scan");
+  Plan plan;
   if (!problem.empty())
+    plan.outcome = drop(guard, Reason::MalformedScan, "malformed scan: " + problem, "scan");
+  else
   {
-    Plan plan;
-    plan.outcome = drop("malformed_scan", "malformed scan: " + problem, "scan");
-    return plan;
+    // Clamped at 0: ROS time starts there.
+    const int64_t first = scan.stamp_ns, last = std::max<int64_t>(first + std::llround(duration * 1e9), 0);
+    plan = select(guard, *config, std::min(first, last), std::max(first, last), "scan");
+    if (plan.outcome.verdict == Verdict::Ok)
+      queryScanPoses(plan, first, last, scan.frame_id);
   }
-  // Clamped at 0: ROS time starts there.
-  const int64_t first = scan.stamp_ns, last = std::max<int64_t>(first + std::llround(duration * 1e9), 0);
-  Plan plan = select(std::min(first, last), std::max(first, last), "scan");
-  if (plan.outcome.verdict != Verdict::Ok)
-    return plan;
-  // box <- laser at the first and the last beam, interpolated per beam by the core.
+  plan.started = started;
+  plan.outcome.warning = lines(arrived, plan.outcome.warning);
+  return plan;
+}
+
+// box <- laser at the first and the last beam, interpolated per beam by the core.
+void FilterSession::queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id)
+{
   std::map<std::string, std::pair<std::size_t, std::size_t>> index;
   for (const StampedBox& box : plan.boxes)
   {
@@ -344,153 +332,160 @@ Plan FilterSession::planScanBeams(const ScanInfo& scan)
     if (it == index.end())
     {
       const std::size_t i = plan.queries.size();
-      plan.queries.push_back(TransformQuery{box.frame_id, scan.frame_id, first});
+      plan.queries.push_back(TransformQuery{box.frame_id, frame_id, first});
       if (last != first)
-        plan.queries.push_back(TransformQuery{box.frame_id, scan.frame_id, last});
+        plan.queries.push_back(TransformQuery{box.frame_id, frame_id, last});
       it = index.emplace(box.frame_id, std::make_pair(i, last != first ? i + 1 : i)).first;
     }
     plan.first_query.push_back(it->second.first);
     plan.last_query.push_back(it->second.second);
   }
-  return plan;
 }
 
-Plan FilterSession::select(int64_t start, int64_t end, const char* kind)
+Plan FilterSession::select(const Guard& guard, const FilterConfig& config, int64_t start, int64_t end,
+                           const char* kind)
 {
   Plan plan;
-  const std::shared_ptr<const FilterConfig> config = settings();
-  BoxSelection selection;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    selection = history_.select(start, end, config->maxAabbAgeNs());
-  }
+  BoxSelection selection = history_.select(start, end, config.maxAabbAgeNs());
   if (selection.problem == SelectionProblem::None)
   {
     plan.boxes = std::move(selection.boxes);
     return plan;
   }
   const bool none = selection.problem == SelectionProblem::NoBox;
-  const std::string reason = none ? "no_aabb" : "stale_aabb";
-  const std::string why = none ? "no AABB received yet" : format("no AABB within %.3f s of the sweep", config->max_aabb_age);
-  if (config->on_missing_aabb != "pass")
+  const Reason reason = none ? Reason::NoAabb : Reason::StaleAabb;
+  const std::string why = none ? "no AABB received yet" : format("no AABB within %.3f s of the sweep", config.max_aabb_age);
+  if (config.on_missing_aabb != OnMissing::Pass)
   {
-    plan.outcome = drop(reason, why, kind);
+    plan.outcome = drop(guard, reason, why, kind);
     return plan;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
   counters_.passed();
   plan.outcome = {Verdict::Pass, reason,
-                  throttled("passed", "body_filter: " + why + "; passing the " + kind +
-                                          " through UNFILTERED (~on_missing_aabb: pass)")};
+                  throttled(guard, "passed", "body_filter: " + why + "; passing the " + kind +
+                                                 " through UNFILTERED (~on_missing_aabb: pass)")};
   return plan;
 }
 
-FilterSession::Poses FilterSession::posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                                            const char* kind)
+std::string FilterSession::posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
+                                   std::vector<Eigen::Isometry3d>& poses)
 {
   if (plan.outcome.verdict != Verdict::Ok)
     throw std::logic_error("filtering needs a plan whose verdict is Ok");
-  Poses poses;
   for (std::size_t i = 0; i < plan.queries.size(); ++i)
   {
     std::string error = i < found.size() ? found[i].error : "not looked up";
     if (error.empty())
       error = unusable(found[i]);
     if (!error.empty())
-    {
-      poses.failure = drop("tf", "no usable transform " + at(plan.queries[i]) + ": " + error, kind);
-      return poses;
-    }
-    poses.transforms.push_back(toIsometry(found[i]));
+      return "no usable transform " + at(plan.queries[i]) + ": " + error;
+    poses.push_back(poseOf(found[i].translation, found[i].rotation_xyzw));
   }
-  return poses;
+  return "";
 }
 
 CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<FoundTransform>& found,
                                        const CloudLayout& layout, const uint8_t* data, std::size_t size, uint8_t* out,
                                        uint8_t* removed_out)
 {
-  const Poses poses = posesOf(plan, found, "cloud");
-  if (poses.failure.verdict == Verdict::Drop)
-    return CloudResult{poses.failure, {}};
+  std::vector<Eigen::Isometry3d> poses;
+  const std::string no_pose = posesOf(plan, found, poses);
   CloudResult result;
-  std::vector<Box> boxes;
-  for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-    boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]], plan.boxes[k].parts});
-  const std::shared_ptr<const FilterConfig> config = settings();
-  try
+  std::string malformed;
+  if (no_pose.empty())
   {
-    result.crop = cropCloud(data, size, layout, boxes, CropOptions{config->invert, config->keep_organized}, out,
-                            removed_out);
+    std::vector<Box> boxes;
+    for (std::size_t k = 0; k < plan.boxes.size(); ++k)
+      boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]], plan.boxes[k].parts});
+    const std::shared_ptr<const FilterConfig> config = tuning_.current();
+    try
+    {
+      result.crop = cropCloud(data, size, layout, boxes, CropOptions{config->invert, config->keep_organized}, out,
+                              removed_out);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      malformed = e.what();
+    }
   }
-  catch (const std::invalid_argument& e)
+  Guard guard(mutex_);
+  if (!no_pose.empty())
+    result.outcome = drop(guard, Reason::Tf, no_pose, "cloud");
+  else if (!malformed.empty())
+    result.outcome = drop(guard, Reason::MalformedCloud, "malformed cloud: " + malformed, "cloud");
+  else
   {
-    result.outcome = drop("malformed_cloud", std::string("malformed cloud: ") + e.what(), "cloud");
-    return result;
+    const std::size_t points_in = layout.pointCount();
+    const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
+    counters_.filtered(points_in, points_out, secondsSince(plan.started));
   }
-  const std::size_t points_in = layout.pointCount();
-  const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
-  std::lock_guard<std::mutex> lock(mutex_);
-  counters_.filtered(points_in, points_out, secondsSince(plan.started));
   return result;
 }
 
 ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTransform>& found, const ScanInfo& scan,
                                      const float* ranges, float* out, float* removed_out)
 {
-  const Poses poses = posesOf(plan, found, "scan");
-  if (poses.failure.verdict == Verdict::Drop)
-    return ScanResult{poses.failure, 0};
+  std::vector<Eigen::Isometry3d> poses;
+  const std::string no_pose = posesOf(plan, found, poses);
   ScanResult result;
-  std::vector<ScanBox> boxes;
-  for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-    boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses.transforms[plan.first_query[k]],
-                            poses.transforms[plan.last_query[k]], plan.boxes[k].parts});
-  const std::shared_ptr<const FilterConfig> config = settings();
-  const float removed_value = config->scan_removed_value == "inf" ? std::numeric_limits<float>::infinity()
-                                                                  : std::numeric_limits<float>::quiet_NaN();
-  std::vector<uint8_t> removed(removed_out ? scan.ranges : 0);
-  try
+  std::string malformed;
+  if (no_pose.empty())
   {
-    result.removed = aabb_body_filter::filterScan(
-        ranges, scan.ranges, ScanLayout{scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}, boxes,
-        removed_value, out, removed_out ? removed.data() : nullptr, config->invert);
+    std::vector<ScanBox> boxes;
+    for (std::size_t k = 0; k < plan.boxes.size(); ++k)
+      boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]],
+                              poses[plan.last_query[k]], plan.boxes[k].parts});
+    const std::shared_ptr<const FilterConfig> config = tuning_.current();
+    const float removed_value = config->scan_removed_value == ScanRemoved::Inf ? std::numeric_limits<float>::infinity()
+                                                                               : std::numeric_limits<float>::quiet_NaN();
+    std::vector<uint8_t> removed(removed_out ? scan.ranges : 0);
+    try
+    {
+      result.removed = aabb_body_filter::filterScan(
+          ranges, scan.ranges, ScanLayout{scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}, boxes,
+          removed_value, out, removed_out ? removed.data() : nullptr, config->invert);
+      for (std::size_t i = 0; removed_out && i < scan.ranges; ++i)
+        removed_out[i] = removed[i] ? ranges[i] : std::numeric_limits<float>::quiet_NaN();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      malformed = e.what();
+    }
   }
-  catch (const std::invalid_argument& e)
-  {
-    result.outcome = drop("malformed_scan", std::string("malformed scan: ") + e.what(), "scan");
-    return result;
-  }
-  for (std::size_t i = 0; removed_out && i < scan.ranges; ++i)
-    removed_out[i] = removed[i] ? ranges[i] : std::numeric_limits<float>::quiet_NaN();
-  std::lock_guard<std::mutex> lock(mutex_);
-  counters_.filtered(scan.ranges, scan.ranges - result.removed, secondsSince(plan.started));
+  Guard guard(mutex_);
+  if (!no_pose.empty())
+    result.outcome = drop(guard, Reason::Tf, no_pose, "scan");
+  else if (!malformed.empty())
+    result.outcome = drop(guard, Reason::MalformedScan, "malformed scan: " + malformed, "scan");
+  else
+    counters_.filtered(scan.ranges, scan.ranges - result.removed, secondsSince(plan.started));
   return result;
 }
 
 std::string FilterSession::transformsAhead(std::size_t count)
 {
-  std::lock_guard<std::mutex> lock(mutex_);
+  const double skew = tuning_.current()->max_clock_skew;
+  Guard guard(mutex_);
   counters_.transformsAhead(count);
-  return throttled("transforms_ahead", transformsAheadWarning("body_filter", count, config_->max_clock_skew));
+  return throttled(guard, "transforms_ahead", transformsAheadWarning("body_filter", count, skew));
 }
 
 DiagnosticReport FilterSession::report()
 {
-  std::lock_guard<std::mutex> lock(mutex_);
+  Guard guard(mutex_);
   return counters_.report(Clock::now());
 }
 
-Outcome FilterSession::drop(const std::string& reason, const std::string& why, const char* kind)
+Outcome FilterSession::drop(const Guard& guard, Reason reason, const std::string& why, const char* kind)
 {
-  std::lock_guard<std::mutex> lock(mutex_);
   counters_.dropped(reason);
+  const std::string name = nameOf(reason);
   return {Verdict::Drop, reason,
-          throttled(reason, "body_filter: dropping " + std::string(kind) + " (" + reason + "): " + why)};
+          throttled(guard, name, "body_filter: dropping " + std::string(kind) + " (" + name + "): " + why)};
 }
 
 // At most one warning per key every kWarningPeriod seconds, so no fault hides another.
-std::string FilterSession::throttled(const std::string& key, const std::string& text)
+std::string FilterSession::throttled(const Guard&, const std::string& key, const std::string& text)
 {
   const Clock::time_point now = Clock::now();
   const auto it = last_warning_.find(key);

@@ -1,66 +1,51 @@
 #include "aabb_body_filter/publisher_config.hpp"
 
-#include <cstdio>
-
 namespace aabb_body_filter
 {
 namespace
 {
-constexpr double kMaxRate = 1000.0;    // Hz: beyond any joint state stream
-constexpr double kMinRate = 0.1;       // Hz
-constexpr double kMaxPadding = 10.0;   // m
+constexpr double kMaxRate = 1000.0;  // Hz: beyond any joint state stream
+constexpr double kMinRate = 0.1;     // Hz
+constexpr double kMaxPadding = 10.0;  // m
 constexpr double kMaxPaddingScale = 10.0;
 constexpr double kMaxClockSkew = 3600.0;  // s, as body_filter's
-
-void read(const ParamReader& p, PublisherConfig& c)
-{
-  c.base_frame = p.text("base_frame", c.base_frame, false);
-  c.rate = p.number("rate", c.rate, kMinRate, kMaxRate, "Hz");
-  c.mode = p.choice("mode", c.mode, {"geometry", "points"});
-  c.frames = p.texts("frames", c.frames);
-  c.links = p.texts("links", c.links);
-  c.ignore_links = p.texts("ignore_links", c.ignore_links);
-  c.tolerance = p.numbers("tolerance", c.tolerance, 3, 0, kMaxPadding, "m");
-  c.padding = p.numberMap("padding", c.padding, 0, kMaxPadding, "m");
-  c.padding_scale = p.number("padding_scale", c.padding_scale, 0, kMaxPaddingScale, "");
-  c.max_clock_skew = p.number("max_clock_skew", c.max_clock_skew, 0, kMaxClockSkew, "s");
-  c.publish_marker = p.boolean("publish_marker", c.publish_marker);
-  c.boxes = p.choice("boxes", c.boxes, {"robot", "links"});
-  if (c.mode == "points" && c.frames.empty())
-    rejectParam("frames", ParamValue::list({}), "at least one frame in ~mode 'points' (the frames the box encloses)");
-  if (c.mode == "points" && c.boxes == "links")
-    rejectParam("boxes", ParamValue::of(c.boxes), "'robot' in ~mode 'points' (frame origins have no link boxes)");
-}
 }  // namespace
 
-PublisherConfig PublisherConfig::fromParams(const ParamMap& given) { return readInto(PublisherConfig(), given, read); }
-
-PublisherConfig PublisherConfig::retuned(const ParamMap& changes) const
+const ParamTable<PublisherConfig>& PublisherConfig::table()
 {
-  return readInto(*this, changes, read, &tunableNames());
+  using C = PublisherConfig;
+  static const ParamTable<C> rows = {
+      textParam("base_frame", &C::base_frame, Empty::Refused, Tunable::No,
+                "The frame the box is axis-aligned and published in."),
+      numberParam("rate", &C::rate, kMinRate, kMaxRate, "Hz", Tunable::No, "How often a box is made."),
+      choiceParam("mode", &C::mode, Tunable::No,
+                  "geometry: the counted links' collision shapes; points: the origins of ~frames."),
+      textsParam("frames", &C::frames, Tunable::No, "The frames whose origins the box encloses (~mode points)."),
+      textsParam("links", &C::links, Tunable::No, "The links counted (~mode geometry); empty: every link with "
+                                                  "collision geometry."),
+      textsParam("ignore_links", &C::ignore_links, Tunable::No, "Links left out (the lidar's own link)."),
+      numbersParam("tolerance", &C::tolerance, 3, 0, kMaxPadding, "m", Tunable::Yes,
+                   "Added in total along x, y, z (half on each side)."),
+      numberMapParam("padding", &C::padding, 0, kMaxPadding, "m", Tunable::No,
+                     "{link: metres} added on every side of that link's shapes."),
+      numberParam("padding_scale", &C::padding_scale, 0, kMaxPaddingScale, "", Tunable::Yes,
+                  "Multiplies every link's ~padding."),
+      numberParam("max_clock_skew", &C::max_clock_skew, 0, kMaxClockSkew, "s", Tunable::No,
+                  "Transforms stamped later than this after ROS time now are left out."),
+      boolParam("publish_marker", &C::publish_marker, Tunable::No, "Also publish the box as a Marker on ~marker."),
+      choiceParam("boxes", &C::boxes, Tunable::No,
+                  "robot: the AABB; links: also one box per link on aabb_links (~mode geometry)."),
+  };
+  return rows;
 }
 
-const std::vector<std::string>& PublisherConfig::tunableNames()
+void PublisherConfig::check(const PublisherConfig& c)
 {
-  static const std::vector<std::string> names = {"tolerance", "padding_scale"};
-  return names;
-}
-
-const std::vector<std::string>& PublisherConfig::parameterNames()
-{
-  static const std::vector<std::string> names = {"base_frame", "rate",      "mode",    "frames",        "links",
-                                                 "ignore_links", "tolerance", "padding", "padding_scale", "max_clock_skew",
-                                                 "publish_marker", "boxes"};
-  return names;
-}
-
-std::string PublisherConfig::describe() const
-{
-  char text[256];
-  std::snprintf(text, sizeof text, "mode %s, boxes %s, base_frame %s, rate %.1f Hz, tolerance [%g, %g, %g] m, padding_scale %g, max_clock_skew %.3f s",
-                mode.c_str(), boxes.c_str(), base_frame.c_str(), rate, tolerance[0], tolerance[1], tolerance[2], padding_scale,
-                max_clock_skew);
-  return text;
+  if (c.mode == Source::Points && c.frames.empty())
+    rejectParam("frames", ParamValue::list({}), "at least one frame in ~mode 'points' (the frames the box encloses)");
+  if (c.mode == Source::Points && c.boxes == Boxes::Links)
+    rejectParam("boxes", ParamValue::of(std::string(nameOf(c.boxes))),
+                "'robot' in ~mode 'points' (frame origins have no link boxes)");
 }
 
 }  // namespace aabb_body_filter

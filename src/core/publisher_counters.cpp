@@ -2,17 +2,12 @@
 
 #include <cstdio>
 
+#include "aabb_body_filter/text_format.hpp"
+
 namespace aabb_body_filter
 {
 namespace
 {
-std::string fixed(double v, int digits = 3)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
 std::string joined(const std::vector<std::string>& names, std::size_t at_most = 5)
 {
   std::string s;

@@ -10,11 +10,12 @@
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 
-#include "../ros_glue/conversions.h"
 #include "aabb_body_filter/BodyFilterConfig.h"
 #include "aabb_body_filter/node_settings.hpp"
-#include "cloud_pool.h"
-#include "tf_listener.h"
+#include "nodelet/cloud_pool.hpp"
+#include "ros_glue/conversions.hpp"
+#include "ros_glue/reconfigure.hpp"
+#include "nodelet/tf_listener.hpp"
 
 namespace aabb_body_filter
 {
@@ -25,16 +26,9 @@ private:
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    ParamMap params;
-    for (const std::string& name : FilterConfig::parameterNames())
-    {
-      XmlRpc::XmlRpcValue value;
-      if (pnh.getParam(name, value))
-        params[name] = paramOf(value);
-    }
     try
     {
-      session_ = std::make_unique<FilterSession>(FilterConfig::fromParams(params));
+      session_ = std::make_unique<FilterSession>(FilterConfig::fromParams(givenParams(pnh, FilterConfig::parameterNames())));
     }
     catch (const ParamError& e)
     {
@@ -85,25 +79,12 @@ private:
   // dynamic_reconfigure: the core checks the request as at start-up; the answer is what is in force.
   void onReconfigure(BodyFilterConfig& requested)
   {
-    if (reconfigure_started_)
-    {
-      try
-      {
-        const FilterConfig now = session_->retune({{"max_aabb_age", ParamValue::of(requested.max_aabb_age)},
-                                                   {"on_missing_aabb", ParamValue::of(requested.on_missing_aabb)},
-                                                   {"invert", ParamValue::of(requested.invert)}});
-        NODELET_INFO("body_filter: retuned: %s", now.describe().c_str());
-      }
-      catch (const ParamError& e)
-      {
-        NODELET_ERROR("body_filter: dynamic_reconfigure: %s; keeping the previous values", e.what());
-      }
-    }
-    reconfigure_started_ = true;
-    const FilterConfig now = session_->config();
-    requested.max_aabb_age = now.max_aabb_age;
-    requested.on_missing_aabb = now.on_missing_aabb;
-    requested.invert = now.invert;
+    const ReconfigureAnswer answer = session_->reconfigure(reconfigureRequest(requested));
+    if (answer.refused)
+      NODELET_ERROR("body_filter: %s", answer.log.c_str());
+    else if (!answer.log.empty())
+      NODELET_INFO("body_filter: %s", answer.log.c_str());
+    setReconfigureAnswer(requested, answer.values);
   }
 
   // Nothing a message does may abort the manager and the other nodelets it holds (a lidar
@@ -152,18 +133,12 @@ private:
     if (!proceed(r.outcome))
       return;
     out->data.resize(r.crop.data_size);
-    out->width = r.crop.width;
-    out->height = r.crop.height;
-    out->row_step = r.crop.row_step;
-    out->is_dense = r.crop.is_dense;
+    setLayout(*out, keptLayout(layout, r.crop));
     pub_.publish(out);
     if (removed)
     {
       removed->data.resize(r.crop.removed_data_size);
-      removed->width = uint32_t(r.crop.removed_points);
-      removed->height = 1;
-      removed->row_step = uint32_t(r.crop.removed_points * cloud->point_step);
-      removed->is_dense = false;
+      setLayout(*removed, removedLayout(layout, r.crop));
       removed_pub_.publish(removed);
     }
   }
@@ -186,26 +161,22 @@ private:
       scan_removed_pub_.publish(sensor_msgs::LaserScanConstPtr(removed));
   }
 
-  // The plan's transforms from tf2, in order, up to the first that cannot be had.
   std::vector<FoundTransform> lookUp(const Plan& plan)
   {
-    std::vector<FoundTransform> found;
-    for (const TransformQuery& q : plan.queries)
-    {
+    return lookUpInOrder(plan.queries, [this](const TransformQuery& q) {
       try
       {
         ros::Time when;
         when.fromNSec(uint64_t(q.stamp_ns));
-        found.push_back(foundOf(tf_buffer_->lookupTransform(q.target_frame, q.source_frame, when, tf_timeout_)));
+        return foundOf(tf_buffer_->lookupTransform(q.target_frame, q.source_frame, when, tf_timeout_));
       }
       catch (const std::exception& e)  // tf2::TransformException, or a time ros::Time cannot hold
       {
-        found.emplace_back();
-        found.back().error = e.what();
-        break;
+        FoundTransform missing;
+        missing.error = e.what();
+        return missing;
       }
-    }
-    return found;
+    });
   }
 
   // Logs the outcome's warning and publishes the input unfiltered when the verdict is Pass;
@@ -231,7 +202,6 @@ private:
   ros::WallTimer diagnostics_timer_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<BodyFilterConfig>> reconfigure_;
-  bool reconfigure_started_ = false;
 };
 
 }  // namespace aabb_body_filter

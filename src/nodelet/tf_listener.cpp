@@ -1,4 +1,4 @@
-#include "tf_listener.h"
+#include "nodelet/tf_listener.hpp"
 
 namespace aabb_body_filter
 {

@@ -7,3 +7,4 @@ target_link_libraries(aabb_body_filter_pcl_reference PUBLIC aabb_body_filter_cor
 pybind11_add_module(_pcl_reference module.cpp)
 target_link_libraries(_pcl_reference PRIVATE aabb_body_filter_pcl_reference)
 set_target_properties(_pcl_reference PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${AABB_PYTHON_DIR})
+target_include_directories(_pcl_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

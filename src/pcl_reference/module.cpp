@@ -3,7 +3,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "../python/buffers.hpp"
+#include "python/buffers.hpp"
 #include "pcl_reference.hpp"
 
 namespace py = pybind11;

@@ -23,21 +23,7 @@ pcl::PCLPointCloud2::Ptr toPclCloud(const uint8_t* data, std::size_t data_size, 
   validateLayout(layout, data_size);
   auto cloud_ptr = pcl::make_shared<pcl::PCLPointCloud2>();
   pcl::PCLPointCloud2& cloud = *cloud_ptr;
-  cloud.width = layout.width;
-  cloud.height = layout.height;
-  cloud.point_step = layout.point_step;
-  cloud.row_step = layout.row_step;
-  cloud.is_bigendian = layout.is_bigendian;
-  cloud.is_dense = layout.is_dense;
-  for (const auto& f : layout.fields)
-  {
-    pcl::PCLPointField pf;
-    pf.name = f.name;
-    pf.offset = f.offset;
-    pf.datatype = f.datatype;
-    pf.count = f.count;
-    cloud.fields.push_back(pf);
-  }
+  setLayout(cloud, layout);
   cloud.data.assign(data, data + data_size);
   return cloud_ptr;
 }

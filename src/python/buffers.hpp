@@ -41,17 +41,11 @@ private:
 };
 
 inline CloudLayout makeLayout(const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height, uint32_t point_step,
-                       uint32_t row_step, bool is_bigendian, bool is_dense)
+                              uint32_t row_step, bool is_bigendian, bool is_dense)
 {
-  CloudLayout layout;
+  CloudLayout layout{{}, width, height, point_step, row_step, is_bigendian, is_dense};
   for (const auto& [name, offset, datatype, count] : fields)
     layout.fields.push_back(PointField{name, offset, datatype, count});
-  layout.width = width;
-  layout.height = height;
-  layout.point_step = point_step;
-  layout.row_step = row_step;
-  layout.is_bigendian = is_bigendian;
-  layout.is_dense = is_dense;
   return layout;
 }
 

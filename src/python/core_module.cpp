@@ -4,14 +4,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "aabb_body_filter/box_history.hpp"
 #include "aabb_body_filter/crop.hpp"
-#include "aabb_body_filter/field_range.hpp"
+#include "aabb_body_filter/rotation.hpp"
 #include "aabb_body_filter/scan_filter.hpp"
-#include "buffers.hpp"
+#include "python/buffers.hpp"
 
 namespace py = pybind11;
 using namespace aabb_body_filter;
@@ -61,20 +61,6 @@ py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::
   return py::make_tuple(out, removed.attr("astype")("bool"), count);
 }
 
-py::object fieldRangePy(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width,
-                        uint32_t height, uint32_t point_step, uint32_t row_step, bool is_bigendian, bool is_dense,
-                        const std::string& name)
-{
-  const ByteView in(data);
-  const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, is_bigendian, is_dense);
-  FieldRange r;
-  {
-    py::gil_scoped_release release;
-    r = fieldRange(in.data(), in.size(), layout, name);
-  }
-  return r.valid ? py::object(py::make_tuple(r.min, r.max)) : py::none();
-}
-
 }  // namespace
 
 PYBIND11_MODULE(_core, m)
@@ -91,38 +77,44 @@ PYBIND11_MODULE(_core, m)
       .def_property_readonly("part_from_box", [](const BoxPart& p) { return Eigen::Matrix4d(p.part_from_box.matrix()); });
 
   m.def(
-      "bounds_of_parts",
-      [](const std::vector<BoxPart>& parts) {
-        const auto [lo, hi] = boundsOfParts(parts);
-        return py::make_tuple(lo, hi);
-      },
-      py::arg("parts"), "(min, max) in the box frame bounding the parts exactly.");
-
-  m.def(
       "rotation_quaternions",
       [](const py::array_t<double, py::array::c_style | py::array::forcecast>& rotations) {
         if (rotations.ndim() != 3 || rotations.shape(1) != 3 || rotations.shape(2) != 3)
           throw py::value_error("rotations must have the shape (N, 3, 3)");
         const py::ssize_t n = rotations.shape(0);
         py::array_t<double> out({n, py::ssize_t(4)});
-        const auto r = rotations.unchecked<3>();
-        auto q = out.mutable_unchecked<2>();
         for (py::ssize_t i = 0; i < n; ++i)
         {
-          Eigen::Matrix3d m;
-          for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b)
-              m(a, b) = r(i, a, b);
-          Eigen::Quaterniond e(m);
-          e.normalize();
-          if (e.w() < 0)
-            e.coeffs() = -e.coeffs();
-          for (int k = 0; k < 4; ++k)
-            q(i, k) = e.coeffs()[k];  // Eigen keeps x, y, z, w
+          const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(rotations.data(i));
+          Eigen::Map<Eigen::Vector4d>(out.mutable_data(i)) = quaternionOf(r);
         }
         return out;
       },
       py::arg("rotations"), "Unit quaternions (N, 4) as x, y, z, w (w >= 0) of rotation matrices (N, 3, 3).");
+
+  m.def(
+      "pose_matrices",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& translations,
+         const py::array_t<double, py::array::c_style | py::array::forcecast>& quaternions) {
+        const py::ssize_t n = quaternions.ndim() == 2 ? quaternions.shape(0) : -1;
+        if (n < 0 || quaternions.shape(1) != 4 || translations.ndim() != 2 || translations.shape(0) != n ||
+            translations.shape(1) != 3)
+          throw py::value_error("translations must have the shape (N, 3) and quaternions (N, 4)");
+        py::array_t<double> out({n, py::ssize_t(4), py::ssize_t(4)});
+        for (py::ssize_t i = 0; i < n; ++i)
+        {
+          const Eigen::Map<const Eigen::Vector4d> q(quaternions.data(i));
+          const double norm = q.norm();
+          if (!std::isfinite(norm) || norm < 1e-6)
+            throw py::value_error("a quaternion has no direction");
+          Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(out.mutable_data(i)) =
+              poseOf(Eigen::Map<const Eigen::Vector3d>(translations.data(i)), q).matrix();
+        }
+        return out;
+      },
+      py::arg("translations"), py::arg("quaternions"),
+      "Rigid transforms (N, 4, 4) of translations (N, 3) and quaternions (N, 4) as x, y, z, w, normalized\n"
+      "first as tf2 does. Raises ValueError for a quaternion without direction.");
 
   py::class_<Box>(m, "Box", "An axis-aligned box in its own frame and the transform box <- cloud.")
       .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud,
@@ -146,35 +138,6 @@ PYBIND11_MODULE(_core, m)
                std::to_string(b.min.z()) + "], max=[" + std::to_string(b.max.x()) + ", " + std::to_string(b.max.y()) +
                ", " + std::to_string(b.max.z()) + "])";
       });
-
-  py::class_<StampedBox>(m, "StampedBox", "An AABB as the history keeps it: stamp (ns), frame, corners (m).")
-      .def(py::init([](int64_t stamp_ns, std::string frame_id, Eigen::Vector3d min, Eigen::Vector3d max) {
-             return StampedBox{stamp_ns, std::move(frame_id), min, max, {}};
-           }),
-           py::arg("stamp_ns"), py::arg("frame_id"), py::arg("min"), py::arg("max"))
-      .def_readonly("stamp_ns", &StampedBox::stamp_ns)
-      .def_readonly("frame_id", &StampedBox::frame_id)
-      .def_property_readonly("min", [](const StampedBox& b) { return Eigen::Vector3d(b.min); })
-      .def_property_readonly("max", [](const StampedBox& b) { return Eigen::Vector3d(b.max); });
-
-  py::class_<BoxHistory>(m, "BoxHistory",
-                         "Recent AABBs and the rule choosing those that cover a sweep [start, end]: every box\n"
-                         "stamped inside it plus the last one at or before its start (unless older than max_age);\n"
-                         "else the first box after it within max_age.")
-      .def(py::init<int64_t>(), py::arg("keep_ns"), "keep_ns: how long boxes are kept before the newest, ns.")
-      .def("add", &BoxHistory::add, py::arg("box"))
-      .def("__len__", &BoxHistory::size)
-      .def(
-          "select",
-          [](const BoxHistory& h, int64_t start_ns, int64_t end_ns, int64_t max_age_ns) {
-            const BoxSelection s = h.select(start_ns, end_ns, max_age_ns);
-            const char* problem = s.problem == SelectionProblem::NoBox      ? "no_aabb"
-                                  : s.problem == SelectionProblem::StaleBox ? "stale_aabb"
-                                                                            : nullptr;
-            return py::make_tuple(s.boxes, problem ? py::object(py::str(problem)) : py::none());
-          },
-          py::arg("start_ns"), py::arg("end_ns"), py::arg("max_age_ns"),
-          "Returns (boxes, problem): problem is None, 'no_aabb' or 'stale_aabb'.");
 
   py::class_<ScanBox>(m, "ScanBox",
                       "A box (corners in its frame, m) and box <- scan when the first and the last beam were measured.")
@@ -210,13 +173,6 @@ PYBIND11_MODULE(_core, m)
         "removed_count, removed_data (bytes of the removed points, compacted, or None).\n"
         "Organized clouds (height > 1) stay organized with keep_organized: removed points get NaN x, y, z.\n"
         "Raises ValueError naming the problem for a malformed cloud or box.");
-
-  m.def("field_range", &fieldRangePy, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"),
-        py::arg("point_step"), py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false,
-        py::arg("name"),
-        "(min, max) of one scalar field over the cloud's finite values, or None when there is none.\n"
-        "Raises ValueError for a malformed cloud or a missing or non-scalar field.");
-
 
   bindSession(m);
 }

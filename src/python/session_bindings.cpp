@@ -10,7 +10,9 @@
 #include "aabb_body_filter/publisher_config.hpp"
 #include "aabb_body_filter/publisher_counters.hpp"
 #include "aabb_body_filter/time_jump.hpp"
-#include "buffers.hpp"
+#include "aabb_body_filter/rotation.hpp"
+#include "python/buffers.hpp"
+#include "python/param_bindings.hpp"
 
 namespace aabb_body_filter
 {
@@ -18,51 +20,6 @@ namespace python
 {
 namespace
 {
-// A Python value as the parameter server would hold it (rospy.get_param's result).
-ParamValue toParam(const py::handle& v)
-{
-  if (py::isinstance<py::bool_>(v))
-    return ParamValue::of(v.cast<bool>());
-  if (py::isinstance<py::int_>(v))
-  {
-    try
-    {
-      return ParamValue::of(v.cast<int64_t>());
-    }
-    catch (const py::cast_error&)
-    {
-      return ParamValue{};
-    }
-  }
-  if (py::isinstance<py::float_>(v))
-    return ParamValue::of(v.cast<double>());
-  if (py::isinstance<py::str>(v))
-    return ParamValue::of(v.cast<std::string>());
-  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v))
-  {
-    std::vector<ParamValue> items;
-    for (const py::handle& item : v)
-      items.push_back(toParam(item));
-    return ParamValue::list(std::move(items));
-  }
-  if (py::isinstance<py::dict>(v))
-  {
-    std::map<std::string, ParamValue> entries;
-    for (const auto& item : v.cast<py::dict>())
-      entries[py::str(item.first).cast<std::string>()] = toParam(item.second);
-    return ParamValue::dict(std::move(entries));
-  }
-  return ParamValue{};
-}
-
-ParamMap toParams(const py::dict& given)
-{
-  ParamMap params;
-  for (const auto& item : given)
-    params[py::str(item.first).cast<std::string>()] = toParam(item.second);
-  return params;
-}
-
 // Each item: (tx, ty, tz, qx, qy, qz, qw) as tf2 found it, or a str saying why it was not found.
 std::vector<FoundTransform> toFound(const py::sequence& found)
 {
@@ -91,17 +48,6 @@ struct GivenParams
   ParamMap given;
   ParamReader reader() const { return ParamReader(given); }
 };
-
-const char* verdictName(Verdict v)
-{
-  switch (v)
-  {
-    case Verdict::Ok: return "ok";
-    case Verdict::Pass: return "pass";
-    case Verdict::Drop: return "drop";
-  }
-  return "";
-}
 
 py::tuple reportTuple(const DiagnosticReport& r) { return py::make_tuple(r.level, r.summary, r.values); }
 
@@ -148,14 +94,22 @@ void bindSession(py::module& m)
   m.attr("AABB_QUEUE") = kAabbQueue;
   m.attr("AABB_COLOR") = py::make_tuple(kAabbRgb[0] / 255.0, kAabbRgb[1] / 255.0, kAabbRgb[2] / 255.0, kAabbAlpha);
 
-  m.def(
-      "aabb_problem",
-      [](const std::string& frame_id, const Eigen::Vector3d& min, const Eigen::Vector3d& size) {
-        const std::string problem = aabbProblem(frame_id, min, size);
-        return problem.empty() ? py::object(py::none()) : py::object(py::str(problem));
-      },
-      py::arg("frame_id"), py::arg("min"), py::arg("size"),
-      "Why an AABB (frame, min corner, size) cannot be used, or None when it can.");
+  bindEnum<Sweep>(m);
+  bindEnum<OnMissing>(m);
+  bindEnum<ScanRemoved>(m);
+  bindEnum<Source>(m);
+  bindEnum<Boxes>(m);
+  bindEnum<Verdict>(m);
+  bindEnum<Reason>(m);
+  py::enum_<ParamKind>(m, "ParamKind")
+      .value("BOOL", ParamKind::Bool)
+      .value("INT", ParamKind::Int)
+      .value("DOUBLE", ParamKind::Double)
+      .value("STRING", ParamKind::String)
+      .value("CHOICE", ParamKind::Choice)
+      .value("DOUBLES", ParamKind::Doubles)
+      .value("STRINGS", ParamKind::Strings)
+      .value("NUMBER_MAP", ParamKind::NumberMap);
 
   py::class_<GivenParams>(m, "ParamReader",
                           "Typed reads of a node's parameters {name: value} with the checks every node uses: each\n"
@@ -196,57 +150,27 @@ void bindSession(py::module& m)
           },
           py::arg("name"), py::arg("fallback"));
 
-  py::class_<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked.")
-      .def_static(
-          "from_params", [](const py::dict& given) { return FilterConfig::fromParams(toParams(given)); },
-          py::arg("params"),
-          "From {name: value} as rospy.get_param gives them (without '~'); absent names take their default.\n"
-          "Raises ValueError with one line naming the parameter, its value and what is expected.")
-      .def_static("parameter_names", &FilterConfig::parameterNames)
-      .def("describe", &FilterConfig::describe)
-      .def_readonly("scan_duration", &FilterConfig::scan_duration)
-      .def_readonly("sweep_stamp", &FilterConfig::sweep_stamp)
-      .def_readonly("time_field", &FilterConfig::time_field)
-      .def_readonly("tf_timeout", &FilterConfig::tf_timeout)
-      .def_readonly("max_aabb_age", &FilterConfig::max_aabb_age)
-      .def_readonly("aabb_history", &FilterConfig::aabb_history)
-      .def_readonly("max_clock_skew", &FilterConfig::max_clock_skew)
-      .def_property_readonly("max_clock_skew_ns", &FilterConfig::maxClockSkewNs)
-      .def_property_readonly("tf_timeout_ns", &FilterConfig::tfTimeoutNs)
-      .def_readonly("on_missing_aabb", &FilterConfig::on_missing_aabb)
-      .def_readonly("invert", &FilterConfig::invert)
-      .def_readonly("keep_organized", &FilterConfig::keep_organized)
-      .def_readonly("publish_removed", &FilterConfig::publish_removed)
-      .def_readonly("queue_size", &FilterConfig::queue_size)
-      .def_readonly("scan_removed_value", &FilterConfig::scan_removed_value)
-      .def(
-          "retuned", [](const FilterConfig& c, const py::dict& changes) { return c.retuned(toParams(changes)); },
-          py::arg("changes"), "This configuration with the tunable parameters in changes set, checked as at start.")
-      .def_static("tunable_names", &FilterConfig::tunableNames);
+  bindConfig<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked (include/aabb_body_filter/filter_config.hpp).");
+  bindConfig<PublisherConfig>(m, "PublisherConfig", "aabb_publisher's parameters, checked.");
+  bindTuning<PublisherConfig>(m, "PublisherTuning");
 
-  py::class_<PublisherConfig>(m, "PublisherConfig", "aabb_publisher's parameters, checked.")
-      .def_static(
-          "from_params", [](const py::dict& given) { return PublisherConfig::fromParams(toParams(given)); },
-          py::arg("params"), "As FilterConfig.from_params.")
-      .def_static("parameter_names", &PublisherConfig::parameterNames)
-      .def("describe", &PublisherConfig::describe)
-      .def_readonly("base_frame", &PublisherConfig::base_frame)
-      .def_readonly("rate", &PublisherConfig::rate)
-      .def_readonly("mode", &PublisherConfig::mode)
-      .def_readonly("frames", &PublisherConfig::frames)
-      .def_readonly("links", &PublisherConfig::links)
-      .def_readonly("ignore_links", &PublisherConfig::ignore_links)
-      .def_readonly("tolerance", &PublisherConfig::tolerance)
-      .def_readonly("padding", &PublisherConfig::padding)
-      .def_readonly("padding_scale", &PublisherConfig::padding_scale)
-      .def_readonly("max_clock_skew", &PublisherConfig::max_clock_skew)
-      .def_property_readonly("max_clock_skew_ns", &PublisherConfig::maxClockSkewNs)
-      .def_readonly("publish_marker", &PublisherConfig::publish_marker)
-      .def_readonly("boxes", &PublisherConfig::boxes)
-      .def(
-          "retuned", [](const PublisherConfig& c, const py::dict& changes) { return c.retuned(toParams(changes)); },
-          py::arg("changes"), "As FilterConfig.retuned.")
-      .def_static("tunable_names", &PublisherConfig::tunableNames);
+  m.def(
+      "look_up_in_order",
+      [](const std::vector<TransformQuery>& queries, const py::function& look_up) {
+        py::list found;
+        lookUpInOrder(queries, [&](const TransformQuery& q) {
+          const py::object item = look_up(q);
+          found.append(item);
+          FoundTransform t;
+          if (py::isinstance<py::str>(item))
+            t.error = item.cast<std::string>();
+          return t;
+        });
+        return found;
+      },
+      py::arg("queries"), py::arg("look_up"),
+      "[look_up(query) for query in queries] up to and with the first that is an error str (the rest would\n"
+      "only be waited for in vain); look_up gives (tx, ty, tz, qx, qy, qz, qw) or why not (a str).");
 
   py::class_<CloudLayout>(m, "CloudLayout", "A PointCloud2's shape and fields, without its data.")
       .def(py::init(&makeLayout), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
@@ -279,22 +203,6 @@ void bindSession(py::module& m)
       .def_readonly("ranges", &ScanInfo::ranges)
       .def_readonly("intensities", &ScanInfo::intensities);
 
-  py::class_<FilterCounters>(m, "FilterCounters", "A filter's counters and its diagnostics over a recent window.")
-      .def(py::init([](double window_s, std::optional<double> start_s) {
-             return FilterCounters(window_s, steadyTime(start_s));
-           }),
-           py::arg("window_s") = 5.0, py::arg("start_s") = py::none(), "start_s: steady-clock s (default: now).")
-      .def("message_in", &FilterCounters::messageIn)
-      .def("filtered", &FilterCounters::filtered, py::arg("points_in"), py::arg("points_out"), py::arg("seconds"))
-      .def("passed", &FilterCounters::passed)
-      .def("dropped", &FilterCounters::dropped, py::arg("reason"))
-      .def("lost", &FilterCounters::lost, py::arg("messages"))
-      .def("time_jumped_back", &FilterCounters::timeJumpedBack)
-      .def(
-          "report",
-          [](FilterCounters& c, double now_s) { return reportTuple(c.report(steadyTime(now_s))); },
-          py::arg("now_s"), "The report at a steady-clock time in seconds (as FilterSession.report).");
-
   py::class_<PublisherCounters>(m, "PublisherCounters", "aabb_publisher's counters and its diagnostics over a recent window.")
       .def(py::init([](double rate_hz, double window_s, std::optional<double> start_s) {
              return PublisherCounters(rate_hz, window_s, steadyTime(start_s));
@@ -313,19 +221,14 @@ void bindSession(py::module& m)
   m.def("transforms_ahead_warning", &transformsAheadWarning, py::arg("node"), py::arg("count"),
         py::arg("max_clock_skew_s"), "The warning of a node whose tf left out transforms stamped beyond ~max_clock_skew.");
 
-  py::class_<TimeJumpWatch>(m, "TimeJumpWatch", "Tells a jump back of ROS time from threads reading the clock in turn.")
-      .def(py::init<>())
-      .def("observe", &TimeJumpWatch::observe, py::arg("now_ns"),
-           "How far ROS time jumped back from the latest time seen (ns), or 0; a now of 0 is ignored.");
-
   py::class_<TransformQuery>(m, "TransformQuery", "A transform to look up: target <- source at stamp_ns.")
       .def_readonly("target_frame", &TransformQuery::target_frame)
       .def_readonly("source_frame", &TransformQuery::source_frame)
       .def_readonly("stamp_ns", &TransformQuery::stamp_ns);
 
-  py::class_<Outcome>(m, "Outcome", "What becomes of a message: verdict 'ok', 'pass' or 'drop', its reason, and a\n"
-                                    "warning to log now ('' when none or throttled).")
-      .def_property_readonly("verdict", [](const Outcome& o) { return verdictName(o.verdict); })
+  py::class_<Outcome>(m, "Outcome", "What becomes of a message: its Verdict, its Reason, and a warning to log now\n"
+                                    "('' when none or throttled).")
+      .def_readonly("verdict", &Outcome::verdict)
       .def_readonly("reason", &Outcome::reason)
       .def_readonly("warning", &Outcome::warning);
 
@@ -345,6 +248,15 @@ void bindSession(py::module& m)
   py::class_<FilterSession>(m, "FilterSession", "body_filter's policy for one node (see filter_session.hpp).")
       .def(py::init<const FilterConfig&>(), py::arg("config"))
       .def_property_readonly("config", &FilterSession::config)
+      .def(
+          "reconfigure",
+          [](FilterSession& s, const py::dict& requested) {
+            const ReconfigureAnswer a = s.reconfigure(toParams(requested));
+            return py::make_tuple(toPython(a.values), a.log, a.refused);
+          },
+          py::arg("requested"),
+          "One dynamic_reconfigure call ({name: value} as the .cfg names them): the first only reads. Returns\n"
+          "(the values in force, a line to log or '', whether the request was refused).")
       .def(
           "retune", [](FilterSession& s, const py::dict& changes) { return s.retune(toParams(changes)); },
           py::arg("changes"),

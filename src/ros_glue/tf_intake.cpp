@@ -1,4 +1,4 @@
-#include "tf_intake.h"
+#include "ros_glue/tf_intake.hpp"
 
 namespace aabb_body_filter
 {

@@ -15,7 +15,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "tf_intake.h"
+#include "ros_glue/tf_intake.hpp"
 
 namespace py = pybind11;
 

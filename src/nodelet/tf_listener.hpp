@@ -13,7 +13,7 @@
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
-#include "../ros_glue/tf_intake.h"
+#include "ros_glue/tf_intake.hpp"
 
 namespace aabb_body_filter
 {

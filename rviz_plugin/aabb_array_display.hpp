@@ -4,7 +4,7 @@
 
 #include <aabb_body_filter/AABBArray.h>
 
-#include "boxes_view.h"
+#include "rviz_plugin/boxes_view.hpp"
 
 namespace aabb_body_filter
 {

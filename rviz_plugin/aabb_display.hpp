@@ -3,7 +3,7 @@
 
 #include <aabb_body_filter/AABB.h>
 
-#include "boxes_view.h"
+#include "rviz_plugin/boxes_view.hpp"
 
 namespace aabb_body_filter
 {

@@ -42,20 +42,6 @@ inline std::vector<LinkBox> linkBoxesOf(const AABBArray& msg)
   return links;
 }
 
-inline CloudLayout layoutOf(const sensor_msgs::PointCloud2& cloud)
-{
-  CloudLayout layout;
-  for (const auto& f : cloud.fields)
-    layout.fields.push_back(PointField{f.name, f.offset, f.datatype, f.count});
-  layout.width = cloud.width;
-  layout.height = cloud.height;
-  layout.point_step = cloud.point_step;
-  layout.row_step = cloud.row_step;
-  layout.is_bigendian = cloud.is_bigendian;
-  layout.is_dense = cloud.is_dense;
-  return layout;
-}
-
 inline ScanInfo scanInfoOf(const sensor_msgs::LaserScan& scan)
 {
   return ScanInfo{int64_t(scan.header.stamp.toNSec()), scan.header.frame_id, scan.ranges.size(),
@@ -104,6 +90,20 @@ inline ParamValue paramOf(XmlRpc::XmlRpcValue v)
     }
     default: return ParamValue{};
   }
+}
+
+// The private parameters of `names` that a node was given.
+template <typename NodeHandle>
+ParamMap givenParams(const NodeHandle& pnh, const std::vector<std::string>& names)
+{
+  ParamMap params;
+  for (const std::string& name : names)
+  {
+    XmlRpc::XmlRpcValue value;
+    if (pnh.getParam(name, value))
+      params[name] = paramOf(value);
+  }
+  return params;
 }
 
 }  // namespace aabb_body_filter

@@ -1,0 +1,105 @@
+// FilterSession: the transforms looked up in order, typed outcomes, and its lock under boxes
+// arriving while clouds are filtered.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+#include <thread>
+
+#include "aabb_body_filter/filter_session.hpp"
+
+using namespace aabb_body_filter;
+
+namespace
+{
+constexpr int64_t S = 1'000'000'000;
+
+// n points along x from 0 to n - 1 m (FLOAT32 x, y, z).
+std::pair<CloudLayout, std::vector<uint8_t>> line(uint32_t n)
+{
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, n, 1, 12, 12 * n, false, true};
+  std::vector<uint8_t> data(layout.row_step);
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    const float x = float(i);
+    std::memcpy(data.data() + 12 * i, &x, 4);
+  }
+  return {layout, data};
+}
+
+FoundTransform identity() { return FoundTransform{}; }
+}  // namespace
+
+TEST(LookUpInOrder, StopsAtTheFirstTransformThatCannotBeHad)
+{
+  std::vector<TransformQuery> queries(4, TransformQuery{"base_link", "lidar", 0});
+  int asked = 0;
+  const std::vector<FoundTransform> found = lookUpInOrder(queries, [&](const TransformQuery&) {
+    FoundTransform t;
+    if (++asked == 2)
+      t.error = "extrapolation";
+    return t;
+  });
+  EXPECT_EQ(asked, 2) << "the ones after a failure would only be waited for in vain";
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[1].error, "extrapolation");
+}
+
+TEST(FilterSession, OutcomesAreTyped)
+{
+  FilterSession s{FilterConfig()};
+  auto [layout, data] = line(10);
+  Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
+  EXPECT_EQ(plan.outcome.verdict, Verdict::Drop);
+  EXPECT_EQ(plan.outcome.reason, Reason::NoAabb);
+  EXPECT_EQ(s.addAabb(S, "base_link", {1.5, -1, -1}, {2, 2, 2}).verdict, Verdict::Ok);
+  plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
+  ASSERT_EQ(plan.outcome.verdict, Verdict::Ok);
+  ASSERT_EQ(plan.queries.size(), 1u);
+  std::vector<uint8_t> out(data.size());
+  CloudResult r = s.filterCloud(plan, {identity()}, layout, data.data(), data.size(), out.data());
+  EXPECT_EQ(r.outcome.verdict, Verdict::Ok);
+  EXPECT_EQ(r.crop.removed_points, 2u);  // x = 2 and 3
+  FoundTransform broken;
+  broken.rotation_xyzw.setZero();
+  r = s.filterCloud(plan, {broken}, layout, data.data(), data.size(), out.data());
+  EXPECT_EQ(r.outcome.reason, Reason::Tf);
+  EXPECT_NE(r.outcome.warning.find("quaternion without direction"), std::string::npos) << r.outcome.warning;
+}
+
+TEST(FilterSession, BoxesArriveWhileCloudsAreFilteredAndRetuned)
+{
+  FilterSession s{FilterConfig()};
+  auto [layout, data] = line(20'000);
+  s.addAabb(S, "base_link", {0, -1, -1}, {5, 2, 2});
+  std::atomic<bool> done{false};
+  std::thread boxes([&] {
+    for (int64_t k = 1; !done; ++k)  // stamps around the clouds' sweep, ROS time steady
+    {
+      s.addAabb(S / 2 + (k % 100) * S / 100, "base_link", {0, -1, -1}, {double(k % 50), 2, 2},
+                Arrival{10 * S, "pub", uint32_t(k)});
+      s.report();
+    }
+  });
+  std::thread tuner([&] {
+    for (int k = 0; !done; ++k)
+      s.reconfigure({{"invert", ParamValue::of(k % 2 == 0)}});
+  });
+  std::vector<uint8_t> out(data.size());
+  std::size_t filtered = 0;
+  for (int i = 0; i < 200; ++i)
+  {
+    const Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
+    if (plan.outcome.verdict != Verdict::Ok)
+      continue;
+    const std::vector<FoundTransform> found(plan.queries.size(), identity());
+    const CloudResult r = s.filterCloud(plan, found, layout, data.data(), data.size(), out.data());
+    filtered += r.outcome.verdict == Verdict::Ok;
+  }
+  done = true;
+  boxes.join();
+  tuner.join();
+  EXPECT_GT(filtered, 0u);
+  const DiagnosticReport report = s.report();
+  EXPECT_FALSE(report.values.empty());
+}
