@@ -3,6 +3,7 @@
 # first. CMake 3.16 (Ubuntu 20.04) has no Development.Module, and pybind11 2.4 (Ubuntu's
 # pybind11-dev) finds Python itself from PYTHON_EXECUTABLE. A pybind11 installed by pip before 2.6
 # has headers and no CMake package: then modules are built from its headers and the interpreter's.
+set(AABB_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
 macro(find_python_and_pybind11)
   if(PYTHON_EXECUTABLE)
     set(Python_EXECUTABLE ${PYTHON_EXECUTABLE})
@@ -24,11 +25,6 @@ macro(find_python_and_pybind11)
     list(GET _pybind11_python 1 PYBIND11_PYTHON_HEADERS)
     list(GET _pybind11_python 2 PYBIND11_MODULE_SUFFIX)
     message(STATUS "pybind11 headers from pip: ${PYBIND11_HEADERS} (Python headers ${PYBIND11_PYTHON_HEADERS})")
-    function(pybind11_add_module name)
-      add_library(${name} MODULE ${ARGN})
-      target_include_directories(${name} SYSTEM PRIVATE ${PYBIND11_HEADERS} ${PYBIND11_PYTHON_HEADERS})
-      set_target_properties(${name} PROPERTIES PREFIX "" SUFFIX "${PYBIND11_MODULE_SUFFIX}"
-                            CXX_VISIBILITY_PRESET hidden)
-    endfunction()
+    include(${AABB_CMAKE_DIR}/pybind11_from_headers.cmake)
   endif()
 endmacro()

@@ -174,3 +174,23 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     assert code == 0 and b"msg/s" in err and b"MB/s" in err and b"100%" in err
     code, err = run_cli(args, stderr_tty=False)
     assert code == 0 and err == b""
+
+
+@pytest.mark.parametrize("link", [None, "symlink", "hardlink"])
+def test_an_output_that_is_the_input_is_refused_before_anything_is_written(tmp_path, capsys, link):
+    bag = str(tmp_path / "in.bag")
+    write_robot_bag(bag, seconds=0.5)
+    before = open(bag, "rb").read()
+    out = bag
+    if link == "symlink":
+        out = str(tmp_path / "alias.bag")
+        os.symlink(bag, out)
+    elif link == "hardlink":
+        out = str(tmp_path / "same.bag")
+        os.link(bag, out)
+    with pytest.raises(SystemExit) as exited:
+        main([bag, out, "--urdf", URDF, "--quiet"])
+    assert exited.value.code == 2
+    assert "is the input" in capsys.readouterr().err
+    assert open(bag, "rb").read() == before
+    assert sorted(os.listdir(tmp_path)) == sorted({"in.bag", os.path.basename(out)})

@@ -42,7 +42,11 @@ def parse_args(argv):
                    help="filter with the bag's own AABB / AABBArray messages instead of computing boxes")
     p.add_argument("--report", metavar="FILE", help="also write the counters as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    if os.path.exists(args.output) and os.path.exists(args.input) and os.path.samefile(args.input, args.output):
+        p.error("the output %s is the input %s: writing it would replace the recording; name another file"
+                % (args.output, args.input))
+    return args
 
 
 def load_params(paths):

@@ -3,7 +3,6 @@
 #include <functional>
 #include <memory>
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -14,6 +13,7 @@
 #include "aabb_body_filter/node_settings.hpp"
 #include "nodelet/cloud_pool.hpp"
 #include "ros_glue/conversions.hpp"
+#include "ros_glue/diagnostics.hpp"
 #include "ros_glue/reconfigure.hpp"
 #include "nodelet/tf_listener.hpp"
 
@@ -28,7 +28,8 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try
     {
-      session_ = std::make_unique<FilterSession>(FilterConfig::fromParams(givenParams(pnh, FilterConfig::parameterNames())));
+      const ParamMap given = givenParams(pnh, FilterConfig::parameterNames());
+      session_ = std::make_unique<FilterSession>(FilterConfig::fromParams(given));
     }
     catch (const ParamError& e)
     {
@@ -60,17 +61,8 @@ private:
                               &BodyFilterNodelet::guarded<sensor_msgs::PointCloud2, &BodyFilterNodelet::onCloud>, this);
     scan_sub_ = nh.subscribe("scan_in", config.queue_size,
                              &BodyFilterNodelet::guarded<sensor_msgs::LaserScan, &BodyFilterNodelet::onScan>, this);
-    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
-    updater_->setHardwareID("aabb_body_filter");
-    updater_->add("body_filter", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
-      const DiagnosticReport report = session_->report();
-      status.summary(report.level, report.summary);
-      for (const auto& [key, value] : report.values)
-        status.add(key, value);
-    });
-    // Wall time and force_update: diagnostics go on through jumps of ROS time.
-    diagnostics_timer_ = nh.createWallTimer(ros::WallDuration(kDiagnosticsPeriod),
-                                            [this](const ros::WallTimerEvent&) { updater_->force_update(); });
+    diagnostics_ = std::make_unique<DiagnosticsPublisher>(nh, pnh, getName(), "body_filter",
+                                                          [this] { return session_->report(); });
     // After the checks above: the server reads the (valid) parameters and calls back at once.
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BodyFilterConfig>>(reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](BodyFilterConfig& requested, uint32_t) { onReconfigure(requested); });
@@ -198,8 +190,7 @@ private:
   std::unique_ptr<TfListener> tf_listener_;
   ros::Publisher pub_, removed_pub_, scan_pub_, scan_removed_pub_;
   ros::Subscriber aabb_sub_, links_sub_, cloud_sub_, scan_sub_;
-  std::unique_ptr<diagnostic_updater::Updater> updater_;
-  ros::WallTimer diagnostics_timer_;
+  std::unique_ptr<DiagnosticsPublisher> diagnostics_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<BodyFilterConfig>> reconfigure_;
 };

@@ -15,6 +15,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "aabb_body_filter/rotation.hpp"
 #include "ros_glue/tf_intake.hpp"
 
 namespace py = pybind11;
@@ -30,12 +31,11 @@ ros::Time rosTime(int64_t ns)
   return t;
 }
 
-// Row-major 4x4 of a transform message (tf2 stores normalized quaternions).
+// Row-major 4x4 of a transform message.
 void writeMatrix(const geometry_msgs::Transform& t, double* m)
 {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).toRotationMatrix();
-  pose.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  const Eigen::Isometry3d pose = poseOf({t.translation.x, t.translation.y, t.translation.z},
+                                        {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w});
   Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> out(m);
   out = pose.matrix();
 }
