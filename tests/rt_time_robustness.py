@@ -16,8 +16,8 @@ from tf2_msgs.msg import TFMessage
 
 from aabb_body_filter.msg import AABB
 from filter_test_helpers import (aabb, broadcast_lidar_pose, cloud_message, Diagnostics, FilterUnderTest, make_cloud,
-from transforms_for_tests import transform_stamped
                                  Topic)
+from transforms_for_tests import transform_stamped
 
 B1 = ([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0])
 B2 = ([2.0, -1.0, -1.0], [4.0, 1.0, 1.0])
