@@ -5,7 +5,7 @@ include(cmake/compile_settings.cmake)
 include(cmake/python_and_pybind11.cmake)
 
 find_package(catkin REQUIRED COMPONENTS
-  message_generation std_msgs geometry_msgs sensor_msgs roscpp rviz pluginlib
+  message_generation std_msgs geometry_msgs shape_msgs sensor_msgs roscpp rviz pluginlib
   nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
@@ -13,8 +13,8 @@ find_package(assimp REQUIRED)  # meshes, as rviz reads them
 find_python_and_pybind11()
 
 catkin_python_setup()
-add_message_files(FILES AABB.msg AABBArray.msg LinkAABB.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+add_message_files(FILES AABB.msg AABBArray.msg LinkAABB.msg BodyShape.msg BodyShapes.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs)
 # What a user tunes while the nodes run: aabb_body_filter.cfg and <aabb_body_filter/*Config.h>.
 generate_dynamic_reconfigure_options(cfg/BodyFilter.cfg cfg/AabbPublisher.cfg)
 
@@ -22,7 +22,7 @@ generate_dynamic_reconfigure_options(cfg/BodyFilter.cfg cfg/AabbPublisher.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aabb_body_filter_core
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs dynamic_reconfigure
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs sensor_msgs dynamic_reconfigure
   DEPENDS EIGEN3)
 
 # The core, `aabb_body_filter._core`, `_mesh` (meshes through assimp) and `_pcl_reference`,
@@ -121,7 +121,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(core_tests
     tests/core/test_aabb_check.cpp tests/core/test_box_history.cpp tests/core/test_field_range.cpp
     tests/core/test_filter_counters.cpp tests/core/test_filter_session.cpp tests/core/test_param_table.cpp
-    tests/core/test_rotation.cpp tests/core/test_time_jump.cpp)
+    tests/core/test_rotation.cpp tests/core/test_shapes.cpp tests/core/test_time_jump.cpp)
   if(TARGET core_tests)
     target_link_libraries(core_tests aabb_body_filter_core ${GTEST_MAIN_LIBRARIES})
   endif()

@@ -16,6 +16,7 @@
   <exec_depend>message_runtime</exec_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>shape_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>eigen</depend>
   <depend>dynamic_reconfigure</depend>
@@ -23,6 +24,7 @@
   <!-- used inside the nodelet, the rviz display and the bindings only -->
   <build_depend>pybind11-dev</build_depend>
   <depend>assimp</depend>
+  <depend>qhull</depend>
   <build_depend>python3-dev</build_depend>
   <build_depend>libpcl-all-dev</build_depend>
   <build_depend>qtbase5-dev</build_depend>
@@ -57,6 +59,7 @@
   <exec_depend>python3-tqdm</exec_depend>
 
   <!-- tests and the demo -->
+  <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>

@@ -10,4 +10,7 @@ padding: {}                      # {link: metres} added on every side of that li
 padding_scale: 1.0               # multiplies every link's padding (0-10)
 max_clock_skew: 2.0              # s: transforms stamped later than this after ROS time now are left out
 publish_marker: true
-boxes: robot                     # robot: the AABB; links: also one box per link on aabb_links (geometry mode)
+boxes: shapes                    # robot: the AABB; links: also one box per link on aabb_links; shapes: also every
+                                 # collision shape as itself on body_shapes (geometry mode)
+shape_padding: 0.025             # m, ~boxes shapes: added on every side of every shape, besides ~padding
+max_hull_planes: 64              # ~boxes shapes: the most planes of a mesh's convex hull

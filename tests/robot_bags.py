@@ -56,12 +56,12 @@ def write_robot_bag(path, seconds=4.0, scans=True, clouds=True, extra=None):
 
 
 def scan_message(stamp):
-    """A scan in lidar_link seeing the leg below the mast and the walls around."""
+    """A scan in lidar_link seeing the body below the mast and the walls around."""
     scan = LaserScan()
     scan.header.frame_id, scan.header.stamp = "lidar_link", stamp
     scan.angle_min, scan.angle_max = -np.pi / 2, np.pi / 2
     scan.angle_increment = np.pi / (BEAMS - 1)
     scan.time_increment = SCAN_SECONDS / (BEAMS - 1)
     scan.range_min, scan.range_max = 0.05, 20.0
-    scan.ranges = [0.25 if abs(i - BEAMS // 2) < 20 else 3.0 for i in range(BEAMS)]
+    scan.ranges = [0.3 if abs(i - BEAMS // 2) < 20 else 3.0 for i in range(BEAMS)]  # the body top, the walls
     return scan

@@ -1,6 +1,8 @@
 // Whether an AABB (as the message carries it: frame, minimum corner, size) can be used.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,5 +34,36 @@ std::string linkBoxesProblem(const std::string& frame_id, const std::vector<Link
 // The links' boxes as parts of one box in the message's frame (part <- frame); the message must
 // have no problem.
 std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links);
+
+// A body shape's type as shape_msgs/SolidPrimitive numbers it; 0: a convex hull (shape_msgs/Mesh).
+enum Primitive : uint8_t
+{
+  kHull = 0,
+  kBox = 1,
+  kSphere = 2,
+  kCylinder = 3,
+};
+
+// One collision shape as the exact body model (BodyShapes) carries it, padded, posed in the
+// message's frame. dimensions as shape_msgs/SolidPrimitive's: box (x, y, z), cylinder (height,
+// radius), sphere (radius); a hull is its vertices and outward triangles.
+struct PosedShape
+{
+  std::string link;
+  uint8_t type = kBox;  // a Primitive; anything else is refused
+  std::vector<double> dimensions;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector4d orientation_xyzw = Eigen::Vector4d(0, 0, 0, 1);
+};
+
+// As linkBoxesProblem for shapes: no shapes, dimensions missing, not finite or not above 0, a hull
+// of fewer than 4 vertices or planes, a triangle naming no vertex, a hull that is not convex with
+// outward triangles, or a bad pose; named by its link.
+std::string bodyShapesProblem(const std::string& frame_id, const std::vector<PosedShape>& shapes);
+
+// The shapes as parts of one box in the message's frame; the message must have no problem.
+std::vector<BoxPart> partsOf(const std::vector<PosedShape>& shapes);
 
 }  // namespace aabb_body_filter

@@ -106,7 +106,7 @@ struct ScanResult
 };
 
 // Locking: one mutex guards the session's state (history_, counters_, throttles, clock_, last_seq_,
-// link_boxes_seen_). Public methods take it, never around the work on a cloud's points. Private
+// model_). Public methods take it, never around the work on a cloud's points. Private
 // methods that touch that state take the held lock (`const Guard&`) as their first argument; the
 // others touch none of it. The configuration has its own lock (Tuning).
 class FilterSession
@@ -126,10 +126,14 @@ public:
   // ~max_clock_skew after ROS time now.
   Outcome addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,
                   const Eigen::Vector3d& size, const std::optional<Arrival>& arrival = std::nullopt);
-  // Stores one box per link (an AABBArray), or drops them as addAabb. Per-link boxes win: from the
-  // first one stored on, addAabb's boxes are ignored (Reason::Superseded).
+  // Stores one box per link (an AABBArray), or drops them as addAabb.
   Outcome addLinkBoxes(int64_t stamp_ns, const std::string& frame_id, const std::vector<LinkBox>& links,
                        const std::optional<Arrival>& arrival = std::nullopt);
+  // Stores the exact body (a BodyShapes), or drops it as addAabb. The tightest model wins: from the
+  // first one stored on, the looser ones are ignored (Reason::Superseded): shapes over link boxes over
+  // the AABB.
+  Outcome addBodyShapes(int64_t stamp_ns, const std::string& frame_id, const std::vector<PosedShape>& shapes,
+                        const std::optional<Arrival>& arrival = std::nullopt);
 
   Plan planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout, const uint8_t* data,
                  std::size_t size, const std::optional<Arrival>& arrival = std::nullopt);
@@ -172,9 +176,16 @@ private:
   // Returns the lines to log.
   std::string arrive(const Guard&, const std::optional<Arrival>& arrival, const char* kind);
   std::string forgetTheFuture(const Guard&, int64_t back_ns, int64_t now_ns);
-  // addAabb and addLinkBoxes once the box is valid: the clock check, then the history.
+  // addLinkBoxes and addBodyShapes: a box of parts of `model`, or why it cannot be used.
+  Outcome addParts(int64_t stamp_ns, const std::string& frame_id, std::string problem, std::vector<BoxPart> parts,
+                   Boxes model, const std::optional<Arrival>& arrival);
+  // addAabb, addLinkBoxes and addBodyShapes once the box is valid: the clock check, then the history.
   Outcome store(const Guard&, StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped);
   Outcome drop(const Guard&, Reason reason, const std::string& why, const char* kind);
+  // A message filtered (`in` and `out` points or beams, counted), or dropped: no usable transform
+  // (`no_pose`) or rejected by the crop (`malformed`).
+  Outcome filtered(const Guard&, const Plan& plan, const std::string& no_pose, const std::string& malformed,
+                   const char* kind, std::size_t in, std::size_t out);
   std::string throttled(const Guard&, const std::string& key, const std::string& text);
 
   Tuning<FilterConfig> tuning_;
@@ -184,7 +195,7 @@ private:
   std::map<std::string, std::chrono::steady_clock::time_point> last_warning_;
   TimeJumpWatch clock_;
   std::map<std::string, uint32_t> last_seq_;  // per message kind and publisher
-  bool link_boxes_seen_ = false;
+  Boxes model_ = Boxes::Robot;                 // the tightest body model received
 };
 
 }  // namespace aabb_body_filter

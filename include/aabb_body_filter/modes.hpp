@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -35,10 +36,20 @@ enum class Source  // aabb_publisher ~mode: what the box encloses
   Points,    // the origins of ~frames
 };
 
-enum class Boxes  // aabb_publisher ~boxes: the body models published besides the AABB
+enum class Boxes  // the body models, loosest to tightest; aabb_publisher ~boxes: what it publishes besides the AABB
 {
-  Robot,  // the AABB alone
-  Links,  // also one box per link on aabb_links
+  Robot,   // the AABB alone
+  Links,   // also one box per link on aabb_links
+  Shapes,  // also every collision shape as itself on body_shapes
+};
+
+// What a body part is, inside its bounds [min, max] in its own frame.
+enum class PartShape : uint8_t
+{
+  Box,       // the bounds themselves
+  Cylinder,  // about the frame's z axis, `radius`, its length [min.z, max.z]
+  Sphere,    // about the frame's origin, `radius`
+  Hull,      // a convex polytope: `planes`
 };
 
 enum class Verdict  // what becomes of one message
@@ -101,7 +112,18 @@ template <>
 struct EnumNames<Boxes>
 {
   static constexpr const char* type = "Boxes";
-  static constexpr std::pair<Boxes, const char*> values[] = {{Boxes::Robot, "robot"}, {Boxes::Links, "links"}};
+  static constexpr std::pair<Boxes, const char*> values[] = {
+      {Boxes::Robot, "robot"}, {Boxes::Links, "links"}, {Boxes::Shapes, "shapes"}};
+};
+
+template <>
+struct EnumNames<PartShape>
+{
+  static constexpr const char* type = "PartShape";
+  static constexpr std::pair<PartShape, const char*> values[] = {{PartShape::Box, "box"},
+                                                                  {PartShape::Cylinder, "cylinder"},
+                                                                  {PartShape::Sphere, "sphere"},
+                                                                  {PartShape::Hull, "hull"}};
 };
 
 template <>

@@ -24,10 +24,12 @@ struct PublisherConfig : Configuration<PublisherConfig>
   double padding_scale = 1.0;
   double max_clock_skew = 2.0;  // s
   bool publish_marker = true;
-  Boxes boxes = Boxes::Robot;
+  Boxes boxes = Boxes::Shapes;
+  double shape_padding = 0.025;  // m
+  int max_hull_planes = 64;
 
   static const ParamTable<PublisherConfig>& table();
-  // The rules between parameters (~mode points needs ~frames and has no link boxes).
+  // The rules between parameters (~mode points needs ~frames).
   static void check(const PublisherConfig& c);
   int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }
 };

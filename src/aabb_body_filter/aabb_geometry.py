@@ -22,12 +22,15 @@ class ShapeExtent:
     disc: float = 0.0  # radius of a disc in the shape's x-y plane, metres
     ball: float = 0.0  # radius of a ball, metres
     pad: float = 0.0  # the link's padding on every side, metres (scaled by ~padding_scale)
+    kind: str = "box"  # the URDF shape: box, cylinder, sphere or mesh
+    hull: np.ndarray = None  # a mesh's convex hull in the shape's frame, planes (M, 4); None: not made or flat
 
 
 class ShapeSet:
     """Shapes stacked into arrays so the bounds of all of them take a few numpy calls."""
 
     def __init__(self, shapes):
+        self.shapes = list(shapes)
         self.links = sorted({s.link for s in shapes})
         index = {name: i for i, name in enumerate(self.links)}
         self.link_index = np.array([index[s.link] for s in shapes], dtype=int)
@@ -54,11 +57,15 @@ class ShapeSet:
         np.maximum.at(link_hi, self.link_index, hi)
         return link_lo, link_hi
 
+    def shape_poses(self, base_from_links):
+        """Every shape's frame in the base frame (len(self), 4, 4); base_from_links in self.links order."""
+        return np.asarray(base_from_links)[self.link_index] @ self.link_from_shape
+
     def _shape_bounds(self, base_from_links, padding_scale):
         """Per shape (min, max) in the base frame, each (len(self), 3)."""
         if len(self) == 0:
             raise ValueError("no collision shapes to bound")
-        poses = np.asarray(base_from_links)[self.link_index] @ self.link_from_shape
+        poses = self.shape_poses(base_from_links)
         rot = poses[:, :3, :3]
         centre = poses[:, :3, 3]
         half = np.einsum("nij,nj->ni", np.abs(rot), self.half)

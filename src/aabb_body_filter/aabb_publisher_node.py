@@ -4,15 +4,17 @@ import time
 
 import rospkg
 import rospy
+from geometry_msgs.msg import Point
+from shape_msgs.msg import MeshTriangle, SolidPrimitive
 from visualization_msgs.msg import Marker
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
-from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
+from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
-from .ros_conversions import make_aabb, make_link_boxes, rospy_time
+from .ros_conversions import body_shape_messages, make_aabb, make_body_shapes, make_link_boxes, rospy_time
 from .tf_feed import TfFeed
 from .urdf_model import UrdfError
 
@@ -23,7 +25,12 @@ class AabbPublisher:
         self.model = model
         self.feed = feed
         self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
-        self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) if config.boxes == _core.Boxes.LINKS else None
+        geometry = model.shapes is not None  # frame origins (~mode points) have only the AABB
+        self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) \
+            if geometry and config.boxes == _core.Boxes.LINKS else None
+        self.shapes_pub = rospy.Publisher("body_shapes", BodyShapes, queue_size=10) \
+            if geometry and config.boxes == _core.Boxes.SHAPES else None
+        self.shape_messages = (None, None)  # (PaddedShapes, their BodyShape messages)
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)
@@ -57,7 +64,11 @@ class AabbPublisher:
         stamp = rospy_time(boxes.stamp_ns)
         msg = make_aabb(AABB, config.base_frame, stamp, boxes.aabb_min, boxes.aabb_size)
         try:
-            if self.links_pub is not None:  # first: a filter taking both then never mixes in the union
+            # the tighter model first: a filter taking both then never mixes in the looser one
+            if self.shapes_pub is not None:
+                self.shapes_pub.publish(make_body_shapes(BodyShapes, config.base_frame, stamp, self.messages_of(boxes.shapes),
+                                                         boxes.shape_positions, boxes.shape_orientations))
+            if self.links_pub is not None:
                 self.links_pub.publish(make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, self.model.frames,
                                                        boxes.link_mins, boxes.link_sizes, boxes.link_positions,
                                                        boxes.link_orientations))
@@ -68,6 +79,12 @@ class AabbPublisher:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
         self.counters.published(time.thread_time() - cpu, (now - stamp).to_sec())
+
+    def messages_of(self, padded):
+        """The BodyShape messages of a PaddedShapes, made once for each (they change with the padding only)."""
+        if self.shape_messages[0] is not padded:
+            self.shape_messages = (padded, body_shape_messages(BodyShape, SolidPrimitive, Point, MeshTriangle, padded))
+        return self.shape_messages[1]
 
     def run(self):
         """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this
@@ -116,6 +133,10 @@ def main():
         sys.exit(1)
     rospy.loginfo("aabb_publisher: %s, %d frames%s" % (config.describe(), len(model.frames),
                   "" if model.shapes is None else ", %d collision shapes" % len(model.shapes)))
+    if model.shapes is None and config.boxes != _core.Boxes.ROBOT:
+        rospy.loginfo("aabb_publisher: ~mode points: frame origins have no shapes; publishing the AABB only")
+    for line in model.boxed:
+        rospy.logwarn("aabb_publisher: %s" % line)
     node = AabbPublisher(config, model, TfFeed("aabb_publisher", config.max_clock_skew_ns))
     start_diagnostics("aabb_publisher", node.counters.report)
     node.reconfigure = serve_reconfigure(AabbPublisherConfig, "aabb_publisher", node.tuning.reconfigure)

@@ -11,11 +11,11 @@ from aabb_body_filter import _core, _tf
 
 from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker
-from .ros_conversions import aabb_min_size, link_box_arrays, scan_info, scan_like
+from .ros_conversions import aabb_min_size, body_shape_arrays, link_box_arrays, scan_info, scan_like
 
 TF_TOPICS = {"/tf": False, "/tf_static": True}
 CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
-AABB, LINKS = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray"
+AABB, LINKS, SHAPES = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray", "aabb_body_filter/BodyShapes"
 PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed boxes
 # A message as rosbag's read_messages(raw=True) gives it (and Bag.write(raw=True) takes it).
 RawMessage = collections.namedtuple("RawMessage", "datatype data md5sum position pytype")
@@ -60,7 +60,7 @@ class BagFilter:
             if topic in TF_TOPICS:
                 self._add_tf(raw, connection, TF_TOPICS[topic], now)
                 self._settle(now, write)
-            elif self.maker is None and raw.datatype in (AABB, LINKS):
+            elif self.maker is None and raw.datatype in (AABB, LINKS, SHAPES):
                 self._add_recorded_boxes(raw, connection, now)
             if topic in self.filtered:
                 if self.suffix:
@@ -92,7 +92,12 @@ class BagFilter:
         self.box_seq += 1
         arrival = _core.Arrival(now_ns=turn_ns, publisher=PUBLISHER, seq=self.box_seq)
         for session in self.sessions.values():
-            if boxes.link_mins is not None:  # link boxes first, as the node publishes them
+            if boxes.shapes is not None:  # the tighter model first, as the node publishes them
+                shapes = boxes.shapes
+                self._log(session.add_body_shapes(boxes.stamp_ns, config.base_frame, shapes.links, shapes.types,
+                                                  shapes.dimensions, boxes.shape_positions, boxes.shape_orientations,
+                                                  shapes.vertices, shapes.triangles, arrival=arrival))
+            if boxes.link_mins is not None:
                 self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, self.maker.model.frames,
                                                  boxes.link_mins, boxes.link_sizes, boxes.link_positions,
                                                  boxes.link_orientations, arrival=arrival))
@@ -113,7 +118,10 @@ class BagFilter:
         msg.deserialize(raw.data)
         arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
         for session in self.sessions.values():
-            if raw.datatype == LINKS:
+            if raw.datatype == SHAPES:
+                outcome = session.add_body_shapes(msg.header.stamp.to_nsec(), msg.header.frame_id,
+                                                  *body_shape_arrays(msg), arrival=arrival)
+            elif raw.datatype == LINKS:
                 outcome = session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
                                                  arrival=arrival)
             else:

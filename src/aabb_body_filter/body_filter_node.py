@@ -5,11 +5,12 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import BodyFilterConfig
-from aabb_body_filter.msg import AABB, AABBArray
+from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
 from .malloc_tuning import keep_freed_memory
 from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics
-from .ros_conversions import aabb_min_size, arrival, cloud_layout, cloud_like, link_box_arrays, scan_info, scan_like
+from .ros_conversions import (aabb_min_size, arrival, body_shape_arrays, cloud_layout, cloud_like, link_box_arrays,
+                              scan_info, scan_like)
 from .tf_feed import TfFeed
 
 
@@ -28,6 +29,7 @@ class BodyFilter:
             if config.publish_removed else None
         rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=_core.AABB_QUEUE)
         rospy.Subscriber("aabb_links", AABBArray, self.on_link_boxes, queue_size=_core.AABB_QUEUE)
+        rospy.Subscriber("body_shapes", BodyShapes, self.on_body_shapes, queue_size=_core.AABB_QUEUE)
         rospy.Subscriber("cloud_in", PointCloud2, self.on_cloud, queue_size=config.queue_size,
                          buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("scan_in", LaserScan, self.on_scan, queue_size=config.queue_size)
@@ -39,6 +41,10 @@ class BodyFilter:
     def on_link_boxes(self, msg):
         proceed(self.session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
                                             arrival=arrival(msg)))
+
+    def on_body_shapes(self, msg):
+        proceed(self.session.add_body_shapes(msg.header.stamp.to_nsec(), msg.header.frame_id, *body_shape_arrays(msg),
+                                             arrival=arrival(msg)))
 
     def on_cloud(self, cloud):
         layout = cloud_layout(cloud)

@@ -1,4 +1,4 @@
-"""Bounds of a mesh's vertices in every format rviz reads (STL, DAE, OBJ, PLY, ...), through assimp
+"""Vertices, bounds and convex hulls of meshes in every format rviz reads (STL, DAE, OBJ, PLY, ...), through assimp
 (aabb_body_filter._mesh) as rviz reads them: the scene's node transforms and a COLLADA <unit> applied,
 its up_axis ignored. ROS-free: package:// URIs are resolved by a function the caller passes."""
 import os
@@ -24,6 +24,23 @@ def resolve_uri(uri, package_path):
     if uri.startswith("file://"):
         return uri[len("file://"):]
     return uri
+
+
+def vertices(path, scale=(1.0, 1.0, 1.0)):
+    """A mesh file's vertices (N, 3) in its own frame, metres, scaled by the URDF's scale."""
+    try:
+        return _mesh.vertices(path, scale=scale)
+    except ValueError as exc:
+        raise MeshError(str(exc)) from None
+
+
+def hull_planes(points, max_planes):
+    """The planes (M, 4) of the convex hull of points (N, 3), at most max_planes, or None when the points
+    span no volume (a flat mesh)."""
+    try:
+        return _mesh.hull_planes(points, max_planes)
+    except ValueError:
+        return None
 
 
 def vertex_bounds(path, scale=(1.0, 1.0, 1.0)):

@@ -1,6 +1,7 @@
 """What aabb_publisher computes for one robot state, ROS-free so that the node and the offline bag
 tool make the same boxes: the AABB of the counted links (or frames) and, with ~boxes links, one box
-per link in its own frame with the link's pose."""
+per link in its own frame with the link's pose, or with ~boxes shapes every collision shape padded
+and posed."""
 from dataclasses import dataclass
 
 import numpy as np
@@ -8,6 +9,7 @@ import numpy as np
 from aabb_body_filter import _core
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
+from .body_shapes import PaddedShapes, boxed_shapes
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
 
@@ -26,10 +28,12 @@ class BodyModel:
             raise UrdfError("~links/~ignore_links/~padding name links not in the URDF: %s" % ", ".join(unknown))
         links = config.links or links_with_collision(root)
         links = [l for l in links if l not in set(config.ignore_links)]
-        self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding))
+        hull_planes = config.max_hull_planes if config.boxes == _core.Boxes.SHAPES else None
+        self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding, hull_planes))
         if len(self.shapes) == 0:
             raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
         self.frames = self.shapes.links
+        self.boxed = boxed_shapes(self.shapes) if hull_planes is not None else []  # lines for the log
 
     def bounds(self, base_from_frames, padding_scale):
         if self.shapes is None:
@@ -48,6 +52,11 @@ class RobotBoxes:
     link_sizes: np.ndarray = None
     link_positions: np.ndarray = None
     link_orientations: np.ndarray = None
+    # With ~boxes shapes (else None): the padded shapes (PaddedShapes) and each one's pose in the base
+    # frame, positions (shapes, 3) and quaternions x y z w (shapes, 4).
+    shapes: PaddedShapes = None
+    shape_positions: np.ndarray = None
+    shape_orientations: np.ndarray = None
 
 
 class BoxMaker:
@@ -57,6 +66,7 @@ class BoxMaker:
         self.model = model
         self.last_stamp_ns = None
         self._link_boxes = (None, None)  # ((padding_scale, tolerance), (mins, sizes)): they change only with those
+        self._padded = (None, None)  # ((padding_scale, shape_padding), PaddedShapes)
 
     def forget(self):
         self.last_stamp_ns = None
@@ -73,11 +83,24 @@ class BoxMaker:
         self.last_stamp_ns = stamp_ns
         lo, hi = self.model.bounds(matrices, config.padding_scale)
         boxes = RobotBoxes(stamp_ns, *apply_tolerance(lo, hi, config.tolerance))
+        if self.model.shapes is None:
+            return boxes, {}
         if config.boxes == _core.Boxes.LINKS:
             boxes.link_mins, boxes.link_sizes = self._link_boxes_in_own_frames(config)
             boxes.link_positions = matrices[:, :3, 3]
             boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])
+        elif config.boxes == _core.Boxes.SHAPES:
+            boxes.shapes = self._padded_shapes(config)
+            poses = self.model.shapes.shape_poses(matrices)
+            boxes.shape_positions = poses[:, :3, 3]
+            boxes.shape_orientations = _core.rotation_quaternions(poses[:, :3, :3])
         return boxes, {}
+
+    def _padded_shapes(self, config):
+        key = (config.padding_scale, config.shape_padding)
+        if self._padded[0] != key:
+            self._padded = (key, PaddedShapes(self.model.shapes, *key))
+        return self._padded[1]
 
     def _link_boxes_in_own_frames(self, config):
         key = (config.padding_scale, tuple(config.tolerance))

@@ -71,6 +71,44 @@ def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, pos
     return msg
 
 
+def body_shape_messages(shape_cls, primitive_cls, point_cls, triangle_cls, padded):
+    """One BodyShape message per shape of a PaddedShapes, posed at the identity: what stays the same
+    from one robot state to the next (make_body_shapes poses them)."""
+    shapes = []
+    for link, kind, dimensions, vertices, triangles in zip(padded.links, padded.types, padded.dimensions,
+                                                          padded.vertices, padded.triangles):
+        s = shape_cls(link=link)
+        s.pose.orientation.w = 1.0
+        s.primitive = primitive_cls(type=kind, dimensions=list(dimensions))
+        s.hull.vertices = [point_cls(*map(float, v)) for v in vertices]
+        s.hull.triangles = [triangle_cls(vertex_indices=[int(i) for i in t]) for t in triangles]
+        shapes.append(s)
+    return shapes
+
+
+def make_body_shapes(shapes_cls, frame_id, stamp, shapes, positions, orientations):
+    """A BodyShapes of body_shape_messages' shapes, each posed in frame_id (position, quaternion x y z w)."""
+    msg = shapes_cls(shapes=shapes)
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    for s, p, q in zip(shapes, positions, orientations):
+        s.pose.position.x, s.pose.position.y, s.pose.position.z = (float(v) for v in p)
+        s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w = (float(v) for v in q)
+    return msg
+
+
+def body_shape_arrays(msg):
+    """A BodyShapes as FilterSession.add_body_shapes takes it: links, types, dimensions, positions,
+    orientations, hull vertices and triangles."""
+    shapes = msg.shapes
+    return ([s.link for s in shapes], [s.primitive.type for s in shapes], [list(s.primitive.dimensions) for s in shapes],
+            np.array([(s.pose.position.x, s.pose.position.y, s.pose.position.z) for s in shapes], float).reshape(-1, 3),
+            np.array([(s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w)
+                      for s in shapes], float).reshape(-1, 4),
+            [np.array([(v.x, v.y, v.z) for v in s.hull.vertices], float).reshape(-1, 3) for s in shapes],
+            [np.array([t.vertex_indices for t in s.hull.triangles], np.uint32).reshape(-1, 3) for s in shapes])
+
+
 def cloud_layout(cloud):
     """The _core.CloudLayout of a sensor_msgs/PointCloud2."""
     return _core.CloudLayout(fields=[(f.name, f.offset, f.datatype, f.count) for f in cloud.fields],

@@ -1,10 +1,11 @@
 """The collision geometry of a URDF as ShapeExtents (ROS-free; xml.etree, no urdf_parser_py)."""
+import dataclasses
 import xml.etree.ElementTree as ET
 
 import numpy as np
 
 from .aabb_geometry import ShapeExtent
-from .mesh_bounds import MeshError, resolve_uri, vertex_bounds
+from .mesh_bounds import MeshError, hull_planes, resolve_uri, vertices
 from .transforms import homogeneous, rpy_matrix
 
 
@@ -38,30 +39,33 @@ def _positive(element, attribute, what):
     return value
 
 
-def _shape(link, origin, geometry, what, package_path):
+def _shape(link, origin, geometry, what, package_path, max_hull_planes=None):
     shapes = list(geometry)
     if len(shapes) != 1:
         raise UrdfError("%s: <geometry> must hold exactly one shape" % what)
     shape = shapes[0]
     if shape.tag == "box":
         size = _floats(shape.get("size"), 3, what + " box size")
-        return ShapeExtent(link, origin, np.abs(size) / 2.0)
+        return ShapeExtent(link, origin, np.abs(size) / 2.0, kind="box")
     if shape.tag == "cylinder":
         radius = _positive(shape, "radius", what + " cylinder")
         length = _positive(shape, "length", what + " cylinder")
-        return ShapeExtent(link, origin, np.array([0.0, 0.0, length / 2.0]), disc=radius)
+        return ShapeExtent(link, origin, np.array([0.0, 0.0, length / 2.0]), disc=radius, kind="cylinder")
     if shape.tag == "sphere":
-        return ShapeExtent(link, origin, np.zeros(3), ball=_positive(shape, "radius", what + " sphere"))
+        return ShapeExtent(link, origin, np.zeros(3), ball=_positive(shape, "radius", what + " sphere"), kind="sphere")
     if shape.tag == "mesh":
         uri = shape.get("filename")
         if not uri:
             raise UrdfError("%s: mesh without filename" % what)
         scale = _floats(shape.get("scale", "1 1 1"), 3, what + " mesh scale")  # negative: mirrored
         try:
-            lo, hi = vertex_bounds(resolve_uri(uri, package_path), scale)
+            points = vertices(resolve_uri(uri, package_path), scale)
         except MeshError as exc:
             raise UrdfError("link '%s': mesh %s: %s" % (link, uri, exc)) from None
-        return ShapeExtent(link, origin @ homogeneous(translation=(lo + hi) / 2.0), (hi - lo) / 2.0)
+        lo, hi = points.min(axis=0), points.max(axis=0)
+        centre = (lo + hi) / 2.0
+        hull = None if max_hull_planes is None else hull_planes(points - centre, max_hull_planes)
+        return ShapeExtent(link, origin @ homogeneous(translation=centre), (hi - lo) / 2.0, kind="mesh", hull=hull)
     raise UrdfError("%s: unknown shape <%s>" % (what, shape.tag))
 
 
@@ -79,8 +83,9 @@ def link_names(root):
     return [link.get("name") for link in root.findall("link")]
 
 
-def collision_shapes(root, links, package_path, padding=None):
-    """ShapeExtents of every <collision> of the given links. padding: {link: metres} added on every side."""
+def collision_shapes(root, links, package_path, padding=None, max_hull_planes=None):
+    """ShapeExtents of every <collision> of the given links. padding: {link: metres} added on every side;
+    max_hull_planes: meshes get their convex hulls of at most that many planes (None: none)."""
     padding = padding or {}
     shapes = []
     wanted = set(links)
@@ -93,9 +98,8 @@ def collision_shapes(root, links, package_path, padding=None):
             geometry = collision.find("geometry")
             if geometry is None:
                 raise UrdfError("%s has no <geometry>" % what)
-            shape = _shape(name, _origin(collision, what), geometry, what, package_path)
-            pad = float(padding.get(name, 0.0))
-            shapes.append(ShapeExtent(shape.link, shape.link_from_shape, shape.half, shape.disc, shape.ball, pad))
+            shape = _shape(name, _origin(collision, what), geometry, what, package_path, max_hull_planes)
+            shapes.append(dataclasses.replace(shape, pad=float(padding.get(name, 0.0))))
     return shapes
 
 

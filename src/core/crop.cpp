@@ -35,12 +35,14 @@ BoxTest<Scalar> prepareTest(const Eigen::Isometry3d& frame_from_cloud, const Eig
   return test;
 }
 
-// A box and its parts, each test mapping cloud points into its own frame.
+// A box and its parts, each test mapping cloud points into its own frame; `shapes` the parts
+// themselves, for those that are more than their bounds.
 template <typename Scalar>
 struct BoxTests
 {
   BoxTest<Scalar> bound;
   std::vector<BoxTest<Scalar>> parts;
+  std::vector<const BoxPart*> shapes;
 };
 
 template <typename Scalar>
@@ -52,7 +54,10 @@ std::vector<BoxTests<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
     const Box& box = boxes[k];
     tests[k].bound = prepareTest<Scalar>(box.box_from_cloud, box.min, box.max);
     for (const BoxPart& part : box.parts)
+    {
       tests[k].parts.push_back(prepareTest<Scalar>(part.part_from_box * box.box_from_cloud, part.min, part.max));
+      tests[k].shapes.push_back(&part);
+    }
   }
   return tests;
 }
@@ -109,7 +114,7 @@ __attribute__((target_clones("avx2", "default"))) void markInsideGathered(const 
 template <typename Scalar>
 struct PartsScratch
 {
-  uint8_t candidate[kChunkPoints], hit[kChunkPoints];
+  uint8_t candidate[kChunkPoints], hit[kChunkPoints], bound[kChunkPoints];
   uint32_t index[kChunkPoints];
   Scalar x[kChunkPoints], y[kChunkPoints], z[kChunkPoints];
 };
@@ -136,8 +141,27 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
     s.z[j] = load<Scalar>(p + xyz.z);
   }
   std::memset(s.hit, 0, c);
-  for (const BoxTest<Scalar>& part : box.parts)
-    markInsideGathered<Scalar>(s.x, s.y, s.z, c, part, s.hit);
+  for (std::size_t k = 0; k < box.parts.size(); ++k)
+  {
+    const BoxTest<Scalar>& bound = box.parts[k];
+    if (box.shapes[k]->shape == PartShape::Box)
+    {
+      markInsideGathered<Scalar>(s.x, s.y, s.z, c, bound, s.hit);
+      continue;
+    }
+    // A round part or a hull: its bounds first (vectorized), then the shape for what lies in them.
+    std::memset(s.bound, 0, c);
+    markInsideGathered<Scalar>(s.x, s.y, s.z, c, bound, s.bound);
+    for (uint32_t j = 0; j < c; ++j)
+      if (s.bound[j] && !s.hit[j])
+      {
+        const auto& r = bound.r;
+        const Scalar qx = r[0][0] * s.x[j] + r[0][1] * s.y[j] + r[0][2] * s.z[j] + bound.t[0];
+        const Scalar qy = r[1][0] * s.x[j] + r[1][1] * s.y[j] + r[1][2] * s.z[j] + bound.t[1];
+        const Scalar qz = r[2][0] * s.x[j] + r[2][1] * s.y[j] + r[2][2] * s.z[j] + bound.t[2];
+        s.hit[j] = insideShape(*box.shapes[k], qx, qy, qz);
+      }
+  }
   for (uint32_t j = 0; j < c; ++j)
     inside[s.index[j]] |= s.hit[j];
 }

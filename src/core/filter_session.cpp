@@ -106,7 +106,7 @@ Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, co
     return {Verdict::Drop, Reason::InvalidAabb,
             lines(jumped, throttled(guard, "invalid_aabb", "body_filter: ignoring invalid AABB: " + problem))};
   }
-  if (link_boxes_seen_)
+  if (model_ != Boxes::Robot)
     return {Verdict::Ok, Reason::Superseded, jumped};
   return store(guard, StampedBox{stamp_ns, frame_id, min, min + size, {}}, arrival, jumped);
 }
@@ -115,13 +115,29 @@ Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_i
                                     const std::optional<Arrival>& arrival)
 {
   std::string problem = linkBoxesProblem(frame_id, links);
-  StampedBox box{stamp_ns, frame_id, {}, {}, {}};
+  std::vector<BoxPart> parts = problem.empty() ? partsOf(links) : std::vector<BoxPart>{};
+  return addParts(stamp_ns, frame_id, std::move(problem), std::move(parts), Boxes::Links, arrival);
+}
+
+Outcome FilterSession::addBodyShapes(int64_t stamp_ns, const std::string& frame_id, const std::vector<PosedShape>& shapes,
+                                     const std::optional<Arrival>& arrival)
+{
+  std::string problem = bodyShapesProblem(frame_id, shapes);
+  std::vector<BoxPart> parts = problem.empty() ? partsOf(shapes) : std::vector<BoxPart>{};
+  return addParts(stamp_ns, frame_id, std::move(problem), std::move(parts), Boxes::Shapes, arrival);
+}
+
+Outcome FilterSession::addParts(int64_t stamp_ns, const std::string& frame_id, std::string problem,
+                                std::vector<BoxPart> parts, Boxes model, const std::optional<Arrival>& arrival)
+{
+  const bool links = model == Boxes::Links;
+  const std::string what = links ? "per-link AABBs" : "body shapes";
+  StampedBox box{stamp_ns, frame_id, {}, {}, std::move(parts)};
   if (problem.empty())
   {
-    box.parts = partsOf(links);
     std::tie(box.min, box.max) = boundsOfParts(box.parts);
     if (!box.min.allFinite() || !box.max.allFinite())
-      problem = "the link boxes' bounds overflow";
+      problem = "the " + what + "' bounds overflow";
   }
   Guard guard(mutex_);
   std::string jumped = arrive(guard, arrival, nullptr);
@@ -129,15 +145,19 @@ Outcome FilterSession::addLinkBoxes(int64_t stamp_ns, const std::string& frame_i
   {
     counters_.dropped(Reason::InvalidAabb);
     return {Verdict::Drop, Reason::InvalidAabb,
-            lines(jumped, throttled(guard, "invalid_aabb", "body_filter: ignoring invalid per-link AABBs: " + problem))};
+            lines(jumped, throttled(guard, "invalid_aabb", "body_filter: ignoring invalid " + what + ": " + problem))};
   }
-  if (!link_boxes_seen_)
+  if (model < model_)
+    return {Verdict::Ok, Reason::Superseded, jumped};
+  if (model > model_)
   {
-    // The whole-robot boxes stored so far stay: a sweep that began before the first link boxes
-    // is still covered at its start.
-    link_boxes_seen_ = true;
-    jumped = lines(jumped, "body_filter: per-link AABBs arrive (" + std::to_string(links.size()) +
-                               " links); filtering with them and ignoring whole-robot AABBs from now on");
+    // The looser boxes stored so far stay: a sweep that began before the first of these is still
+    // covered at its start.
+    model_ = model;
+    jumped = lines(jumped, "body_filter: " + what + " arrive (" + std::to_string(box.parts.size()) +
+                               (links ? " links); filtering with them and ignoring whole-robot AABBs from now on"
+                                      : " shapes); filtering with them and ignoring per-link and whole-robot AABBs "
+                                        "from now on"));
   }
   return store(guard, std::move(box), arrival, jumped);
 }
@@ -408,17 +428,10 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
       malformed = e.what();
     }
   }
+  const std::size_t points_in = layout.pointCount();
+  const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
   Guard guard(mutex_);
-  if (!no_pose.empty())
-    result.outcome = drop(guard, Reason::Tf, no_pose, "cloud");
-  else if (!malformed.empty())
-    result.outcome = drop(guard, Reason::MalformedCloud, "malformed cloud: " + malformed, "cloud");
-  else
-  {
-    const std::size_t points_in = layout.pointCount();
-    const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
-    counters_.filtered(points_in, points_out, secondsSince(plan.started));
-  }
+  result.outcome = filtered(guard, plan, no_pose, malformed, "cloud", points_in, points_out);
   return result;
 }
 
@@ -453,13 +466,22 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
     }
   }
   Guard guard(mutex_);
-  if (!no_pose.empty())
-    result.outcome = drop(guard, Reason::Tf, no_pose, "scan");
-  else if (!malformed.empty())
-    result.outcome = drop(guard, Reason::MalformedScan, "malformed scan: " + malformed, "scan");
-  else
-    counters_.filtered(scan.ranges, scan.ranges - result.removed, secondsSince(plan.started));
+  result.outcome = filtered(guard, plan, no_pose, malformed, "scan", scan.ranges, scan.ranges - result.removed);
   return result;
+}
+
+Outcome FilterSession::filtered(const Guard& guard, const Plan& plan, const std::string& no_pose,
+                                const std::string& malformed, const char* kind, std::size_t in, std::size_t out)
+{
+  if (!no_pose.empty())
+    return drop(guard, Reason::Tf, no_pose, kind);
+  if (!malformed.empty())
+  {
+    const bool cloud = std::string(kind) == "cloud";
+    return drop(guard, cloud ? Reason::MalformedCloud : Reason::MalformedScan, "malformed " + std::string(kind) + ": " + malformed, kind);
+  }
+  counters_.filtered(in, out, secondsSince(plan.started));
+  return {};
 }
 
 std::string FilterSession::transformsAhead(std::size_t count)

@@ -34,18 +34,21 @@ const ParamTable<PublisherConfig>& PublisherConfig::table()
                   "Transforms stamped later than this after ROS time now are left out."),
       boolParam("publish_marker", &C::publish_marker, Tunable::No, "Also publish the box as a Marker on ~marker."),
       choiceParam("boxes", &C::boxes, Tunable::No,
-                  "robot: the AABB; links: also one box per link on aabb_links (~mode geometry)."),
+                  "robot: the AABB; links: also one box per link on aabb_links; shapes: also every collision "
+                  "shape as itself on body_shapes (~mode geometry; frame origins have only the AABB)."),
+      numberParam("shape_padding", &C::shape_padding, 0, kMaxPadding, "m", Tunable::Yes,
+                  "~boxes shapes: added on every side of every shape, besides its link's ~padding."),
+      integerParam("max_hull_planes", &C::max_hull_planes, 4, 1024, Tunable::No,
+                   "~boxes shapes: the most planes of a mesh's convex hull (nearly coplanar faces merged)."),
   };
   return rows;
 }
 
+// Frame origins (~mode points) have only the AABB, whatever ~boxes says.
 void PublisherConfig::check(const PublisherConfig& c)
 {
   if (c.mode == Source::Points && c.frames.empty())
     rejectParam("frames", ParamValue::list({}), "at least one frame in ~mode 'points' (the frames the box encloses)");
-  if (c.mode == Source::Points && c.boxes == Boxes::Links)
-    rejectParam("boxes", ParamValue::of(std::string(nameOf(c.boxes))),
-                "'robot' in ~mode 'points' (frame origins have no link boxes)");
 }
 
 }  // namespace aabb_body_filter

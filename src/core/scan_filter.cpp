@@ -66,8 +66,10 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
       const Eigen::Vector3d q = (moving[k] ? interpolate(b, f) : b.box_from_scan_first) * p;
       inside = within(q, b.min, b.max);
       if (inside && !b.parts.empty())
-        inside = std::any_of(b.parts.begin(), b.parts.end(),
-                             [&](const BoxPart& part) { return within(part.part_from_box * q, part.min, part.max); });
+        inside = std::any_of(b.parts.begin(), b.parts.end(), [&](const BoxPart& part) {
+          const Eigen::Vector3d in_part = part.part_from_box * q;
+          return within(in_part, part.min, part.max) && insideShape(part, in_part.x(), in_part.y(), in_part.z());
+        });
     }
     if (inside != invert)
     {

@@ -49,8 +49,8 @@ aiMatrix4x4 sceneTransform(const aiNode* node)
   return transform;
 }
 
-void addVertices(const aiScene* scene, const aiNode* node, const Eigen::Affine3d& frame_from_file, Eigen::Vector3d& lo,
-                 Eigen::Vector3d& hi, std::size_t& count)
+void addVertices(const aiScene* scene, const aiNode* node, const Eigen::Affine3d& frame_from_file,
+                 std::vector<Eigen::Vector3d>& out)
 {
   const aiMatrix4x4 t = sceneTransform(node);
   Eigen::Matrix4d m;
@@ -65,21 +65,17 @@ void addVertices(const aiScene* scene, const aiNode* node, const Eigen::Affine3d
     {
       const aiVector3D& p = mesh->mVertices[v];
       const Eigen::Vector3d q = frame_from_node * Eigen::Vector3d(p.x, p.y, p.z);
-      if (!q.allFinite())
-        continue;
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-      ++count;
+      if (q.allFinite())
+        out.push_back(q);
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    addVertices(scene, node->mChildren[c], frame_from_file, lo, hi, count);
+    addVertices(scene, node->mChildren[c], frame_from_file, out);
 }
 }  // namespace
 
-std::pair<Eigen::Vector3d, Eigen::Vector3d> meshVertexBounds(const std::string& path,
-                                                             const Eigen::Isometry3d& frame_from_mesh,
-                                                             const Eigen::Vector3d& scale)
+std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::Isometry3d& frame_from_mesh,
+                                          const Eigen::Vector3d& scale)
 {
   if (!std::ifstream(path).good())
     throw std::invalid_argument("mesh file " + path + " does not exist or cannot be read");
@@ -89,11 +85,24 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> meshVertexBounds(const std::string& 
     throw std::invalid_argument("cannot read mesh " + path + ": " + importer.GetErrorString());
   const Eigen::Affine3d frame_from_file =
       frame_from_mesh * Eigen::Scaling(Eigen::Vector3d(scale * colladaUnit(path)));
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  std::size_t count = 0;
-  addVertices(scene, scene->mRootNode, frame_from_file, lo, hi, count);
-  if (count == 0)
+  std::vector<Eigen::Vector3d> vertices;
+  addVertices(scene, scene->mRootNode, frame_from_file, vertices);
+  if (vertices.empty())
     throw std::invalid_argument("mesh " + path + " has no vertices");
+  return vertices;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> meshVertexBounds(const std::string& path,
+                                                             const Eigen::Isometry3d& frame_from_mesh,
+                                                             const Eigen::Vector3d& scale)
+{
+  const std::vector<Eigen::Vector3d> vertices = meshVertices(path, frame_from_mesh, scale);
+  Eigen::Vector3d lo = vertices[0], hi = vertices[0];
+  for (const Eigen::Vector3d& v : vertices)
+  {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
   return {lo, hi};
 }
 

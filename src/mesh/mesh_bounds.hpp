@@ -5,13 +5,18 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 namespace aabb_body_filter
 {
-// (min, max) of frame_from_mesh * (scale * v) over the file's vertices v (in metres, after the
-// unit). Throws std::invalid_argument naming the file when it cannot be read or has no vertex.
+// frame_from_mesh * (scale * v) of the file's finite vertices v (in metres, after the unit). Throws
+// std::invalid_argument naming the file when it cannot be read or has no vertex.
+std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::Isometry3d& frame_from_mesh,
+                                          const Eigen::Vector3d& scale);
+
+// (min, max) of meshVertices.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> meshVertexBounds(const std::string& path,
                                                              const Eigen::Isometry3d& frame_from_mesh,
                                                              const Eigen::Vector3d& scale);

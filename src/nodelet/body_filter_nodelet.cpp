@@ -54,9 +54,11 @@ private:
       scan_removed_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_removed", 2);
     }
     // MessageEvent callbacks: the publisher's name comes with each message (for header.seq gaps).
-    aabb_sub_ = nh.subscribe("aabb", kAabbQueue, &BodyFilterNodelet::guarded<AABB, &BodyFilterNodelet::onAabb>, this);
-    links_sub_ = nh.subscribe("aabb_links", kAabbQueue,
-                              &BodyFilterNodelet::guarded<AABBArray, &BodyFilterNodelet::onLinkBoxes>, this);
+    box_subs_ = {nh.subscribe("aabb", kAabbQueue, &BodyFilterNodelet::guarded<AABB, &BodyFilterNodelet::onBoxes>, this),
+                 nh.subscribe("aabb_links", kAabbQueue,
+                              &BodyFilterNodelet::guarded<AABBArray, &BodyFilterNodelet::onBoxes>, this),
+                 nh.subscribe("body_shapes", kAabbQueue,
+                              &BodyFilterNodelet::guarded<BodyShapes, &BodyFilterNodelet::onBoxes>, this)};
     cloud_sub_ = nh.subscribe("cloud_in", config.queue_size,
                               &BodyFilterNodelet::guarded<sensor_msgs::PointCloud2, &BodyFilterNodelet::onCloud>, this);
     scan_sub_ = nh.subscribe("scan_in", config.queue_size,
@@ -95,18 +97,10 @@ private:
     }
   }
 
-  void onAabb(const ros::MessageEvent<const AABB>& event)
+  template <typename Message>
+  void onBoxes(const ros::MessageEvent<const Message>& event)
   {
-    const AABB& msg = *event.getMessage();
-    proceed(session_->addAabb(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, aabbMin(msg), aabbSize(msg),
-                              arrivalOf(event)));
-  }
-
-  void onLinkBoxes(const ros::MessageEvent<const AABBArray>& event)
-  {
-    const AABBArray& msg = *event.getMessage();
-    proceed(session_->addLinkBoxes(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, linkBoxesOf(msg),
-                                   arrivalOf(event)));
+    proceed(addBoxes(*session_, *event.getMessage(), arrivalOf(event)));
   }
 
   void onCloud(const ros::MessageEvent<const sensor_msgs::PointCloud2>& event)
@@ -189,7 +183,8 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<TfListener> tf_listener_;
   ros::Publisher pub_, removed_pub_, scan_pub_, scan_removed_pub_;
-  ros::Subscriber aabb_sub_, links_sub_, cloud_sub_, scan_sub_;
+  std::vector<ros::Subscriber> box_subs_;
+  ros::Subscriber cloud_sub_, scan_sub_;
   std::unique_ptr<DiagnosticsPublisher> diagnostics_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<BodyFilterConfig>> reconfigure_;

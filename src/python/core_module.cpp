@@ -19,6 +19,7 @@ using namespace aabb_body_filter::python;
 
 namespace aabb_body_filter::python
 {
+void bindModes(py::module& m);    // session_bindings.cpp
 void bindSession(py::module& m);  // session_bindings.cpp
 }
 
@@ -66,12 +67,30 @@ py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::
 PYBIND11_MODULE(_core, m)
 {
   m.doc() = "ROS-free core of aabb_body_filter: crops PointCloud2 buffers against boxes.";
+  bindModes(m);  // first: the classes below take them as defaults
 
   py::class_<BoxPart>(m, "BoxPart", "A box inside a Box (a link's): corners in its own frame and part <- box.")
-      .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& part_from_box) {
-             return BoxPart{min, max, makeBox(min, max, part_from_box).box_from_cloud};
+      .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& part_from_box,
+                       PartShape shape, double radius, const std::vector<Eigen::Vector4d>& planes) {
+             BoxPart part{min, max, makeBox(min, max, part_from_box).box_from_cloud, shape, radius, planes};
+             try
+             {
+               validatePart(part);
+             }
+             catch (const std::invalid_argument& e)
+             {
+               throw py::value_error(e.what());
+             }
+             return part;
            }),
-           py::arg("min"), py::arg("max"), py::arg("part_from_box") = Eigen::Matrix4d::Identity())
+           py::arg("min"), py::arg("max"), py::arg("part_from_box") = Eigen::Matrix4d::Identity(),
+           py::arg("shape") = PartShape::Box, py::arg("radius") = 0.0,
+           py::arg("planes") = std::vector<Eigen::Vector4d>{},
+           "A part within [min, max] of its own frame: the box itself, or a cylinder about z (radius, length\n"
+           "[min.z, max.z]), a sphere about the origin (radius), a convex hull (planes (nx, ny, nz, d):\n"
+           "inside where n . q <= d). Raises ValueError for a part that cannot be used.")
+      .def_readonly("shape", &BoxPart::shape)
+      .def_readonly("radius", &BoxPart::radius)
       .def_property_readonly("min", [](const BoxPart& p) { return Eigen::Vector3d(p.min); })
       .def_property_readonly("max", [](const BoxPart& p) { return Eigen::Vector3d(p.max); })
       .def_property_readonly("part_from_box", [](const BoxPart& p) { return Eigen::Matrix4d(p.part_from_box.matrix()); });

@@ -85,15 +85,47 @@ std::vector<LinkBox> toLinkBoxes(const std::vector<std::string>& links, const Ro
     boxes[i] = LinkBox{links[i], row(mins, i, 3), row(sizes, i, 3), row(positions, i, 3), row(orientations, i, 4)};
   return boxes;
 }
+using Triangles = py::array_t<uint32_t, py::array::c_style | py::array::forcecast>;
+
+// The shapes of a BodyShapes message as ros_conversions.body_shape_arrays gives them.
+std::vector<PosedShape> toBodyShapes(const std::vector<std::string>& links, const std::vector<uint8_t>& types,
+                                    const std::vector<std::vector<double>>& dimensions, const Rows& positions,
+                                    const Rows& orientations, const std::vector<Rows>& vertices,
+                                    const std::vector<Triangles>& triangles)
+{
+  const auto n = py::ssize_t(links.size());
+  if (py::ssize_t(types.size()) != n || py::ssize_t(dimensions.size()) != n || py::ssize_t(vertices.size()) != n ||
+      py::ssize_t(triangles.size()) != n)
+    throw py::value_error("types, dimensions, vertices and triangles must have one item per link");
+  for (const auto& [a, columns, name] : {std::make_tuple(&positions, 3, "positions"),
+                                         std::make_tuple(&orientations, 4, "orientations")})
+    if (a->ndim() != 2 || a->shape(0) != n || a->shape(1) != columns)
+      throw py::value_error(std::string(name) + " must have one row of " + std::to_string(columns) +
+                            " numbers per shape");
+  std::vector<PosedShape> shapes(links.size());
+  for (py::ssize_t i = 0; i < n; ++i)
+  {
+    PosedShape& b = shapes[i];
+    b.link = links[i];
+    b.type = types[i];
+    b.dimensions = dimensions[i];
+    b.position = row(positions, i, 3);
+    b.orientation_xyzw = row(orientations, i, 4);
+    const Rows& v = vertices[i];
+    const Triangles& t = triangles[i];
+    if ((v.size() && (v.ndim() != 2 || v.shape(1) != 3)) || (t.size() && (t.ndim() != 2 || t.shape(1) != 3)))
+      throw py::value_error("a hull's vertices must have the shape (K, 3) and its triangles (T, 3)");
+    for (py::ssize_t k = 0; v.size() && k < v.shape(0); ++k)
+      b.vertices.emplace_back(v.at(k, 0), v.at(k, 1), v.at(k, 2));
+    for (py::ssize_t k = 0; t.size() && k < t.shape(0); ++k)
+      b.triangles.push_back({t.at(k, 0), t.at(k, 1), t.at(k, 2)});
+  }
+  return shapes;
+}
 }  // namespace
 
-void bindSession(py::module& m)
+void bindModes(py::module& m)
 {
-  m.attr("TF_CACHE_SECONDS") = kTfCacheSeconds;
-  m.attr("DIAGNOSTICS_PERIOD") = kDiagnosticsPeriod;
-  m.attr("AABB_QUEUE") = kAabbQueue;
-  m.attr("AABB_COLOR") = py::make_tuple(kAabbRgb[0] / 255.0, kAabbRgb[1] / 255.0, kAabbRgb[2] / 255.0, kAabbAlpha);
-
   bindEnum<Sweep>(m);
   bindEnum<OnMissing>(m);
   bindEnum<ScanRemoved>(m);
@@ -101,6 +133,12 @@ void bindSession(py::module& m)
   bindEnum<Boxes>(m);
   bindEnum<Verdict>(m);
   bindEnum<Reason>(m);
+  bindEnum<PartShape>(m);
+  // PosedShape types: shape_msgs/SolidPrimitive's numbers, 0 for a hull
+  m.attr("HULL_TYPE") = int(kHull);
+  m.attr("BOX_TYPE") = int(kBox);
+  m.attr("SPHERE_TYPE") = int(kSphere);
+  m.attr("CYLINDER_TYPE") = int(kCylinder);
   py::enum_<ParamKind>(m, "ParamKind")
       .value("BOOL", ParamKind::Bool)
       .value("INT", ParamKind::Int)
@@ -110,6 +148,15 @@ void bindSession(py::module& m)
       .value("DOUBLES", ParamKind::Doubles)
       .value("STRINGS", ParamKind::Strings)
       .value("NUMBER_MAP", ParamKind::NumberMap);
+}
+
+void bindSession(py::module& m)
+{
+  m.attr("TF_CACHE_SECONDS") = kTfCacheSeconds;
+  m.attr("DIAGNOSTICS_PERIOD") = kDiagnosticsPeriod;
+  m.attr("AABB_QUEUE") = kAabbQueue;
+  m.attr("AABB_COLOR") = py::make_tuple(kAabbRgb[0] / 255.0, kAabbRgb[1] / 255.0, kAabbRgb[2] / 255.0, kAabbAlpha);
+
 
   py::class_<GivenParams>(m, "ParamReader",
                           "Typed reads of a node's parameters {name: value} with the checks every node uses: each\n"
@@ -279,6 +326,25 @@ void bindSession(py::module& m)
           "Stores one box per link (an AABBArray): mins, sizes (N, 3) in each link's frame, the links' poses\n"
           "in frame_id as positions (N, 3) and quaternions (N, 4, x y z w). Returns its Outcome; from the\n"
           "first one on, add_aabb's boxes are ignored.")
+      .def(
+          "add_body_shapes",
+          [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const std::vector<std::string>& links,
+             const std::vector<uint8_t>& types, const std::vector<std::vector<double>>& dimensions,
+             const Rows& positions, const Rows& orientations, const std::vector<Rows>& vertices,
+             const std::vector<Triangles>& triangles, const std::optional<Arrival>& arrival) {
+            return s.addBodyShapes(
+                stamp_ns, frame_id,
+                toBodyShapes(links, types, dimensions, positions, orientations, vertices, triangles), arrival);
+          },
+          py::arg("stamp_ns"), py::arg("frame_id"), py::arg("links"), py::arg("types"), py::arg("dimensions"),
+          py::arg("positions"), py::arg("orientations"), py::arg("vertices"), py::arg("triangles"),
+          py::arg("arrival") = py::none(),
+          "Stores the exact body (a BodyShapes): per shape its link, its type as shape_msgs/SolidPrimitive\n"
+          "numbers it (0: a hull) and dimensions as SolidPrimitive's (box x y z, cylinder height radius,\n"
+          "sphere radius), its pose in frame_id\n"
+          "(positions (N, 3), quaternions (N, 4) x y z w) and for a hull its vertices (K, 3) and outward\n"
+          "triangles (T, 3) (empty arrays for primitives). Returns its Outcome; from the first one on, link\n"
+          "boxes and AABBs are ignored.")
       .def(
           "plan_cloud",
           [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,

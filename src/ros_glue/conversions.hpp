@@ -12,6 +12,7 @@
 
 #include "aabb_body_filter/AABB.h"
 #include "aabb_body_filter/AABBArray.h"
+#include "aabb_body_filter/BodyShapes.h"
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
 #include "aabb_body_filter/filter_session.hpp"
@@ -40,6 +41,45 @@ inline std::vector<LinkBox> linkBoxesOf(const AABBArray& msg)
                             {b.aabb_size.x, b.aabb_size.y, b.aabb_size.z}, {p.x, p.y, p.z}, {q.x, q.y, q.z, q.w}});
   }
   return links;
+}
+
+inline std::vector<PosedShape> bodyShapesOf(const BodyShapes& msg)
+{
+  std::vector<PosedShape> shapes;
+  shapes.reserve(msg.shapes.size());
+  for (const auto& s : msg.shapes)
+  {
+    PosedShape b;
+    b.link = s.link;
+    b.type = s.primitive.type;
+    b.dimensions.assign(s.primitive.dimensions.begin(), s.primitive.dimensions.end());
+    for (const auto& v : s.hull.vertices)
+      b.vertices.emplace_back(v.x, v.y, v.z);
+    for (const auto& t : s.hull.triangles)
+      b.triangles.push_back({t.vertex_indices[0], t.vertex_indices[1], t.vertex_indices[2]});
+    const auto& p = s.pose.position;
+    const auto& q = s.pose.orientation;
+    b.position = {p.x, p.y, p.z};
+    b.orientation_xyzw = {q.x, q.y, q.z, q.w};
+    shapes.push_back(std::move(b));
+  }
+  return shapes;
+}
+
+// Hands a box message (AABB, AABBArray, BodyShapes) to the session.
+inline Outcome addBoxes(FilterSession& session, const AABB& msg, const Arrival& arrival)
+{
+  return session.addAabb(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, aabbMin(msg), aabbSize(msg), arrival);
+}
+
+inline Outcome addBoxes(FilterSession& session, const AABBArray& msg, const Arrival& arrival)
+{
+  return session.addLinkBoxes(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, linkBoxesOf(msg), arrival);
+}
+
+inline Outcome addBoxes(FilterSession& session, const BodyShapes& msg, const Arrival& arrival)
+{
+  return session.addBodyShapes(int64_t(msg.header.stamp.toNSec()), msg.header.frame_id, bodyShapesOf(msg), arrival);
 }
 
 inline ScanInfo scanInfoOf(const sensor_msgs::LaserScan& scan)

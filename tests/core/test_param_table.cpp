@@ -37,7 +37,7 @@ TEST(ParamTable, EveryRowIsReadAndNamedOnce)
   for (const std::string& name : names)
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
   EXPECT_EQ(FilterConfig::tunableNames(), (std::vector<std::string>{"max_aabb_age", "on_missing_aabb", "invert"}));
-  EXPECT_EQ(PublisherConfig::tunableNames(), (std::vector<std::string>{"tolerance", "padding_scale"}));
+  EXPECT_EQ(PublisherConfig::tunableNames(), (std::vector<std::string>{"tolerance", "padding_scale", "shape_padding"}));
 }
 
 TEST(ParamTable, DefaultsAreTheMembersInitialValues)
@@ -86,14 +86,14 @@ TEST(ParamTable, ReconfigureSplitsAListOfThreeIntoAxes)
   PublisherConfig c;
   c.tolerance = {0.1, 0.2, 0.3};
   const ParamMap v = c.reconfigureValues();
-  EXPECT_EQ(v.size(), 4u);
+  EXPECT_EQ(v.size(), 5u);  // tolerance_x, _y, _z, padding_scale, shape_padding
   EXPECT_EQ(v.at("tolerance_y").number, 0.2);
   EXPECT_EQ(v.at("padding_scale").number, 1.0);
   ParamMap requested = v;
   requested["tolerance_z"] = ParamValue::of(0.5);
   requested["groups"] = ParamValue::of(std::string("ignored"));
   const ParamMap changes = PublisherConfig::fromReconfigure(requested);
-  EXPECT_EQ(changes.size(), 2u);
+  EXPECT_EQ(changes.size(), 3u);
   EXPECT_EQ(c.retuned(changes).tolerance, (std::vector<double>{0.1, 0.2, 0.5}));
 }
 
