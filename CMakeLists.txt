@@ -108,8 +108,9 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
-    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan demo
-        demo_links filter_bag_equivalence launch_files link_boxes nodelet_equivalence reconfigure time_robustness)
+    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan body_shapes
+        demo demo_links demo_robot filter_bag_equivalence launch_files link_boxes nodelet_equivalence reconfigure
+        time_robustness)
       add_rostest(tests/${test_file}.test)
     endforeach()
   endif()

@@ -4,3 +4,4 @@ rate: 100.0                  # Hz, twice the gait's joint states: every robot st
 # The simulated robot is exactly its URDF: the tolerance only covers the legs' motion between two
 # robot states (50 Hz) and float rounding.
 tolerance: [0.03, 0.03, 0.03]  # m
+shape_padding: 0.015           # m, on every side of every shape: the same margin as the tolerance's half

@@ -13,7 +13,8 @@
   <arg name="scan_out" default="scan_out" doc="filtered LaserScan topic"/>
   <arg name="aabb" default="aabb" doc="AABB topic"/>
   <arg name="aabb_links" default="aabb_links" doc="per-link boxes topic (AABBArray); they win over aabb"/>
-  <arg name="boxes" default="robot" doc="aabb_publisher's boxes: robot (one AABB) or links (one per link)"/>
+  <arg name="body_shapes" default="body_shapes" doc="exact body topic (BodyShapes); it wins over aabb_links and aabb"/>
+  <arg name="boxes" default="shapes" doc="aabb_publisher's body model: shapes (every collision shape as itself), links (one box per link) or robot (one AABB)"/>
   <arg name="base_frame" default="base_link" doc="frame the AABB is computed and published in"/>
   <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
   <arg name="time_field" default="" doc="per-point time field (t, time, timestamp); empty: ~scan_duration"/>
@@ -25,6 +26,7 @@
   <include if="$(arg start_aabb_publisher)" file="$(find aabb_body_filter)/launch/aabb_publisher.launch">
     <arg name="aabb" value="$(arg aabb)"/>
     <arg name="aabb_links" value="$(arg aabb_links)"/>
+    <arg name="body_shapes" value="$(arg body_shapes)"/>
     <arg name="boxes" value="$(arg boxes)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="robot_description" value="$(arg robot_description)"/>
@@ -38,6 +40,7 @@
     <param name="sweep_stamp" value="$(arg sweep_stamp)"/>
     <remap from="aabb" to="$(arg aabb)"/>
     <remap from="aabb_links" to="$(arg aabb_links)"/>
+    <remap from="body_shapes" to="$(arg body_shapes)"/>
     <remap from="cloud_in" to="$(arg cloud_in)"/>
     <remap from="cloud_out" to="$(arg cloud_out)"/>
     <remap from="scan_in" to="$(arg scan_in)"/>

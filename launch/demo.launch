@@ -1,10 +1,10 @@
 <!-- The demo: a walking hexapod with a head-mounted simulated lidar, filtered end to end.
-     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] [boxes:=links] -->
+     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] [boxes:=links|robot] -->
 <launch>
   <arg name="duration" default="20" doc="seconds of filtered clouds before the report"/>
   <arg name="output_dir" default="/tmp/aabb_body_filter_demo" doc="where report.txt, report.json and demo.png go"/>
   <arg name="rviz" default="false" doc="also open rviz with rviz/demo.rviz"/>
-  <arg name="boxes" default="robot" doc="robot: one AABB of the robot; links: one box per link"/>
+  <arg name="boxes" default="shapes" doc="shapes: every collision shape as itself; links: one box per link; robot: one AABB"/>
   <arg name="width" default="1024"/>
   <arg name="height" default="64"/>
   <arg name="report_required" default="true" doc="end the launch when the report is written"/>

@@ -23,13 +23,13 @@ class Qhull
 public:
   Qhull(const std::vector<Eigen::Vector3d>& points, const std::string& options)
   {
-    std::vector<coordT> coords;
     for (const Eigen::Vector3d& p : points)
-      coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+      coords_.insert(coords_.end(), {p.x(), p.y(), p.z()});
     errors_ = std::tmpfile();
     qh_zero(&qh_, errors_);
     std::string command = "qhull " + options;
-    status_ = qh_new_qhull(&qh_, 3, int(points.size()), coords.data(), False, command.data(), nullptr, errors_);
+    // qhull keeps pointers into the coordinates: they live as long as this object
+    status_ = qh_new_qhull(&qh_, 3, int(points.size()), coords_.data(), False, command.data(), nullptr, errors_);
   }
   ~Qhull()
   {
@@ -46,6 +46,7 @@ public:
   qhT* qh() { return &qh_; }
 
 private:
+  std::vector<coordT> coords_;
   qhT qh_;
   std::FILE* errors_ = nullptr;
   int status_ = -1;

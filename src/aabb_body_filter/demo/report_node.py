@@ -37,7 +37,7 @@ class DemoReport:
         self.duration = p.number("duration", 20.0, 1.0, 86400.0, "s")
         self.output_dir = os.path.abspath(p.text("output_dir", "demo_output", allow_empty=False))
         self.base = p.text("base_frame", "base_link", allow_empty=False)
-        self.boxes_mode = p.choice("boxes", "robot", ["robot", "links"])
+        self.boxes_mode = p.choice("boxes", "shapes", ["robot", "links", "shapes"])
         self.score = Score()
         self.lock = threading.Lock()
         self.pending = OrderedDict()  # stamp -> [raw, truth, receive time]
