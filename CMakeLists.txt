@@ -64,7 +64,8 @@ add_library(aabb_body_filter_rviz
   rviz_plugin/aabb_display.hpp rviz_plugin/aabb_display.cpp
   rviz_plugin/aabb_array_display.hpp rviz_plugin/aabb_array_display.cpp
   rviz_plugin/boxes_view.hpp rviz_plugin/boxes_view.cpp
-  rviz_plugin/aabb_visual.hpp rviz_plugin/aabb_visual.cpp)
+  rviz_plugin/body_shapes_display.hpp rviz_plugin/body_shapes_display.cpp
+  rviz_plugin/shape_visual.hpp rviz_plugin/shape_visual.cpp)
 target_include_directories(aabb_body_filter_rviz PRIVATE include src .)
 target_include_directories(aabb_body_filter_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_rviz aabb_body_filter_core ${catkin_LIBRARIES} ${QT_WIDGETS})

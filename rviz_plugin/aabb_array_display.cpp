@@ -14,7 +14,7 @@ Drawing AabbArrayDisplay::draw(const AABBArray& msg) const
   {
     const auto& p = b.pose.position;
     const auto& q = b.pose.orientation;
-    PlacedBox box;
+    PlacedShape box;
     box.position = Ogre::Vector3(p.x, p.y, p.z);
     box.orientation = Ogre::Quaternion(q.w, q.x, q.y, q.z);
     box.orientation.normalise();  // a unit quaternion to float precision (checked), exactly one here

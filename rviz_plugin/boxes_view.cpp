@@ -8,7 +8,7 @@
 #include <rviz/properties/float_property.h>
 
 #include "aabb_body_filter/node_settings.hpp"
-#include "rviz_plugin/aabb_visual.hpp"
+#include "rviz_plugin/shape_visual.hpp"
 
 namespace aabb_body_filter
 {
@@ -20,7 +20,7 @@ BoxesView::BoxesView(rviz::Display* display, const QString& what) : display_(dis
                                    SLOT(updateAppearance()), this);
   alpha_->setMin(0.0);
   alpha_->setMax(1.0);
-  edges_ = new rviz::BoolProperty("Show Edges", true, "Draw the 12 edges of the box as opaque lines.", display,
+  edges_ = new rviz::BoolProperty("Show Edges", true, "Draw the 12 edges of each box as opaque lines.", display,
                                   SLOT(updateAppearance()), this);
 }
 
@@ -52,21 +52,19 @@ void BoxesView::show(const std_msgs::Header& header, const Drawing& drawing)
     return;
   }
   display_->setStatus(rviz::StatusProperty::Ok, what_, drawing.status);
-  const std::vector<PlacedBox>& boxes = drawing.boxes;
+  const std::vector<PlacedShape>& boxes = drawing.boxes;
   while (visuals_.size() < boxes.size())
   {
-    visuals_.emplace_back(new AabbVisual(context_->getSceneManager(), parent_));
+    visuals_.emplace_back(new ShapeVisual(context_->getSceneManager(), parent_));
     applyAppearance(*visuals_.back());
   }
   for (std::size_t i = 0; i < visuals_.size(); ++i)
   {
-    AabbVisual& visual = *visuals_[i];
+    ShapeVisual& visual = *visuals_[i];
     visual.setVisible(i < boxes.size());
     if (i >= boxes.size())
       continue;
-    const PlacedBox& b = boxes[i];
-    visual.setFramePose(frame_position + frame_orientation * b.position, frame_orientation * b.orientation);
-    visual.setBox(b.min, b.size);
+    visual.setShape(boxes[i], frame_position, frame_orientation);
   }
 }
 
@@ -88,7 +86,7 @@ void BoxesView::updateAppearance()
     context_->queueRender();
 }
 
-void BoxesView::applyAppearance(AabbVisual& visual) const
+void BoxesView::applyAppearance(ShapeVisual& visual) const
 {
   const QColor c = color_->getColor();
   visual.setColor(c.redF(), c.greenF(), c.blueF(), alpha_->getFloat());

@@ -1,6 +1,6 @@
-// What the box displays share: the Color / Alpha / Show Edges properties, the cuboids of one
-// message placed where tf puts the message's frame (the display's status saying why not), and the
-// display itself (BoxesDisplay), which only needs to say which boxes a message holds.
+// What the body displays share: the Color / Alpha / Show Edges properties, the parts of one
+// message (boxes, cylinders, spheres, hulls) placed where tf puts the message's frame (the display's
+// status saying why not), and the display itself (BoxesDisplay), which only says what a message holds.
 #pragma once
 
 #ifndef Q_MOC_RUN
@@ -14,6 +14,8 @@
 #include <QString>
 #include <rviz/message_filter_display.h>
 #include <std_msgs/Header.h>
+
+#include "rviz_plugin/shape_visual.hpp"
 #endif
 
 namespace rviz
@@ -25,22 +27,11 @@ class FloatProperty;
 
 namespace aabb_body_filter
 {
-class AabbVisual;
-
-// A box, axis-aligned in its own frame (min corner, size), and that frame in the message's frame.
-struct PlacedBox
-{
-  Ogre::Vector3 position = Ogre::Vector3::ZERO;
-  Ogre::Quaternion orientation = Ogre::Quaternion::IDENTITY;
-  Ogre::Vector3 min = Ogre::Vector3::ZERO;
-  Ogre::Vector3 size = Ogre::Vector3::ZERO;
-};
-
-// What a display draws for one message: its boxes, or why none (problem non-empty).
+// What a display draws for one message: its parts, or why none (problem non-empty).
 struct Drawing
 {
   std::string problem;
-  std::vector<PlacedBox> boxes;
+  std::vector<PlacedShape> boxes;
   QString status;  // the status text when drawn
 };
 
@@ -48,12 +39,12 @@ class BoxesView : public QObject
 {
   Q_OBJECT
 public:
-  // Adds the properties to `display`; `what` names its status ("AABB", "AABBArray").
+  // Adds the properties to `display`; `what` names its status ("AABB", "AABBArray", "BodyShapes").
   BoxesView(rviz::Display* display, const QString& what);
   ~BoxesView() override;
 
   void attach(rviz::DisplayContext* context, Ogre::SceneNode* parent);
-  // Draws the boxes in header's frame, or hides them and sets the status to the error: the
+  // Draws the parts in header's frame, or hides them and sets the status to the error: the
   // drawing's problem or a missing transform.
   void show(const std_msgs::Header& header, const Drawing& drawing);
   void clear();
@@ -63,7 +54,7 @@ public Q_SLOTS:
   void updateAppearance();
 
 private:
-  void applyAppearance(AabbVisual& visual) const;
+  void applyAppearance(ShapeVisual& visual) const;
 
   rviz::Display* display_;
   QString what_;
@@ -72,7 +63,7 @@ private:
   rviz::BoolProperty* edges_;
   rviz::DisplayContext* context_ = nullptr;
   Ogre::SceneNode* parent_ = nullptr;
-  std::vector<std::unique_ptr<AabbVisual>> visuals_;
+  std::vector<std::unique_ptr<ShapeVisual>> visuals_;
 };
 
 // An rviz display of a box message; a subclass says what one message draws.

@@ -7,4 +7,8 @@
     <description>Draws an aabb_body_filter/AABBArray (per-link boxes) as transparent cuboids, each at its link's pose.</description>
     <message_type>aabb_body_filter/AABBArray</message_type>
   </class>
+  <class name="aabb_body_filter/BodyShapes" type="aabb_body_filter::BodyShapesDisplay" base_class_type="rviz::Display">
+    <description>Draws an aabb_body_filter/BodyShapes (the exact body: boxes, cylinders, spheres, convex hulls) as transparent shapes, each at its pose.</description>
+    <message_type>aabb_body_filter/BodyShapes</message_type>
+  </class>
 </library>

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest node: rviz (under Xvfb) draws the AABB display where tf puts the box, and nothing for an
 invalid AABB or a box without transform; the AABBArray display draws each link box turned as its
-link. Screenshots are kept as PNG in ~screenshot_dir."""
+link; the BodyShapes display draws each shape as itself. Screenshots are kept as PNG in ~screenshot_dir."""
 import os
 import subprocess
 import time
@@ -13,7 +13,10 @@ import rospy
 import rostest
 import tf2_ros
 
-from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
+from geometry_msgs.msg import Point
+from shape_msgs.msg import MeshTriangle, SolidPrimitive
+
+from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 from transforms_for_tests import transform_stamped
 
 BACKGROUND = np.array([48, 48, 48]) / 255.0
@@ -63,6 +66,7 @@ class RvizDisplayTest(unittest.TestCase):
         cls.tf.sendTransform(transform_stamped("map", "base_link", xyz=(1.0, 0.0, 0.0)))
         cls.pub = rospy.Publisher("/aabb_test", AABB, queue_size=1, latch=True)
         cls.links_pub = rospy.Publisher("/aabb_links_test", AABBArray, queue_size=1, latch=True)
+        cls.shapes_pub = rospy.Publisher("/body_shapes_test", BodyShapes, queue_size=1, latch=True)
 
     def show_until(self, pub, msg, path, measure, shown, timeout=60.0):
         """Publishes msg until shown(values) holds for the screenshot's values = measure(image, centre),
@@ -143,6 +147,44 @@ class RvizDisplayTest(unittest.TestCase):
         self.assertLess(shown["between"], 0.05, "colour between the link boxes: %s" % shown)
         hidden = self.show_links(self.link_boxes(norm=2.0), "invalid", want_boxes=False)
         self.assertLess(hidden["turned"], 0.05, "link boxes with a bad quaternion were drawn")
+
+    def body_shapes(self, radius=0.4):
+        """In base_link (1 m along x of map): a cylinder (radius, 0.2 m high, about z) centred at map (-2, 0),
+        a ball of 0.3 m at map (-2, 1.5) and a triangular prism (a hull) at map (-2, -1.5)."""
+        msg = BodyShapes()
+        msg.header.frame_id = "base_link"
+        triangle = [(0.4, 0.0), (-0.2, 0.35), (-0.2, -0.35)]
+        prism = [Point(x, y, z) for z in (-0.1, 0.1) for x, y in triangle]
+        faces = [(0, 2, 1), (3, 4, 5)] + [f for k in range(3) for f in ((k, (k + 1) % 3, 3 + (k + 1) % 3),
+                                                                       (k, 3 + (k + 1) % 3, 3 + k))]
+        for y, primitive in ((0.0, SolidPrimitive(type=SolidPrimitive.CYLINDER, dimensions=[0.2, radius])),
+                             (1.5, SolidPrimitive(type=SolidPrimitive.SPHERE, dimensions=[0.3])),
+                             (-1.5, SolidPrimitive(type=0))):
+            s = BodyShape(link="link%d" % len(msg.shapes), primitive=primitive)
+            s.pose.position.x, s.pose.position.y, s.pose.orientation.w = -3.0, y, 1.0
+            if primitive.type == 0:
+                s.hull.vertices = prism
+                s.hull.triangles = [MeshTriangle(vertex_indices=list(f)) for f in faces]
+            msg.shapes.append(s)
+        return msg
+
+    def show_shapes(self, msg, name, want_shapes):
+        def measure(image, centre):
+            return {where: colourfulness(image, centre, x, y, 0, half=5) for where, (x, y) in {
+                "cylinder": (-2.0, 0.0), "cylinder's box corner": (-2.0 + 0.34, 0.34), "cylinder's rim": (-2.0 + 0.3, 0.0),
+                "ball": (-2.0, 1.5), "ball's box corner": (-2.0 + 0.26, 1.5 + 0.26),
+                "hull": (-2.0, -1.5), "hull's box corner": (-2.0 + 0.3, -1.5 + 0.3), "between": (-2.0, 0.75)}.items()}
+        return self.show_until(self.shapes_pub, msg, "rviz_shapes_%s.png" % name, measure,
+                               lambda values: (values["cylinder"] > 0.2) == want_shapes)
+
+    def test_body_shapes_drawn_as_themselves(self):
+        shown = self.show_shapes(self.body_shapes(), "valid", want_shapes=True)
+        for where in ("cylinder", "cylinder's rim", "ball", "hull"):
+            self.assertGreater(shown[where], 0.2, "no shape colour at the %s: %s" % (where, shown))
+        for where in ("cylinder's box corner", "ball's box corner", "hull's box corner", "between"):
+            self.assertLess(shown[where], 0.05, "shape colour at the %s (a box drawn?): %s" % (where, shown))
+        hidden = self.show_shapes(self.body_shapes(radius=0.0), "invalid", want_shapes=False)
+        self.assertLess(hidden["cylinder"], 0.05, "shapes with a cylinder of radius 0 were drawn")
 
 
 if __name__ == "__main__":
