@@ -2,25 +2,28 @@
 """body_filter against a plain rospy relay, in the same run on one roscore: the 2048x128 Ouster
 cloud (12.6 MB) at 10 Hz through each. Reports the latency each adds per cloud, what body_filter
 adds over the relay as a ratio of the core's own time on that cloud, and the CPU share of each; and
-body_filter with the same body as 30 per-link boxes (AABBArray) against it with one box."""
+body_filter with the same body as 30 per-link boxes (AABBArray) and as 30 exact shapes (BodyShapes)
+against it with one box."""
 import json
 import statistics
 import sys
 import threading
 import time
+import types
 from pathlib import Path
 
 import numpy as np
 import rospy
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TransformStamped
+from geometry_msgs.msg import Point, TransformStamped
 from sensor_msgs.msg import PointCloud2, PointField
+from shape_msgs.msg import MeshTriangle, SolidPrimitive
 
-from aabb_body_filter import _core
-from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
+from aabb_body_filter import _core, _mesh
+from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 from aabb_body_filter.node_support import CLOUD_BUFF_SIZE
-from aabb_body_filter.ros_conversions import make_link_boxes
+from aabb_body_filter.ros_conversions import body_shape_messages, make_body_shapes, make_link_boxes
 from ros_processes import Processes, cpu_seconds, node_pid, resident_mb
 
 CLOUDS = 100
@@ -72,6 +75,35 @@ def body_link_boxes(box):
     return np.tile(-half, (30, 1)), np.tile(2 * half, (30, 1)), lo + cell * (cells + 0.5), quaternions
 
 
+def body_shapes(box):
+    """The benchmark box as 30 exact shapes in the same grid (as lidar_clouds.hpp's bodyShapes): cylinders,
+    spheres, 30-sided prisms (hulls) and boxes in turn, as BodyShapes wants them."""
+    _, sizes, positions, quaternions = body_link_boxes(box)
+    half = sizes[0] / 2
+    r = min(half[0], half[1])
+    angles = 2 * np.pi * np.arange(30) / 30
+    prism = np.vstack([np.column_stack([np.cos(angles), np.sin(angles), np.zeros(30), np.full(30, r)]),
+                       [[0, 0, 1, half[2]], [0, 0, -1, half[2]]]])
+    vertices, triangles = _mesh.polytope(prism, 0.0)
+    none, no_triangles = np.zeros((0, 3)), np.zeros((0, 3), np.uint32)
+    kinds = [(_core.CYLINDER_TYPE, [2 * half[2], r], none, no_triangles),
+             (_core.SPHERE_TYPE, [float(half.min())], none, no_triangles),
+             (_core.HULL_TYPE, [], vertices, triangles),
+             (_core.BOX_TYPE, list(2 * half), none, no_triangles)]
+    shapes = types.SimpleNamespace(links=["link%d" % i for i in range(30)], types=[], dimensions=[], vertices=[],
+                                   triangles=[])
+    for i in range(30):
+        kind, dimensions, v, t = kinds[i % 4]
+        shapes.types.append(kind)
+        shapes.dimensions.append(dimensions)
+        shapes.vertices.append(v)
+        shapes.triangles.append(t)
+    msg = make_body_shapes(BodyShapes, "base_link", rospy.Time(),
+                           body_shape_messages(BodyShape, SolidPrimitive, Point, MeshTriangle, shapes),
+                           positions, quaternions)
+    return msg
+
+
 class Probe:
     """Publishes the cloud and records when each stamp comes back on each output topic."""
 
@@ -102,23 +134,27 @@ def main():
                     "cloud_in:=/bench/to_filter", "cloud_out:=/bench/filtered")
         procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=links_bench",
                     "cloud_in:=/bench/to_links", "cloud_out:=/bench/links_filtered")
+        procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=shapes_bench",
+                    "cloud_in:=/bench/to_shapes", "cloud_out:=/bench/shapes_filtered", "body_shapes:=/bench/body_shapes")
         procs.start("/usr/bin/python3", str(Path(__file__).parent / "relay.py"), "__name:=relay_bench",
                     "cloud_in:=/bench/to_relay", "cloud_out:=/bench/relayed")
         rospy.init_node("body_filter_bench", disable_signals=True)
         tf = tf2_ros.StaticTransformBroadcaster()
         tf.sendTransform(static_transform(box))
-        probe = Probe(["/bench/filtered", "/bench/relayed", "/bench/links_filtered"])
+        probe = Probe(["/bench/filtered", "/bench/relayed", "/bench/links_filtered", "/bench/shapes_filtered"])
         diagnostics = {}
         rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: diagnostics.update(
             {kv.key: kv.value for st in m.status if "filter_bench" in st.name for kv in st.values}))
         inputs = {"relay": rospy.Publisher("/bench/to_relay", PointCloud2, queue_size=1),
                   "body_filter": rospy.Publisher("/bench/to_filter", PointCloud2, queue_size=1),
-                  "link boxes": rospy.Publisher("/bench/to_links", PointCloud2, queue_size=1)}
+                  "link boxes": rospy.Publisher("/bench/to_links", PointCloud2, queue_size=1),
+                  "exact shapes": rospy.Publisher("/bench/to_shapes", PointCloud2, queue_size=1)}
         boxes = rospy.Publisher("/aabb", AABB, queue_size=10)
         link_boxes = rospy.Publisher("/aabb_links", AABBArray, queue_size=10)
+        shape_boxes = rospy.Publisher("/bench/body_shapes", BodyShapes, queue_size=10)
         pids = {"body_filter": node_pid("filter_bench"), "relay": node_pid("relay_bench"),
-                "link boxes": node_pid("links_bench")}
-        while any(p.get_num_connections() < 1 for p in list(inputs.values()) + [boxes, link_boxes]):
+                "link boxes": node_pid("links_bench"), "exact shapes": node_pid("shapes_bench")}
+        while any(p.get_num_connections() < 1 for p in list(inputs.values()) + [boxes, link_boxes, shape_boxes]):
             time.sleep(0.1)
         time.sleep(1.0)
         aabb = AABB()
@@ -131,7 +167,9 @@ def main():
         results = {name: run_phase(topic, pids[name], probe, inputs[name], *box_input)
                    for name, topic, box_input in (("relay", "/bench/relayed", (boxes, aabb, cloud)),
                                                   ("body_filter", "/bench/filtered", (boxes, aabb, cloud)),
-                                                  ("link boxes", "/bench/links_filtered", (link_boxes, links, cloud)))}
+                                                  ("link boxes", "/bench/links_filtered", (link_boxes, links, cloud)),
+                                                  ("exact shapes", "/bench/shapes_filtered",
+                                                   (shape_boxes, body_shapes(box), cloud)))}
         print("cloud 2048x128 Ouster (12.6 MB) at %.0f Hz, %d per node: core alone %.2f ms"
               % (RATE, CLOUDS, core_s * 1e3))
         for name, (received, median, cpu, rss) in results.items():
@@ -145,6 +183,9 @@ def main():
         print("  with 30 per-link boxes instead of one box: median latency %.1f ms vs %.1f ms = %.2fx"
               % (results["link boxes"][1] * 1e3, results["body_filter"][1] * 1e3,
                  results["link boxes"][1] / results["body_filter"][1]))
+        print("  with 30 exact shapes instead of one box: median latency %.1f ms vs %.1f ms = %.2fx"
+              % (results["exact shapes"][1] * 1e3, results["body_filter"][1] * 1e3,
+                 results["exact shapes"][1] / results["body_filter"][1]))
     finally:
         procs.stop()
 

@@ -83,17 +83,18 @@ Figures run(const std::string& name, const bench::LidarCloud& cloud, int repetit
   f.pcl_kept_points = std::size_t(pcl_out.width) * pcl_out.height;
   return f;
 }
-// The same cloud against the body box and against 30 link boxes, as a ratio.
+// The same cloud against the body box and against a box of parts (30 link boxes, or 30 exact
+// shapes), as a ratio.
 struct LinkFigures
 {
   double one_box_s, links_s;
   std::size_t one_box_removed, links_removed, points;
 };
 
-LinkFigures runLinkBoxes(const bench::LidarCloud& cloud, int repetitions)
+LinkFigures runLinkBoxes(const bench::LidarCloud& cloud, int repetitions, const aabb_body_filter::Box& parts)
 {
   using namespace aabb_body_filter;
-  const std::vector<Box> one{bench::bodyBox()}, links{bench::bodyLinkBoxes()};
+  const std::vector<Box> one{bench::bodyBox()}, links{parts};
   std::vector<uint8_t> out(cloud.data.size());
   LinkFigures f{0, 0, 0, 0, cloud.layout.pointCount()};
   CropResult r;
@@ -128,10 +129,15 @@ int main(int argc, char** argv)
   }
   std::printf("(pcl::CropBox kept %zu of %zu points in the organized cloud, %zu of %zu in the packed one)\n",
               all[0].pcl_kept_points, all[0].points, all[1].pcl_kept_points, all[1].points);
-  const LinkFigures links = runLinkBoxes(bench::makeCloud(true, 2048, 128), 40);
-  std::printf("ouster 2048x128 against 30 link boxes: %.3f ms vs one box %.3f ms: %.2fx (removed %.2f%% vs %.2f%%)\n",
-              links.links_s * 1e3, links.one_box_s * 1e3, links.links_s / links.one_box_s,
-              100.0 * links.links_removed / links.points, 100.0 * links.one_box_removed / links.points);
+  const bench::LidarCloud ouster = bench::makeCloud(true, 2048, 128);
+  for (const auto& [what, parts] : {std::make_pair("30 link boxes", bench::bodyLinkBoxes()),
+                                    std::make_pair("30 exact shapes", bench::bodyShapes())})
+  {
+    const LinkFigures links = runLinkBoxes(ouster, 40, parts);
+    std::printf("ouster 2048x128 against %s: %.3f ms vs one box %.3f ms: %.2fx (removed %.2f%% vs %.2f%%)\n", what,
+                links.links_s * 1e3, links.one_box_s * 1e3, links.links_s / links.one_box_s,
+                100.0 * links.links_removed / links.points, 100.0 * links.one_box_removed / links.points);
+  }
   if (argc > 1)
     std::ofstream(std::string(argv[1]) + "/core.json") << json << "}\n";
   return 0;

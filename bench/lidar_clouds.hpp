@@ -108,4 +108,47 @@ inline aabb_body_filter::Box bodyLinkBoxes()
   return body;
 }
 
+// The body box as 30 exact shapes in the same grid as bodyLinkBoxes: cylinders, spheres, convex
+// hulls (32 planes: a 30-sided prism) and boxes in turn, what ~boxes shapes gives the core.
+inline aabb_body_filter::Box bodyShapes()
+{
+  using aabb_body_filter::BoxPart;
+  using aabb_body_filter::PartShape;
+  aabb_body_filter::Box body = bodyLinkBoxes();
+  for (std::size_t n = 0; n < body.parts.size(); ++n)
+  {
+    BoxPart& part = body.parts[n];
+    const Eigen::Vector3d half = part.max;
+    const double r = std::min(half.x(), half.y());
+    switch (n % 4)
+    {
+      case 0:
+        part.shape = PartShape::Cylinder;
+        part.radius = r;
+        part.max = Eigen::Vector3d(r, r, half.z());
+        break;
+      case 1:
+        part.shape = PartShape::Sphere;
+        part.radius = half.minCoeff();
+        part.max = Eigen::Vector3d::Constant(part.radius);
+        break;
+      case 2:
+        part.shape = PartShape::Hull;
+        for (int k = 0; k < 30; ++k)
+        {
+          const double a = 2 * M_PI * k / 30;
+          part.planes.emplace_back(std::cos(a), std::sin(a), 0, r);
+        }
+        part.planes.emplace_back(0, 0, 1, half.z());
+        part.planes.emplace_back(0, 0, -1, half.z());
+        part.max = Eigen::Vector3d(r / std::cos(M_PI / 30), r / std::cos(M_PI / 30), half.z());
+        break;
+      default: break;  // a box
+    }
+    part.min = -part.max;
+  }
+  std::tie(body.min, body.max) = aabb_body_filter::boundsOfParts(body.parts);
+  return body;
+}
+
 }  // namespace bench
