@@ -3,19 +3,17 @@
 collision shape (box, cylinder, mesh, sphere), through both filters: points inside each padded shape
 are removed, points inside a shape's box but outside the shape are kept, and the nodelet publishes
 byte for byte what the rospy node does. The truth is the URDF's geometry, written here, and tf."""
-import threading
 import unittest
 
 import numpy as np
 import rospy
 import rostest
-import tf2_ros
-from sensor_msgs.msg import JointState, PointCloud2
 
 from aabb_body_filter.msg import AABB, BodyShapes
 from aabb_body_filter.ros_conversions import transform_matrix
 from aabb_body_filter.transforms import apply, pose
-from filter_test_helpers import Topic, broadcast_lidar_pose, cloud_message, make_cloud, wait_for_subscribers
+from arm_scene import ArmScene
+from filter_test_helpers import Topic
 
 PAD = 0.02  # the test's ~shape_padding
 MARGIN = 0.004  # m: no test point nearer than this to a padded surface
@@ -45,28 +43,13 @@ def hexagon(q, g):
 
 class BodyShapesTest(unittest.TestCase):
     def setUp(self):
-        self.lidar_tf = broadcast_lidar_pose(offset=(0.3, -0.2, 0.6), pitch=0.5)
-        self.tf = tf2_ros.Buffer()
-        self.listener = tf2_ros.TransformListener(self.tf)
+        self.scene = ArmScene()
+        self.tf = self.scene.tf
         self.shapes = Topic("/body_shapes", BodyShapes)
         self.robot_boxes = Topic("/aabb", AABB)
-        self.outputs = {"nodelet": Topic("/nodelet/cloud_out", PointCloud2), "rospy node": Topic("/py/cloud_out", PointCloud2)}
-        self.clouds = rospy.Publisher("/cloud_in", PointCloud2, queue_size=10)
-        wait_for_subscribers(self.clouds)
-        self.moving = True
-        threading.Thread(target=self.move_arm, daemon=True).start()
 
     def tearDown(self):
-        self.moving = False
-
-    def move_arm(self):
-        joints = rospy.Publisher("/joint_states", JointState, queue_size=10)
-        start = rospy.get_time()
-        while self.moving and not rospy.is_shutdown():
-            t = rospy.get_time() - start
-            joints.publish(JointState(header=rospy.Header(stamp=rospy.Time.now()), name=["shoulder", "elbow"],
-                                      position=[0.8 * np.sin(1.3 * t), 1.2 * np.sin(0.9 * t)]))
-            rospy.sleep(0.02)
+        self.scene.stop()
 
     def link_poses(self, stamp):
         return {name: transform_matrix(self.tf.lookup_transform("base_link", name, stamp, rospy.Duration(1.0)).transform)
@@ -104,24 +87,9 @@ class BodyShapesTest(unittest.TestCase):
                 self.assertGreater(len(removed_points[-1]), 20, name)
                 if name != "base_link":  # a box is its own box
                     self.assertGreater(len(corner_points[-1]), 5, "%s: no point in its box but outside it" % name)
-            inside_pts = np.concatenate(removed_points)
-            outside_pts = np.concatenate(corner_points + [np.array([[3.0, 0.0, 0.0], [0.0, -4.0, 1.0]])])
-            points = np.concatenate([inside_pts, outside_pts])
-            order = rng.permutation(len(points))
-            points = points[order]
-            kept = np.zeros(len(points), bool)
-            kept[np.argsort(order)[len(inside_pts):]] = True
-
-            lidar_from_base = np.linalg.inv(transform_matrix(
-                self.tf.lookup_transform("base_link", "lidar_link", rospy.Time(0)).transform))
-            cloud = make_cloud("ouster", apply(lidar_from_base, points), seed=checked)
-            self.clouds.publish(cloud_message(cloud, "lidar_link", stamp))
-            expected = cloud.points()[kept].tobytes()
-            for name, out in self.outputs.items():
-                got = out.wait_for(stamp, timeout=5.0)
-                self.assertIsNotNone(got, "%s published nothing" % name)
-                self.assertEqual(got.width, kept.sum(), name)
-                self.assertEqual(got.data, expected, "%s: not exactly the points outside every padded shape" % name)
+            far = np.array([[3.0, 0.0, 0.0], [0.0, -4.0, 1.0]])
+            self.scene.check_filters(self, np.concatenate(removed_points), np.concatenate(corner_points + [far]), stamp,
+                                     seed=checked)
             checked += 1
         self.assertEqual(checked, 4)
 

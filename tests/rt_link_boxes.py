@@ -2,19 +2,17 @@
 """rostest node: aabb_publisher's per-link boxes of a tilted arm that moves, and both filters with them:
 points inside any link box are removed, points between the links (inside the whole-robot AABB) are
 kept, and the nodelet publishes byte for byte what the rospy node does."""
-import threading
 import unittest
 
 import numpy as np
 import rospy
 import rostest
-import tf2_ros
-from sensor_msgs.msg import JointState, PointCloud2
 
 from aabb_body_filter.msg import AABB, AABBArray
 from aabb_body_filter.ros_conversions import link_box_arrays, transform_matrix
 from aabb_body_filter.transforms import apply, homogeneous
-from filter_test_helpers import Topic, broadcast_lidar_pose, cloud_message, make_cloud, wait_for_subscribers
+from arm_scene import ArmScene
+from filter_test_helpers import Topic
 from transforms_for_tests import quaternion_matrices
 
 TOLERANCE = 0.05  # aabb_publisher's default, in total per axis
@@ -42,28 +40,13 @@ def inside_any(points, mins, maxs, poses, grow):
 
 class LinkBoxesTest(unittest.TestCase):
     def setUp(self):
-        self.lidar_tf = broadcast_lidar_pose(offset=(0.3, -0.2, 0.6), pitch=0.5)
-        self.tf = tf2_ros.Buffer()
-        self.listener = tf2_ros.TransformListener(self.tf)
+        self.scene = ArmScene()
+        self.tf = self.scene.tf
         self.arrays = Topic("/aabb_links", AABBArray)
         self.robot_boxes = Topic("/aabb", AABB)
-        self.outputs = {"nodelet": Topic("/nodelet/cloud_out", PointCloud2), "rospy node": Topic("/py/cloud_out", PointCloud2)}
-        self.clouds = rospy.Publisher("/cloud_in", PointCloud2, queue_size=10)
-        wait_for_subscribers(self.clouds)
-        self.moving = True
-        threading.Thread(target=self.move_arm, daemon=True).start()
 
     def tearDown(self):
-        self.moving = False
-
-    def move_arm(self):
-        joints = rospy.Publisher("/joint_states", JointState, queue_size=10)
-        start = rospy.get_time()
-        while self.moving and not rospy.is_shutdown():
-            t = rospy.get_time() - start
-            joints.publish(JointState(header=rospy.Header(stamp=rospy.Time.now()), name=["shoulder", "elbow"],
-                                      position=[0.8 * np.sin(1.3 * t), 1.2 * np.sin(0.9 * t)]))
-            rospy.sleep(0.02)
+        self.scene.stop()
 
     def test_points_between_links_are_kept_for_a_moving_arm(self):
         rng = np.random.default_rng(7)
@@ -94,22 +77,7 @@ class LinkBoxesTest(unittest.TestCase):
             between = candidates[~inside_any(candidates, mins, maxs, poses, MARGIN)]
             self.assertGreater(len(between), 500, "the whole-robot box is no looser than the link boxes")
             far = np.array([[3.0, 0.0, 0.0], [0.0, -4.0, 1.0]])
-            base_points = np.concatenate([inside, between, far])
-            order = rng.permutation(len(base_points))
-            base_points = base_points[order]
-            kept = np.zeros(len(base_points), bool)
-            kept[np.argsort(order)[len(inside):]] = True
-
-            lidar_from_base = np.linalg.inv(transform_matrix(
-                self.tf.lookup_transform("base_link", "lidar_link", rospy.Time(0)).transform))
-            cloud = make_cloud("ouster", apply(lidar_from_base, base_points), seed=checked)
-            self.clouds.publish(cloud_message(cloud, "lidar_link", stamp))
-            expected = cloud.points()[kept].tobytes()
-            for name, out in self.outputs.items():
-                got = out.wait_for(stamp, timeout=5.0)
-                self.assertIsNotNone(got, "%s published nothing" % name)
-                self.assertEqual(got.width, kept.sum(), name)
-                self.assertEqual(got.data, expected, "%s: not exactly the points outside every link box" % name)
+            self.scene.check_filters(self, inside, np.concatenate([between, far]), stamp, seed=checked)
             checked += 1
         self.assertEqual(checked, 4)
 
