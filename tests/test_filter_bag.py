@@ -109,6 +109,30 @@ def test_recorded_boxes_are_used_when_asked(tmp_path):
     assert clouds and all(c.width == 0 for c in clouds)  # the recorded box holds everything
 
 
+def test_recorded_body_shapes_win_over_recorded_boxes(tmp_path):
+    from aabb_body_filter.msg import AABB, BodyShape, BodyShapes
+    from shape_msgs.msg import SolidPrimitive
+    import rospy
+    extra = []
+    for k in range(20):
+        stamp = rospy.Time.from_sec(START + 0.05 * k)
+        box = AABB()
+        box.header.frame_id, box.header.stamp = "base_link", stamp
+        box.aabb_min.x = box.aabb_min.y = box.aabb_min.z = -10.0
+        box.aabb_size.x = box.aabb_size.y = box.aabb_size.z = 20.0
+        ball = BodyShape(link="ball", primitive=SolidPrimitive(type=SolidPrimitive.SPHERE, dimensions=[20.0]))
+        ball.pose.position.x, ball.pose.orientation.w = 100.0, 1.0  # far from every point
+        shapes = BodyShapes(shapes=[ball])
+        shapes.header.frame_id, shapes.header.stamp = "base_link", stamp
+        extra += [("/body_shapes", shapes, stamp), ("/aabb", box, stamp)]
+    bag = str(tmp_path / "in.bag")
+    cloud = write_robot_bag(bag, seconds=1.0, scans=False, extra=extra)
+    out = str(tmp_path / "out.bag")
+    assert main([bag, out, "--use-recorded-boxes", "--quiet"]) == 0
+    clouds = [msg for topic, msg, _ in messages(out, raw=False) if topic == "/points"]
+    assert clouds and all(c.width == cloud.width for c in clouds)  # the shapes, far away, hold nothing
+
+
 @pytest.mark.parametrize("make_args, message", [
     (lambda d: [d["bag"], d["out"], "--urdf", d["missing"]], "cannot read the URDF"),
     (lambda d: [d["unindexed"], d["out"], "--urdf", URDF], "not indexed"),
