@@ -14,7 +14,8 @@ POINTS = [[0.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.5, 0.5, 0.5]]
 
 
 def session(**params):
-    return _core.FilterSession(_core.FilterConfig.from_params(params))
+    """A session testing containment alone unless asked (the ray test has its own tests)."""
+    return _core.FilterSession(_core.FilterConfig.from_params(dict({"shadow_test": False}, **params)))
 
 
 def cloud(points=POINTS, layout="velodyne"):
@@ -300,7 +301,7 @@ def test_aabb_publisher_diagnostics():
 def test_session_retune_takes_effect_on_the_next_cloud_and_keeps_a_rejected_change_out():
     layout = _core.CloudLayout([("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], 2, 1, 12, 24)
     data = np.array([[0, 0, 0], [5, 0, 0]], np.float32).tobytes()
-    session = _core.FilterSession(_core.FilterConfig.from_params({}))
+    session = _core.FilterSession(_core.FilterConfig.from_params({"shadow_test": False}))
     session.add_aabb(1000, "base_link", [-1, -1, -1], [2, 2, 2])
     identity = (0, 0, 0, 0, 0, 0, 1)
 

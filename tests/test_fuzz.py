@@ -86,7 +86,9 @@ def test_crop_is_a_value_error_or_the_reference(cloud, box_list, invert):
        box=boxes())
 def test_the_cloud_path_never_raises_and_counts_every_cloud(cloud, time_field, stamp, box_stamp, now, seq, box):
     layout, data = cloud
-    s = _core.FilterSession(_core.FilterConfig.from_params({"time_field": time_field, "max_aabb_age": 3600}))
+    # containment alone: compared with _core.crop below
+    s = _core.FilterSession(_core.FilterConfig.from_params({"time_field": time_field, "max_aabb_age": 3600,
+                                                            "shadow_test": False}))
     lo, size = np.asarray(box.min), np.asarray(box.max) - np.asarray(box.min)
     s.add_aabb(box_stamp, "base_link", lo, size, arrival=_core.Arrival(now_ns=now))
     cl = _core.CloudLayout(**layout)

@@ -41,7 +41,8 @@ def test_filter_defaults_and_accepted_values():
     assert (c.max_aabb_age, c.invert, c.queue_size, c.sweep_stamp) == (2.0, True, 3, _core.Sweep.END)
     assert set(_core.FilterConfig.parameter_names()) == {
         "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "max_aabb_age", "aabb_history",
-        "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value"}
+        "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value",
+        "shadow_test", "max_shadow_distance", "range_tolerance", "sensor_frame", "min_range"}
     assert "max_aabb_age 2.000 s" in c.describe()
 
 
@@ -100,7 +101,8 @@ def test_retuned_changes_only_what_is_tunable_with_the_start_up_checks():
                           ({"max_aabb_age": -0.5}, "~max_aabb_age: got -0.5 (a double); expected a number in "
                                                    "[0.0, 3600.0] s"),
                           ({"queue_size": 2}, "~queue_size: got 2 (an integer); expected no change while the node "
-                                              "runs (tunable: max_aabb_age, on_missing_aabb, invert)")]:
+                                              "runs (tunable: max_aabb_age, on_missing_aabb, invert, shadow_test, "
+                                              "max_shadow_distance, range_tolerance, min_range)")]:
         with pytest.raises(ValueError) as err:
             config.retuned(changes)
         assert str(err.value) == line

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -22,6 +23,7 @@ struct BoxPart
   PartShape shape = PartShape::Box;
   double radius = 0;
   std::vector<Eigen::Vector4d> planes;  // Hull: (normal, offset), inside where normal . q <= offset
+  std::string name;                     // its link, for the log
 };
 
 // Whether a point q of the part's frame that lies within [min, max] lies in the part's shape

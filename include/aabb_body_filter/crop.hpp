@@ -3,10 +3,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "aabb_body_filter/box.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/ray_test.hpp"
 
 namespace aabb_body_filter
 {
@@ -14,6 +16,7 @@ struct CropOptions
 {
   bool invert = false;          // keep only the points inside a box instead of removing them
   bool keep_organized = true;   // organized input (height > 1) keeps its shape: removed x, y, z become NaN
+  RayOptions ray;               // the ray test too: the points it says are the robot's count as inside
 };
 
 struct CropResult
@@ -25,6 +28,7 @@ struct CropResult
   std::size_t data_size = 0;          // bytes written to `out`
   std::size_t removed_points = 0;
   std::size_t removed_data_size = 0;  // bytes written to `removed_out` (compacted, height 1)
+  std::vector<std::string> ray_left_out;  // the parts the ray test left out for containing its origin
 };
 
 // A point is inside when x, y, z are all finite and, mapped into a box's frame, lie within

@@ -90,6 +90,7 @@ struct Plan
   std::vector<TransformQuery> queries;
   std::vector<StampedBox> boxes;
   std::vector<std::size_t> first_query, last_query;  // per box: box <- sensor at the sweep's (scan's) times
+  std::optional<std::size_t> sensor_query;           // cloud <- ~sensor_frame at the stamp, for the ray test
   std::chrono::steady_clock::time_point started;
 };
 
@@ -187,6 +188,10 @@ private:
   Outcome filtered(const Guard&, const Plan& plan, const std::string& no_pose, const std::string& malformed,
                    const char* kind, std::size_t in, std::size_t out);
   std::string throttled(const Guard&, const std::string& key, const std::string& text);
+  // The ray test's options for a message whose sensor origin is `origin` (its frame's).
+  static RayOptions rayOptions(const FilterConfig& config, const Eigen::Vector3d& origin);
+  // A line when the parts the ray test leaves out change (once, not throttled), else "".
+  std::string rayLeftOut(const Guard&, const std::vector<std::string>& parts);
 
   Tuning<FilterConfig> tuning_;
   mutable std::mutex mutex_;  // guards what follows
@@ -196,6 +201,7 @@ private:
   TimeJumpWatch clock_;
   std::map<std::string, uint32_t> last_seq_;  // per message kind and publisher
   Boxes model_ = Boxes::Robot;                 // the tightest body model received
+  std::vector<std::string> ray_left_out_;      // the parts the ray test last left out
 };
 
 }  // namespace aabb_body_filter

@@ -3,11 +3,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "aabb_body_filter/box.hpp"
+#include "aabb_body_filter/ray_test.hpp"
 
 namespace aabb_body_filter
 {
@@ -35,9 +37,11 @@ struct ScanBox
 // finite, within [range_min, range_max] and whose return lies inside a box (inclusive) gets
 // `removed_value` in `out`; every other beam keeps its range. `removed` (optional, n bytes) is set
 // to 1 for removed beams. With `invert` the beams with a return outside every box are removed
-// instead. Returns how many beams were removed. Throws std::invalid_argument for a
-// non-finite angle, a bad range interval or a bad box.
+// instead. With `ray`, the ray test (ray_test.hpp) from the scan's origin too, and `left_out`
+// (optional) gets the parts it left out for containing that origin. Returns how many beams were
+// removed. Throws std::invalid_argument for a non-finite angle, a bad range interval or a bad box.
 std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& layout, const std::vector<ScanBox>& boxes,
-                       float removed_value, float* out, uint8_t* removed = nullptr, bool invert = false);
+                       float removed_value, float* out, uint8_t* removed = nullptr, bool invert = false,
+                       const RayOptions& ray = {}, std::vector<std::string>* left_out = nullptr);
 
 }  // namespace aabb_body_filter

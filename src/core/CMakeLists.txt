@@ -12,6 +12,7 @@ add_library(aabb_body_filter_core
   params.cpp
   publisher_config.cpp
   publisher_counters.cpp
+  ray_test.cpp
   rotation.cpp
   scan_filter.cpp
   time_jump.cpp)

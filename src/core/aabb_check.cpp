@@ -132,7 +132,8 @@ std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links)
 {
   std::vector<BoxPart> parts;
   for (const LinkBox& l : links)
-    parts.push_back(BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}});
+    parts.push_back(
+        BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}, l.link});
   return parts;
 }
 
@@ -159,6 +160,7 @@ std::vector<BoxPart> partsOf(const std::vector<PosedShape>& shapes)
   for (const PosedShape& s : shapes)
   {
     BoxPart part;
+    part.name = s.link;
     part.part_from_box = poseOf(s.position, s.orientation_xyzw).inverse();
     switch (s.type)
     {

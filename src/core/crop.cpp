@@ -180,6 +180,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)
 {
   const auto tests = prepareBoxes<Scalar>(boxes);
+  const RayTest ray(boxes, options.ray);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
   uint8_t inside[kChunkPoints];
@@ -203,6 +204,8 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
           markInside<Scalar>(chunk, n, step, xyz, box.bound, inside);
         else
           markInsideParts<Scalar>(chunk, n, step, xyz, box, scratch, inside);
+      if (ray.active())
+        ray.mark<Scalar>(chunk, n, step, xyz, inside);
       uint32_t m = 0;
       for (uint32_t i = 0; i < n; ++i)  // branch-free append
       {
@@ -244,6 +247,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   }
 
   CropResult result;
+  result.ray_left_out = ray.leftOut();
   result.removed_points = removed;
   result.removed_data_size = removed_cursor ? std::size_t(removed_cursor - removed_out) : 0;
   if (organized)

@@ -8,6 +8,9 @@ namespace
 constexpr double kMaxSweep = 60.0;      // s: even a nodding 2D lidar sweeps faster
 constexpr double kMaxTfTimeout = 10.0;  // s: longer only stalls the callback
 constexpr double kMaxBoxTime = 3600.0;  // s
+constexpr double kMaxShadow = 100.0;    // m: beyond any robot
+constexpr double kMaxTolerance = 1.0;   // m: a lidar noisier than that sees no robot
+constexpr double kMaxMinRange = 10.0;   // m
 }  // namespace
 
 const ParamTable<FilterConfig>& FilterConfig::table()
@@ -39,6 +42,19 @@ const ParamTable<FilterConfig>& FilterConfig::table()
       integerParam("queue_size", &C::queue_size, 1, 100, Tunable::No, "Clouds (and scans) waiting for the filter."),
       choiceParam("scan_removed_value", &C::scan_removed_value, Tunable::No,
                   "The range given to a removed LaserScan beam."),
+      boolParam("shadow_test", &C::shadow_test, Tunable::Yes,
+                "The ray test: also remove returns whose ray from the sensor meets the body (noise, the veil of "
+                "mixed pixels at its edges, what it hides)."),
+      numberParam("max_shadow_distance", &C::max_shadow_distance, 0, kMaxShadow, "m", Tunable::Yes,
+                  "How far behind the body the ray test removes returns; 0: unlimited."),
+      numberParam("range_tolerance", &C::range_tolerance, 0, kMaxTolerance, "m", Tunable::Yes,
+                  "The ray test extends each ray this far beyond its return: returns this close in front of the "
+                  "body are the body's (range noise)."),
+      textParam("sensor_frame", &C::sensor_frame, Empty::Allowed, Tunable::No,
+                "The frame whose origin is the sensor's (looked up at the cloud's stamp); empty: the cloud's frame "
+                "(ouster-ros: os_lidar vs os_sensor)."),
+      numberParam("min_range", &C::min_range, 0, kMaxMinRange, "m", Tunable::Yes,
+                  "Returns closer than this to the sensor are removed (its own housing); 0: none."),
   };
   return rows;
 }

@@ -284,7 +284,14 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     plan = select(guard, *config, span.start, span.end, "cloud");
     plan.outcome.warning = lines(no_field, plan.outcome.warning);  // both when the cloud is dropped too
     if (plan.outcome.verdict == Verdict::Ok)
+    {
       queryCloudPoses(plan, span, frame_id);
+      if (config->shadow_test && !config->sensor_frame.empty() && config->sensor_frame != frame_id)
+      {
+        plan.sensor_query = plan.queries.size();
+        plan.queries.push_back(TransformQuery{frame_id, config->sensor_frame, std::max<int64_t>(stamp_ns, 0)});
+      }
+    }
   }
   plan.started = started;
   plan.outcome.warning = lines(arrived, plan.outcome.warning);
@@ -418,9 +425,12 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
     for (std::size_t k = 0; k < plan.boxes.size(); ++k)
       boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]], plan.boxes[k].parts});
     const std::shared_ptr<const FilterConfig> config = tuning_.current();
+    const Eigen::Vector3d origin =
+        plan.sensor_query ? poses[*plan.sensor_query].translation() : Eigen::Vector3d::Zero().eval();
     try
     {
-      result.crop = cropCloud(data, size, layout, boxes, CropOptions{config->invert, config->keep_organized}, out,
+      result.crop = cropCloud(data, size, layout, boxes,
+                              CropOptions{config->invert, config->keep_organized, rayOptions(*config, origin)}, out,
                               removed_out);
     }
     catch (const std::invalid_argument& e)
@@ -432,6 +442,8 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
   const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
   Guard guard(mutex_);
   result.outcome = filtered(guard, plan, no_pose, malformed, "cloud", points_in, points_out);
+  if (result.outcome.verdict == Verdict::Ok)
+    result.outcome.warning = rayLeftOut(guard, result.crop.ray_left_out);
   return result;
 }
 
@@ -442,6 +454,7 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   const std::string no_pose = posesOf(plan, found, poses);
   ScanResult result;
   std::string malformed;
+  std::vector<std::string> left_out;
   if (no_pose.empty())
   {
     std::vector<ScanBox> boxes;
@@ -456,7 +469,8 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
     {
       result.removed = aabb_body_filter::filterScan(
           ranges, scan.ranges, ScanLayout{scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}, boxes,
-          removed_value, out, removed_out ? removed.data() : nullptr, config->invert);
+          removed_value, out, removed_out ? removed.data() : nullptr, config->invert,
+          rayOptions(*config, Eigen::Vector3d::Zero()), &left_out);
       for (std::size_t i = 0; removed_out && i < scan.ranges; ++i)
         removed_out[i] = removed[i] ? ranges[i] : std::numeric_limits<float>::quiet_NaN();
     }
@@ -467,6 +481,8 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   }
   Guard guard(mutex_);
   result.outcome = filtered(guard, plan, no_pose, malformed, "scan", scan.ranges, scan.ranges - result.removed);
+  if (result.outcome.verdict == Verdict::Ok)
+    result.outcome.warning = rayLeftOut(guard, left_out);
   return result;
 }
 
@@ -504,6 +520,25 @@ Outcome FilterSession::drop(const Guard& guard, Reason reason, const std::string
   const std::string name = nameOf(reason);
   return {Verdict::Drop, reason,
           throttled(guard, name, "body_filter: dropping " + std::string(kind) + " (" + name + "): " + why)};
+}
+
+RayOptions FilterSession::rayOptions(const FilterConfig& config, const Eigen::Vector3d& origin)
+{
+  return RayOptions{config.shadow_test, origin, config.range_tolerance, config.max_shadow_distance, config.min_range};
+}
+
+std::string FilterSession::rayLeftOut(const Guard&, const std::vector<std::string>& parts)
+{
+  if (parts == ray_left_out_)
+    return "";
+  ray_left_out_ = parts;
+  if (parts.empty())
+    return "body_filter: the ray test now tests every body part";
+  std::string names;
+  for (const std::string& p : parts)
+    names += (names.empty() ? "" : ", ") + (p.empty() ? std::string("the whole-robot AABB") : "link '" + p + "'");
+  return "body_filter: the ray test leaves out the parts that contain the sensor's origin (" + names +
+         "): every return would lie behind them; they still remove what lies inside them";
 }
 
 // At most one warning per key every kWarningPeriod seconds, so no fault hides another.

@@ -37,10 +37,33 @@ Eigen::Isometry3d interpolate(const ScanBox& b, double f)
   m.translation() = (1 - f) * b.box_from_scan_first.translation() + f * b.box_from_scan_last.translation();
   return m;
 }
+
+// Whether the ray test removes the return p of a beam measured when the box was at box_from_scan
+// (the scan's origin is the ray's); names the parts it leaves out in `left_out`.
+bool shadowed(const ScanBox& b, const Eigen::Isometry3d& box_from_scan, const Eigen::Vector3d& p, const RayOptions& ray,
+              std::vector<std::string>* left_out)
+{
+  const Box box{b.min, b.max, box_from_scan, b.parts};
+  for (const BoxPart& part : rayParts(box))
+  {
+    const Eigen::Isometry3d part_from_scan = part.part_from_box * box_from_scan;
+    const Eigen::Vector3d origin = part_from_scan.translation();
+    if (containsPoint(part, origin))
+    {
+      if (left_out && std::find(left_out->begin(), left_out->end(), part.name) == left_out->end())
+        left_out->push_back(part.name);
+      continue;
+    }
+    if (shadowedBy(part, origin, part_from_scan * p, ray))
+      return true;
+  }
+  return false;
+}
 }  // namespace
 
 std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& layout, const std::vector<ScanBox>& boxes,
-                       float removed_value, float* out, uint8_t* removed, bool invert)
+                       float removed_value, float* out, uint8_t* removed, bool invert, const RayOptions& ray,
+                       std::vector<std::string>* left_out)
 {
   validate(layout, boxes);
   std::vector<bool> moving(boxes.size());
@@ -59,17 +82,20 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     const double angle = layout.angle_min + double(i) * layout.angle_increment;
     const Eigen::Vector3d p(r * std::cos(angle), r * std::sin(angle), 0.0);
     const double f = n > 1 ? double(i) / double(n - 1) : 0.0;
-    bool inside = false;
+    bool inside = ray.min_range > 0 && r < ray.min_range;
     for (std::size_t k = 0; k < boxes.size() && !inside; ++k)
     {
       const ScanBox& b = boxes[k];
-      const Eigen::Vector3d q = (moving[k] ? interpolate(b, f) : b.box_from_scan_first) * p;
+      const Eigen::Isometry3d box_from_scan = moving[k] ? interpolate(b, f) : b.box_from_scan_first;
+      const Eigen::Vector3d q = box_from_scan * p;
       inside = within(q, b.min, b.max);
       if (inside && !b.parts.empty())
         inside = std::any_of(b.parts.begin(), b.parts.end(), [&](const BoxPart& part) {
           const Eigen::Vector3d in_part = part.part_from_box * q;
           return within(in_part, part.min, part.max) && insideShape(part, in_part.x(), in_part.y(), in_part.z());
         });
+      if (!inside && ray.enabled)
+        inside = shadowed(b, box_from_scan, p, ray, left_out);
     }
     if (inside != invert)
     {
