@@ -91,7 +91,7 @@ def body_shapes(box):
              (_core.HULL_TYPE, [], vertices, triangles),
              (_core.BOX_TYPE, list(2 * half), none, no_triangles)]
     shapes = types.SimpleNamespace(links=["link%d" % i for i in range(30)], types=[], dimensions=[], vertices=[],
-                                   triangles=[])
+                                   triangles=[], paddings=[0.0] * 30)
     for i in range(30):
         kind, dimensions, v, t = kinds[i % 4]
         shapes.types.append(kind)

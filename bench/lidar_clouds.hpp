@@ -102,7 +102,7 @@ inline aabb_body_filter::Box bodyLinkBoxes()
         box_from_link.translate(body.min + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5)));
         box_from_link.rotate(Eigen::AngleAxisd(0.1 * (i + j + k), Eigen::Vector3d(1, 1, 0).normalized()));
         const Eigen::Vector3d half = 0.45 * cell;
-        body.parts.push_back(aabb_body_filter::BoxPart{-half, half, box_from_link.inverse(), aabb_body_filter::PartShape::Box, 0, {}, ""});
+        body.parts.push_back(aabb_body_filter::BoxPart{-half, half, box_from_link.inverse(), aabb_body_filter::PartShape::Box, 0, {}, "", 0});
       }
   std::tie(body.min, body.max) = aabb_body_filter::boundsOfParts(body.parts);
   return body;

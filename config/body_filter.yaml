@@ -17,3 +17,4 @@ max_shadow_distance: 2.0  # m behind the body; 0: unlimited
 range_tolerance: 0.05     # m beyond each return (range noise: about 3 sigma)
 sensor_frame: ""          # the sensor's frame if not the cloud's (ouster-ros: os_sensor clouds, os_lidar origin)
 min_range: 0.0            # m: returns closer to the sensor are removed (its housing); 0: none
+beam_divergence: 0.0035   # rad, the beam's footprint (Ouster OS1: about 0.2 degrees)

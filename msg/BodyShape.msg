@@ -8,3 +8,5 @@ shape_msgs/SolidPrimitive primitive
 # A mesh's convex hull, its planes moved out by the padding: vertices and triangles (counter-clockwise
 # seen from outside); empty for a primitive.
 shape_msgs/Mesh hull
+# m: how much the shape was grown by on every side (the ray test tests the shape without it)
+float64 padding

@@ -20,3 +20,15 @@ def test_score_counts_robot_left_and_environment_removed():
     assert (s["environment returns"], s["environment returns removed"]) == (3, 1)
     assert abs(s["environment removed (%)"] - 100 / 3) < 1e-9
     assert s["filter latency median (ms)"] == 20.0
+
+
+def test_veil_returns_are_neither_robot_nor_environment():
+    raw = np.zeros((1, 4, 3))
+    labels = np.array([[0, 1, 2, 2]], np.uint8)
+    out = raw.copy()
+    out[0, 2] = np.nan  # one veil return removed
+    score = Score()
+    score.add(raw, labels, out)
+    s = score.summary()
+    assert (s["veil returns in input"], s["veil returns left in output"], s["veil left (%)"]) == (2, 1, 50.0)
+    assert (s["environment returns"], s["robot returns in input"], s["robot returns left in output"]) == (1, 1, 1)

@@ -56,6 +56,7 @@ struct PosedShape
   std::vector<std::array<uint32_t, 3>> triangles;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector4d orientation_xyzw = Eigen::Vector4d(0, 0, 0, 1);
+  double padding = 0;  // m the shape was grown by on every side
 };
 
 // As linkBoxesProblem for shapes: no shapes, dimensions missing, not finite or not above 0, a hull

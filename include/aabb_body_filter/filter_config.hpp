@@ -29,6 +29,7 @@ struct FilterConfig : Configuration<FilterConfig>
   double range_tolerance = 0.05;     // m
   std::string sensor_frame;
   double min_range = 0.0;            // m
+  double beam_divergence = 0.0035;   // rad
 
   static const ParamTable<FilterConfig>& table();
 

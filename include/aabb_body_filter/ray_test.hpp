@@ -25,7 +25,14 @@ struct RayOptions
   double range_tolerance = 0;  // m beyond the return
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
+  double divergence = 0;       // rad, the beam's footprint: each part grows by it at its distance
 };
+
+// The ray test tests each part without its padding, grown by the beam's footprint at its distance
+// from the sensor (a footprint that touches the part has its centre ray within that) plus this (m,
+// float rounding): near the sensor a slack in metres would shadow a wide cone of returns behind
+// every part.
+constexpr double kRaySlack = 0.001;
 
 // Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
 // enters the part: its distance from o, or a negative value when it misses.
@@ -37,9 +44,13 @@ bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
 // Whether o (in the part's frame) lies inside the part.
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 
-// A box's parts as the ray test sees them (the box itself when it has none); the part frames are
-// relative to the box.
-std::vector<BoxPart> rayParts(const Box& box);
+// A box's parts as the ray test sees them (the box itself when it has none), each without its
+// padding and grown by the slack for its distance from `origin` (in the box's frame); the part
+// frames are relative to the box.
+std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options);
+
+// The part grown on every side by `delta` (m, negative: shrunk, to no less than a point).
+BoxPart grownBy(const BoxPart& part, double delta);
 
 // The ray test of one cloud's boxes, prepared once: parts that contain the origin left out, the
 // parts' bounding spheres as seen from the origin for the prefilter.

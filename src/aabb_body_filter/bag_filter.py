@@ -96,7 +96,7 @@ class BagFilter:
                 shapes = boxes.shapes
                 self._log(session.add_body_shapes(boxes.stamp_ns, config.base_frame, shapes.links, shapes.types,
                                                   shapes.dimensions, boxes.shape_positions, boxes.shape_orientations,
-                                                  shapes.vertices, shapes.triangles, arrival=arrival))
+                                                  shapes.vertices, shapes.triangles, shapes.paddings, arrival=arrival))
             if boxes.link_mins is not None:
                 self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, self.maker.model.frames,
                                                  boxes.link_mins, boxes.link_sizes, boxes.link_positions,

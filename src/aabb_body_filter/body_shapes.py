@@ -14,13 +14,15 @@ NO_TRIANGLES = np.zeros((0, 3), dtype=np.uint32)
 class PaddedShapes:
     """The shapes of a ShapeSet padded once: per shape its type (shape_msgs/SolidPrimitive's number, 0
     for a hull), dimensions, and a hull's vertices and triangles (empty for primitives), in the shape's
-    own frame."""
+    own frame, and what each was padded by (m)."""
 
     def __init__(self, shape_set, padding_scale, shape_padding):
         self.links = [s.link for s in shape_set.shapes]
-        self.types, self.dimensions, self.vertices, self.triangles = [], [], [], []
+        self.types, self.dimensions, self.vertices, self.triangles, self.paddings = [], [], [], [], []
         for shape in shape_set.shapes:
-            kind, dimensions, vertices, triangles = padded(shape, shape.pad * padding_scale + shape_padding)
+            pad = shape.pad * padding_scale + shape_padding
+            self.paddings.append(pad)
+            kind, dimensions, vertices, triangles = padded(shape, pad)
             self.types.append(kind)
             self.dimensions.append(dimensions)
             self.vertices.append(vertices)

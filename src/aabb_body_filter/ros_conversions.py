@@ -75,9 +75,9 @@ def body_shape_messages(shape_cls, primitive_cls, point_cls, triangle_cls, padde
     """One BodyShape message per shape of a PaddedShapes, posed at the identity: what stays the same
     from one robot state to the next (make_body_shapes poses them)."""
     shapes = []
-    for link, kind, dimensions, vertices, triangles in zip(padded.links, padded.types, padded.dimensions,
-                                                          padded.vertices, padded.triangles):
-        s = shape_cls(link=link)
+    for link, kind, dimensions, vertices, triangles, padding in zip(padded.links, padded.types, padded.dimensions,
+                                                                   padded.vertices, padded.triangles, padded.paddings):
+        s = shape_cls(link=link, padding=float(padding))
         s.pose.orientation.w = 1.0
         s.primitive = primitive_cls(type=kind, dimensions=list(dimensions))
         s.hull.vertices = [point_cls(*map(float, v)) for v in vertices]
@@ -99,14 +99,15 @@ def make_body_shapes(shapes_cls, frame_id, stamp, shapes, positions, orientation
 
 def body_shape_arrays(msg):
     """A BodyShapes as FilterSession.add_body_shapes takes it: links, types, dimensions, positions,
-    orientations, hull vertices and triangles."""
+    orientations, hull vertices and triangles, paddings."""
     shapes = msg.shapes
     return ([s.link for s in shapes], [s.primitive.type for s in shapes], [list(s.primitive.dimensions) for s in shapes],
             np.array([(s.pose.position.x, s.pose.position.y, s.pose.position.z) for s in shapes], float).reshape(-1, 3),
             np.array([(s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w)
                       for s in shapes], float).reshape(-1, 4),
             [np.array([(v.x, v.y, v.z) for v in s.hull.vertices], float).reshape(-1, 3) for s in shapes],
-            [np.array([t.vertex_indices for t in s.hull.triangles], np.uint32).reshape(-1, 3) for s in shapes])
+            [np.array([t.vertex_indices for t in s.hull.triangles], np.uint32).reshape(-1, 3) for s in shapes],
+            [s.padding for s in shapes])
 
 
 def cloud_layout(cloud):

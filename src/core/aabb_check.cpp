@@ -84,6 +84,8 @@ std::string shapeProblem(const PosedShape& s)
       return text;
     }
   }
+  if (!std::isfinite(s.padding) || s.padding < 0)
+    return "padding " + std::to_string(s.padding) + " is not a finite length >= 0";
   if (s.type != kHull)
     return "";
   if (s.vertices.size() < 4)
@@ -133,7 +135,7 @@ std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links)
   std::vector<BoxPart> parts;
   for (const LinkBox& l : links)
     parts.push_back(
-        BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}, l.link});
+        BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}, l.link, 0});
   return parts;
 }
 
@@ -161,6 +163,7 @@ std::vector<BoxPart> partsOf(const std::vector<PosedShape>& shapes)
   {
     BoxPart part;
     part.name = s.link;
+    part.padding = s.padding;
     part.part_from_box = poseOf(s.position, s.orientation_xyzw).inverse();
     switch (s.type)
     {

@@ -11,6 +11,7 @@ constexpr double kMaxBoxTime = 3600.0;  // s
 constexpr double kMaxShadow = 100.0;    // m: beyond any robot
 constexpr double kMaxTolerance = 1.0;   // m: a lidar noisier than that sees no robot
 constexpr double kMaxMinRange = 10.0;   // m
+constexpr double kMaxDivergence = 0.1;  // rad: about 6 degrees
 }  // namespace
 
 const ParamTable<FilterConfig>& FilterConfig::table()
@@ -55,6 +56,8 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                 "(ouster-ros: os_lidar vs os_sensor)."),
       numberParam("min_range", &C::min_range, 0, kMaxMinRange, "m", Tunable::Yes,
                   "Returns closer than this to the sensor are removed (its own housing); 0: none."),
+      numberParam("beam_divergence", &C::beam_divergence, 0, kMaxDivergence, "rad", Tunable::Yes,
+                  "The lidar's beam footprint: the ray test grows each part by it at its distance."),
   };
   return rows;
 }

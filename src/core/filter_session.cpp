@@ -524,7 +524,8 @@ Outcome FilterSession::drop(const Guard& guard, Reason reason, const std::string
 
 RayOptions FilterSession::rayOptions(const FilterConfig& config, const Eigen::Vector3d& origin)
 {
-  return RayOptions{config.shadow_test, origin, config.range_tolerance, config.max_shadow_distance, config.min_range};
+  return RayOptions{config.shadow_test, origin,           config.range_tolerance, config.max_shadow_distance,
+                    config.min_range,   config.beam_divergence};
 }
 
 std::string FilterSession::rayLeftOut(const Guard&, const std::vector<std::string>& parts)

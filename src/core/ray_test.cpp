@@ -105,11 +105,32 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
          insideShape(part, o.x(), o.y(), o.z());
 }
 
-std::vector<BoxPart> rayParts(const Box& box)
+BoxPart grownBy(const BoxPart& part, double delta)
 {
-  if (!box.parts.empty())
-    return box.parts;
-  return {BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box, 0, {}, ""}};
+  BoxPart out = part;
+  const Eigen::Vector3d centre = (part.min + part.max) / 2;
+  out.min = (part.min.array() - delta).min(centre.array());
+  out.max = (part.max.array() + delta).max(centre.array());
+  out.radius = std::max(part.radius + delta, 1e-9);
+  for (Eigen::Vector4d& plane : out.planes)
+    plane[3] += delta;
+  out.padding = 0;
+  return out;
+}
+
+std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options)
+{
+  std::vector<BoxPart> parts =
+      box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
+                                                       0, {}, "", 0}}
+                        : box.parts;
+  for (BoxPart& part : parts)
+  {
+    const Eigen::Vector3d centre = part.part_from_box.inverse() * ((part.min + part.max) / 2);
+    const double slack = (centre - origin).norm() * options.divergence + kRaySlack;
+    part = grownBy(part, slack - part.padding);
+  }
+  return parts;
 }
 
 RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options) : options_(options)
@@ -118,7 +139,7 @@ RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options) : opt
     return;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const Box& box : boxes)
-    for (const BoxPart& part : rayParts(box))
+    for (const BoxPart& part : rayParts(box, box.box_from_cloud * options.origin, options))
     {
       Part p{part, part.part_from_box * box.box_from_cloud, {}, {}};
       p.origin = p.part_from_cloud * options.origin;

@@ -44,7 +44,7 @@ bool shadowed(const ScanBox& b, const Eigen::Isometry3d& box_from_scan, const Ei
               std::vector<std::string>* left_out)
 {
   const Box box{b.min, b.max, box_from_scan, b.parts};
-  for (const BoxPart& part : rayParts(box))
+  for (const BoxPart& part : rayParts(box, box_from_scan.translation(), ray))
   {
     const Eigen::Isometry3d part_from_scan = part.part_from_box * box_from_scan;
     const Eigen::Vector3d origin = part_from_scan.translation();

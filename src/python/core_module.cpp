@@ -72,7 +72,7 @@ PYBIND11_MODULE(_core, m)
   py::class_<BoxPart>(m, "BoxPart", "A box inside a Box (a link's): corners in its own frame and part <- box.")
       .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& part_from_box,
                        PartShape shape, double radius, const std::vector<Eigen::Vector4d>& planes) {
-             BoxPart part{min, max, makeBox(min, max, part_from_box).box_from_cloud, shape, radius, planes, ""};
+             BoxPart part{min, max, makeBox(min, max, part_from_box).box_from_cloud, shape, radius, planes, "", 0};
              try
              {
                validatePart(part);

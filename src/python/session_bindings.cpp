@@ -91,12 +91,12 @@ using Triangles = py::array_t<uint32_t, py::array::c_style | py::array::forcecas
 std::vector<PosedShape> toBodyShapes(const std::vector<std::string>& links, const std::vector<uint8_t>& types,
                                     const std::vector<std::vector<double>>& dimensions, const Rows& positions,
                                     const Rows& orientations, const std::vector<Rows>& vertices,
-                                    const std::vector<Triangles>& triangles)
+                                    const std::vector<Triangles>& triangles, const std::vector<double>& paddings)
 {
   const auto n = py::ssize_t(links.size());
   if (py::ssize_t(types.size()) != n || py::ssize_t(dimensions.size()) != n || py::ssize_t(vertices.size()) != n ||
-      py::ssize_t(triangles.size()) != n)
-    throw py::value_error("types, dimensions, vertices and triangles must have one item per link");
+      py::ssize_t(triangles.size()) != n || (!paddings.empty() && py::ssize_t(paddings.size()) != n))
+    throw py::value_error("types, dimensions, vertices, triangles and paddings must have one item per link");
   for (const auto& [a, columns, name] : {std::make_tuple(&positions, 3, "positions"),
                                          std::make_tuple(&orientations, 4, "orientations")})
     if (a->ndim() != 2 || a->shape(0) != n || a->shape(1) != columns)
@@ -108,6 +108,7 @@ std::vector<PosedShape> toBodyShapes(const std::vector<std::string>& links, cons
     PosedShape& b = shapes[i];
     b.link = links[i];
     b.type = types[i];
+    b.padding = paddings.empty() ? 0.0 : paddings[i];
     b.dimensions = dimensions[i];
     b.position = row(positions, i, 3);
     b.orientation_xyzw = row(orientations, i, 4);
@@ -331,19 +332,21 @@ void bindSession(py::module& m)
           [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const std::vector<std::string>& links,
              const std::vector<uint8_t>& types, const std::vector<std::vector<double>>& dimensions,
              const Rows& positions, const Rows& orientations, const std::vector<Rows>& vertices,
-             const std::vector<Triangles>& triangles, const std::optional<Arrival>& arrival) {
+             const std::vector<Triangles>& triangles, const std::vector<double>& paddings,
+             const std::optional<Arrival>& arrival) {
             return s.addBodyShapes(
                 stamp_ns, frame_id,
-                toBodyShapes(links, types, dimensions, positions, orientations, vertices, triangles), arrival);
+                toBodyShapes(links, types, dimensions, positions, orientations, vertices, triangles, paddings), arrival);
           },
           py::arg("stamp_ns"), py::arg("frame_id"), py::arg("links"), py::arg("types"), py::arg("dimensions"),
           py::arg("positions"), py::arg("orientations"), py::arg("vertices"), py::arg("triangles"),
-          py::arg("arrival") = py::none(),
+          py::arg("paddings") = std::vector<double>{}, py::arg("arrival") = py::none(),
           "Stores the exact body (a BodyShapes): per shape its link, its type as shape_msgs/SolidPrimitive\n"
           "numbers it (0: a hull) and dimensions as SolidPrimitive's (box x y z, cylinder height radius,\n"
           "sphere radius), its pose in frame_id\n"
           "(positions (N, 3), quaternions (N, 4) x y z w) and for a hull its vertices (K, 3) and outward\n"
-          "triangles (T, 3) (empty arrays for primitives). Returns its Outcome; from the first one on, link\n"
+          "triangles (T, 3) (empty arrays for primitives), and what each was padded by (m; default none).\n"
+          "Returns its Outcome; from the first one on, link\n"
           "boxes and AABBs are ignored.")
       .def(
           "plan_cloud",

@@ -52,6 +52,7 @@ inline std::vector<PosedShape> bodyShapesOf(const BodyShapes& msg)
     PosedShape b;
     b.link = s.link;
     b.type = s.primitive.type;
+    b.padding = s.padding;
     b.dimensions.assign(s.primitive.dimensions.begin(), s.primitive.dimensions.end());
     for (const auto& v : s.hull.vertices)
       b.vertices.emplace_back(v.x, v.y, v.z);

@@ -38,7 +38,7 @@ TEST(ParamTable, EveryRowIsReadAndNamedOnce)
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
   EXPECT_EQ(FilterConfig::tunableNames(), (std::vector<std::string>{"max_aabb_age", "on_missing_aabb", "invert",
                                                                      "shadow_test", "max_shadow_distance",
-                                                                     "range_tolerance", "min_range"}));
+                                                                     "range_tolerance", "min_range", "beam_divergence"}));
   EXPECT_EQ(PublisherConfig::tunableNames(), (std::vector<std::string>{"tolerance", "padding_scale", "shape_padding"}));
 }
 
@@ -80,7 +80,7 @@ TEST(ParamTable, OnlyTunablesChangeWhileRunning)
   EXPECT_EQ(c.retuned({{"invert", ParamValue::of(true)}}).invert, true);
   EXPECT_EQ(errorOf([&] { c.retuned({{"queue_size", ParamValue::of(int64_t(2))}}); }),
             "~queue_size: got 2 (an integer); expected no change while the node runs (tunable: max_aabb_age, "
-            "on_missing_aabb, invert, shadow_test, max_shadow_distance, range_tolerance, min_range)");
+            "on_missing_aabb, invert, shadow_test, max_shadow_distance, range_tolerance, min_range, beam_divergence)");
 }
 
 TEST(ParamTable, ReconfigureSplitsAListOfThreeIntoAxes)

@@ -15,7 +15,7 @@ namespace
 BoxPart cube(double half, const std::string& name = "cube")
 {
   return BoxPart{Eigen::Vector3d::Constant(-half), Eigen::Vector3d::Constant(half), Eigen::Isometry3d::Identity(),
-                 PartShape::Box, 0, {}, name};
+                 PartShape::Box, 0, {}, name, 0};
 }
 
 BoxPart round(PartShape shape, double radius, double half_length)
@@ -90,8 +90,9 @@ TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
 
 TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
 {
-  // a cube of 0.5 m half size at the origin of the cloud's frame, the sensor at (-2, 0, 0)
-  const std::vector<Eigen::Vector3f> points = {{1.0f, 0, 0},   {3.0f, 0, 0},  {1.0f, 1.0f, 0}, {-0.54f, 0, 0},
+  // a cube of 0.5 m half size at the origin of the cloud's frame (the test grows it by kRaySlack),
+  // the sensor at (-2, 0, 0)
+  const std::vector<Eigen::Vector3f> points = {{1.0f, 0, 0},   {3.0f, 0, 0},  {1.0f, 1.2f, 0}, {-0.54f, 0, 0},
                                                {-0.6f, 0, 0},  {-1.9f, 0, 0}, {0.2f, 0.2f, 0.2f}};
   const std::vector<bool> removed = {true, false, false, true, false, true, true};
   CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, uint32_t(points.size()), 1, 12,

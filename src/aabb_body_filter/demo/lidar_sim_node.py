@@ -2,8 +2,11 @@
 
 Each sweep is cast in `~substeps` slices of columns, each with the robot and the lidar posed at
 that slice's time, so the cloud carries the motion of the sweep as a real one does. The cloud is
-stamped at the start of the sweep (as ouster-ros does; per-point `t` in ns after the stamp).
-Which returns hit the robot is published apart, on `~robot_hits` (one UINT8 per point)."""
+stamped at the start of the sweep (as ouster-ros does; per-point `t` in ns after the stamp). Beams
+have range noise (`~range_noise`, m, 1 sigma) and a footprint (`~beam_divergence`, rad) that makes
+mixed pixels where it straddles the robot's edge and what lies behind. What each return is, from
+the simulator, is published apart on `~robot_hits` (one UINT8 per point: 0 environment, 1 robot,
+2 a mixed pixel of both, "veil")."""
 import sys
 
 import numpy as np
@@ -14,7 +17,7 @@ from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter import _core
 
-from .lidar_sim import beam_directions, cast, ouster_points, scene_from_config, solids_of_shapes
+from .lidar_sim import Beam, beam_directions, cast_beams, ouster_points, scene_from_config, solids_of_shapes
 from ..lidar_layouts import LAYOUTS
 from ..node_support import private_params
 from ..ros_conversions import transform_matrix
@@ -35,6 +38,10 @@ class SimulatedLidar:
         self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
         self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
         fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
+        # an Ouster-like beam: 1 cm of range noise, a footprint of about 0.2 degrees
+        self.beam = Beam(divergence=p.number("beam_divergence", 0.0035, 0.0, 0.1, "rad"),
+                         noise=p.number("range_noise", 0.01, 0.0, 1.0, "m"))
+        self.rng = np.random.default_rng(p.integer("seed", 1, 0, 2 ** 31 - 1))
         root = parse_urdf(rospy.get_param("robot_description"))
         ignore = set(p.texts("ignore_links", [self.frame]))
         links = [l for l in links_with_collision(root) if l not in ignore]
@@ -46,33 +53,34 @@ class SimulatedLidar:
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.pub = rospy.Publisher("points", PointCloud2, queue_size=2)
         self.truth_pub = rospy.Publisher("~robot_hits", PointCloud2, queue_size=2)
-        rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps"
-                      % (self.width, self.height, self.rate, self.frame, len(self.shapes), self.substeps))
+        rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps, range noise %.3f m, "
+                      "beam divergence %.4f rad" % (self.width, self.height, self.rate, self.frame, len(self.shapes),
+                                                    self.substeps, self.beam.noise, self.beam.divergence))
 
     def lookup(self, frame, stamp):
         return transform_matrix(self.buffer.lookup_transform(self.base, frame, stamp,
                                                              rospy.Duration(0.1)).transform)
 
     def sweep(self, start):
-        """Distances (height, width), robot-hit mask and column times (ns after start)."""
+        """Distances (height, width), labels (lidar_sim.ENVIRONMENT, ROBOT, VEIL) and column times (ns after start)."""
         period = 1.0 / self.rate
         distance = np.empty((self.height, self.width))
-        robot_hit = np.empty((self.height, self.width), dtype=bool)
+        labels = np.empty((self.height, self.width), dtype=np.uint8)
         column_ns = (np.arange(self.width) * period * 1e9 / self.width).astype(np.uint32)
         for k, columns in enumerate(np.array_split(np.arange(self.width), self.substeps)):
             when = start + rospy.Duration((k + 0.5) * period / self.substeps)
             lidar = self.lookup(self.frame, when)
             robot = solids_of_shapes(self.shapes, {l: self.lookup(l, when) for l in self.links})
             dirs = self.directions[:, columns].reshape(-1, 3) @ lidar[:3, :3].T
-            d, hit = cast(lidar[:3, 3], dirs, robot, self.scene, self.max_range)
+            d, label = cast_beams(lidar[:3, 3], dirs, robot, self.scene, self.max_range, self.beam, self.rng)
             distance[:, columns] = d.reshape(self.height, -1)
-            robot_hit[:, columns] = hit.reshape(self.height, -1)
-        return distance, robot_hit, column_ns
+            labels[:, columns] = label.reshape(self.height, -1)
+        return distance, labels, column_ns
 
     def on_timer(self, _event):
         start = rospy.Time.now() - rospy.Duration(1.0 / self.rate + self.latency)
         try:
-            distance, robot_hit, column_ns = self.sweep(start)
+            distance, labels, column_ns = self.sweep(start)
         except tf2_ros.TransformException as exc:
             rospy.logwarn_throttle(5.0, "simulated_lidar: robot pose not available yet: %s" % exc)
             return
@@ -84,7 +92,7 @@ class SimulatedLidar:
             return
         pts = ouster_points(self.directions, distance, column_ns)
         self.pub.publish(self.message(start, pts.tobytes(), *LAYOUTS["ouster"], False))
-        self.truth_pub.publish(self.message(start, robot_hit.astype(np.uint8).tobytes(), [("robot", 0, 2, 1)], 1, True))
+        self.truth_pub.publish(self.message(start, labels.tobytes(), [("robot", 0, 2, 1)], 1, True))
 
     def message(self, stamp, data, fields, point_step, is_dense):
         msg = PointCloud2()

@@ -18,6 +18,7 @@ from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter.msg import AABB
 
+from .lidar_sim import ROBOT
 from .score import Score
 from ..node_support import CLOUD_BUFF_SIZE, private_params
 from ..ros_conversions import aabb_min_size, transform_matrix
@@ -67,7 +68,7 @@ class DemoReport:
 
     def on_truth(self, truth):
         self.entry(truth.header.stamp)[1] = np.frombuffer(truth.data, dtype=np.uint8).reshape(
-            truth.height, truth.width).astype(bool)
+            truth.height, truth.width)  # 0 environment, 1 robot, 2 veil
 
     def on_aabb(self, aabb):
         with self.lock:
@@ -134,7 +135,7 @@ class DemoReport:
             return xyz @ t[:3, :3].T + t[:3, 3]
 
         raw_b, out_b = in_base(raw), in_base(out)
-        robot = truth.reshape(-1)
+        robot = truth.reshape(-1) == ROBOT
         fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
         views = [((0, 1), "top view (x, y)", (-2.0, 2.0), (-2.0, 2.0)), ((0, 2), "side view (x, z)", (-2.0, 2.0), (-0.3, 1.0))]
         for row, ((i, j), title, xlim, ylim) in enumerate(views):
