@@ -28,6 +28,7 @@
     <arg name="cloud_in" value="lidar/points"/>
     <arg name="cloud_out" value="lidar/points_filtered"/>
     <arg name="boxes" value="$(arg boxes)"/>
+    <arg name="time_field" value="t"/>  <!-- the simulated lidar writes ouster-ros's per-point times -->
   </include>
   <rosparam command="load" ns="aabb_publisher" file="$(find aabb_body_filter)/config/hexapod.yaml"/>
 

@@ -158,3 +158,42 @@ def test_scan_beams_in_a_round_part_are_removed_and_in_its_box_corner_kept():
         _, removed, _ = _core.filter_scan(ranges=np.array([np.hypot(x, y)], np.float32), angle_min=float(np.arctan2(y, x)),
                                           angle_increment=0.0, range_min=0.1, range_max=10.0, boxes=[box])
         assert removed.tolist() == [inside], (x, y)
+
+
+@pytest.mark.parametrize("layout", ["ouster", "velodyne"])
+def test_the_ray_test_removes_what_the_body_hides_and_keeps_the_rest(layout):
+    """Through the binding: a ball of 0.3 m at (2, 0, 0), the sensor at the origin; returns straight behind
+    it within the shadow distance, in front of it within the tolerance, or closer than min_range go; the
+    rest stays. The truth: the ray's distance to the centre, worked out here."""
+    rng = np.random.default_rng(3)
+    ball = part(_core.PartShape.SPHERE, 0.3, lo=(-0.3,) * 3, hi=(0.3,) * 3, at=pose(translation=(2, 0, 0)))
+    lo, hi = _core_testing.bounds_of_parts([ball])
+    box = _core.Box(min=lo, max=hi, parts=[ball])
+    # half of them anywhere, half along rays near the ball's
+    toward = np.column_stack([np.ones(4000), rng.uniform(-0.2, 0.2, (4000, 2))])
+    toward *= (rng.uniform(0.2, 5.0, 4000) / np.linalg.norm(toward, axis=1))[:, None]
+    xyz = np.concatenate([rng.uniform([-1, -3, -3], [6, 3, 3], (4000, 3)), toward])
+    cloud = Cloud(layout, 8000, 1, rng)
+    cloud.set_xyz(xyz)
+    xyz = cloud.xyz().astype(float)
+    rng_ = np.linalg.norm(xyz, axis=1)
+    u = xyz / rng_[:, None]
+    along = u @ [2.0, 0, 0]
+    miss = np.linalg.norm(np.array([2.0, 0, 0]) - along[:, None] * u, axis=1)
+    radius = 0.3 + 0.001  # no padding, no divergence: kRaySlack
+    entry = along - np.sqrt(np.maximum(radius ** 2 - miss ** 2, 0))
+    hit = (miss <= radius) & (along > 0)
+    inside = np.linalg.norm(xyz - [2, 0, 0], axis=1) <= 0.3
+    truth = inside | (rng_ < 0.5) | (hit & (entry <= rng_ + 0.05) & (rng_ - entry <= 1.5))
+    margin = (np.abs(miss - radius) < 1e-3) | (np.abs(entry - rng_ - 0.05) < 1e-3) | (np.abs(rng_ - entry - 1.5) < 1e-3)
+    r = _core.crop(cloud.buffer.tobytes(), cloud.fields, cloud.width, cloud.height, cloud.point_step, cloud.row_step,
+                   boxes=[box], return_removed=True, ray_origin=[0, 0, 0], range_tolerance=0.05, max_shadow=1.5,
+                   min_range=0.5)
+    removed = np.frombuffer(r["removed_data"], np.uint8).reshape(-1, cloud.point_step)
+    got = np.zeros(len(xyz), bool)
+    points = cloud.points()
+    index = {p.tobytes(): k for k, p in enumerate(points)}
+    for p in removed:
+        got[index[p.tobytes()]] = True
+    assert truth.sum() > 200 and (hit & ~inside).sum() > 100
+    np.testing.assert_array_equal(got[~margin], truth[~margin])

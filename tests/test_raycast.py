@@ -48,3 +48,23 @@ def test_many_rays_at_once():
     d = np.array([[1, 0, 0], [0, 1, 0], [-1, 0, 0]], dtype=float)
     t = raycast.box(O, d, homogeneous(translation=(2, 0, 0)), [0.5, 3, 0.5])
     assert t[0] == pytest.approx(1.5) and np.isinf(t[1]) and np.isinf(t[2])
+
+
+def test_a_real_beam_makes_mixed_pixels_at_an_edge_and_noise_along_it():
+    """A robot box (x 1 to 1.2) in front of a wall (x = 3), beams from the origin sweeping across its edge
+    at y = 0.1: footprints straddling it give a return between the two surfaces, labelled veil."""
+    from aabb_body_filter.demo.lidar_sim import ENVIRONMENT, ROBOT, VEIL, Beam, Solid, cast_beams
+    robot = [Solid("box", homogeneous(translation=(1.1, 0.0, 0.0)), half=np.array([0.1, 0.1, 0.1]))]
+    scene = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
+    angles = np.linspace(0.0, 0.2, 2001)
+    directions = np.column_stack([np.cos(angles), np.sin(angles), np.zeros_like(angles)])
+    beam = Beam(divergence=0.01, noise=0.0)
+    distance, label = cast_beams(np.zeros(3), directions, robot, scene, 50.0, beam, np.random.default_rng(0))
+    edge = np.arctan2(0.1, 1.0)
+    assert np.all(label[angles < edge - 0.006] == ROBOT) and np.all(label[angles > edge + 0.006] == ENVIRONMENT)
+    veil = label == VEIL
+    assert veil.sum() > 10 and np.all(np.abs(angles[veil] - edge) < 0.006)
+    assert np.all((distance[veil] > 1.05) & (distance[veil] < 2.95)), "a mixed pixel lies on neither surface"
+    noisy, _ = cast_beams(np.zeros(3), directions, robot, scene, 50.0, Beam(noise=0.01), np.random.default_rng(1))
+    far = angles > 0.15
+    assert abs(np.std(noisy[far] * np.cos(angles[far]) - 3.0) - 0.01) < 0.002

@@ -29,6 +29,7 @@
 #include "aabb_body_filter/filter_config.hpp"
 #include "aabb_body_filter/filter_counters.hpp"
 #include "aabb_body_filter/modes.hpp"
+#include "aabb_body_filter/ray_test.hpp"
 #include "aabb_body_filter/time_jump.hpp"
 #include "aabb_body_filter/tuning.hpp"
 
@@ -91,6 +92,8 @@ struct Plan
   std::vector<StampedBox> boxes;
   std::vector<std::size_t> first_query, last_query;  // per box: box <- sensor at the sweep's (scan's) times
   std::optional<std::size_t> sensor_query;           // cloud <- ~sensor_frame at the stamp, for the ray test
+  std::optional<PointTime> point_time;               // the points' times (~time_field), for the ray test
+  std::vector<double> box_times;                     // per box: the time it is posed at, s after the stamp
   std::chrono::steady_clock::time_point started;
 };
 
@@ -161,6 +164,7 @@ private:
   {
     int64_t start = 0, end = 0;  // ns
     std::string missing_field;   // ~time_field, when the cloud has no such field
+    std::optional<PointTime> time;  // how to read the points' times, when they give the span
   };
   // The sweep's span; throws std::invalid_argument for a malformed cloud.
   static Span sweepSpan(const FilterConfig& config, int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data,

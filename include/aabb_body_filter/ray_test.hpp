@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@
 
 namespace aabb_body_filter
 {
+// A point's time from its per-point time field: raw * scale + shift, seconds after the cloud's stamp.
+struct PointTime
+{
+  uint32_t offset = 0;  // of the field in a point
+  FieldType type = FieldType::Float32;
+  double scale = 1, shift = 0;
+};
+
 struct RayOptions
 {
   bool enabled = false;
@@ -26,6 +35,11 @@ struct RayOptions
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
   double divergence = 0;       // rad, the beam's footprint: each part grows by it at its distance
+  // With per-point times and one time per box (s after the stamp, as the box is posed), each point is
+  // tested against the box nearest its time only: a sensor or a part that moves during the sweep
+  // would otherwise shadow with every pose it had.
+  std::optional<PointTime> time;
+  std::vector<double> box_times;
 };
 
 // The ray test tests each part without its padding, grown by the beam's footprint at its distance
@@ -76,6 +90,7 @@ private:
   };
   struct Part
   {
+    std::size_t box = 0;  // which of the boxes it belongs to
     BoxPart part;
     Eigen::Isometry3d part_from_cloud;
     Eigen::Vector3d origin;  // in the part's frame
@@ -84,7 +99,12 @@ private:
   Sphere sphereOf(const Eigen::Vector3d& centre, double radius) const;
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
 
+  // The box nearest a point's time, or boxes.size() for every box.
+  std::size_t boxOf(const uint8_t* point) const;
+
   RayOptions options_;
+  std::size_t boxes_ = 0;
+  bool by_time_ = false;
   std::vector<Part> parts_;
   Sphere all_;  // around every part tested
   std::vector<std::string> left_out_;

@@ -46,17 +46,19 @@ std::string unusable(const FoundTransform& t)
 struct Offsets
 {
   double lo = 0, hi = 0, reach = 0;
+  double scale = 1, shift = 0;  // a value v is v * scale + shift s after the stamp
 };
 
 Offsets offsetsFromStamp(const FieldRange& r, FieldType type, int64_t stamp_ns)
 {
   const bool integer = uint8_t(type) <= uint8_t(FieldType::UInt32);
   const double stamp_s = stamp_ns * 1e-9;
-  std::vector<Offsets> readings = {{r.min * (integer ? 1e-9 : 1.0), r.max * (integer ? 1e-9 : 1.0), 0}};
+  const double unit = integer ? 1e-9 : 1.0;
+  std::vector<Offsets> readings = {{r.min * unit, r.max * unit, 0, unit, 0}};
   if (!integer)
-    readings.push_back({r.min - stamp_s, r.max - stamp_s, 0});
+    readings.push_back({r.min - stamp_s, r.max - stamp_s, 0, 1.0, -stamp_s});
   if (type == FieldType::Float64)
-    readings.push_back({r.min * 1e-9 - stamp_s, r.max * 1e-9 - stamp_s, 0});
+    readings.push_back({r.min * 1e-9 - stamp_s, r.max * 1e-9 - stamp_s, 0, 1e-9, -stamp_s});
   for (Offsets& o : readings)
     o.reach = std::max(std::abs(o.lo), std::abs(o.hi));
   return *std::min_element(readings.begin(), readings.end(),
@@ -244,6 +246,7 @@ FilterSession::Span FilterSession::sweepSpan(const FilterConfig& config, int64_t
                                            r.min, r.max));
       span.start = t + std::llround(o.lo * 1e9);
       span.end = t + std::llround(o.hi * 1e9);
+      span.time = PointTime{field->offset, FieldType(field->datatype), o.scale, o.shift};
       return span;
     }
   }
@@ -286,6 +289,9 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     if (plan.outcome.verdict == Verdict::Ok)
     {
       queryCloudPoses(plan, span, frame_id);
+      plan.point_time = span.time;
+      for (std::size_t k = 0; k < plan.boxes.size(); ++k)
+        plan.box_times.push_back((plan.queries[plan.first_query[k]].stamp_ns - stamp_ns) * 1e-9);
       if (config->shadow_test && !config->sensor_frame.empty() && config->sensor_frame != frame_id)
       {
         plan.sensor_query = plan.queries.size();
@@ -427,11 +433,13 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
     const std::shared_ptr<const FilterConfig> config = tuning_.current();
     const Eigen::Vector3d origin =
         plan.sensor_query ? poses[*plan.sensor_query].translation() : Eigen::Vector3d::Zero().eval();
+    RayOptions ray = rayOptions(*config, origin);
+    ray.time = plan.point_time;
+    ray.box_times = plan.box_times;
     try
     {
-      result.crop = cropCloud(data, size, layout, boxes,
-                              CropOptions{config->invert, config->keep_organized, rayOptions(*config, origin)}, out,
-                              removed_out);
+      result.crop = cropCloud(data, size, layout, boxes, CropOptions{config->invert, config->keep_organized, ray},
+                              out, removed_out);
     }
     catch (const std::invalid_argument& e)
     {

@@ -133,15 +133,17 @@ std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
   return parts;
 }
 
-RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options) : options_(options)
+RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options)
+  : options_(options), boxes_(boxes.size()), by_time_(options.time && options.box_times.size() == boxes.size() && boxes.size() > 1)
 {
   if (!options.enabled)
     return;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Box& box : boxes)
-    for (const BoxPart& part : rayParts(box, box.box_from_cloud * options.origin, options))
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    for (const BoxPart& part : rayParts(boxes[k], boxes[k].box_from_cloud * options.origin, options))
     {
-      Part p{part, part.part_from_box * box.box_from_cloud, {}, {}};
+      const Box& box = boxes[k];
+      Part p{k, part, part.part_from_box * box.box_from_cloud, {}, {}};
       p.origin = p.part_from_cloud * options.origin;
       if (containsPoint(part, p.origin))
       {
@@ -186,6 +188,42 @@ bool RayTest::inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2)
   return along > 0 && along * along >= range2 * s.cone2;
 }
 
+std::size_t RayTest::boxOf(const uint8_t* point) const
+{
+  if (!by_time_)
+    return boxes_;
+  const PointTime& pt = *options_.time;
+  double raw = 0;
+  const uint8_t* p = point + pt.offset;
+  switch (pt.type)
+  {
+    case FieldType::Int8: raw = *reinterpret_cast<const int8_t*>(p); break;
+    case FieldType::UInt8: raw = *p; break;
+#define AABB_READ(TYPE)  \
+  {                      \
+    TYPE v;              \
+    std::memcpy(&v, p, sizeof v); \
+    raw = double(v);     \
+    break;               \
+  }
+    case FieldType::Int16: AABB_READ(int16_t)
+    case FieldType::UInt16: AABB_READ(uint16_t)
+    case FieldType::Int32: AABB_READ(int32_t)
+    case FieldType::UInt32: AABB_READ(uint32_t)
+    case FieldType::Float32: AABB_READ(float)
+    case FieldType::Float64: AABB_READ(double)
+#undef AABB_READ
+  }
+  const double t = raw * pt.scale + pt.shift;
+  if (!std::isfinite(t))
+    return boxes_;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < options_.box_times.size(); ++k)
+    if (std::abs(options_.box_times[k] - t) < std::abs(options_.box_times[best] - t))
+      best = k;
+  return best;
+}
+
 template <typename Scalar>
 void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const
 {
@@ -211,8 +249,10 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     }
     if (parts_.empty() || !inSphere(all_, d, range2))
       continue;  // most returns: not looking at the robot
+    const std::size_t box = boxOf(point);
     for (const Part& part : parts_)
-      if (inSphere(part.sphere, d, range2) && shadowedBy(part.part, part.origin, part.part_from_cloud * p, options_))
+      if ((box == boxes_ || part.box == box) && inSphere(part.sphere, d, range2) &&
+          shadowedBy(part.part, part.origin, part.part_from_cloud * p, options_))
       {
         inside[i] = 1;
         break;
