@@ -30,6 +30,7 @@
 #include "aabb_body_filter/filter_counters.hpp"
 #include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/ray_test.hpp"
+#include "aabb_body_filter/sweep_span.hpp"
 #include "aabb_body_filter/time_jump.hpp"
 #include "aabb_body_filter/tuning.hpp"
 
@@ -160,17 +161,8 @@ public:
 
 private:
   using Guard = std::lock_guard<std::mutex>;
-  struct Span
-  {
-    int64_t start = 0, end = 0;  // ns
-    std::string missing_field;   // ~time_field, when the cloud has no such field
-    std::optional<PointTime> time;  // how to read the points' times, when they give the span
-  };
-  // The sweep's span; throws std::invalid_argument for a malformed cloud.
-  static Span sweepSpan(const FilterConfig& config, int64_t stamp_ns, const CloudLayout& layout, const uint8_t* data,
-                        std::size_t size);
   // The transforms each box needs, box <- sensor at its time clamped into the span.
-  static void queryCloudPoses(Plan& plan, const Span& span, const std::string& frame_id);
+  static void queryCloudPoses(Plan& plan, const SweepSpan& span, const std::string& frame_id);
   static void queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id);
   // Why the plan's transforms cannot be used ('' when they can), and them.
   static std::string posesOf(const Plan& plan, const std::vector<FoundTransform>& found,

@@ -15,6 +15,7 @@ add_library(aabb_body_filter_core
   ray_test.cpp
   rotation.cpp
   scan_filter.cpp
+  sweep_span.cpp
   time_jump.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(aabb_body_filter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include ${EIGEN3_INCLUDE_DIR})

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "aabb_body_filter/aabb_check.hpp"
-#include "aabb_body_filter/field_range.hpp"
 #include "aabb_body_filter/rotation.hpp"
+#include "aabb_body_filter/sweep_span.hpp"
 #include "aabb_body_filter/scan_filter.hpp"
 
 namespace aabb_body_filter
@@ -18,7 +18,6 @@ namespace
 using Clock = std::chrono::steady_clock;
 
 constexpr double kWarningPeriod = 5.0;  // s between two warnings of the same kind
-constexpr double kMaxSpan = 3600.0;     // s: per-point times or scan time further from the stamp are malformed
 // A larger header.seq step is a restarted publisher, not lost messages.
 constexpr uint32_t kMaxSeqGap = 10'000;
 
@@ -37,32 +36,6 @@ std::string unusable(const FoundTransform& t)
   if (!std::isfinite(norm) || norm < 1e-6 || !t.translation.allFinite())
     return "the transform has a non-finite translation or a quaternion without direction";
   return "";
-}
-
-// Per-point times as seconds from the stamp, read the way the drivers write them: times from the
-// stamp (ouster-ros `t`, integer ns; velodyne `time`, float s) or absolute times (Hesai and
-// RoboSense `timestamp`, FLOAT64 s; Livox `timestamp`, FLOAT64 ns). The reading that lands nearest
-// the stamp is the one meant; `reach` is how far from the stamp it lands.
-struct Offsets
-{
-  double lo = 0, hi = 0, reach = 0;
-  double scale = 1, shift = 0;  // a value v is v * scale + shift s after the stamp
-};
-
-Offsets offsetsFromStamp(const FieldRange& r, FieldType type, int64_t stamp_ns)
-{
-  const bool integer = uint8_t(type) <= uint8_t(FieldType::UInt32);
-  const double stamp_s = stamp_ns * 1e-9;
-  const double unit = integer ? 1e-9 : 1.0;
-  std::vector<Offsets> readings = {{r.min * unit, r.max * unit, 0, unit, 0}};
-  if (!integer)
-    readings.push_back({r.min - stamp_s, r.max - stamp_s, 0, 1.0, -stamp_s});
-  if (type == FieldType::Float64)
-    readings.push_back({r.min * 1e-9 - stamp_s, r.max * 1e-9 - stamp_s, 0, 1e-9, -stamp_s});
-  for (Offsets& o : readings)
-    o.reach = std::max(std::abs(o.lo), std::abs(o.hi));
-  return *std::min_element(readings.begin(), readings.end(),
-                           [](const Offsets& a, const Offsets& b) { return a.reach < b.reach; });
 }
 
 std::string lines(const std::string& a, const std::string& b)
@@ -225,43 +198,12 @@ std::string FilterSession::forgetTheFuture(const Guard&, int64_t back_ns, int64_
   return text;
 }
 
-FilterSession::Span FilterSession::sweepSpan(const FilterConfig& config, int64_t t, const CloudLayout& layout,
-                                             const uint8_t* data, std::size_t size)
-{
-  Span span;
-  const std::string& name = config.time_field;
-  const auto field = std::find_if(layout.fields.begin(), layout.fields.end(),
-                                  [&](const PointField& f) { return f.name == name; });
-  if (!name.empty() && field == layout.fields.end())
-    span.missing_field = name;
-  else if (!name.empty())
-  {
-    const FieldRange r = fieldRange(data, size, layout, name);
-    if (r.valid)
-    {
-      const Offsets o = offsetsFromStamp(r, FieldType(field->datatype), t);
-      if (o.reach > kMaxSpan)
-        throw std::invalid_argument("per-point time field '" + name + "'" +
-                                    format(" spans [%g, %g], neither times from the stamp nor absolute times near it",
-                                           r.min, r.max));
-      span.start = t + std::llround(o.lo * 1e9);
-      span.end = t + std::llround(o.hi * 1e9);
-      span.time = PointTime{field->offset, FieldType(field->datatype), o.scale, o.shift};
-      return span;
-    }
-  }
-  const int64_t duration = config.scanDurationNs();
-  span.start = config.sweep_stamp == Sweep::Start ? t : t - duration;
-  span.end = span.start + duration;
-  return span;
-}
-
 Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
                               const uint8_t* data, std::size_t size, const std::optional<Arrival>& arrival)
 {
   const Clock::time_point started = Clock::now();
   const std::shared_ptr<const FilterConfig> config = tuning_.current();
-  Span span;
+  SweepSpan span;
   std::string malformed;
   try
   {
@@ -306,7 +248,7 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
 
 // The lidar may move during the sweep too: each box is posed at its own time clamped into the
 // sweep (the box before the sweep at its start).
-void FilterSession::queryCloudPoses(Plan& plan, const Span& span, const std::string& frame_id)
+void FilterSession::queryCloudPoses(Plan& plan, const SweepSpan& span, const std::string& frame_id)
 {
   std::map<std::pair<std::string, int64_t>, std::size_t> index;
   for (const StampedBox& box : plan.boxes)
