@@ -44,9 +44,9 @@ struct RayOptions
 
 // The ray test tests each part without its padding, grown by the beam's footprint at its distance
 // from the sensor (a footprint that touches the part has its centre ray within that) plus this (m,
-// float rounding): near the sensor a slack in metres would shadow a wide cone of returns behind
-// every part.
-constexpr double kRaySlack = 0.001;
+// float rounding): near the sensor even a millimetre would shadow a wide cone of returns behind a
+// part (1 mm at the 7 cm from the demo's lidar to its head is 0.8 degrees: 1.7% of the scene).
+constexpr double kRaySlack = 0.0001;
 
 // Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
 // enters the part: its distance from o, or a negative value when it misses.
