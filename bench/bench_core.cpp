@@ -91,7 +91,8 @@ struct LinkFigures
   std::size_t one_box_removed, links_removed, points;
 };
 
-LinkFigures runLinkBoxes(const bench::LidarCloud& cloud, int repetitions, const aabb_body_filter::Box& parts)
+LinkFigures runLinkBoxes(const bench::LidarCloud& cloud, int repetitions, const aabb_body_filter::Box& parts,
+                         const aabb_body_filter::CropOptions& options = {})
 {
   using namespace aabb_body_filter;
   const std::vector<Box> one{bench::bodyBox()}, links{parts};
@@ -103,7 +104,7 @@ LinkFigures runLinkBoxes(const bench::LidarCloud& cloud, int repetitions, const 
   });
   f.one_box_removed = r.removed_points;
   f.links_s = medianSeconds(repetitions, [&] {
-    r = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, links, CropOptions{}, out.data());
+    r = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, links, options, out.data());
   });
   f.links_removed = r.removed_points;
   return f;
@@ -138,6 +139,18 @@ int main(int argc, char** argv)
                 links.links_s * 1e3, links.one_box_s * 1e3, links.links_s / links.one_box_s,
                 100.0 * links.links_removed / links.points, 100.0 * links.one_box_removed / links.points);
   }
+  // the ray test from the sensor's origin (the cloud's), as body_filter's defaults set it
+  aabb_body_filter::CropOptions ray;
+  ray.ray.enabled = true;
+  ray.ray.range_tolerance = 0.05;
+  ray.ray.max_shadow = 2.0;
+  ray.ray.divergence = 0.0035;
+  const LinkFigures off = runLinkBoxes(ouster, 40, bench::bodyShapes());
+  const LinkFigures on = runLinkBoxes(ouster, 40, bench::bodyShapes(), ray);
+  std::printf("ouster 2048x128 against 30 exact shapes with the ray test: %.3f ms vs without %.3f ms: %.2fx (removed "
+              "%.2f%% vs %.2f%%)\n",
+              on.links_s * 1e3, off.links_s * 1e3, on.links_s / off.links_s, 100.0 * on.links_removed / on.points,
+              100.0 * off.links_removed / off.points);
   if (argc > 1)
     std::ofstream(std::string(argv[1]) + "/core.json") << json << "}\n";
   return 0;

@@ -18,4 +18,4 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 PYTHONPATH="$PWD/$dir/devel/lib/python3/dist-packages:${PYTHONPATH:-}" \
   /usr/bin/python3 -m pytest -q -p no:cacheprovider \
   tests/test_core_crop.py tests/test_core_bad_input.py tests/test_core_properties.py tests/test_core_scan.py \
-  tests/test_filter_session.py tests/test_params.py tests/test_fuzz.py tests/test_body_shapes.py
+  tests/test_filter_session.py tests/test_params.py tests/test_fuzz.py tests/test_body_shapes.py tests/test_ray_test.py

@@ -83,6 +83,9 @@ struct XyzAccess
   FieldType type = FieldType::Float32;
 };
 
+// The value of one scalar field of `type` at p (little-endian, possibly unaligned), as a double.
+double readScalar(const uint8_t* p, FieldType type);
+
 // Size in bytes of one element of a datatype, or 0 for an unknown code.
 std::size_t fieldTypeSize(uint8_t datatype);
 

@@ -180,9 +180,9 @@ private:
   Outcome store(const Guard&, StampedBox box, const std::optional<Arrival>& arrival, const std::string& jumped);
   Outcome drop(const Guard&, Reason reason, const std::string& why, const char* kind);
   // A message filtered (`in` and `out` points or beams, counted), or dropped: no usable transform
-  // (`no_pose`) or rejected by the crop (`malformed`).
+  // (`no_pose`) or rejected by the crop (`malformed`, counted under `malformed_reason`).
   Outcome filtered(const Guard&, const Plan& plan, const std::string& no_pose, const std::string& malformed,
-                   const char* kind, std::size_t in, std::size_t out);
+                   Reason malformed_reason, const char* kind, std::size_t in, std::size_t out);
   std::string throttled(const Guard&, const std::string& key, const std::string& text);
   // The ray test's options for a message whose sensor origin is `origin` (its frame's).
   static RayOptions rayOptions(const FilterConfig& config, const Eigen::Vector3d& origin);

@@ -1,6 +1,8 @@
 #include "aabb_body_filter/cloud_layout.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace aabb_body_filter
@@ -75,6 +77,33 @@ XyzAccess validateLayout(const CloudLayout& layout, std::size_t data_size)
     fail("x, y, z must share one datatype (got " + std::to_string(x.datatype) + ", " + std::to_string(y.datatype) +
          ", " + std::to_string(z.datatype) + ")");
   return XyzAccess{x.offset, y.offset, z.offset, FieldType(x.datatype)};
+}
+
+namespace
+{
+template <typename T>
+double as(const uint8_t* p)
+{
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return double(v);
+}
+}  // namespace
+
+double readScalar(const uint8_t* p, FieldType type)
+{
+  switch (type)
+  {
+    case FieldType::Int8: return as<int8_t>(p);
+    case FieldType::UInt8: return as<uint8_t>(p);
+    case FieldType::Int16: return as<int16_t>(p);
+    case FieldType::UInt16: return as<uint16_t>(p);
+    case FieldType::Int32: return as<int32_t>(p);
+    case FieldType::UInt32: return as<uint32_t>(p);
+    case FieldType::Float32: return as<float>(p);
+    case FieldType::Float64: return as<double>(p);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace aabb_body_filter

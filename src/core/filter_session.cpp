@@ -391,9 +391,9 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
   const std::size_t points_in = layout.pointCount();
   const std::size_t points_out = result.crop.height > 1 ? points_in - result.crop.removed_points : result.crop.width;
   Guard guard(mutex_);
-  result.outcome = filtered(guard, plan, no_pose, malformed, "cloud", points_in, points_out);
+  result.outcome = filtered(guard, plan, no_pose, malformed, Reason::MalformedCloud, "cloud", points_in, points_out);
   if (result.outcome.verdict == Verdict::Ok)
-    result.outcome.warning = rayLeftOut(guard, result.crop.ray_left_out);
+    result.outcome.warning = lines(result.outcome.warning, rayLeftOut(guard, result.crop.ray_left_out));
   return result;
 }
 
@@ -430,22 +430,21 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
     }
   }
   Guard guard(mutex_);
-  result.outcome = filtered(guard, plan, no_pose, malformed, "scan", scan.ranges, scan.ranges - result.removed);
+  result.outcome =
+      filtered(guard, plan, no_pose, malformed, Reason::MalformedScan, "scan", scan.ranges, scan.ranges - result.removed);
   if (result.outcome.verdict == Verdict::Ok)
-    result.outcome.warning = rayLeftOut(guard, left_out);
+    result.outcome.warning = lines(result.outcome.warning, rayLeftOut(guard, left_out));
   return result;
 }
 
 Outcome FilterSession::filtered(const Guard& guard, const Plan& plan, const std::string& no_pose,
-                                const std::string& malformed, const char* kind, std::size_t in, std::size_t out)
+                                const std::string& malformed, Reason malformed_reason, const char* kind, std::size_t in,
+                                std::size_t out)
 {
   if (!no_pose.empty())
     return drop(guard, Reason::Tf, no_pose, kind);
   if (!malformed.empty())
-  {
-    const bool cloud = std::string(kind) == "cloud";
-    return drop(guard, cloud ? Reason::MalformedCloud : Reason::MalformedScan, "malformed " + std::string(kind) + ": " + malformed, kind);
-  }
+    return drop(guard, malformed_reason, "malformed " + std::string(kind) + ": " + malformed, kind);
   counters_.filtered(in, out, secondsSince(plan.started));
   return {};
 }
@@ -474,8 +473,14 @@ Outcome FilterSession::drop(const Guard& guard, Reason reason, const std::string
 
 RayOptions FilterSession::rayOptions(const FilterConfig& config, const Eigen::Vector3d& origin)
 {
-  return RayOptions{config.shadow_test, origin,           config.range_tolerance, config.max_shadow_distance,
-                    config.min_range,   config.beam_divergence};
+  RayOptions ray;
+  ray.enabled = config.shadow_test;
+  ray.origin = origin;
+  ray.range_tolerance = config.range_tolerance;
+  ray.max_shadow = config.max_shadow_distance;
+  ray.min_range = config.min_range;
+  ray.divergence = config.beam_divergence;
+  return ray;
 }
 
 std::string FilterSession::rayLeftOut(const Guard&, const std::vector<std::string>& parts)

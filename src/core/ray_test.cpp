@@ -193,27 +193,7 @@ std::size_t RayTest::boxOf(const uint8_t* point) const
   if (!by_time_)
     return boxes_;
   const PointTime& pt = *options_.time;
-  double raw = 0;
-  const uint8_t* p = point + pt.offset;
-  switch (pt.type)
-  {
-    case FieldType::Int8: raw = *reinterpret_cast<const int8_t*>(p); break;
-    case FieldType::UInt8: raw = *p; break;
-#define AABB_READ(TYPE)  \
-  {                      \
-    TYPE v;              \
-    std::memcpy(&v, p, sizeof v); \
-    raw = double(v);     \
-    break;               \
-  }
-    case FieldType::Int16: AABB_READ(int16_t)
-    case FieldType::UInt16: AABB_READ(uint16_t)
-    case FieldType::Int32: AABB_READ(int32_t)
-    case FieldType::UInt32: AABB_READ(uint32_t)
-    case FieldType::Float32: AABB_READ(float)
-    case FieldType::Float64: AABB_READ(double)
-#undef AABB_READ
-  }
+  const double raw = readScalar(point + pt.offset, pt.type);
   const double t = raw * pt.scale + pt.shift;
   if (!std::isfinite(t))
     return boxes_;

@@ -39,12 +39,11 @@ Eigen::Isometry3d interpolate(const ScanBox& b, double f)
 }
 
 // Whether the ray test removes the return p of a beam measured when the box was at box_from_scan
-// (the scan's origin is the ray's); names the parts it leaves out in `left_out`.
-bool shadowed(const ScanBox& b, const Eigen::Isometry3d& box_from_scan, const Eigen::Vector3d& p, const RayOptions& ray,
-              std::vector<std::string>* left_out)
+// (the scan's origin is the ray's), with the box's ray parts; names the parts it leaves out.
+bool shadowed(const std::vector<BoxPart>& parts, const Eigen::Isometry3d& box_from_scan, const Eigen::Vector3d& p,
+              const RayOptions& ray, std::vector<std::string>* left_out)
 {
-  const Box box{b.min, b.max, box_from_scan, b.parts};
-  for (const BoxPart& part : rayParts(box, box_from_scan.translation(), ray))
+  for (const BoxPart& part : parts)
   {
     const Eigen::Isometry3d part_from_scan = part.part_from_box * box_from_scan;
     const Eigen::Vector3d origin = part_from_scan.translation();
@@ -67,8 +66,14 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
 {
   validate(layout, boxes);
   std::vector<bool> moving(boxes.size());
+  std::vector<std::vector<BoxPart>> ray_parts(boxes.size());  // once per box: the slack barely moves in a scan
   for (std::size_t k = 0; k < boxes.size(); ++k)
-    moving[k] = !boxes[k].box_from_scan_first.isApprox(boxes[k].box_from_scan_last, 1e-12);
+  {
+    const ScanBox& b = boxes[k];
+    moving[k] = !b.box_from_scan_first.isApprox(b.box_from_scan_last, 1e-12);
+    if (ray.enabled)
+      ray_parts[k] = rayParts(Box{b.min, b.max, b.box_from_scan_first, b.parts}, b.box_from_scan_first.translation(), ray);
+  }
 
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -95,7 +100,7 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
           return within(in_part, part.min, part.max) && insideShape(part, in_part.x(), in_part.y(), in_part.z());
         });
       if (!inside && ray.enabled)
-        inside = shadowed(b, box_from_scan, p, ray, left_out);
+        inside = shadowed(ray_parts[k], box_from_scan, p, ray, left_out);
     }
     if (inside != invert)
     {

@@ -110,6 +110,9 @@ void bindConfig(py::module& m, const char* name, const char* doc)
   }
 }
 
+// A ReconfigureAnswer as Python sees it: (values in force, line to log or '', refused).
+inline py::tuple answerTuple(const ReconfigureAnswer& a) { return py::make_tuple(toPython(a.values), a.log, a.refused); }
+
 // Tuning<Config> as `name`: the configuration in force and dynamic_reconfigure's calls.
 template <typename Config>
 void bindTuning(py::module& m, const char* name)
@@ -119,10 +122,7 @@ void bindTuning(py::module& m, const char* name)
       .def_property_readonly("config", [](const Tuning<Config>& t) { return *t.current(); })
       .def(
           "reconfigure",
-          [](Tuning<Config>& t, const py::dict& requested) {
-            const ReconfigureAnswer a = t.reconfigure(toParams(requested));
-            return py::make_tuple(toPython(a.values), a.log, a.refused);
-          },
+          [](Tuning<Config>& t, const py::dict& requested) { return answerTuple(t.reconfigure(toParams(requested))); },
           py::arg("requested"),
           "One dynamic_reconfigure call ({name: value} as the .cfg names them): the first only reads. Returns\n"
           "(the values in force, a line to log or '', whether the request was refused).");

@@ -70,16 +70,21 @@ Eigen::VectorXd row(const Rows& a, py::ssize_t i, py::ssize_t columns)
   return v;
 }
 
+// Raises ValueError unless each array has n rows of its number of columns.
+void checkRows(std::initializer_list<std::tuple<const Rows*, py::ssize_t, const char*>> arrays, py::ssize_t n)
+{
+  for (const auto& [a, columns, name] : arrays)
+    if (a->ndim() != 2 || a->shape(0) != n || a->shape(1) != columns)
+      throw py::value_error(std::string(name) + " must have one row of " + std::to_string(columns) +
+                            " numbers per link");
+}
+
 std::vector<LinkBox> toLinkBoxes(const std::vector<std::string>& links, const Rows& mins, const Rows& sizes,
                                  const Rows& positions, const Rows& orientations)
 {
   const auto n = py::ssize_t(links.size());
-  for (const auto& [a, columns, name] : {std::make_tuple(&mins, 3, "mins"), std::make_tuple(&sizes, 3, "sizes"),
-                                         std::make_tuple(&positions, 3, "positions"),
-                                         std::make_tuple(&orientations, 4, "orientations")})
-    if (a->ndim() != 2 || a->shape(0) != n || a->shape(1) != columns)
-      throw py::value_error(std::string(name) + " must have one row of " + std::to_string(columns) +
-                            " numbers per link");
+  checkRows({{&mins, 3, "mins"}, {&sizes, 3, "sizes"}, {&positions, 3, "positions"}, {&orientations, 4, "orientations"}},
+            n);
   std::vector<LinkBox> boxes(links.size());
   for (py::ssize_t i = 0; i < n; ++i)
     boxes[i] = LinkBox{links[i], row(mins, i, 3), row(sizes, i, 3), row(positions, i, 3), row(orientations, i, 4)};
@@ -97,11 +102,7 @@ std::vector<PosedShape> toBodyShapes(const std::vector<std::string>& links, cons
   if (py::ssize_t(types.size()) != n || py::ssize_t(dimensions.size()) != n || py::ssize_t(vertices.size()) != n ||
       py::ssize_t(triangles.size()) != n || (!paddings.empty() && py::ssize_t(paddings.size()) != n))
     throw py::value_error("types, dimensions, vertices, triangles and paddings must have one item per link");
-  for (const auto& [a, columns, name] : {std::make_tuple(&positions, 3, "positions"),
-                                         std::make_tuple(&orientations, 4, "orientations")})
-    if (a->ndim() != 2 || a->shape(0) != n || a->shape(1) != columns)
-      throw py::value_error(std::string(name) + " must have one row of " + std::to_string(columns) +
-                            " numbers per shape");
+  checkRows({{&positions, 3, "positions"}, {&orientations, 4, "orientations"}}, n);
   std::vector<PosedShape> shapes(links.size());
   for (py::ssize_t i = 0; i < n; ++i)
   {
@@ -298,10 +299,7 @@ void bindSession(py::module& m)
       .def_property_readonly("config", &FilterSession::config)
       .def(
           "reconfigure",
-          [](FilterSession& s, const py::dict& requested) {
-            const ReconfigureAnswer a = s.reconfigure(toParams(requested));
-            return py::make_tuple(toPython(a.values), a.log, a.refused);
-          },
+          [](FilterSession& s, const py::dict& requested) { return answerTuple(s.reconfigure(toParams(requested))); },
           py::arg("requested"),
           "One dynamic_reconfigure call ({name: value} as the .cfg names them): the first only reads. Returns\n"
           "(the values in force, a line to log or '', whether the request was refused).")

@@ -16,6 +16,7 @@ import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import PointCloud2
 
+from aabb_body_filter import _core
 from aabb_body_filter.msg import AABB
 
 from .lidar_sim import ROBOT
@@ -38,7 +39,7 @@ class DemoReport:
         self.duration = p.number("duration", 20.0, 1.0, 86400.0, "s")
         self.output_dir = os.path.abspath(p.text("output_dir", "demo_output", allow_empty=False))
         self.base = p.text("base_frame", "base_link", allow_empty=False)
-        self.boxes_mode = p.choice("boxes", "shapes", ["robot", "links", "shapes"])
+        self.boxes_mode = p.choice("boxes", "shapes", [name.lower() for name in _core.Boxes.__members__])
         self.score = Score()
         self.lock = threading.Lock()
         self.pending = OrderedDict()  # stamp -> [raw, truth, receive time]

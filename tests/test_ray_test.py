@@ -1,0 +1,84 @@
+"""The ray test through FilterSession on returns as a real lidar gives them (the simulator's range noise
+and beam footprints, its truth labels), on scans, and with the sensor's origin in its own frame."""
+import numpy as np
+
+from aabb_body_filter import _core
+from aabb_body_filter.demo.lidar_sim import ENVIRONMENT, ROBOT, VEIL, Beam, Solid, cast_beams
+from aabb_body_filter.transforms import homogeneous
+
+S = 1_000_000_000
+IDENTITY = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+LEG_RADIUS, LEG_HALF, PAD = 0.03, 0.3, 0.01
+NONE3, NONE_T = np.zeros((0, 3)), np.zeros((0, 3), np.uint32)
+
+
+def session(**params):
+    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5, beam_divergence=0.0035,
+                  scan_duration=0.0)
+    config.update(params)
+    s = _core.FilterSession(_core.FilterConfig.from_params(config))
+    # the leg as aabb_publisher publishes it: a cylinder about z at (1, 0, 0), padded by PAD
+    s.add_body_shapes(S, "base_link", ["leg"], [_core.CYLINDER_TYPE], [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]],
+                      [[1.0, 0, 0]], [[0, 0, 0, 1]], [NONE3], [NONE_T], [PAD])
+    return s
+
+
+def filtered(s, xyz, frame="base_link", found=(IDENTITY,)):
+    """Which of the points (N, 3) the session removes (an organized cloud: removed points become NaN)."""
+    xyz = np.asarray(xyz, np.float32).reshape(2, -1, 3)
+    layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=xyz.shape[1], height=2,
+                               point_step=12, row_step=12 * xyz.shape[1])
+    data = xyz.tobytes()
+    plan = s.plan_cloud(S, frame, layout, data)
+    assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
+    outcome, r = s.filter_cloud(plan, list(found)[:len(plan.queries)], layout, data)
+    assert outcome.verdict == _core.Verdict.OK, outcome.warning
+    return np.isnan(np.frombuffer(r["data"], np.float32).reshape(-1, 3)[:, 0])
+
+
+def test_noisy_returns_and_the_veil_of_a_leg_are_removed_and_the_scene_beside_it_kept():
+    rng = np.random.default_rng(5)
+    azimuth, elevation = np.meshgrid(np.linspace(-0.3, 0.3, 600), np.linspace(-0.2, 0.2, 40))
+    directions = np.column_stack([(np.cos(elevation) * np.cos(azimuth)).ravel(),
+                                  (np.cos(elevation) * np.sin(azimuth)).ravel(), np.sin(elevation).ravel()])
+    leg = [Solid("cylinder", homogeneous(translation=(1.0, 0.0, 0.0)), radius=LEG_RADIUS, half_length=LEG_HALF)]
+    wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
+    distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
+    xyz = directions * distance[:, None]
+    removed = filtered(session(), xyz)
+    robot, veil, env = label == ROBOT, label == VEIL, label == ENVIRONMENT
+    assert robot.sum() > 500 and veil.sum() > 20
+    assert not (robot & ~removed).any(), "robot returns left"
+    assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
+    # the wall is kept wherever the ray passes the leg by more than the padding's width
+    u = directions
+    axis_distance = np.abs(u[:, 1] / np.hypot(u[:, 0], u[:, 1]))  # the ray's from the leg's axis, seen from above
+    beside = env & (axis_distance > LEG_RADIUS + PAD)
+    assert beside.sum() > 1000 and not (beside & removed).any(), "the wall beside the leg removed"
+    assert (env & removed).sum() <= 0.05 * env.sum()
+
+
+def test_the_sensor_origin_comes_from_its_frame():
+    s = session(sensor_frame="sensor")
+    # in lidar_link = base_link: behind the leg as seen from the origin, beside it from (0, 0.5, 0)
+    behind = [[2.0, 0.0, 0.0], [2.5, 0.0, 0.1]]
+    plan = s.plan_cloud(S, "base_link", _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)],
+                                                          width=1, height=2, point_step=12, row_step=12),
+                        np.asarray(behind, np.float32).tobytes())
+    assert [(q.target_frame, q.source_frame) for q in plan.queries][-1] == ("base_link", "sensor")
+    assert filtered(session(sensor_frame="sensor"), behind, found=(IDENTITY, IDENTITY)).all()
+    moved = (0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0)  # base_link <- sensor: the sensor 0.5 m to the side
+    assert not filtered(session(sensor_frame="sensor"), behind, found=(IDENTITY, moved)).any()
+
+
+def test_scans_cast_their_rays_from_their_own_origin():
+    s = session(min_range=0.2)
+    angles = np.array([0.0, 0.0, 0.2, 0.0, 0.1])
+    ranges = np.array([2.0, 0.93, 2.0, 0.85, 0.15], np.float32)  # behind, just in front, beside, in front, too near
+    expected = [True, True, False, False, True]
+    for angle, r, want in zip(angles, ranges, expected):
+        info = _core.ScanInfo(stamp_ns=S, frame_id="base_link", ranges=1, intensities=0, angle_min=float(angle),
+                              angle_increment=0.0, time_increment=0.0, range_min=0.05, range_max=10.0)
+        plan = s.plan_scan(info)
+        outcome, out, _ = s.filter_scan(plan, [IDENTITY] * len(plan.queries), info, np.array([r], np.float32))
+        assert np.isnan(out[0]) == want, (angle, r)
