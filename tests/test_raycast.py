@@ -68,3 +68,28 @@ def test_a_real_beam_makes_mixed_pixels_at_an_edge_and_noise_along_it():
     noisy, _ = cast_beams(np.zeros(3), directions, robot, scene, 50.0, Beam(noise=0.01), np.random.default_rng(1))
     far = angles > 0.15
     assert abs(np.std(noisy[far] * np.cos(angles[far]) - 3.0) - 0.01) < 0.002
+
+
+def test_footprints_are_cast_where_they_can_touch_an_edge_and_give_what_casting_all_of_them_gives():
+    """The simulator casts a beam's footprint only near a robot shape's edge; casting every beam's
+    footprint must label every return the same and put it within float noise of the same range."""
+    from aabb_body_filter.demo.lidar_sim import Beam, Solid, cast_beams, footprint_returns, footprints
+    robot = [Solid("box", homogeneous(translation=(0.6, 0.1, -0.1)), half=np.array([0.05, 0.08, 0.03])),
+             Solid("cylinder", homogeneous(translation=(0.5, -0.15, -0.2)), radius=0.02, half_length=0.12),
+             Solid("sphere", homogeneous(translation=(0.45, -0.1, -0.32)), radius=0.025)]
+    scene = ([(np.array([0, 0, -0.35]), np.array([0.0, 0, 1]))], [])
+    az, el = np.meshgrid(np.linspace(-0.6, 0.6, 400), np.linspace(-0.9, 0.1, 300))
+    directions = np.column_stack([(np.cos(el) * np.cos(az)).ravel(), (np.cos(el) * np.sin(az)).ravel(),
+                                  np.sin(el).ravel()])
+    beam = Beam(divergence=0.0035)
+    distance, label = cast_beams(np.zeros(3), directions, robot, scene, 50.0, beam, np.random.default_rng(0))
+    sub_d, sub_robot = footprints(np.zeros(3), directions, robot, scene, beam)
+    all_distance, all_label = footprint_returns(sub_d, sub_robot, beam)
+    assert (label == 2).sum() > 50, "the scene has edges with something behind them"
+    np.testing.assert_array_equal(label, all_label)
+    # straddling the robot and something else: the same mean; wholly on one shape: its centre ray, within
+    # the range noise of the mean over its curvature; elsewhere the environment alone: the centre ray
+    straddling, wholly = sub_robot.any(axis=1) & ~sub_robot.all(axis=1), sub_robot.all(axis=1)
+    assert straddling.sum() > 200 and wholly.sum() > 1000
+    np.testing.assert_allclose(distance[straddling], all_distance[straddling], atol=1e-4)
+    np.testing.assert_allclose(distance[wholly], all_distance[wholly], atol=0.01)

@@ -34,23 +34,25 @@ struct RayOptions
   double range_tolerance = 0;  // m beyond the return
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
-  double divergence = 0;       // rad, the beam's footprint: each part grows by it at its distance
-  // With per-point times and one time per box (s after the stamp, as the box is posed), each point is
-  // tested against the box nearest its time only: a sensor or a part that moves during the sweep
-  // would otherwise shadow with every pose it had.
+  double divergence = 0;       // rad, the beam footprint's full angle: each part grows by its reach
+  // With per-point times and one time per box (s after the stamp, as the box is posed, ascending),
+  // each point is tested against the body posed at its own time, between the boxes around it: a
+  // sensor or a part that moves during the sweep would otherwise shadow with every pose it had.
   std::optional<PointTime> time;
   std::vector<double> box_times;
 };
 
-// The ray test tests each part without its padding, grown by the beam's footprint at its distance
-// from the sensor (a footprint that touches the part has its centre ray within that) plus this (m,
-// float rounding): near the sensor even a millimetre would shadow a wide cone of returns behind a
-// part (1 mm at the 7 cm from the demo's lidar to its head is 0.8 degrees: 1.7% of the scene).
+// The ray test tests each part without its padding, grown along the ray by the beam's footprint
+// (its centre ray passes within distance * tan(divergence / 2) of a part the footprint touches) plus
+// this (m, float rounding): near the sensor even a millimetre would shadow a wide cone of returns
+// behind a part (1 mm at the 7 cm from the demo's lidar to its head is 0.8 degrees: 1.7% of the scene).
 constexpr double kRaySlack = 0.0001;
 
 // Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
-// enters the part: its distance from o, or a negative value when it misses.
-double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend);
+// enters the part grown by `spread` (m per m along the ray, the footprint's): its distance from o,
+// or a negative value when it misses.
+double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend,
+                double spread = 0);
 
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
@@ -59,9 +61,8 @@ bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 
 // A box's parts as the ray test sees them (the box itself when it has none), each without its
-// padding and grown by the slack for its distance from `origin` (in the box's frame); the part
-// frames are relative to the box.
-std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options);
+// padding, grown by kRaySlack; the part frames are relative to the box.
+std::vector<BoxPart> rayParts(const Box& box);
 
 // The part grown on every side by `delta` (m, negative: shrunk, to no less than a point).
 BoxPart grownBy(const BoxPart& part, double delta);
@@ -88,24 +89,39 @@ private:
     double cone2 = 0;                 // (D^2 - R^2): inside the cone when (d . v)^2 >= |d|^2 cone2, d . v > 0
     bool around_origin = false;       // the origin is inside the sphere: every direction
   };
+  static constexpr std::size_t kNone = std::size_t(-1);
   struct Part
   {
     std::size_t box = 0;  // which of the boxes it belongs to
     BoxPart part;
     Eigen::Isometry3d part_from_cloud;
     Eigen::Vector3d origin;  // in the part's frame
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // of its bounding sphere, cloud frame
+    double radius = 0;
     Sphere sphere;
+    std::size_t next = kNone;  // the same part in the next box (in parts_), when it has it
+    Sphere swept;              // around it and its next pose: all the poses in between
+    bool tested = true;          // false: it contains the origin
+  };
+  // Where a point's time falls: after box `box`, a fraction `towards_next` of the way to the next.
+  struct When
+  {
+    std::size_t box = 0;
+    double towards_next = 0;
   };
   Sphere sphereOf(const Eigen::Vector3d& centre, double radius) const;
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
-
-  // The box nearest a point's time, or boxes.size() for every box.
-  std::size_t boxOf(const uint8_t* point) const;
+  std::optional<When> whenOf(const uint8_t* point) const;  // none: test every box
+  bool shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
+               double towards_next) const;
+  void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
 
   RayOptions options_;
   std::size_t boxes_ = 0;
   bool by_time_ = false;
-  std::vector<Part> parts_;
+  std::vector<Part> parts_;                // every box's, box by box
+  std::vector<std::size_t> first_of_box_;  // parts_[first_of_box_[k], first_of_box_[k + 1]) are box k's
+  bool any_tested_ = false;
   Sphere all_;  // around every part tested
   std::vector<std::string> left_out_;
 };

@@ -57,7 +57,7 @@ const ParamTable<FilterConfig>& FilterConfig::table()
       numberParam("min_range", &C::min_range, 0, kMaxMinRange, "m", Tunable::Yes,
                   "Returns closer than this to the sensor are removed (its own housing); 0: none."),
       numberParam("beam_divergence", &C::beam_divergence, 0, kMaxDivergence, "rad", Tunable::Yes,
-                  "The lidar's beam footprint: the ray test grows each part by it at its distance."),
+                  "The full angle of the lidar's beam footprint: the ray test widens each part along each ray by its radius."),
   };
   return rows;
 }

@@ -32,7 +32,7 @@ bool quadratic(double a, double b, double c, double& s0, double& s1)
 }
 }  // namespace
 
-double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend)
+double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend, double spread)
 {
   const Eigen::Vector3d d = p - o;
   const double length = d.norm();
@@ -40,54 +40,46 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
     return -1;
   const Eigen::Vector3d u = d / length;
   double t0 = 0, t1 = length + extend;
+  // slope * t <= room: each bound of the part, moving out by spread * t along the ray, is one
+  const auto clipLinear = [&](double slope, double room) {
+    if (std::abs(slope) < kParallel)
+      return room >= 0;
+    const double t = room / slope, inf = std::numeric_limits<double>::infinity();
+    return slope > 0 ? clip(t0, t1, -inf, t) : clip(t0, t1, t, inf);
+  };
   for (int i = 0; i < 3; ++i)  // the part's bounds: its slabs
-  {
-    if (std::abs(u[i]) < kParallel)
-    {
-      if (o[i] < part.min[i] || o[i] > part.max[i])
-        return -1;
-      continue;
-    }
-    const double a = (part.min[i] - o[i]) / u[i], b = (part.max[i] - o[i]) / u[i];
-    if (!clip(t0, t1, std::min(a, b), std::max(a, b)))
+    if (!clipLinear(-(u[i] + spread), o[i] - part.min[i]) || !clipLinear(u[i] - spread, part.max[i] - o[i]))
       return -1;
-  }
   double s0 = 0, s1 = 0;
   switch (part.shape)
   {
     case PartShape::Box: break;
-    case PartShape::Sphere:
-      if (!quadratic(1.0, o.dot(u), o.squaredNorm() - part.radius * part.radius, s0, s1) || !clip(t0, t1, s0, s1))
+    case PartShape::Sphere:  // |o + t u| <= radius + spread t
+      if (!quadratic(1.0 - spread * spread, o.dot(u) - spread * part.radius, o.squaredNorm() - part.radius * part.radius,
+                     s0, s1) ||
+          !clip(t0, t1, s0, s1))
         return -1;
       break;
-    case PartShape::Cylinder:
+    case PartShape::Cylinder:  // |(o + t u)_xy| <= radius + spread t
     {
-      const double a = u.x() * u.x() + u.y() * u.y(), c = o.x() * o.x() + o.y() * o.y() - part.radius * part.radius;
+      const double a = u.x() * u.x() + u.y() * u.y(), b = o.x() * u.x() + o.y() * u.y(), c = o.x() * o.x() + o.y() * o.y();
+      double radius = part.radius, slope = spread;
+      if (a - spread * spread < kParallel)  // within the spread of the axis: the widest radius on the ray
+        radius += spread * t1, slope = 0;
       if (a < kParallel)
       {
-        if (c > 0)
+        if (c > radius * radius)
           return -1;
         break;  // along the axis, within the radius: the slabs hold it
       }
-      if (!quadratic(a, o.x() * u.x() + o.y() * u.y(), c, s0, s1) || !clip(t0, t1, s0, s1))
+      if (!quadratic(a - slope * slope, b - slope * radius, c - radius * radius, s0, s1) || !clip(t0, t1, s0, s1))
         return -1;
       break;
     }
     case PartShape::Hull:
       for (const Eigen::Vector4d& plane : part.planes)
-      {
-        const double along = plane.head<3>().dot(u), room = plane[3] - plane.head<3>().dot(o);
-        if (std::abs(along) < kParallel)
-        {
-          if (room < 0)
-            return -1;
-          continue;
-        }
-        const double t = room / along;
-        if (!(along > 0 ? clip(t0, t1, -std::numeric_limits<double>::infinity(), t)
-                        : clip(t0, t1, t, std::numeric_limits<double>::infinity())))
+        if (!clipLinear(plane.head<3>().dot(u) - spread, plane[3] - plane.head<3>().dot(o)))
           return -1;
-      }
       break;
   }
   return t0;
@@ -95,7 +87,7 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
 
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
-  const double entry = rayEntry(part, o, p, options.range_tolerance);
+  const double entry = rayEntry(part, o, p, options.range_tolerance, std::tan(options.divergence / 2));
   return entry >= 0 && (options.max_shadow <= 0 || (p - o).norm() - entry <= options.max_shadow);
 }
 
@@ -118,49 +110,84 @@ BoxPart grownBy(const BoxPart& part, double delta)
   return out;
 }
 
-std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options)
+std::vector<BoxPart> rayParts(const Box& box)
 {
   std::vector<BoxPart> parts =
       box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
                                                        0, {}, "", 0}}
                         : box.parts;
   for (BoxPart& part : parts)
-  {
-    const Eigen::Vector3d centre = part.part_from_box.inverse() * ((part.min + part.max) / 2);
-    const double slack = (centre - origin).norm() * options.divergence + kRaySlack;
-    part = grownBy(part, slack - part.padding);
-  }
+    part = grownBy(part, kRaySlack - part.padding);
   return parts;
 }
 
 RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options)
   : options_(options), boxes_(boxes.size()), by_time_(options.time && options.box_times.size() == boxes.size() && boxes.size() > 1)
 {
+  first_of_box_.push_back(0);
   if (!options.enabled)
     return;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  std::vector<std::size_t> parts_of_box;
   for (std::size_t k = 0; k < boxes.size(); ++k)
-    for (const BoxPart& part : rayParts(boxes[k], boxes[k].box_from_cloud * options.origin, options))
+  {
+    const Box& box = boxes[k];
+    const std::vector<BoxPart> ray_parts = rayParts(box);
+    parts_of_box.push_back(ray_parts.size());
+    for (const BoxPart& part : ray_parts)
     {
-      const Box& box = boxes[k];
-      Part p{k, part, part.part_from_box * box.box_from_cloud, {}, {}};
+      Part p;
+      p.box = k;
+      p.part = part;
+      p.part_from_cloud = part.part_from_box * box.box_from_cloud;
       p.origin = p.part_from_cloud * options.origin;
       if (containsPoint(part, p.origin))
       {
         if (std::find(left_out_.begin(), left_out_.end(), part.name) == left_out_.end())
           left_out_.push_back(part.name);
+        p.tested = false;  // kept in its place: box k's part i is parts_[first_of_box_[k] + i]
+        parts_.push_back(std::move(p));
         continue;
       }
       const Eigen::Isometry3d cloud_from_part = p.part_from_cloud.inverse();
       const Eigen::Vector3d centre = cloud_from_part * ((part.min + part.max) / 2);
-      const double radius = (part.max - part.min).norm() / 2;
+      // the footprint's spread widens the part as seen from the origin: at most by its far side's reach
+      const double half = (part.max - part.min).norm() / 2;
+      const double radius = half + ((centre - options.origin).norm() + half) * std::tan(options.divergence / 2);
+      p.centre = centre;
+      p.radius = radius;
       p.sphere = sphereOf(centre, radius);
       lo = lo.cwiseMin(centre - Eigen::Vector3d::Constant(radius));
       hi = hi.cwiseMax(centre + Eigen::Vector3d::Constant(radius));
       parts_.push_back(std::move(p));
     }
-  if (!parts_.empty())
+    first_of_box_.push_back(parts_.size());
+  }
+  if (lo.allFinite())
     all_ = sphereOf((lo + hi) / 2, (hi - lo).norm() / 2);
+  any_tested_ = lo.allFinite();
+  linkToNextBox(parts_of_box);
+}
+
+// A box's part i is the next box's part i when both boxes hold the same parts (the same robot
+// model); otherwise each box's parts are tested at that box's pose only.
+void RayTest::linkToNextBox(const std::vector<std::size_t>& parts_of_box)
+{
+  for (std::size_t k = 0; k + 1 < boxes_; ++k)
+  {
+    if (parts_of_box[k] != parts_of_box[k + 1])
+      continue;
+    for (std::size_t i = 0; i < parts_of_box[k]; ++i)
+    {
+      Part& part = parts_[first_of_box_[k] + i];
+      const Part& next = parts_[first_of_box_[k + 1] + i];
+      if (!part.tested || !next.tested || part.part.shape != next.part.shape || part.part.name != next.part.name)
+        continue;
+      part.next = first_of_box_[k + 1] + i;
+      part.swept = sphereOf((part.centre + next.centre) / 2,
+                            (next.centre - part.centre).norm() / 2 + std::max(part.radius, next.radius));
+    }
+  }
 }
 
 RayTest::Sphere RayTest::sphereOf(const Eigen::Vector3d& centre, double radius) const
@@ -188,20 +215,42 @@ bool RayTest::inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2)
   return along > 0 && along * along >= range2 * s.cone2;
 }
 
-std::size_t RayTest::boxOf(const uint8_t* point) const
+std::optional<RayTest::When> RayTest::whenOf(const uint8_t* point) const
 {
   if (!by_time_)
-    return boxes_;
+    return std::nullopt;
   const PointTime& pt = *options_.time;
-  const double raw = readScalar(point + pt.offset, pt.type);
-  const double t = raw * pt.scale + pt.shift;
+  const double t = readScalar(point + pt.offset, pt.type) * pt.scale + pt.shift;
   if (!std::isfinite(t))
-    return boxes_;
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < options_.box_times.size(); ++k)
-    if (std::abs(options_.box_times[k] - t) < std::abs(options_.box_times[best] - t))
-      best = k;
-  return best;
+    return std::nullopt;
+  const std::vector<double>& times = options_.box_times;
+  const std::size_t after = std::upper_bound(times.begin(), times.end(), t) - times.begin();
+  if (after == 0)
+    return When{0, 0};
+  if (after == times.size())
+    return When{times.size() - 1, 0};
+  const double span = times[after] - times[after - 1];
+  return When{after - 1, span > 0 ? (t - times[after - 1]) / span : 0};
+}
+
+// Whether the part, posed a fraction `towards_next` of the way to its pose in the next box (the
+// boxes are milliseconds apart: a linear blend of the point and the origin in the part's frame),
+// shadows p (d = p - origin, in the cloud's frame).
+bool RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
+                      double towards_next) const
+{
+  if (!part.tested)
+    return false;
+  const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
+  if (!inSphere(next ? part.swept : part.sphere, d, range2))
+    return false;
+  Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
+  if (next)
+  {
+    q += towards_next * (next->part_from_cloud * p - q);
+    o += towards_next * (next->origin - o);
+  }
+  return shadowedBy(part.part, o, q, options_);
 }
 
 template <typename Scalar>
@@ -227,12 +276,13 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
       inside[i] = 1;
       continue;
     }
-    if (parts_.empty() || !inSphere(all_, d, range2))
+    if (!any_tested_ || !inSphere(all_, d, range2))
       continue;  // most returns: not looking at the robot
-    const std::size_t box = boxOf(point);
-    for (const Part& part : parts_)
-      if ((box == boxes_ || part.box == box) && inSphere(part.sphere, d, range2) &&
-          shadowedBy(part.part, part.origin, part.part_from_cloud * p, options_))
+    const std::optional<When> when = whenOf(point);
+    const std::size_t begin = when ? first_of_box_[when->box] : 0;
+    const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
+    for (std::size_t j = begin; j < end; ++j)
+      if (shadows(parts_[j], p, d, range2, when ? when->towards_next : 0))
       {
         inside[i] = 1;
         break;

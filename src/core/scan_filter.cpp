@@ -72,7 +72,7 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     const ScanBox& b = boxes[k];
     moving[k] = !b.box_from_scan_first.isApprox(b.box_from_scan_last, 1e-12);
     if (ray.enabled)
-      ray_parts[k] = rayParts(Box{b.min, b.max, b.box_from_scan_first, b.parts}, b.box_from_scan_first.translation(), ray);
+      ray_parts[k] = rayParts(Box{b.min, b.max, b.box_from_scan_first, b.parts});
   }
 
   std::size_t count = 0;

@@ -119,3 +119,60 @@ TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
             1u)
       << "containment alone";
 }
+
+TEST(RayTest, TheFootprintWidensAlongTheRay)
+{
+  // rays along x at height y from x = -2 to 2 past parts of 0.5 m radius or half size at the origin,
+  // a footprint of 0.01 rad (tan(0.005) per metre): a cube's top edge ends 2.5 m from the sensor,
+  // where the footprint reaches 2.5 * spread; a ball's or a rod's side is nearest 2 m from it
+  const double spread = std::tan(0.005);
+  const auto entry = [&](const BoxPart& part, double y) {
+    return rayEntry(part, {-2, y, 0}, {2, y, 0}, 0, spread);
+  };
+  BoxPart hull = cube(0.5);
+  hull.shape = PartShape::Hull;
+  hull.planes = {{1, 0, 0, 0.5}, {-1, 0, 0, 0.5}, {0, 1, 0, 0.5}, {0, -1, 0, 0.5}, {0, 0, 1, 0.5}, {0, 0, -1, 0.5}};
+  for (const BoxPart& part : {cube(0.5), hull})
+  {
+    EXPECT_GT(entry(part, 0.5 + 2.5 * spread * 0.95), 0);
+    EXPECT_LT(entry(part, 0.5 + 2.5 * spread * 1.05), 0) << "beyond the footprint";
+    EXPECT_NEAR(entry(part, 0.5 + 2.5 * spread * 0.95), 2.5 * 0.95, 1e-6) << "where its reach passes the edge";
+  }
+  for (const BoxPart& part : {round(PartShape::Sphere, 0.5, 0.5), round(PartShape::Cylinder, 0.5, 1.0)})
+  {
+    EXPECT_GT(entry(part, 0.5 + 2 * spread * 0.95), 0);
+    EXPECT_LT(entry(part, 0.5 + 2 * spread * 1.1), 0) << "beyond the footprint";
+  }
+}
+
+TEST(RayTest, EachReturnMeetsTheBodyOfItsOwnTime)
+{
+  // a cube of 0.2 m half size moving from y = -1 (box 0, t = 0) to y = +1 (box 1, t = 0.1 s): at
+  // t = 0.05 s it is at y = 0, where it shadows (3, 0, 0) from the sensor at (-2, 0, 0); neither
+  // box's own pose does, and at t = 0 or 0.1 s the return is kept
+  const float x = 3, y = 0, z = 0;
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"t", 12, 7, 1}}, 1, 1, 16, 16, false, true};
+  const auto cropAt = [&](float t) {
+    std::vector<uint8_t> data(16), out(16);
+    std::memcpy(data.data(), &x, 4);
+    std::memcpy(data.data() + 4, &y, 4);
+    std::memcpy(data.data() + 8, &z, 4);
+    std::memcpy(data.data() + 12, &t, 4);
+    std::vector<Box> boxes(2);
+    for (int k = 0; k < 2; ++k)
+    {
+      boxes[k].min = Eigen::Vector3d::Constant(-0.2);
+      boxes[k].max = Eigen::Vector3d::Constant(0.2);
+      boxes[k].parts = {cube(0.2, "link")};
+      boxes[k].box_from_cloud.translation() = Eigen::Vector3d(0, k == 0 ? 1 : -1, 0);  // the cube at y = -1, +1
+    }
+    RayOptions ray = options(0.05, 10.0);
+    ray.time = PointTime{12, FieldType::Float32, 1, 0};
+    ray.box_times = {0, 0.1};
+    return cropCloud(data.data(), data.size(), layout, boxes, CropOptions{false, true, ray}, out.data()).removed_points;
+  };
+  EXPECT_EQ(cropAt(0.05f), 1u) << "the cube between its two poses";
+  EXPECT_EQ(cropAt(0.0f), 0u);
+  EXPECT_EQ(cropAt(0.1f), 0u);
+  EXPECT_EQ(cropAt(-1.0f), 0u) << "before the first box: its pose";
+}

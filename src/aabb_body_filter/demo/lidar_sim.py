@@ -9,10 +9,25 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import raycast
+from .. import _core
 from ..lidar_layouts import numpy_dtype
 from ..transforms import homogeneous, rpy_matrix
 
 OUSTER_DTYPE = numpy_dtype("ouster")
+
+
+def interpolated_poses(a, b, w):
+    """4x4 poses (N, 4, 4) a fraction w (M,) of the way from a to b (N, 4, 4): translations linear,
+    rotations along the shorter arc (normalized quaternion blend: the poses are milliseconds apart).
+    Returns (M, N, 4, 4)."""
+    qa, qb = _core.rotation_quaternions(a[:, :3, :3]), _core.rotation_quaternions(b[:, :3, :3])
+    qb = np.where((qa * qb).sum(axis=1, keepdims=True) < 0, -qb, qb)
+    out = []
+    for f in np.atleast_1d(w):
+        q = (1 - f) * qa + f * qb
+        q /= np.linalg.norm(q, axis=1, keepdims=True)
+        out.append(_core.pose_matrices((1 - f) * a[:, :3, 3] + f * b[:, :3, 3], q))
+    return np.array(out)
 
 
 def beam_directions(width, height, vertical_fov):
@@ -39,16 +54,21 @@ class Solid:
             return float(np.hypot(self.radius, self.half_length))
         return self.radius
 
+    def grown(self, delta):
+        """The solid grown by delta (m) on every side (a box its Minkowski sum holds), or None when a
+        negative delta leaves nothing."""
+        if self.kind == "box":
+            half = np.asarray(self.half) + delta
+            return Solid("box", self.pose, half=half) if np.all(half > 0) else None
+        radius = self.radius + delta
+        if self.kind == "cylinder":
+            half_length = self.half_length + delta
+            return Solid("cylinder", self.pose, radius=radius, half_length=half_length) if min(radius, half_length) > 0 else None
+        return Solid("sphere", self.pose, radius=radius) if radius > 0 else None
+
     def distance(self, o, d):
         """Distances along d from o; rays that miss the bounding sphere are not cast (most of them)."""
-        oc = self.pose[:3, 3] - o
-        along = d @ oc
-        r = self.bounding_radius()
-        near = np.nonzero((oc @ oc - along ** 2 <= r * r) & (along >= -r))[0]
-        out = np.full(len(d), np.inf)
-        if len(near):
-            out[near] = self.exact_distance(o, d[near])
-        return out
+        return nearest_distances(o, d, [self], near_rays(o, d, [self]))
 
     def exact_distance(self, o, d):
         if self.kind == "box":
@@ -56,6 +76,26 @@ class Solid:
         if self.kind == "cylinder":
             return raycast.cylinder(o, d, self.pose, self.radius, self.half_length)
         return raycast.sphere(o, d, self.pose[:3, 3], self.radius)
+
+
+def near_rays(o, d, solids, margin=0.0):
+    """(N, M): which of the rays from o along d (N, 3) pass within each solid's bounding sphere grown
+    by margin (m); a ray must to hit the solid. One product for every solid: most rays miss them all."""
+    if not solids:
+        return np.zeros((len(d), 0), bool)
+    oc = np.array([s.pose[:3, 3] for s in solids]) - o
+    r = np.array([s.bounding_radius() for s in solids]) + margin
+    along = d @ oc.T
+    return ((oc * oc).sum(axis=1) - along ** 2 <= r * r) & (along >= -r)
+
+
+def nearest_distances(o, d, solids, near):
+    """Per ray, the distance to the nearest of the solids (inf: none), each cast for its `near` rays only."""
+    out = np.full(len(d), np.inf)
+    for j in np.nonzero(near.any(axis=0))[0]:
+        idx = np.nonzero(near[:, j])[0]
+        out[idx] = np.minimum(out[idx], solids[j].exact_distance(o, d[idx]))
+    return out
 
 
 def solids_of_shapes(shapes, base_from_links):
@@ -89,18 +129,15 @@ def scene_from_config(items):
 ENVIRONMENT, ROBOT, VEIL = 0, 1, 2  # the truth's labels
 
 
-def surfaces(origin, directions, robot, scene):
-    """Distances (N,) along directions (N, 3) from origin, all in base, to the environment and to the robot."""
+def surfaces(origin, directions, robot, scene, near=None):
+    """Distances (N,) along directions (N, 3) from origin, all in base, to the environment and to the robot
+    (near: the rays near each robot shape, as near_rays gives them, when known)."""
     planes, scene_solids = scene
-    env = np.full(len(directions), np.inf)
+    env = nearest_distances(origin, directions, scene_solids, near_rays(origin, directions, scene_solids))
     for point, normal in planes:
         env = np.minimum(env, raycast.plane(origin, directions, point, normal))
-    for solid in scene_solids:
-        env = np.minimum(env, solid.distance(origin, directions))
-    body = np.full(len(directions), np.inf)
-    for solid in robot:
-        body = np.minimum(body, solid.distance(origin, directions))
-    return env, body
+    near = near_rays(origin, directions, robot) if near is None else near
+    return env, nearest_distances(origin, directions, robot, near)
 
 
 def cast(origin, directions, robot, scene, max_range):
@@ -113,43 +150,33 @@ def cast(origin, directions, robot, scene, max_range):
 
 @dataclass
 class Beam:
-    """A real lidar's beam: its footprint (divergence, rad: a grid of sub-rays across it) and range noise
-    (m, 1 sigma, along the beam). Where the footprint straddles two surfaces more than `mixed_gap` apart,
-    the return is their mean (full-waveform averaging): a mixed pixel."""
+    """A real lidar's beam: a round footprint of full angle `divergence` (rad; sampled by its centre ray
+    and `ring` rays on its rim) and range noise (m, 1 sigma, along the beam). Where the footprint
+    straddles two surfaces more than `mixed_gap` apart, the return is their mean (full-waveform
+    averaging): a mixed pixel."""
     divergence: float = 0.0
     noise: float = 0.0
     mixed_gap: float = 0.05  # m
-    subrays: int = 3  # per side of the footprint's grid
+    ring: int = 8
+
+    def reach(self, distance):
+        """How far from the centre ray the footprint reaches at a distance (m)."""
+        return distance * np.tan(self.divergence / 2)
 
 
 def cast_beams(origin, directions, robot, scene, max_range, beam, rng):
     """As cast, as a real lidar sees it: (distances (N,), labels (N,) ENVIRONMENT, ROBOT or VEIL, a mixed
-    pixel of the robot and what lies behind it, on neither surface). Footprints are cast only for the
-    beams that pass near a robot shape; elsewhere the centre ray is the return."""
-    env, body = surfaces(origin, directions, robot, scene)
+    pixel of the robot and what lies behind it, on neither surface). Footprints are cast only where they
+    can touch a robot shape's edge; elsewhere the centre ray is the return."""
+    reach = [beam.reach(np.linalg.norm(s.pose[:3, 3] - origin) + s.bounding_radius()) for s in robot]
+    near = near_rays(origin, directions, robot, max(reach, default=0.0))  # also every grown shape's
+    env, body = surfaces(origin, directions, robot, scene, near)
     distance = np.minimum(env, body)
     label = np.where(body <= env, ROBOT, ENVIRONMENT)
     if beam.divergence > 0 and len(directions):
-        near = np.zeros(len(directions), bool)
-        for solid in robot:
-            v = solid.pose[:3, 3] - origin
-            dist = np.linalg.norm(v)
-            half_angle = np.arcsin(min(1.0, solid.bounding_radius() / max(dist, 1e-9))) + beam.divergence
-            near |= directions @ v >= dist * np.cos(min(half_angle, np.pi))
-        idx = np.nonzero(near)[0]
+        idx = np.nonzero(_near_an_edge(origin, directions, robot, env, near, reach))[0]
         if len(idx):
-            sub_d, sub_robot = _footprints(origin, directions[idx], robot, scene, beam)
-            hits = np.isfinite(sub_d)
-            any_hit = hits.any(axis=1)
-            with np.errstate(invalid="ignore"):
-                mean = np.where(any_hit, np.nansum(np.where(hits, sub_d, np.nan), axis=1) / np.maximum(hits.sum(1), 1),
-                                np.inf)
-            spread = np.where(any_hit, np.nanmax(np.where(hits, sub_d, -np.inf), axis=1) -
-                              np.nanmin(np.where(hits, sub_d, np.inf), axis=1), 0.0)
-            robot_share = (sub_robot & hits).sum(axis=1) / np.maximum(hits.sum(axis=1), 1)
-            mixed = (robot_share > 0) & (robot_share < 1) & (spread > beam.mixed_gap)
-            distance[idx] = mean
-            label[idx] = np.where(mixed, VEIL, np.where(robot_share >= 0.5, ROBOT, ENVIRONMENT))
+            distance[idx], label[idx] = footprint_returns(*footprints(origin, directions[idx], robot, scene, beam), beam)
     distance = np.where(np.isfinite(distance), distance + rng.normal(0.0, beam.noise, len(distance)) if beam.noise
                         else distance, np.inf)
     distance[(distance > max_range) | (distance <= 0)] = np.inf
@@ -157,18 +184,47 @@ def cast_beams(origin, directions, robot, scene, max_range, beam, rng):
     return distance, label
 
 
-def _footprints(origin, directions, robot, scene, beam):
-    """Per beam, the distances (N, k) of its footprint's sub-rays and which of them hit the robot."""
-    n = beam.subrays
-    offsets = (np.arange(n) - (n - 1) / 2) * (beam.divergence / max(n - 1, 1))
+def footprint_returns(sub_d, sub_robot, beam):
+    """Each footprint's return (N,) and label (N,) from its rays' distances (N, k) and robot hits (N, k)."""
+    hits = np.isfinite(sub_d)
+    any_hit = hits.any(axis=1)
+    with np.errstate(invalid="ignore"):
+        mean = np.where(any_hit, np.nansum(np.where(hits, sub_d, np.nan), axis=1) / np.maximum(hits.sum(1), 1), np.inf)
+    spread = np.where(any_hit, np.nanmax(np.where(hits, sub_d, -np.inf), axis=1) -
+                      np.nanmin(np.where(hits, sub_d, np.inf), axis=1), 0.0)
+    robot_share = (sub_robot & hits).sum(axis=1) / np.maximum(hits.sum(axis=1), 1)
+    mixed = (robot_share > 0) & (robot_share < 1) & (spread > beam.mixed_gap)
+    return mean, np.where(mixed, VEIL, np.where(robot_share >= 0.5, ROBOT, ENVIRONMENT))
+
+
+def _near_an_edge(origin, directions, robot, env, near, reach):
+    """The beams whose footprint may touch a robot shape's edge: their centre ray meets a shape grown by
+    the footprint's reach (m, per shape), but not only the shape shrunk by it (a footprint wholly on one
+    shape, with no other shape and nothing nearer beside it, returns its centre ray's range)."""
+    grown_hits = np.zeros(len(directions), int)
+    inside_one = np.zeros(len(directions), bool)
+    for j in np.nonzero(near.any(axis=0))[0]:
+        idx = np.nonzero(near[:, j])[0]
+        grown_hits[idx] += np.isfinite(robot[j].grown(reach[j]).exact_distance(origin, directions[idx]))
+        shrunk = robot[j].grown(-reach[j])
+        if shrunk is not None:
+            inner = shrunk.exact_distance(origin, directions[idx])
+            inside_one[idx] |= np.isfinite(inner) & (inner < env[idx])
+    return (grown_hits > 1) | ((grown_hits == 1) & ~inside_one)
+
+
+def footprints(origin, directions, robot, scene, beam):
+    """Per beam, the distances (N, k) of its footprint's rays (the centre, then the rim) and which hit the robot."""
     helper = np.where(np.abs(directions[:, 2:3]) < 0.9, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
     a = np.cross(directions, helper)
     a /= np.linalg.norm(a, axis=1)[:, None]
     b = np.cross(directions, a)
-    subs = np.concatenate([directions + da * a + db * b for da in offsets for db in offsets])
+    rim = np.tan(beam.divergence / 2)
+    angles = 2 * np.pi * np.arange(beam.ring) / beam.ring
+    subs = np.concatenate([directions] + [directions + rim * (np.cos(q) * a + np.sin(q) * b) for q in angles])
     subs /= np.linalg.norm(subs, axis=1)[:, None]
     env, body = surfaces(origin, subs, robot, scene)
-    k = n * n
+    k = beam.ring + 1
     d = np.minimum(env, body).reshape(k, -1).T
     return d, (body <= env).reshape(k, -1).T & np.isfinite(d)
 

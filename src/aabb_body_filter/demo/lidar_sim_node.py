@@ -1,7 +1,8 @@
 """simulated_lidar: a head-mounted spinning lidar in the demo scene, posed by real tf2.
 
 Each sweep is cast in `~substeps` slices of columns, each with the robot and the lidar posed at
-that slice's time, so the cloud carries the motion of the sweep as a real one does. The cloud is
+that slice's time (between `~lookups` tf lookups a sweep), so the cloud carries the motion of the
+sweep as a real one does. The cloud is
 stamped at the start of the sweep (as ouster-ros does; per-point `t` in ns after the stamp). Beams
 have range noise (`~range_noise`, m, 1 sigma) and a footprint (`~beam_divergence`, rad) that makes
 mixed pixels where it straddles the robot's edge and what lies behind. What each return is, from
@@ -17,7 +18,8 @@ from sensor_msgs.msg import PointCloud2, PointField
 
 from aabb_body_filter import _core
 
-from .lidar_sim import Beam, beam_directions, cast_beams, ouster_points, scene_from_config, solids_of_shapes
+from .lidar_sim import (Beam, beam_directions, cast_beams, interpolated_poses, ouster_points, scene_from_config,
+                        solids_of_shapes)
 from ..lidar_layouts import LAYOUTS
 from ..node_support import private_params
 from ..ros_conversions import transform_matrix
@@ -33,6 +35,7 @@ class SimulatedLidar:
         self.height = p.integer("height", 64, 1, 1024)
         self.rate = p.number("rate", 10.0, 0.1, 100.0, "Hz")
         self.substeps = p.integer("substeps", 8, 1, 1024)
+        self.lookups = p.integer("lookups", 8, 1, 1024)
         self.latency = p.number("latency", 0.05, 0.0, 10.0, "s")
         self.warmup = p.number("warmup", 1.0, 0.0, 60.0, "s")
         self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
@@ -63,15 +66,24 @@ class SimulatedLidar:
                                                              rospy.Duration(0.1)).transform)
 
     def sweep(self, start):
-        """Distances (height, width), labels (lidar_sim.ENVIRONMENT, ROBOT, VEIL) and column times (ns after start)."""
+        """Distances (height, width), labels (lidar_sim.ENVIRONMENT, ROBOT, VEIL) and column times (ns after start).
+        The lidar and the links are looked up `~lookups` + 1 times a sweep; each of its `~substeps` slices is
+        cast with them posed at the slice's time, in between, and its columns carry that time: the truth
+        is exact for the times the cloud states."""
         period = 1.0 / self.rate
         distance = np.empty((self.height, self.width))
         labels = np.empty((self.height, self.width), dtype=np.uint8)
-        column_ns = (np.arange(self.width) * period * 1e9 / self.width).astype(np.uint32)
+        column_ns = np.empty(self.width, dtype=np.uint32)
+        frames = [self.frame] + self.links
+        looked_up = np.array([[self.lookup(f, start + rospy.Duration(k * period / self.lookups)) for f in frames]
+                              for k in range(self.lookups + 1)])
         for k, columns in enumerate(np.array_split(np.arange(self.width), self.substeps)):
-            when = start + rospy.Duration((k + 0.5) * period / self.substeps)
-            lidar = self.lookup(self.frame, when)
-            robot = solids_of_shapes(self.shapes, {l: self.lookup(l, when) for l in self.links})
+            column_ns[columns] = int((k + 0.5) * period * 1e9 / self.substeps)
+            at = (k + 0.5) / self.substeps * self.lookups  # in lookups
+            i = min(int(at), self.lookups - 1)
+            poses = interpolated_poses(looked_up[i], looked_up[i + 1], at - i)[0]
+            lidar = poses[0]
+            robot = solids_of_shapes(self.shapes, dict(zip(self.links, poses[1:])))
             dirs = self.directions[:, columns].reshape(-1, 3) @ lidar[:3, :3].T
             d, label = cast_beams(lidar[:3, 3], dirs, robot, self.scene, self.max_range, self.beam, self.rng)
             distance[:, columns] = d.reshape(self.height, -1)
