@@ -180,7 +180,7 @@ def test_the_ray_test_removes_what_the_body_hides_and_keeps_the_rest(layout):
     u = xyz / rng_[:, None]
     along = u @ [2.0, 0, 0]
     miss = np.linalg.norm(np.array([2.0, 0, 0]) - along[:, None] * u, axis=1)
-    radius = 0.3 + 0.0001  # no padding, no divergence: kRaySlack
+    radius = 0.3 + 1e-6  # no padding, no divergence: kRaySlack
     entry = along - np.sqrt(np.maximum(radius ** 2 - miss ** 2, 0))
     hit = (miss <= radius) & (along > 0)
     inside = np.linalg.norm(xyz - [2, 0, 0], axis=1) <= 0.3

@@ -44,9 +44,9 @@ struct RayOptions
 
 // The ray test tests each part without its padding, grown along the ray by the beam's footprint
 // (its centre ray passes within distance * tan(divergence / 2) of a part the footprint touches) plus
-// this (m, float rounding): near the sensor even a millimetre would shadow a wide cone of returns
-// behind a part (1 mm at the 7 cm from the demo's lidar to its head is 0.8 degrees: 1.7% of the scene).
-constexpr double kRaySlack = 0.0001;
+// this (m, float rounding of a float32 point): more would shadow real returns beside every part
+// (0.1 mm, 10% of the footprint's reach at 0.5 m, removed half the environment the demo lost).
+constexpr double kRaySlack = 1e-6;
 
 // Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
 // enters the part grown by `spread` (m per m along the ray, the footprint's): its distance from o,
