@@ -144,7 +144,7 @@ int main(int argc, char** argv)
   ray.ray.enabled = true;
   ray.ray.range_tolerance = 0.05;
   ray.ray.max_shadow = 2.0;
-  ray.ray.divergence = 0.0035;
+  ray.ray.spread = aabb_body_filter::footprintSpread(0.0035);
   const LinkFigures off = runLinkBoxes(ouster, 40, bench::bodyShapes());
   const LinkFigures on = runLinkBoxes(ouster, 40, bench::bodyShapes(), ray);
   std::printf("ouster 2048x128 against 30 exact shapes with the ray test: %.3f ms vs without %.3f ms: %.2fx (removed "

@@ -6,6 +6,7 @@
 // around a robot that carries its lidar) would shadow everything: it is left out of the test.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -34,7 +35,7 @@ struct RayOptions
   double range_tolerance = 0;  // m beyond the return
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
-  double divergence = 0;       // rad, the beam footprint's full angle: each part grows by its reach
+  double spread = 0;           // the footprint's radius per metre along the ray: footprintSpread(divergence)
   // With per-point times and one time per box (s after the stamp, as the box is posed, ascending),
   // each point is tested against the body posed at its own time, between the boxes around it: a
   // sensor or a part that moves during the sweep would otherwise shadow with every pose it had.
@@ -47,6 +48,9 @@ struct RayOptions
 // this (m, float rounding of a float32 point): more would shadow real returns beside every part
 // (0.1 mm, 10% of the footprint's reach at 0.5 m, removed half the environment the demo lost).
 constexpr double kRaySlack = 1e-6;
+
+// The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
+inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
 
 // Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
 // enters the part grown by `spread` (m per m along the ray, the footprint's): its distance from o,
@@ -92,7 +96,6 @@ private:
   static constexpr std::size_t kNone = std::size_t(-1);
   struct Part
   {
-    std::size_t box = 0;  // which of the boxes it belongs to
     BoxPart part;
     Eigen::Isometry3d part_from_cloud;
     Eigen::Vector3d origin;  // in the part's frame

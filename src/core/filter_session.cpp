@@ -479,7 +479,7 @@ RayOptions FilterSession::rayOptions(const FilterConfig& config, const Eigen::Ve
   ray.range_tolerance = config.range_tolerance;
   ray.max_shadow = config.max_shadow_distance;
   ray.min_range = config.min_range;
-  ray.divergence = config.beam_divergence;
+  ray.spread = footprintSpread(config.beam_divergence);
   return ray;
 }
 

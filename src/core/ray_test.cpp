@@ -65,7 +65,10 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
       const double a = u.x() * u.x() + u.y() * u.y(), b = o.x() * u.x() + o.y() * u.y(), c = o.x() * o.x() + o.y() * o.y();
       double radius = part.radius, slope = spread;
       if (a - spread * spread < kParallel)  // within the spread of the axis: the widest radius on the ray
-        radius += spread * t1, slope = 0;
+      {
+        radius += spread * t1;
+        slope = 0;
+      }
       if (a < kParallel)
       {
         if (c > radius * radius)
@@ -87,7 +90,7 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
 
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
-  const double entry = rayEntry(part, o, p, options.range_tolerance, std::tan(options.divergence / 2));
+  const double entry = rayEntry(part, o, p, options.range_tolerance, options.spread);
   return entry >= 0 && (options.max_shadow <= 0 || (p - o).norm() - entry <= options.max_shadow);
 }
 
@@ -137,7 +140,6 @@ RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options)
     for (const BoxPart& part : ray_parts)
     {
       Part p;
-      p.box = k;
       p.part = part;
       p.part_from_cloud = part.part_from_box * box.box_from_cloud;
       p.origin = p.part_from_cloud * options.origin;
@@ -153,7 +155,7 @@ RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options)
       const Eigen::Vector3d centre = cloud_from_part * ((part.min + part.max) / 2);
       // the footprint's spread widens the part as seen from the origin: at most by its far side's reach
       const double half = (part.max - part.min).norm() / 2;
-      const double radius = half + ((centre - options.origin).norm() + half) * std::tan(options.divergence / 2);
+      const double radius = half + ((centre - options.origin).norm() + half) * options.spread;
       p.centre = centre;
       p.radius = radius;
       p.sphere = sphereOf(centre, radius);

@@ -17,17 +17,12 @@ OUSTER_DTYPE = numpy_dtype("ouster")
 
 
 def interpolated_poses(a, b, w):
-    """4x4 poses (N, 4, 4) a fraction w (M,) of the way from a to b (N, 4, 4): translations linear,
-    rotations along the shorter arc (normalized quaternion blend: the poses are milliseconds apart).
-    Returns (M, N, 4, 4)."""
+    """4x4 poses (N, 4, 4) a fraction w of the way from a to b (N, 4, 4): translations linear, rotations
+    along the shorter arc (a normalized quaternion blend: the poses are milliseconds apart)."""
     qa, qb = _core.rotation_quaternions(a[:, :3, :3]), _core.rotation_quaternions(b[:, :3, :3])
     qb = np.where((qa * qb).sum(axis=1, keepdims=True) < 0, -qb, qb)
-    out = []
-    for f in np.atleast_1d(w):
-        q = (1 - f) * qa + f * qb
-        q /= np.linalg.norm(q, axis=1, keepdims=True)
-        out.append(_core.pose_matrices((1 - f) * a[:, :3, 3] + f * b[:, :3, 3], q))
-    return np.array(out)
+    q = (1 - w) * qa + w * qb
+    return _core.pose_matrices((1 - w) * a[:, :3, 3] + w * b[:, :3, 3], q / np.linalg.norm(q, axis=1, keepdims=True))
 
 
 def beam_directions(width, height, vertical_fov):
@@ -65,10 +60,6 @@ class Solid:
             half_length = self.half_length + delta
             return Solid("cylinder", self.pose, radius=radius, half_length=half_length) if min(radius, half_length) > 0 else None
         return Solid("sphere", self.pose, radius=radius) if radius > 0 else None
-
-    def distance(self, o, d):
-        """Distances along d from o; rays that miss the bounding sphere are not cast (most of them)."""
-        return nearest_distances(o, d, [self], near_rays(o, d, [self]))
 
     def exact_distance(self, o, d):
         if self.kind == "box":

@@ -81,7 +81,7 @@ class SimulatedLidar:
             column_ns[columns] = int((k + 0.5) * period * 1e9 / self.substeps)
             at = (k + 0.5) / self.substeps * self.lookups  # in lookups
             i = min(int(at), self.lookups - 1)
-            poses = interpolated_poses(looked_up[i], looked_up[i + 1], at - i)[0]
+            poses = interpolated_poses(looked_up[i], looked_up[i + 1], at - i)
             lidar = poses[0]
             robot = solids_of_shapes(self.shapes, dict(zip(self.links, poses[1:])))
             dirs = self.directions[:, columns].reshape(-1, 3) @ lidar[:3, :3].T
