@@ -42,6 +42,13 @@ def render_centre(image):
     return (rows.min() + rows.max()) // 2, (cols.min() + cols.max()) // 2
 
 
+def describe(image):
+    """What a screenshot without a render panel shows, for the failure message."""
+    background = np.abs(image - BACKGROUND).max(axis=2) < 3 / 255.0
+    return "%dx%d pixels, %.1f%% of the background colour, mean colour %s" % (
+        image.shape[1], image.shape[0], 100.0 * background.mean(), np.round(image.reshape(-1, 3).mean(axis=0), 3))
+
+
 def colourfulness(image, centre, dx_m, dy_m, channel, half=20):
     """Mean of one channel minus the larger other one over a square patch around a point given in
     metres from the view centre (channel 1: green, 2: blue)."""
@@ -67,6 +74,12 @@ class RvizDisplayTest(unittest.TestCase):
         cls.pub = rospy.Publisher("/aabb_test", AABB, queue_size=1, latch=True)
         cls.links_pub = rospy.Publisher("/aabb_links_test", AABBArray, queue_size=1, latch=True)
         cls.shapes_pub = rospy.Publisher("/body_shapes_test", BodyShapes, queue_size=1, latch=True)
+        # rviz subscribes once its displays are loaded: a render panel is only looked for after that
+        end = time.monotonic() + 120.0
+        while not all(p.get_num_connections() for p in (cls.pub, cls.links_pub, cls.shapes_pub)):
+            if time.monotonic() > end:
+                raise AssertionError("rviz did not subscribe to the test topics in 120 s (its output is above)")
+            time.sleep(0.5)
 
     def show_until(self, pub, msg, path, measure, shown, timeout=60.0):
         """Publishes msg until shown(values) holds for the screenshot's values = measure(image, centre),
@@ -83,7 +96,7 @@ class RvizDisplayTest(unittest.TestCase):
                 if shown(values) or time.monotonic() > end:
                     return values
             elif time.monotonic() > end:
-                self.fail("no rviz render panel in the screenshot %s" % path)
+                self.fail("no rviz render panel in the screenshot %s (%s)" % (path, describe(image)))
 
     def show(self, aabb, name, want_box):
         """Publishes until the screenshot shows (or still lacks) the box; returns the greenness values."""
