@@ -12,7 +12,7 @@ keep_organized: true
 publish_removed: false
 queue_size: 1
 scan_removed_value: nan   # nan or inf: the range given to removed LaserScan beams
-shadow_test: false        # the ray test: returns whose ray from the sensor meets the body are the body's
+shadow_test: true         # the ray test: returns whose ray from the sensor meets the body are the body's
 max_shadow_distance: 2.0  # m behind the body; 0: unlimited
 range_tolerance: 0.05     # m beyond each return (range noise: about 3 sigma)
 sensor_frame: ""          # the sensor's frame if not the cloud's (ouster-ros: os_sensor clouds, os_lidar origin)

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,6 +36,7 @@ enum class SelectionProblem
 struct BoxSelection
 {
   std::vector<StampedBox> boxes;  // oldest first
+  std::optional<StampedBox> after;  // the first box stamped after the sweep, when there is one yet
   SelectionProblem problem = SelectionProblem::None;
 };
 

@@ -17,6 +17,7 @@ struct CropOptions
   bool invert = false;          // keep only the points inside a box instead of removing them
   bool keep_organized = true;   // organized input (height > 1) keeps its shape: removed x, y, z become NaN
   RayOptions ray;               // the ray test too: the points it says are the robot's count as inside
+  std::vector<Box> ray_boxes;   // the body the ray test meets when posed apart (ray.box_times); empty: the boxes
 };
 
 struct CropResult

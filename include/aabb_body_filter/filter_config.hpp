@@ -24,7 +24,7 @@ struct FilterConfig : Configuration<FilterConfig>
   bool publish_removed = false;
   int queue_size = 1;
   ScanRemoved scan_removed_value = ScanRemoved::Nan;
-  bool shadow_test = false;
+  bool shadow_test = true;
   double max_shadow_distance = 2.0;  // m
   double range_tolerance = 0.05;     // m
   std::string sensor_frame;

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -94,7 +95,13 @@ struct Plan
   std::vector<std::size_t> first_query, last_query;  // per box: box <- sensor at the sweep's (scan's) times
   std::optional<std::size_t> sensor_query;           // cloud <- ~sensor_frame at the stamp, for the ray test
   std::optional<PointTime> point_time;               // the points' times (~time_field), for the ray test
-  std::vector<double> box_times;                     // per box: the time it is posed at, s after the stamp
+  // The ray test's body (with per-point times): each box posed at its own stamp, and the first box
+  // after the sweep when it has come; queries from optional_from on are its own, and optional.
+  std::vector<StampedBox> ray_boxes;
+  std::vector<std::size_t> ray_query;  // per ray box
+  std::vector<double> box_times;       // per ray box: its stamp, s after the cloud's
+  std::optional<StampedBox> after;     // from the selection
+  std::size_t optional_from = std::numeric_limits<std::size_t>::max();  // default: every query is required
   std::chrono::steady_clock::time_point started;
 };
 
@@ -164,9 +171,11 @@ private:
   // The transforms each box needs, box <- sensor at its time clamped into the span.
   static void queryCloudPoses(Plan& plan, const SweepSpan& span, const std::string& frame_id);
   static void queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id);
-  // Why the plan's transforms cannot be used ('' when they can), and them.
+  static void queryRayPoses(Plan& plan, int64_t stamp_ns, const std::string& frame_id);
+  // Why the plan's required transforms cannot be used ('' when they can), and them; `optional`
+  // says whether the ray test's own ones can be used too.
   static std::string posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                             std::vector<Eigen::Isometry3d>& poses);
+                             std::vector<Eigen::Isometry3d>& poses, bool* optional = nullptr);
   Plan select(const Guard&, const FilterConfig& config, int64_t start, int64_t end, const char* kind);
   // Counts a message in (kind "cloud" or "scan"; none for a box) and the ones its publisher's
   // header.seq says were lost; on a jump back of ROS time forgets every time-stamped state.

@@ -36,7 +36,7 @@ struct RayOptions
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
   double spread = 0;           // the footprint's radius per metre along the ray: footprintSpread(divergence)
-  // With per-point times and one time per box (s after the stamp, as the box is posed, ascending),
+  // With per-point times and one time per box (its stamp, s after the cloud's, ascending),
   // each point is tested against the body posed at its own time, between the boxes around it: a
   // sensor or a part that moves during the sweep would otherwise shadow with every pose it had.
   std::optional<PointTime> time;

@@ -37,6 +37,8 @@ BoxSelection BoxHistory::select(int64_t start_ns, int64_t end_ns, int64_t max_ag
   else
     --lo;
   selection.boxes.assign(lo, after);
+  if (after != boxes_.end())
+    selection.after = *after;
   if (!selection.boxes.empty())
     return selection;
   if (after != boxes_.end() && after->stamp_ns - end_ns <= max_age_ns)

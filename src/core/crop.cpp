@@ -180,7 +180,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)
 {
   const auto tests = prepareBoxes<Scalar>(boxes);
-  const RayTest ray(boxes, options.ray);
+  const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, options.ray);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
   uint8_t inside[kChunkPoints];

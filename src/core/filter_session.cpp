@@ -231,13 +231,16 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     if (plan.outcome.verdict == Verdict::Ok)
     {
       queryCloudPoses(plan, span, frame_id);
-      plan.point_time = span.time;
-      for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-        plan.box_times.push_back((plan.queries[plan.first_query[k]].stamp_ns - stamp_ns) * 1e-9);
       if (config->shadow_test && !config->sensor_frame.empty() && config->sensor_frame != frame_id)
       {
         plan.sensor_query = plan.queries.size();
         plan.queries.push_back(TransformQuery{frame_id, config->sensor_frame, std::max<int64_t>(stamp_ns, 0)});
+      }
+      plan.optional_from = plan.queries.size();
+      if (config->shadow_test && span.time)
+      {
+        plan.point_time = span.time;
+        queryRayPoses(plan, stamp_ns, frame_id);
       }
     }
   }
@@ -264,6 +267,28 @@ void FilterSession::queryCloudPoses(Plan& plan, const SweepSpan& span, const std
     plan.first_query.push_back(it->second);
   }
   plan.last_query = plan.first_query;
+}
+
+// Each return meets the body of its own time, blended between the boxes around it. The sensor may
+// turn as the legs move: at the footprint's scale (a millimetre at 0.5 m) a box posed even a few
+// milliseconds off its stamp, or the last one held to the sweep's end, misses the veil there.
+void FilterSession::queryRayPoses(Plan& plan, int64_t stamp_ns, const std::string& frame_id)
+{
+  plan.ray_boxes = plan.boxes;
+  if (plan.after)
+    plan.ray_boxes.push_back(*plan.after);
+  for (const StampedBox& box : plan.ray_boxes)
+  {
+    const TransformQuery query{box.frame_id, frame_id, std::max<int64_t>(box.stamp_ns, 0)};
+    const auto same = [&](const TransformQuery& q) {
+      return q.target_frame == query.target_frame && q.source_frame == query.source_frame && q.stamp_ns == query.stamp_ns;
+    };
+    const auto it = std::find_if(plan.queries.begin(), plan.queries.end(), same);
+    plan.ray_query.push_back(it - plan.queries.begin());
+    if (it == plan.queries.end())
+      plan.queries.push_back(query);
+    plan.box_times.push_back((box.stamp_ns - stamp_ns) * 1e-9);
+  }
 }
 
 Plan FilterSession::planScan(const ScanInfo& scan, const std::optional<Arrival>& arrival)
@@ -325,6 +350,7 @@ Plan FilterSession::select(const Guard& guard, const FilterConfig& config, int64
   if (selection.problem == SelectionProblem::None)
   {
     plan.boxes = std::move(selection.boxes);
+    plan.after = std::move(selection.after);
     return plan;
   }
   const bool none = selection.problem == SelectionProblem::NoBox;
@@ -343,17 +369,26 @@ Plan FilterSession::select(const Guard& guard, const FilterConfig& config, int64
 }
 
 std::string FilterSession::posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                                   std::vector<Eigen::Isometry3d>& poses)
+                                   std::vector<Eigen::Isometry3d>& poses, bool* optional)
 {
   if (plan.outcome.verdict != Verdict::Ok)
     throw std::logic_error("filtering needs a plan whose verdict is Ok");
+  const std::size_t required = std::min(plan.optional_from, plan.queries.size());
+  if (optional)
+    *optional = true;
   for (std::size_t i = 0; i < plan.queries.size(); ++i)
   {
     std::string error = i < found.size() ? found[i].error : "not looked up";
     if (error.empty())
       error = unusable(found[i]);
-    if (!error.empty())
+    if (!error.empty() && i < required)
       return "no usable transform " + at(plan.queries[i]) + ": " + error;
+    if (!error.empty())
+    {
+      if (optional)
+        *optional = false;
+      break;
+    }
     poses.push_back(poseOf(found[i].translation, found[i].rotation_xyzw));
   }
   return "";
@@ -364,24 +399,35 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
                                        uint8_t* removed_out)
 {
   std::vector<Eigen::Isometry3d> poses;
-  const std::string no_pose = posesOf(plan, found, poses);
+  bool ray_posed = false;
+  const std::string no_pose = posesOf(plan, found, poses, &ray_posed);
   CloudResult result;
   std::string malformed;
   if (no_pose.empty())
   {
-    std::vector<Box> boxes;
-    for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-      boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]], plan.boxes[k].parts});
+    const auto posed = [&](const std::vector<StampedBox>& stamped, const std::vector<std::size_t>& query) {
+      std::vector<Box> boxes;
+      for (std::size_t k = 0; k < stamped.size(); ++k)
+        boxes.push_back(Box{stamped[k].min, stamped[k].max, poses[query[k]], stamped[k].parts});
+      return boxes;
+    };
+    const std::vector<Box> boxes = posed(plan.boxes, plan.first_query);
     const std::shared_ptr<const FilterConfig> config = tuning_.current();
     const Eigen::Vector3d origin =
         plan.sensor_query ? poses[*plan.sensor_query].translation() : Eigen::Vector3d::Zero().eval();
-    RayOptions ray = rayOptions(*config, origin);
-    ray.time = plan.point_time;
-    ray.box_times = plan.box_times;
+    CropOptions crop{config->invert, config->keep_organized, rayOptions(*config, origin), {}};
+    if (!plan.ray_boxes.empty())
+    {
+      crop.ray.time = plan.point_time;
+      crop.ray.box_times = plan.box_times;
+      if (ray_posed)
+        crop.ray_boxes = posed(plan.ray_boxes, plan.ray_query);
+      else  // the containment's boxes, posed at their times clamped into the sweep
+        crop.ray.box_times.resize(plan.boxes.size());
+    }
     try
     {
-      result.crop = cropCloud(data, size, layout, boxes, CropOptions{config->invert, config->keep_organized, ray},
-                              out, removed_out);
+      result.crop = cropCloud(data, size, layout, boxes, crop, out, removed_out);
     }
     catch (const std::invalid_argument& e)
     {

@@ -30,6 +30,53 @@ bool quadratic(double a, double b, double c, double& s0, double& s1)
   s1 = (-b + root) / a;
   return true;
 }
+
+// The distance from q (part frame) to a box or a cylinder (about z, bounded by min/max along it).
+double distanceTo(const BoxPart& part, const Eigen::Vector3d& q)
+{
+  const Eigen::Vector3d out = (part.min - q).cwiseMax(0.0) + (q - part.max).cwiseMax(0.0);
+  if (part.shape == PartShape::Cylinder)
+    return std::hypot(std::max(std::hypot(q.x(), q.y()) - part.radius, 0.0), out.z());
+  return out.norm();
+}
+
+// Each bound moving out by spread * t grows a box as a cube around it: beside an edge, a corner or
+// a cylinder's rim that reaches up to sqrt(3) times the footprint's radius. The footprint touches
+// the part where distance(o + t u) <= spread * t; the difference is convex in t (a convex part), so
+// a golden-section search on [t0, t1] finds whether it does, and a bisection where it first does.
+double exactEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double t0,
+                  double t1)
+{
+  constexpr double kTolerance = 1e-12, kPrecision = 1e-7;  // m
+  const auto gap = [&](double t) { return distanceTo(part, o + t * u) - spread * t; };
+  if (gap(t0) <= kTolerance)
+    return t0;  // entered through a face: the cube and the footprint agree there
+  const double golden = (std::sqrt(5.0) - 1) / 2;
+  double a = t0, b = t1, c = b - golden * (b - a), d = a + golden * (b - a), gc = gap(c), gd = gap(d);
+  while (b - a > kPrecision && std::min(gc, gd) > kTolerance)
+  {
+    if (gc < gd)
+    {
+      b = d, d = c, gd = gc;
+      c = b - golden * (b - a), gc = gap(c);
+    }
+    else
+    {
+      a = c, c = d, gc = gd;
+      d = a + golden * (b - a), gd = gap(d);
+    }
+  }
+  double inside = gc <= gd ? c : d;
+  if (gap(inside) > kTolerance)
+    return -1;
+  double outside = t0;
+  while (inside - outside > kPrecision)
+  {
+    const double mid = (inside + outside) / 2;
+    (gap(mid) <= kTolerance ? inside : outside) = mid;
+  }
+  return inside;
+}
 }  // namespace
 
 double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend, double spread)
@@ -83,9 +130,9 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
       for (const Eigen::Vector4d& plane : part.planes)
         if (!clipLinear(plane.head<3>().dot(u) - spread, plane[3] - plane.head<3>().dot(o)))
           return -1;
-      break;
+      return t0;  // a hull beside an edge: as wide as its planes moved out (no closed distance)
   }
-  return t0;
+  return spread > 0 && part.shape != PartShape::Sphere ? exactEntry(part, o, u, spread, t0, t1) : t0;
 }
 
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)

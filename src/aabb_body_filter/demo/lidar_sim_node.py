@@ -41,10 +41,9 @@ class SimulatedLidar:
         self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
         self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
         fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
-        # an Ouster-like beam has 1 cm of range noise and a footprint of about 0.2 degrees (0.0035 rad);
-        # the demo's default is the ideal one, which the containment test alone filters exactly
-        self.beam = Beam(divergence=p.number("beam_divergence", 0.0, 0.0, 0.1, "rad"),
-                         noise=p.number("range_noise", 0.0, 0.0, 1.0, "m"))
+        # an Ouster-like beam: 1 cm of range noise and a footprint of about 0.2 degrees (0.0035 rad)
+        self.beam = Beam(divergence=p.number("beam_divergence", 0.0035, 0.0, 0.1, "rad"),
+                         noise=p.number("range_noise", 0.01, 0.0, 1.0, "m"))
         self.rng = np.random.default_rng(p.integer("seed", 1, 0, 2 ** 31 - 1))
         root = parse_urdf(rospy.get_param("robot_description"))
         ignore = set(p.texts("ignore_links", [self.frame]))
