@@ -4,3 +4,6 @@ string link
 geometry_msgs/Pose pose
 geometry_msgs/Point aabb_min
 geometry_msgs/Vector3 aabb_size
+# The margin (m) the box holds on every side beyond the link's own shapes (its padding and the
+# smallest half ~tolerance): the ray test takes it off, it tests the link as it is.
+float64 padding

@@ -25,6 +25,7 @@ struct LinkBox
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector4d orientation_xyzw = Eigen::Vector4d(0, 0, 0, 1);
+  double padding = 0;  // m on every side beyond the link's shapes, which the ray test takes off
 };
 
 // As aabbProblem for a whole message: no links, a bad box, or a pose that is not finite with a

@@ -57,6 +57,12 @@ class ShapeSet:
         np.maximum.at(link_hi, self.link_index, hi)
         return link_lo, link_hi
 
+    def link_paddings(self, padding_scale=1.0):
+        """Per link (len(self.links),): the padding its bounds hold on every side beyond its shapes."""
+        pads = np.full(len(self.links), np.inf)
+        np.minimum.at(pads, self.link_index, padding_scale * self.pad)
+        return pads
+
     def shape_poses(self, base_from_links):
         """Every shape's frame in the base frame (len(self), 4, 4); base_from_links in self.links order."""
         return np.asarray(base_from_links)[self.link_index] @ self.link_from_shape

@@ -71,7 +71,7 @@ class AabbPublisher:
             if self.links_pub is not None:
                 self.links_pub.publish(make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, self.model.frames,
                                                        boxes.link_mins, boxes.link_sizes, boxes.link_positions,
-                                                       boxes.link_orientations))
+                                                       boxes.link_orientations, boxes.link_paddings))
             self.pub.publish(msg)
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
                 self.marker_pub.publish(box_marker(msg))

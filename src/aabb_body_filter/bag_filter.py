@@ -100,7 +100,7 @@ class BagFilter:
             if boxes.link_mins is not None:
                 self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, self.maker.model.frames,
                                                  boxes.link_mins, boxes.link_sizes, boxes.link_positions,
-                                                 boxes.link_orientations, arrival=arrival))
+                                                 boxes.link_orientations, boxes.link_paddings, arrival=arrival))
             self._log(session.add_aabb(boxes.stamp_ns, config.base_frame, boxes.aabb_min, boxes.aabb_size,
                                        arrival=arrival))
 

@@ -47,9 +47,11 @@ class RobotBoxes:
     aabb_min: np.ndarray
     aabb_size: np.ndarray
     # With ~boxes links, per link of model.frames (else None): its box in its own frame, (links, 3)
-    # each, and its pose in the base frame, positions (links, 3) and quaternions x y z w (links, 4).
+    # each, its pose in the base frame, positions (links, 3) and quaternions x y z w (links, 4), and
+    # the margin it holds beyond the link's shapes (links,).
     link_mins: np.ndarray = None
     link_sizes: np.ndarray = None
+    link_paddings: np.ndarray = None
     link_positions: np.ndarray = None
     link_orientations: np.ndarray = None
     # With ~boxes shapes (else None): the padded shapes (PaddedShapes) and each one's pose in the base
@@ -65,7 +67,7 @@ class BoxMaker:
     def __init__(self, model):
         self.model = model
         self.last_stamp_ns = None
-        self._link_boxes = (None, None)  # ((padding_scale, tolerance), (mins, sizes)): they change only with those
+        self._link_boxes = (None, None)  # ((padding_scale, tolerance), (mins, sizes, paddings)): they change only with those
         self._padded = (None, None)  # ((padding_scale, shape_padding), PaddedShapes)
 
     def forget(self):
@@ -86,7 +88,7 @@ class BoxMaker:
         if self.model.shapes is None:
             return boxes, {}
         if config.boxes == _core.Boxes.LINKS:
-            boxes.link_mins, boxes.link_sizes = self._link_boxes_in_own_frames(config)
+            boxes.link_mins, boxes.link_sizes, boxes.link_paddings = self._link_boxes_in_own_frames(config)
             boxes.link_positions = matrices[:, :3, 3]
             boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])
         elif config.boxes == _core.Boxes.SHAPES:
@@ -106,5 +108,6 @@ class BoxMaker:
         key = (config.padding_scale, tuple(config.tolerance))
         if self._link_boxes[0] != key:
             lo, hi = self.model.shapes.link_bounds(config.padding_scale)
-            self._link_boxes = (key, apply_tolerance(lo, hi, config.tolerance))
+            paddings = self.model.shapes.link_paddings(config.padding_scale) + min(config.tolerance) / 2.0
+            self._link_boxes = (key, (*apply_tolerance(lo, hi, config.tolerance), paddings))
         return self._link_boxes[1]

@@ -45,24 +45,26 @@ def aabb_min_size(msg):
 
 
 def link_box_arrays(msg):
-    """An AABBArray as FilterSession.add_link_boxes takes it: names, mins, sizes, positions, orientations."""
+    """An AABBArray as FilterSession.add_link_boxes takes it: names, mins, sizes, positions, orientations,
+    paddings (0 in bags recorded before LinkAABB had one)."""
     boxes = msg.boxes
     return ([b.link for b in boxes],
             np.array([(b.aabb_min.x, b.aabb_min.y, b.aabb_min.z) for b in boxes], float).reshape(-1, 3),
             np.array([(b.aabb_size.x, b.aabb_size.y, b.aabb_size.z) for b in boxes], float).reshape(-1, 3),
             np.array([(b.pose.position.x, b.pose.position.y, b.pose.position.z) for b in boxes], float).reshape(-1, 3),
             np.array([(b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w)
-                      for b in boxes], float).reshape(-1, 4))
+                      for b in boxes], float).reshape(-1, 4),
+            np.array([getattr(b, "padding", 0.0) for b in boxes], float))
 
 
-def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, positions, orientations):
-    """An AABBArray: per link its box (corner, size in its frame) and its pose in frame_id (position,
-    quaternion x y z w)."""
+def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, positions, orientations, paddings):
+    """An AABBArray: per link its box (corner, size in its frame), its pose in frame_id (position,
+    quaternion x y z w) and its padding."""
     msg = array_cls()
     msg.header.frame_id = frame_id
     msg.header.stamp = stamp
-    for name, lo, size, p, q in zip(links, mins, sizes, positions, orientations):
-        b = box_cls(link=name)
+    for name, lo, size, p, q, pad in zip(links, mins, sizes, positions, orientations, paddings):
+        b = box_cls(link=name, padding=float(pad))
         b.aabb_min.x, b.aabb_min.y, b.aabb_min.z = (float(v) for v in lo)
         b.aabb_size.x, b.aabb_size.y, b.aabb_size.z = (float(v) for v in size)
         b.pose.position.x, b.pose.position.y, b.pose.position.z = (float(v) for v in p)

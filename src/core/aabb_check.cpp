@@ -126,6 +126,8 @@ std::string linkBoxesProblem(const std::string& frame_id, const std::vector<Link
     const std::string pose = poseProblem(l.position, l.orientation_xyzw);
     if (!pose.empty())
       return "link '" + l.link + "': " + pose;
+    if (!(l.padding >= 0 && 2 * l.padding <= l.size.minCoeff()))
+      return "link '" + l.link + "': padding " + std::to_string(l.padding) + " is not within 0 and half its smallest size";
   }
   return "";
 }
@@ -135,7 +137,8 @@ std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links)
   std::vector<BoxPart> parts;
   for (const LinkBox& l : links)
     parts.push_back(
-        BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}, l.link, 0});
+        BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}, l.link,
+                l.padding});
   return parts;
 }
 

@@ -80,7 +80,7 @@ void checkRows(std::initializer_list<std::tuple<const Rows*, py::ssize_t, const 
 }
 
 std::vector<LinkBox> toLinkBoxes(const std::vector<std::string>& links, const Rows& mins, const Rows& sizes,
-                                 const Rows& positions, const Rows& orientations)
+                                 const Rows& positions, const Rows& orientations, const std::optional<Rows>& paddings)
 {
   const auto n = py::ssize_t(links.size());
   checkRows({{&mins, 3, "mins"}, {&sizes, 3, "sizes"}, {&positions, 3, "positions"}, {&orientations, 4, "orientations"}},
@@ -88,6 +88,13 @@ std::vector<LinkBox> toLinkBoxes(const std::vector<std::string>& links, const Ro
   std::vector<LinkBox> boxes(links.size());
   for (py::ssize_t i = 0; i < n; ++i)
     boxes[i] = LinkBox{links[i], row(mins, i, 3), row(sizes, i, 3), row(positions, i, 3), row(orientations, i, 4)};
+  if (paddings)
+  {
+    if (paddings->ndim() != 1 || paddings->shape(0) != n)
+      throw py::value_error("paddings must have one number per link");
+    for (py::ssize_t i = 0; i < n; ++i)
+      boxes[i].padding = paddings->at(i);
+  }
   return boxes;
 }
 using Triangles = py::array_t<uint32_t, py::array::c_style | py::array::forcecast>;
@@ -316,14 +323,16 @@ void bindSession(py::module& m)
           "add_link_boxes",
           [](FilterSession& s, int64_t stamp_ns, const std::string& frame_id, const std::vector<std::string>& links,
              const Rows& mins, const Rows& sizes, const Rows& positions, const Rows& orientations,
-             const std::optional<Arrival>& arrival) {
-            return s.addLinkBoxes(stamp_ns, frame_id, toLinkBoxes(links, mins, sizes, positions, orientations),
+             const std::optional<Rows>& paddings, const std::optional<Arrival>& arrival) {
+            return s.addLinkBoxes(stamp_ns, frame_id, toLinkBoxes(links, mins, sizes, positions, orientations, paddings),
                                   arrival);
           },
           py::arg("stamp_ns"), py::arg("frame_id"), py::arg("links"), py::arg("mins"), py::arg("sizes"),
-          py::arg("positions"), py::arg("orientations"), py::arg("arrival") = py::none(),
+          py::arg("positions"), py::arg("orientations"), py::arg("paddings") = py::none(),
+          py::arg("arrival") = py::none(),
           "Stores one box per link (an AABBArray): mins, sizes (N, 3) in each link's frame, the links' poses\n"
-          "in frame_id as positions (N, 3) and quaternions (N, 4, x y z w). Returns its Outcome; from the\n"
+          "in frame_id as positions (N, 3) and quaternions (N, 4, x y z w), and paddings (N, m: the margin\n"
+          "beyond each link's shapes that the ray test takes off; default 0). Returns its Outcome; from the\n"
           "first one on, add_aabb's boxes are ignored.")
       .def(
           "add_body_shapes",

@@ -38,7 +38,8 @@ inline std::vector<LinkBox> linkBoxesOf(const AABBArray& msg)
     const auto& p = b.pose.position;
     const auto& q = b.pose.orientation;
     links.push_back(LinkBox{b.link, {b.aabb_min.x, b.aabb_min.y, b.aabb_min.z},
-                            {b.aabb_size.x, b.aabb_size.y, b.aabb_size.z}, {p.x, p.y, p.z}, {q.x, q.y, q.z, q.w}});
+                            {b.aabb_size.x, b.aabb_size.y, b.aabb_size.z}, {p.x, p.y, p.z}, {q.x, q.y, q.z, q.w},
+                            b.padding});
   }
   return links;
 }
