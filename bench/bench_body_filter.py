@@ -3,7 +3,8 @@
 cloud (12.6 MB) at 10 Hz through each. Reports the latency each adds per cloud, what body_filter
 adds over the relay as a ratio of the core's own time on that cloud, and the CPU share of each; and
 body_filter with the same body as 30 per-link boxes (AABBArray) and as 30 exact shapes (BodyShapes)
-against it with one box."""
+against it with one box; and the 30 exact shapes with the ray test (~shadow_test, on by default)
+against them without it."""
 import json
 import statistics
 import sys
@@ -136,24 +137,29 @@ def main():
                     "cloud_in:=/bench/to_links", "cloud_out:=/bench/links_filtered")
         procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=shapes_bench",
                     "cloud_in:=/bench/to_shapes", "cloud_out:=/bench/shapes_filtered", "body_shapes:=/bench/body_shapes")
+        procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=no_ray_bench", "_shadow_test:=false",
+                    "cloud_in:=/bench/to_no_ray", "cloud_out:=/bench/no_ray_filtered", "body_shapes:=/bench/body_shapes")
         procs.start("/usr/bin/python3", str(Path(__file__).parent / "relay.py"), "__name:=relay_bench",
                     "cloud_in:=/bench/to_relay", "cloud_out:=/bench/relayed")
         rospy.init_node("body_filter_bench", disable_signals=True)
         tf = tf2_ros.StaticTransformBroadcaster()
         tf.sendTransform(static_transform(box))
-        probe = Probe(["/bench/filtered", "/bench/relayed", "/bench/links_filtered", "/bench/shapes_filtered"])
+        probe = Probe(["/bench/filtered", "/bench/relayed", "/bench/links_filtered", "/bench/shapes_filtered",
+                       "/bench/no_ray_filtered"])
         diagnostics = {}
         rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: diagnostics.update(
             {kv.key: kv.value for st in m.status if "filter_bench" in st.name for kv in st.values}))
         inputs = {"relay": rospy.Publisher("/bench/to_relay", PointCloud2, queue_size=1),
                   "body_filter": rospy.Publisher("/bench/to_filter", PointCloud2, queue_size=1),
                   "link boxes": rospy.Publisher("/bench/to_links", PointCloud2, queue_size=1),
-                  "exact shapes": rospy.Publisher("/bench/to_shapes", PointCloud2, queue_size=1)}
+                  "exact shapes": rospy.Publisher("/bench/to_shapes", PointCloud2, queue_size=1),
+                  "no ray test": rospy.Publisher("/bench/to_no_ray", PointCloud2, queue_size=1)}
         boxes = rospy.Publisher("/aabb", AABB, queue_size=10)
         link_boxes = rospy.Publisher("/aabb_links", AABBArray, queue_size=10)
         shape_boxes = rospy.Publisher("/bench/body_shapes", BodyShapes, queue_size=10)
         pids = {"body_filter": node_pid("filter_bench"), "relay": node_pid("relay_bench"),
-                "link boxes": node_pid("links_bench"), "exact shapes": node_pid("shapes_bench")}
+                "link boxes": node_pid("links_bench"), "exact shapes": node_pid("shapes_bench"),
+                "no ray test": node_pid("no_ray_bench")}
         while any(p.get_num_connections() < 1 for p in list(inputs.values()) + [boxes, link_boxes, shape_boxes]):
             time.sleep(0.1)
         time.sleep(1.0)
@@ -169,6 +175,8 @@ def main():
                                                   ("body_filter", "/bench/filtered", (boxes, aabb, cloud)),
                                                   ("link boxes", "/bench/links_filtered", (link_boxes, links, cloud)),
                                                   ("exact shapes", "/bench/shapes_filtered",
+                                                   (shape_boxes, body_shapes(box), cloud)),
+                                                  ("no ray test", "/bench/no_ray_filtered",
                                                    (shape_boxes, body_shapes(box), cloud)))}
         print("cloud 2048x128 Ouster (12.6 MB) at %.0f Hz, %d per node: core alone %.2f ms"
               % (RATE, CLOUDS, core_s * 1e3))
@@ -186,6 +194,9 @@ def main():
         print("  with 30 exact shapes instead of one box: median latency %.1f ms vs %.1f ms = %.2fx"
               % (results["exact shapes"][1] * 1e3, results["body_filter"][1] * 1e3,
                  results["exact shapes"][1] / results["body_filter"][1]))
+        print("  30 exact shapes, the ray test on vs off: median latency %.1f ms vs %.1f ms = %.2fx"
+              % (results["exact shapes"][1] * 1e3, results["no ray test"][1] * 1e3,
+                 results["exact shapes"][1] / results["no ray test"][1]))
     finally:
         procs.stop()
 

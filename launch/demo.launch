@@ -31,6 +31,9 @@
     <arg name="time_field" value="t"/>  <!-- the simulated lidar writes ouster-ros's per-point times -->
   </include>
   <rosparam command="load" ns="aabb_publisher" file="$(find aabb_body_filter)/config/hexapod.yaml"/>
+  <!-- One AABB is no body to cast rays against: the lidar sits just above it, and everything the
+       whole box hides would go (19% of the room). -->
+  <param if="$(eval boxes == 'robot')" name="body_filter/shadow_test" value="false"/>
 
   <node pkg="aabb_body_filter" type="demo_report" name="demo_report" output="screen" required="$(arg report_required)">
     <param name="duration" value="$(arg duration)"/>

@@ -14,8 +14,8 @@ from filter_test_helpers import Topic, broadcast_lidar_pose, cloud_message, make
 
 
 class ArmScene:
-    def __init__(self):
-        self.lidar_tf = broadcast_lidar_pose(offset=(0.3, -0.2, 0.6), pitch=0.5)
+    def __init__(self, static_frames=()):
+        self.lidar_tf = broadcast_lidar_pose(offset=(0.3, -0.2, 0.6), pitch=0.5, also=static_frames)
         self.tf = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.tf)
         self.outputs = {"nodelet": Topic("/nodelet/cloud_out", PointCloud2), "rospy node": Topic("/py/cloud_out", PointCloud2)}

@@ -93,10 +93,11 @@ def wait_for_subscribers(pub, timeout=10.0):
         rospy.sleep(0.05)
 
 
-def broadcast_lidar_pose(offset=(0.0, 0.0, 0.0), pitch=0.0):
-    """Publishes base_link -> lidar_link (static); keep the returned broadcaster alive."""
+def broadcast_lidar_pose(offset=(0.0, 0.0, 0.0), pitch=0.0, also=()):
+    """Publishes base_link -> lidar_link and the TransformStamped `also` (static, in one latched
+    message); keep the returned broadcaster alive."""
     broadcaster = tf2_ros.StaticTransformBroadcaster()
-    broadcaster.sendTransform(transform_stamped("base_link", "lidar_link", xyz=offset, pitch=pitch))
+    broadcaster.sendTransform([transform_stamped("base_link", "lidar_link", xyz=offset, pitch=pitch)] + list(also))
     return broadcaster
 
 

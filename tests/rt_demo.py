@@ -36,6 +36,9 @@ class DemoTest(unittest.TestCase):
         self.assertEqual(report["robot returns left in output"], 0)
         self.assertLessEqual(report["environment removed (%)"],
                              rospy.get_param("~env_removed_bound_percent", ENV_REMOVED_BOUND_PERCENT))
+        if rospy.has_param("~veil_left_bound_percent"):
+            self.assertGreater(report["veil returns in input"], 100, "the noisy lidar should make a veil")
+            self.assertLessEqual(report["veil left (%)"], rospy.get_param("~veil_left_bound_percent"))
         self.assertGreater(report["points out"], 0.8 * report["points in"])
         for reason in ("no_aabb", "stale_aabb", "tf", "malformed_cloud", "invalid_aabb"):
             self.assertIn("dropped: " + reason, report)

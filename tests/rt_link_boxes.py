@@ -25,7 +25,7 @@ EXPECTED = {
 
 
 def poses_of(msg):
-    names, mins, sizes, positions, quaternions = link_box_arrays(msg)
+    names, mins, sizes, positions, quaternions, _ = link_box_arrays(msg)
     m = np.array([homogeneous(r, t) for r, t in zip(quaternion_matrices(quaternions), positions)])
     return names, mins, mins + sizes, m
 
