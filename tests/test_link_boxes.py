@@ -139,6 +139,8 @@ def test_link_bounds_are_each_links_shapes_in_its_own_frame():
     assert shapes.links == ["arm", "hand"]
     np.testing.assert_allclose(lo, [[-0.14, -0.2, -0.14], [-0.05, -0.05, 0.08]])
     np.testing.assert_allclose(hi, [[0.55, 0.2, 0.14], [0.05, 0.05, 0.12]])
+    # the margin every side of a link's box holds beyond all its shapes: the least of their paddings
+    np.testing.assert_allclose(shapes.link_paddings(padding_scale=2.0), [0.0, 0.02])
 
 
 def test_rotation_quaternions_give_back_the_rotations():

@@ -84,60 +84,97 @@ def test_scans_cast_their_rays_from_their_own_origin():
         assert np.isnan(out[0]) == want, (angle, r)
 
 
+SLICES, PERIOD, SPEED = 20, 0.1, 1.0  # the sweep cast in slices (s), the leg's speed across it (m/s)
+
+
+def leg_y(t, start=-0.05):
+    return start + SPEED * t  # m, the moving leg's axis at (1, y, z) at t s after the stamp
+
+
+def moving_leg_sweep(seed, start=-0.05):
+    """The simulator's noisy sweep (azimuth -0.25 to 0.25 rad) of a leg moving across it from y = start
+    at 1 m, posed at each slice's time: points (x, y, z, t ns), labels and directions, organized (40, 800)."""
+    rng = np.random.default_rng(seed)
+    azimuth, elevation = np.meshgrid(np.linspace(-0.25, 0.25, 800), np.linspace(-0.2, 0.2, 40))
+    directions = np.stack([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
+                           np.sin(elevation)], axis=-1)
+    wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
+    points = np.zeros(azimuth.shape, [("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("t", "<u4")])
+    label = np.empty(azimuth.shape, np.uint8)
+    for columns in np.array_split(np.arange(azimuth.shape[1]), SLICES):
+        t = (columns[0] + columns[-1] + 1) / 2 / azimuth.shape[1] * PERIOD
+        leg = [Solid("cylinder", homogeneous(translation=(1.0, leg_y(t, start), 0.0)), radius=LEG_RADIUS,
+                     half_length=LEG_HALF)]
+        d = directions[:, columns].reshape(-1, 3)
+        distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
+        xyz = (d * distance[:, None]).reshape(-1, len(columns), 3)
+        points["x"][:, columns], points["y"][:, columns], points["z"][:, columns] = xyz[..., 0], xyz[..., 1], xyz[..., 2]
+        label[:, columns] = lab.reshape(-1, len(columns))
+        points["t"][:, columns] = int(t * S)
+    return points, label, directions
+
+
+def removed_from_sweep(points, box_ms, lookups=None, start=-0.05, **params):
+    """What FilterSession removes from the sweep with the leg's boxes at box_ms (ms after the stamp),
+    given the first `lookups` of the plan's transforms (default: all, identities)."""
+    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5, beam_divergence=0.0035,
+                  time_field="t")
+    config.update(params)
+    s = _core.FilterSession(_core.FilterConfig.from_params(config))
+    for ms in box_ms:
+        s.add_body_shapes(S + ms * S // 1000, "base_link", ["leg"], [_core.CYLINDER_TYPE],
+                          [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]], [[1.0, leg_y(ms / 1000, start), 0]], [[0, 0, 0, 1]],
+                          [NONE3], [NONE_T], [PAD])
+    h, w = points.shape
+    layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1), ("t", 12, 6, 1)], width=w,
+                               height=h, point_step=16, row_step=16 * w)
+    plan = s.plan_cloud(S, "base_link", layout, points.tobytes())
+    assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
+    found = [IDENTITY] * (len(plan.queries) if lookups is None else lookups)
+    outcome, r = s.filter_cloud(plan, found, layout, points.tobytes())
+    assert outcome.verdict == _core.Verdict.OK, outcome.warning
+    return np.isnan(np.frombuffer(r["data"], np.float32).reshape(-1, 4)[:, 0]).reshape(h, w), len(plan.queries)
+
+
+def beside_the_leg(points, label, directions, start=-0.05):
+    """The wall where the ray passes the leg of its own time by more than the padding's width."""
+    y_at = leg_y(points["t"] / S, start)
+    u = directions
+    return (label == ENVIRONMENT) & (np.abs(u[..., 1] - y_at * u[..., 0]) / np.hypot(u[..., 0], u[..., 1]) >
+                                     LEG_RADIUS + PAD)
+
+
 def test_a_leg_that_moves_during_the_sweep_is_tested_where_it_was_at_each_return():
     """A leg crossing the view at 1 m/s during a 0.1 s sweep, cast by the simulator in 20 slices (the
     leg posed at each slice's time, noisy returns, mixed pixels), boxes every 10 ms: each return meets
     the leg of its own time, between the boxes around it. Tested against every box of the sweep, the
     wall beside the leg's path would go; against the box before each return only, robot returns stay."""
-    rng = np.random.default_rng(7)
-    slices, period, speed = 20, 0.1, 1.0
-    azimuth, elevation = np.meshgrid(np.linspace(-0.25, 0.25, 800), np.linspace(-0.2, 0.2, 40))
-    directions = np.stack([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
-                           np.sin(elevation)], axis=-1)
-    leg_y = lambda t: -0.05 + speed * t  # m, the leg's axis at (1, y, z)
-    wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
-    xyz = np.empty(directions.shape, np.float32)
-    label = np.empty(azimuth.shape, np.uint8)
-    t_ns = np.empty(azimuth.shape, np.uint32)
-    for columns in np.array_split(np.arange(azimuth.shape[1]), slices):
-        t = (columns[0] + columns[-1] + 1) / 2 / azimuth.shape[1] * period
-        leg = [Solid("cylinder", homogeneous(translation=(1.0, leg_y(t), 0.0)), radius=LEG_RADIUS,
-                     half_length=LEG_HALF)]
-        d = directions[:, columns].reshape(-1, 3)
-        distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
-        xyz[:, columns] = (d * distance[:, None]).reshape(len(d) // len(columns), len(columns), 3)
-        label[:, columns] = lab.reshape(-1, len(columns))
-        t_ns[:, columns] = int(t * S)
-
-    def removed_with(**params):
-        config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5, beam_divergence=0.0035,
-                      time_field="t")
-        config.update(params)
-        s = _core.FilterSession(_core.FilterConfig.from_params(config))
-        for k in range(-1, 12):  # every 10 ms, from before the sweep to after it
-            s.add_body_shapes(S + k * S // 100, "base_link", ["leg"], [_core.CYLINDER_TYPE],
-                              [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]], [[1.0, leg_y(k / 100), 0]], [[0, 0, 0, 1]],
-                              [NONE3], [NONE_T], [PAD])
-        points = np.zeros(azimuth.shape, [("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("t", "<u4")])
-        points["x"], points["y"], points["z"], points["t"] = xyz[..., 0], xyz[..., 1], xyz[..., 2], t_ns
-        h, w = azimuth.shape
-        layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1), ("t", 12, 6, 1)], width=w,
-                                   height=h, point_step=16, row_step=16 * w)
-        plan = s.plan_cloud(S, "base_link", layout, points.tobytes())
-        assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
-        outcome, r = s.filter_cloud(plan, [IDENTITY] * len(plan.queries), layout, points.tobytes())
-        assert outcome.verdict == _core.Verdict.OK, outcome.warning
-        return np.isnan(np.frombuffer(r["data"], np.float32).reshape(-1, 4)[:, 0]).reshape(h, w)
-
-    removed = removed_with()
-    robot, veil, env = label == ROBOT, label == VEIL, label == ENVIRONMENT
+    points, label, directions = moving_leg_sweep(7)
+    removed, _ = removed_from_sweep(points, range(-10, 120, 10))
+    robot, veil = label == ROBOT, label == VEIL
     assert robot.sum() > 500 and veil.sum() > 20
     assert not (robot & ~removed).any(), "robot returns left"
     assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
-    # the wall where the ray passes the leg of its own time by more than the padding's width
-    y_at = leg_y(t_ns / S)
-    u = directions
-    beside = env & (np.abs(u[..., 1] - y_at * u[..., 0]) / np.hypot(u[..., 0], u[..., 1]) > LEG_RADIUS + PAD)
+    beside = beside_the_leg(points, label, directions)
     assert beside.sum() > 1000 and not (beside & removed).any(), "the wall beside the leg removed"
-    every_box = removed_with(time_field="", scan_duration=period)
+    every_box, _ = removed_from_sweep(points, range(-10, 120, 10), time_field="", scan_duration=PERIOD)
     assert (beside & every_box).sum() > 100, "tested against every pose of the sweep, the leg's path goes"
+
+
+def test_the_end_of_the_sweep_meets_the_leg_blended_towards_the_box_after_it():
+    """Boxes every 40 ms, the last in the sweep at 90 ms: the returns after it (to 97.5 ms) meet the
+    leg blended towards the box at 130 ms, after the sweep. Without the lookups for that box (its
+    transform missing) the cloud is still filtered, with the boxes of the sweep alone, where the
+    leg at 90 ms is up to 7.5 mm behind: robot returns stay."""
+    start = 0.13  # the leg at y = 0.225 m at 95 ms, where the sweep looks then
+    points, label, directions = moving_leg_sweep(8, start)
+    boxes = (-30, 10, 50, 90, 130)
+    removed, queries = removed_from_sweep(points, boxes, start=start)
+    robot, veil = label == ROBOT, label == VEIL
+    late = points["t"] > 90 * S // 1000
+    assert (robot & late).sum() > 50
+    assert not (robot & ~removed).any(), "robot returns left"
+    assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
+    assert not (beside_the_leg(points, label, directions, start) & removed).any(), "the wall beside the leg removed"
+    in_sweep, _ = removed_from_sweep(points, boxes, lookups=queries - 2, start=start)  # the first box's and the last one's
+    assert (robot & late & ~in_sweep).sum() > 0, "the returns after the last box of the sweep met the leg at 90 ms"

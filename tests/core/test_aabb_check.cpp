@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "aabb_body_filter/aabb_check.hpp"
+#include "aabb_body_filter/ray_test.hpp"
 
 using namespace aabb_body_filter;
 
@@ -32,6 +33,25 @@ TEST(AabbCheck, LinkBoxesNameTheLink)
   bad.link = "leg";
   bad.orientation_xyzw = {0, 0, 0, 2};
   EXPECT_TRUE(says(linkBoxesProblem("base_link", {good, bad}), "link 'leg': a non-finite position or a quaternion of norm 2"));
+  LinkBox padded = good;
+  padded.padding = 0.1;  // half the smallest size: the link is a point
+  EXPECT_EQ(linkBoxesProblem("base_link", {padded}), "");
+  for (double padding : {-0.01, 0.11, std::nan("")})
+  {
+    padded.padding = padding;
+    EXPECT_TRUE(says(linkBoxesProblem("base_link", {padded}), "padding")) << padding;
+  }
+}
+
+TEST(AabbCheck, TheRayTestTakesALinkBoxsPaddingOff)
+{
+  // a link box of 0.2 m holding 0.05 m of padding: the ray test meets the link's own 0.1 m
+  LinkBox link{"arm", {-0.1, -0.1, -0.1}, {0.2, 0.2, 0.2}, {0, 0, 0}, {0, 0, 0, 1}, 0.05};
+  Box box;
+  box.parts = partsOf({link});
+  const BoxPart part = rayParts(box)[0];
+  EXPECT_NEAR(part.max.x(), 0.05, 1e-5);
+  EXPECT_NEAR(part.min.y(), -0.05, 1e-5);
 }
 
 TEST(AabbCheck, PartsMapTheFrameIntoEachLink)

@@ -145,6 +145,24 @@ TEST(RayTest, TheFootprintWidensAlongTheRay)
   }
 }
 
+TEST(RayTest, BesideAnEdgeOrARimTheFootprintIsRound)
+{
+  // a ray in the x-z plane passing the edge of a cube (or the rim of a cylinder about z) at
+  // (0.5, 0, 0.5) at a distance d, out along the bisector of its two faces, nearest 2.5 m from the
+  // sensor: the footprint touches it when d <= 2.5 * spread. Each bound moved out by the reach
+  // alone would reach sqrt(2) times as far there.
+  const double spread = std::tan(0.005), reach = 2.5 * spread;
+  const Eigen::Vector3d u = Eigen::Vector3d(1, 0, -1).normalized(), out = Eigen::Vector3d(1, 0, 1).normalized();
+  for (const BoxPart& part : {cube(0.5), round(PartShape::Cylinder, 0.5, 0.5)})
+    for (double d : {0.9 * reach, 1.2 * reach})
+    {
+      const Eigen::Vector3d nearest = Eigen::Vector3d(0.5, 0, 0.5) + d * out, o = nearest - 2.5 * u;
+      EXPECT_EQ(rayEntry(part, o, o + 4.0 * u, 0, spread) > 0, d < reach) << "d = " << d / reach << " x the reach";
+    }
+  const Eigen::Vector3d o = Eigen::Vector3d(0.5, 0, 0.5) + 0.9 * reach * out - 2.5 * u;
+  EXPECT_NEAR(rayEntry(cube(0.5), o, o + 4.0 * u, 0, spread), 2.5, 0.05) << "where the footprint first touches";
+}
+
 TEST(RayTest, EachReturnMeetsTheBodyOfItsOwnTime)
 {
   // a cube of 0.2 m half size moving from y = -1 (box 0, t = 0) to y = +1 (box 1, t = 0.1 s): at
