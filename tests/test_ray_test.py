@@ -133,7 +133,7 @@ def removed_from_sweep(points, box_ms, lookups=None, start=-0.05, **params):
     found = [IDENTITY] * (len(plan.queries) if lookups is None else lookups)
     outcome, r = s.filter_cloud(plan, found, layout, points.tobytes())
     assert outcome.verdict == _core.Verdict.OK, outcome.warning
-    return np.isnan(np.frombuffer(r["data"], np.float32).reshape(-1, 4)[:, 0]).reshape(h, w), len(plan.queries)
+    return np.isnan(np.frombuffer(r["data"], np.float32).reshape(-1, 4)[:, 0]).reshape(h, w), [q.wait for q in plan.queries]
 
 
 def beside_the_leg(points, label, directions, start=-0.05):
@@ -165,16 +165,19 @@ def test_the_end_of_the_sweep_meets_the_leg_blended_towards_the_box_after_it():
     """Boxes every 40 ms, the last in the sweep at 90 ms: the returns after it (to 97.5 ms) meet the
     leg blended towards the box at 130 ms, after the sweep. Without the lookups for that box (its
     transform missing) the cloud is still filtered, with the boxes of the sweep alone, where the
-    leg at 90 ms is up to 7.5 mm behind: robot returns stay."""
+    leg at 90 ms is up to 7.5 mm behind: robot returns stay. The ray test's own lookups do not wait."""
     start = 0.13  # the leg at y = 0.225 m at 95 ms, where the sweep looks then
     points, label, directions = moving_leg_sweep(8, start)
     boxes = (-30, 10, 50, 90, 130)
-    removed, queries = removed_from_sweep(points, boxes, start=start)
+    removed, waits = removed_from_sweep(points, boxes, start=start)
+    # the containment's four poses (the first box's clamped to the sweep's start), then the ray test's
+    # own: the first box at its stamp and the box after the sweep, looked up without waiting
+    assert waits == [True] * 4 + [False] * 2
     robot, veil = label == ROBOT, label == VEIL
     late = points["t"] > 90 * S // 1000
     assert (robot & late).sum() > 50
     assert not (robot & ~removed).any(), "robot returns left"
     assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
     assert not (beside_the_leg(points, label, directions, start) & removed).any(), "the wall beside the leg removed"
-    in_sweep, _ = removed_from_sweep(points, boxes, lookups=queries - 2, start=start)  # the first box's and the last one's
+    in_sweep, _ = removed_from_sweep(points, boxes, lookups=4, start=start)
     assert (robot & late & ~in_sweep).sum() > 0, "the returns after the last box of the sweep met the leg at 90 ms"

@@ -43,6 +43,7 @@ struct TransformQuery
   std::string target_frame;
   std::string source_frame;
   int64_t stamp_ns = 0;
+  bool wait = true;  // false: the filter does without it (the ray test's own poses); look it up without waiting
 };
 
 // What the adapter found for one query: the transform as tf2 gives it, or why there is none.

@@ -75,8 +75,8 @@ class BodyFilter:
             self.scan_removed_pub.publish(scan_like(scan, removed.tolist()))
 
     def look_up(self, plan):
-        return _core.look_up_in_order(plan.queries, lambda q: self.feed.lookup(q.target_frame, q.source_frame,
-                                                                               q.stamp_ns, self.timeout_ns))
+        return _core.look_up_in_order(plan.queries, lambda q: self.feed.lookup(
+            q.target_frame, q.source_frame, q.stamp_ns, self.timeout_ns if q.wait else 0))
 
 
 def log(warning):

@@ -279,7 +279,7 @@ void FilterSession::queryRayPoses(Plan& plan, int64_t stamp_ns, const std::strin
     plan.ray_boxes.push_back(*plan.after);
   for (const StampedBox& box : plan.ray_boxes)
   {
-    const TransformQuery query{box.frame_id, frame_id, std::max<int64_t>(box.stamp_ns, 0)};
+    const TransformQuery query{box.frame_id, frame_id, std::max<int64_t>(box.stamp_ns, 0), false};
     const auto same = [&](const TransformQuery& q) {
       return q.target_frame == query.target_frame && q.source_frame == query.source_frame && q.stamp_ns == query.stamp_ns;
     };

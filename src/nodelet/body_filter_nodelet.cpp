@@ -154,7 +154,8 @@ private:
       {
         ros::Time when;
         when.fromNSec(uint64_t(q.stamp_ns));
-        return foundOf(tf_buffer_->lookupTransform(q.target_frame, q.source_frame, when, tf_timeout_));
+        return foundOf(tf_buffer_->lookupTransform(q.target_frame, q.source_frame, when,
+                                                   q.wait ? tf_timeout_ : ros::Duration(0)));
       }
       catch (const std::exception& e)  // tf2::TransformException, or a time ros::Time cannot hold
       {

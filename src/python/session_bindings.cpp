@@ -280,6 +280,7 @@ void bindSession(py::module& m)
   py::class_<TransformQuery>(m, "TransformQuery", "A transform to look up: target <- source at stamp_ns.")
       .def_readonly("target_frame", &TransformQuery::target_frame)
       .def_readonly("source_frame", &TransformQuery::source_frame)
+      .def_readonly("wait", &TransformQuery::wait, "False: optional, look it up without waiting")
       .def_readonly("stamp_ns", &TransformQuery::stamp_ns);
 
   py::class_<Outcome>(m, "Outcome", "What becomes of a message: its Verdict, its Reason, and a warning to log now\n"
