@@ -65,7 +65,8 @@ def static_transform(box):
 
 def body_link_boxes(box):
     """The benchmark box as 30 link boxes (as bench/lidar_clouds.hpp's bodyLinkBoxes): a 5 x 3 x 2
-    grid of boxes, each turned a little about its centre. (mins, sizes, positions, quaternions x y z w)."""
+    grid of boxes, each turned a little about its centre. (mins, sizes, positions, quaternions x y z w,
+    paddings: none)."""
     lo, hi = np.array(box["min"]), np.array(box["max"])
     cell = (hi - lo) / [5, 3, 2]
     axis = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
@@ -73,13 +74,13 @@ def body_link_boxes(box):
     angles = 0.1 * cells.sum(axis=1)
     quaternions = np.column_stack([np.outer(np.sin(angles / 2), axis), np.cos(angles / 2)])
     half = 0.45 * cell
-    return np.tile(-half, (30, 1)), np.tile(2 * half, (30, 1)), lo + cell * (cells + 0.5), quaternions
+    return np.tile(-half, (30, 1)), np.tile(2 * half, (30, 1)), lo + cell * (cells + 0.5), quaternions, np.zeros(30)
 
 
 def body_shapes(box):
     """The benchmark box as 30 exact shapes in the same grid (as lidar_clouds.hpp's bodyShapes): cylinders,
     spheres, 30-sided prisms (hulls) and boxes in turn, as BodyShapes wants them."""
-    _, sizes, positions, quaternions = body_link_boxes(box)
+    _, sizes, positions, quaternions, _ = body_link_boxes(box)
     half = sizes[0] / 2
     r = min(half[0], half[1])
     angles = 2 * np.pi * np.arange(30) / 30
