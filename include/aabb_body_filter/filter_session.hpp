@@ -11,7 +11,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -97,12 +96,11 @@ struct Plan
   std::optional<std::size_t> sensor_query;           // cloud <- ~sensor_frame at the stamp, for the ray test
   std::optional<PointTime> point_time;               // the points' times (~time_field), for the ray test
   // The ray test's body (with per-point times): each box posed at its own stamp, and the first box
-  // after the sweep when it has come; queries from optional_from on are its own, and optional.
+  // after the sweep when it has come; the queries only it needs come last, optional (wait false).
   std::vector<StampedBox> ray_boxes;
   std::vector<std::size_t> ray_query;  // per ray box
   std::vector<double> box_times;       // per ray box: its stamp, s after the cloud's
   std::optional<StampedBox> after;     // from the selection
-  std::size_t optional_from = std::numeric_limits<std::size_t>::max();  // default: every query is required
   std::chrono::steady_clock::time_point started;
 };
 
@@ -174,7 +172,7 @@ private:
   static void queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id);
   static void queryRayPoses(Plan& plan, int64_t stamp_ns, const std::string& frame_id);
   // Why the plan's required transforms cannot be used ('' when they can), and them; `optional`
-  // says whether the ray test's own ones can be used too.
+  // says whether the optional ones (the ray test's own) can be used too.
   static std::string posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
                              std::vector<Eigen::Isometry3d>& poses, bool* optional = nullptr);
   Plan select(const Guard&, const FilterConfig& config, int64_t start, int64_t end, const char* kind);

@@ -236,7 +236,6 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
         plan.sensor_query = plan.queries.size();
         plan.queries.push_back(TransformQuery{frame_id, config->sensor_frame, std::max<int64_t>(stamp_ns, 0)});
       }
-      plan.optional_from = plan.queries.size();
       if (config->shadow_test && span.time)
       {
         plan.point_time = span.time;
@@ -373,7 +372,6 @@ std::string FilterSession::posesOf(const Plan& plan, const std::vector<FoundTran
 {
   if (plan.outcome.verdict != Verdict::Ok)
     throw std::logic_error("filtering needs a plan whose verdict is Ok");
-  const std::size_t required = std::min(plan.optional_from, plan.queries.size());
   if (optional)
     *optional = true;
   for (std::size_t i = 0; i < plan.queries.size(); ++i)
@@ -381,9 +379,9 @@ std::string FilterSession::posesOf(const Plan& plan, const std::vector<FoundTran
     std::string error = i < found.size() ? found[i].error : "not looked up";
     if (error.empty())
       error = unusable(found[i]);
-    if (!error.empty() && i < required)
+    if (!error.empty() && plan.queries[i].wait)
       return "no usable transform " + at(plan.queries[i]) + ": " + error;
-    if (!error.empty())
+    if (!error.empty())  // an optional one: they come last
     {
       if (optional)
         *optional = false;

@@ -103,3 +103,37 @@ TEST(FilterSession, BoxesArriveWhileCloudsAreFilteredAndRetuned)
   const DiagnosticReport report = s.report();
   EXPECT_FALSE(report.values.empty());
 }
+
+TEST(FilterSession, TheRayTestsOwnPosesAreOptional)
+{
+  // per-point times, boxes at -10, 40 and 120 ms around a sweep of 0 to 90 ms: the containment
+  // poses the first one at the sweep's start; the ray test asks for it at its stamp and for the box
+  // after the sweep, without waiting: the cloud is filtered without them too
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"t", 12, 7, 1}}, 2, 1, 16, 32, false, true};
+  std::vector<uint8_t> data(32, 0);
+  const float late = 0.09f, x = 5;
+  std::memcpy(data.data() + 16 + 12, &late, 4);
+  std::memcpy(data.data(), &x, 4);
+  FilterConfig config;
+  config.time_field = "t";
+  FilterSession s{config};
+  for (int ms : {-10, 40, 120})
+    ASSERT_EQ(s.addAabb(S + ms * S / 1000, "base_link", {1, -1, -1}, {2, 2, 2}).verdict, Verdict::Ok);
+  const Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
+  ASSERT_EQ(plan.outcome.verdict, Verdict::Ok);
+  std::vector<bool> waits;
+  for (const TransformQuery& q : plan.queries)
+    waits.push_back(q.wait);
+  EXPECT_EQ(waits, (std::vector<bool>{true, true, false, false}));
+  EXPECT_EQ(plan.queries[2].stamp_ns, S - S / 100);
+  EXPECT_EQ(plan.queries[3].stamp_ns, S + 12 * S / 100);
+  std::vector<uint8_t> out(data.size());
+  for (std::size_t found : {4u, 2u})
+  {
+    const CloudResult r = s.filterCloud(plan, std::vector<FoundTransform>(found), layout, data.data(), data.size(),
+                                        out.data());
+    EXPECT_EQ(r.outcome.verdict, Verdict::Ok) << found << " transforms";
+  }
+  const CloudResult r = s.filterCloud(plan, std::vector<FoundTransform>(1), layout, data.data(), data.size(), out.data());
+  EXPECT_EQ(r.outcome.reason, Reason::Tf) << "a pose the containment needs";
+}
