@@ -43,6 +43,9 @@ struct TransformQuery
   std::string source_frame;
   int64_t stamp_ns = 0;
   bool wait = true;  // false: the filter does without it (the ray test's own poses); look it up without waiting
+
+  // How long to wait for it, given the adapter's ~tf_timeout.
+  int64_t timeoutNs(int64_t tf_timeout_ns) const { return wait ? tf_timeout_ns : 0; }
 };
 
 // What the adapter found for one query: the transform as tf2 gives it, or why there is none.
@@ -95,12 +98,11 @@ struct Plan
   std::vector<std::size_t> first_query, last_query;  // per box: box <- sensor at the sweep's (scan's) times
   std::optional<std::size_t> sensor_query;           // cloud <- ~sensor_frame at the stamp, for the ray test
   std::optional<PointTime> point_time;               // the points' times (~time_field), for the ray test
-  // The ray test's body (with per-point times): each box posed at its own stamp, and the first box
-  // after the sweep when it has come; the queries only it needs come last, optional (wait false).
-  std::vector<StampedBox> ray_boxes;
-  std::vector<std::size_t> ray_query;  // per ray box
-  std::vector<double> box_times;       // per ray box: its stamp, s after the cloud's
-  std::optional<StampedBox> after;     // from the selection
+  // The ray test's body (with per-point times): the boxes, then the first one after the sweep when
+  // it has come, each posed at its own stamp; the queries only it needs come last, optional (wait false).
+  std::optional<StampedBox> after;
+  std::vector<std::size_t> ray_query;  // per box, then the one after
+  std::vector<double> box_times;       // likewise: its stamp, s after the cloud's
   std::chrono::steady_clock::time_point started;
 };
 
@@ -171,6 +173,7 @@ private:
   static void queryCloudPoses(Plan& plan, const SweepSpan& span, const std::string& frame_id);
   static void queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id);
   static void queryRayPoses(Plan& plan, int64_t stamp_ns, const std::string& frame_id);
+  static std::size_t queryOnce(Plan& plan, const TransformQuery& query);
   // Why the plan's required transforms cannot be used ('' when they can), and them; `optional`
   // says whether the optional ones (the ray test's own) can be used too.
   static std::string posesOf(const Plan& plan, const std::vector<FoundTransform>& found,

@@ -92,3 +92,8 @@ def apply_tolerance(lo, hi, tolerance):
     """The seed's rule: aabb_min = min - TOLERANCE / 2, aabb_size = (max - min) + TOLERANCE."""
     lo, hi, tol = (np.asarray(v, dtype=float) for v in (lo, hi, tolerance))
     return lo - tol / 2.0, (hi - lo) + tol
+
+
+def tolerance_margin(tolerance):
+    """What apply_tolerance adds on every side at least (m): the smallest half tolerance."""
+    return float(np.min(tolerance)) / 2.0

@@ -76,7 +76,7 @@ class BodyFilter:
 
     def look_up(self, plan):
         return _core.look_up_in_order(plan.queries, lambda q: self.feed.lookup(
-            q.target_frame, q.source_frame, q.stamp_ns, self.timeout_ns if q.wait else 0))
+            q.target_frame, q.source_frame, q.stamp_ns, q.timeout_ns(self.timeout_ns)))
 
 
 def log(warning):

@@ -8,7 +8,7 @@ import numpy as np
 
 from aabb_body_filter import _core
 
-from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds
+from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds, tolerance_margin
 from .body_shapes import PaddedShapes, boxed_shapes
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
@@ -108,6 +108,6 @@ class BoxMaker:
         key = (config.padding_scale, tuple(config.tolerance))
         if self._link_boxes[0] != key:
             lo, hi = self.model.shapes.link_bounds(config.padding_scale)
-            paddings = self.model.shapes.link_paddings(config.padding_scale) + min(config.tolerance) / 2.0
+            paddings = self.model.shapes.link_paddings(config.padding_scale) + tolerance_margin(config.tolerance)
             self._link_boxes = (key, (*apply_tolerance(lo, hi, config.tolerance), paddings))
         return self._link_boxes[1]

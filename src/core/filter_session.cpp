@@ -252,20 +252,25 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
 // sweep (the box before the sweep at its start).
 void FilterSession::queryCloudPoses(Plan& plan, const SweepSpan& span, const std::string& frame_id)
 {
-  std::map<std::pair<std::string, int64_t>, std::size_t> index;
   for (const StampedBox& box : plan.boxes)
   {
     const int64_t when = std::min(std::max(box.stamp_ns, span.start), span.end);
-    const auto key = std::make_pair(box.frame_id, when);
-    auto it = index.find(key);
-    if (it == index.end())
-    {
-      it = index.emplace(key, plan.queries.size()).first;
-      plan.queries.push_back(TransformQuery{box.frame_id, frame_id, std::max<int64_t>(when, 0)});
-    }
-    plan.first_query.push_back(it->second);
+    plan.first_query.push_back(queryOnce(plan, TransformQuery{box.frame_id, frame_id, std::max<int64_t>(when, 0)}));
   }
   plan.last_query = plan.first_query;
+}
+
+// A box's queries: one per frame and time (boxes share them), added when the plan has none yet.
+std::size_t FilterSession::queryOnce(Plan& plan, const TransformQuery& query)
+{
+  const auto same = [&](const TransformQuery& q) {
+    return q.target_frame == query.target_frame && q.source_frame == query.source_frame && q.stamp_ns == query.stamp_ns;
+  };
+  const auto it = std::find_if(plan.queries.begin(), plan.queries.end(), same);
+  if (it != plan.queries.end())
+    return it - plan.queries.begin();
+  plan.queries.push_back(query);
+  return plan.queries.size() - 1;
 }
 
 // Each return meets the body of its own time, blended between the boxes around it. The sensor may
@@ -273,21 +278,14 @@ void FilterSession::queryCloudPoses(Plan& plan, const SweepSpan& span, const std
 // milliseconds off its stamp, or the last one held to the sweep's end, misses the veil there.
 void FilterSession::queryRayPoses(Plan& plan, int64_t stamp_ns, const std::string& frame_id)
 {
-  plan.ray_boxes = plan.boxes;
-  if (plan.after)
-    plan.ray_boxes.push_back(*plan.after);
-  for (const StampedBox& box : plan.ray_boxes)
-  {
-    const TransformQuery query{box.frame_id, frame_id, std::max<int64_t>(box.stamp_ns, 0), false};
-    const auto same = [&](const TransformQuery& q) {
-      return q.target_frame == query.target_frame && q.source_frame == query.source_frame && q.stamp_ns == query.stamp_ns;
-    };
-    const auto it = std::find_if(plan.queries.begin(), plan.queries.end(), same);
-    plan.ray_query.push_back(it - plan.queries.begin());
-    if (it == plan.queries.end())
-      plan.queries.push_back(query);
+  const auto query = [&](const StampedBox& box) {
+    plan.ray_query.push_back(queryOnce(plan, TransformQuery{box.frame_id, frame_id, std::max<int64_t>(box.stamp_ns, 0), false}));
     plan.box_times.push_back((box.stamp_ns - stamp_ns) * 1e-9);
-  }
+  };
+  for (const StampedBox& box : plan.boxes)
+    query(box);
+  if (plan.after)
+    query(*plan.after);
 }
 
 Plan FilterSession::planScan(const ScanInfo& scan, const std::optional<Arrival>& arrival)
@@ -403,23 +401,25 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
   std::string malformed;
   if (no_pose.empty())
   {
-    const auto posed = [&](const std::vector<StampedBox>& stamped, const std::vector<std::size_t>& query) {
-      std::vector<Box> boxes;
-      for (std::size_t k = 0; k < stamped.size(); ++k)
-        boxes.push_back(Box{stamped[k].min, stamped[k].max, poses[query[k]], stamped[k].parts});
-      return boxes;
-    };
-    const std::vector<Box> boxes = posed(plan.boxes, plan.first_query);
+    std::vector<Box> boxes;
+    for (std::size_t k = 0; k < plan.boxes.size(); ++k)
+      boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]], plan.boxes[k].parts});
     const std::shared_ptr<const FilterConfig> config = tuning_.current();
     const Eigen::Vector3d origin =
         plan.sensor_query ? poses[*plan.sensor_query].translation() : Eigen::Vector3d::Zero().eval();
     CropOptions crop{config->invert, config->keep_organized, rayOptions(*config, origin), {}};
-    if (!plan.ray_boxes.empty())
+    if (!plan.ray_query.empty())
     {
       crop.ray.time = plan.point_time;
       crop.ray.box_times = plan.box_times;
       if (ray_posed)
-        crop.ray_boxes = posed(plan.ray_boxes, plan.ray_query);
+      {
+        crop.ray_boxes = boxes;  // each at its own stamp, then the box after the sweep
+        for (std::size_t k = 0; k < boxes.size(); ++k)
+          crop.ray_boxes[k].box_from_cloud = poses[plan.ray_query[k]];
+        if (plan.after)
+          crop.ray_boxes.push_back(Box{plan.after->min, plan.after->max, poses[plan.ray_query.back()], plan.after->parts});
+      }
       else  // the containment's boxes, posed at their times clamped into the sweep
         crop.ray.box_times.resize(plan.boxes.size());
     }

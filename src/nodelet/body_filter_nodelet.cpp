@@ -154,8 +154,9 @@ private:
       {
         ros::Time when;
         when.fromNSec(uint64_t(q.stamp_ns));
-        return foundOf(tf_buffer_->lookupTransform(q.target_frame, q.source_frame, when,
-                                                   q.wait ? tf_timeout_ : ros::Duration(0)));
+        ros::Duration timeout;
+        timeout.fromNSec(q.timeoutNs(tf_timeout_.toNSec()));
+        return foundOf(tf_buffer_->lookupTransform(q.target_frame, q.source_frame, when, timeout));
       }
       catch (const std::exception& e)  // tf2::TransformException, or a time ros::Time cannot hold
       {

@@ -281,6 +281,7 @@ void bindSession(py::module& m)
       .def_readonly("target_frame", &TransformQuery::target_frame)
       .def_readonly("source_frame", &TransformQuery::source_frame)
       .def_readonly("wait", &TransformQuery::wait, "False: optional, look it up without waiting")
+      .def("timeout_ns", &TransformQuery::timeoutNs, py::arg("tf_timeout_ns"), "How long to wait for it (ns).")
       .def_readonly("stamp_ns", &TransformQuery::stamp_ns);
 
   py::class_<Outcome>(m, "Outcome", "What becomes of a message: its Verdict, its Reason, and a warning to log now\n"

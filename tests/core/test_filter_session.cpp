@@ -137,3 +137,26 @@ TEST(FilterSession, TheRayTestsOwnPosesAreOptional)
   const CloudResult r = s.filterCloud(plan, std::vector<FoundTransform>(1), layout, data.data(), data.size(), out.data());
   EXPECT_EQ(r.outcome.reason, Reason::Tf) << "a pose the containment needs";
 }
+
+TEST(FilterSession, ThePartsLeftOutOfTheRayTestAreSaidOnce)
+{
+  // the whole-robot AABB around the sensor's origin: said on the first cloud, not again on the next
+  FilterSession s{FilterConfig()};
+  auto [layout, data] = line(10);
+  ASSERT_EQ(s.addAabb(S, "base_link", {-1, -1, -1}, {2, 2, 2}).verdict, Verdict::Ok);
+  std::vector<uint8_t> out(data.size());
+  std::vector<std::string> warnings;
+  for (int k = 0; k < 2; ++k)
+  {
+    const Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
+    ASSERT_EQ(plan.outcome.verdict, Verdict::Ok);
+    const CloudResult r = s.filterCloud(plan, {identity()}, layout, data.data(), data.size(), out.data());
+    ASSERT_EQ(r.outcome.verdict, Verdict::Ok);
+    EXPECT_EQ(r.crop.removed_points, 2u) << "x = 0 and 1: inside; the rest behind the box, kept";
+    warnings.push_back(r.outcome.warning);
+  }
+  EXPECT_NE(warnings[0].find("leaves out the parts that contain the sensor's origin (the whole-robot AABB)"),
+            std::string::npos)
+      << warnings[0];
+  EXPECT_EQ(warnings[1], "");
+}

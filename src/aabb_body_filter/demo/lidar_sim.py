@@ -210,7 +210,7 @@ def footprints(origin, directions, robot, scene, beam):
     a = np.cross(directions, helper)
     a /= np.linalg.norm(a, axis=1)[:, None]
     b = np.cross(directions, a)
-    rim = np.tan(beam.divergence / 2)
+    rim = beam.reach(1.0)
     angles = 2 * np.pi * np.arange(beam.ring) / beam.ring
     subs = np.concatenate([directions] + [directions + rim * (np.cos(q) * a + np.sin(q) * b) for q in angles])
     subs /= np.linalg.norm(subs, axis=1)[:, None]
