@@ -10,6 +10,7 @@
 #include <string>
 
 #include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/filter_config.hpp"
 #include "pcl_reference.hpp"
 #include "lidar_clouds.hpp"
 
@@ -140,11 +141,12 @@ int main(int argc, char** argv)
                 100.0 * links.links_removed / links.points, 100.0 * links.one_box_removed / links.points);
   }
   // the ray test from the sensor's origin (the cloud's), as body_filter's defaults set it
+  const aabb_body_filter::FilterConfig defaults;
   aabb_body_filter::CropOptions ray;
-  ray.ray.enabled = true;
-  ray.ray.range_tolerance = 0.05;
-  ray.ray.max_shadow = 2.0;
-  ray.ray.spread = aabb_body_filter::footprintSpread(0.0035);
+  ray.ray.enabled = defaults.shadow_test;
+  ray.ray.range_tolerance = defaults.range_tolerance;
+  ray.ray.max_shadow = defaults.max_shadow_distance;
+  ray.ray.spread = aabb_body_filter::footprintSpread(defaults.beam_divergence);
   const LinkFigures off = runLinkBoxes(ouster, 40, bench::bodyShapes());
   const LinkFigures on = runLinkBoxes(ouster, 40, bench::bodyShapes(), ray);
   std::printf("ouster 2048x128 against 30 exact shapes with the ray test: %.3f ms vs without %.3f ms: %.2fx (removed "

@@ -14,7 +14,7 @@ queue_size: 1
 scan_removed_value: nan   # nan or inf: the range given to removed LaserScan beams
 shadow_test: true         # the ray test: returns whose ray from the sensor meets the body are the body's
 max_shadow_distance: 2.0  # m behind the body; 0: unlimited
-range_tolerance: 0.05     # m beyond each return (range noise: about 3 sigma)
+range_tolerance: 0.1      # m beyond each return (range noise: 3 sigma of a 3 cm lidar, 10 of a 1 cm one)
 sensor_frame: ""          # the sensor's frame if not the cloud's (ouster-ros: os_sensor clouds, os_lidar origin)
 min_range: 0.0            # m: returns closer to the sensor are removed (its housing); 0: none
 beam_divergence: 0.0035   # rad, the beam's footprint (Ouster OS1: about 0.2 degrees)

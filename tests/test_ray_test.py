@@ -58,6 +58,23 @@ def test_noisy_returns_and_the_veil_of_a_leg_are_removed_and_the_scene_beside_it
     assert (env & removed).sum() <= 0.05 * env.sum()
 
 
+def test_the_default_tolerance_takes_the_range_noise_of_a_3_cm_lidar():
+    """With the defaults, a return up to 3 sigma of a 3 cm lidar in front of the leg is the leg's (a 1 cm
+    lidar's 5 sigma, one in 3.5 million returns, left 1 robot return a minute in the demo); one farther
+    in front, beyond the tolerance and the padding, is something between the sensor and the leg."""
+    s = _core.FilterSession(_core.FilterConfig.from_params({}))
+    s.add_body_shapes(S, "base_link", ["leg"], [_core.CYLINDER_TYPE], [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]],
+                      [[1.0, 0, 0]], [[0, 0, 0, 1]], [NONE3], [NONE_T], [PAD])
+    offsets = np.array([0.0, 0.01, -0.02, 0.025])  # the rays' y: through the axis to beside the rim
+    surface = 1.0 - np.sqrt(LEG_RADIUS ** 2 - offsets ** 2)
+    in_front = np.array([0.03, 0.06, 0.09, 0.13])[:, None]  # m: 1, 2, 3 sigma, and beyond the tolerance
+    x = (surface[None, :] - in_front).ravel()
+    xyz = np.column_stack([x, np.tile(offsets, 4) * x / np.tile(surface, 4), np.zeros_like(x)])
+    removed = filtered(s, xyz).reshape(4, -1)
+    assert removed[:3].all(), removed
+    assert not removed[3].any(), removed
+
+
 def test_the_sensor_origin_comes_from_its_frame():
     s = session(sensor_frame="sensor")
     # in lidar_link = base_link: behind the leg as seen from the origin, beside it from (0, 0.5, 0)

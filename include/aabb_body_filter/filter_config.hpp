@@ -26,7 +26,7 @@ struct FilterConfig : Configuration<FilterConfig>
   ScanRemoved scan_removed_value = ScanRemoved::Nan;
   bool shadow_test = true;
   double max_shadow_distance = 2.0;  // m
-  double range_tolerance = 0.05;     // m
+  double range_tolerance = 0.1;      // m
   std::string sensor_frame;
   double min_range = 0.0;            // m
   double beam_divergence = 0.0035;   // rad
