@@ -1,14 +1,17 @@
 """The converter between ROS messages and the core's types: transforms, AABBs, clouds, scans."""
 import math
 
+import genpy
 import numpy as np
 import pytest
+import rosbag
 from geometry_msgs.msg import Transform
 from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
-from aabb_body_filter.msg import AABB
-from aabb_body_filter.ros_conversions import (aabb_min_size, cloud_layout, cloud_like, make_aabb, scan_info, scan_like,
-                                              transform_matrices, transform_matrix)
+from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
+from aabb_body_filter.ros_conversions import (aabb_min_size, cloud_layout, cloud_like, link_box_arrays, make_aabb,
+                                              make_link_boxes, scan_info, scan_like, transform_matrices,
+                                              transform_matrix)
 from aabb_body_filter.transforms import rpy_matrix
 
 
@@ -65,3 +68,25 @@ def test_scan_info_and_copy():
     assert (info.frame_id, info.ranges, info.intensities) == ("laser", 3, 2)
     copy = scan_like(scan, [2.0, 2.0, 2.0])
     assert (copy.ranges, copy.intensities, copy.range_max) == ([2.0] * 3, [5.0] * 2, 10.0)
+
+
+def test_link_boxes_keep_their_paddings_and_bags_from_before_the_field_read_as_none(tmp_path):
+    arrays = (["arm", "hand"], np.array([[-0.1, -0.1, -0.1], [0, 0, 0]]), np.array([[0.2, 0.2, 0.2], [0.1, 0.1, 0.1]]),
+              np.array([[1, 2, 3], [4, 5, 6]], float), np.array([[0, 0, 0, 1], [0, 0, 1, 0]], float),
+              np.array([0.02, 0.035]))
+    msg = make_link_boxes(AABBArray, LinkAABB, "base_link", genpy.Time(1), *arrays)
+    for got, want in zip(link_box_arrays(msg), arrays):
+        np.testing.assert_array_equal(got, want)
+    # a bag recorded before LinkAABB had its padding: rosbag reads it with the definition it holds
+    old_text = AABBArray._full_text.replace("float64 padding\n", "")
+    old = genpy.dynamic.generate_dynamic("aabb_body_filter/AABBArray", old_text)
+    old_msg = old["aabb_body_filter/AABBArray"](boxes=[old["aabb_body_filter/LinkAABB"](link=n) for n in arrays[0]])
+    path = str(tmp_path / "old.bag")
+    with rosbag.Bag(path, "w") as bag:
+        bag.write("/aabb_links", old_msg, genpy.Time(1))
+    with rosbag.Bag(path) as bag:
+        (_, recorded, _), = bag.read_messages()
+    assert not hasattr(recorded, "padding") and recorded._md5sum != AABBArray._md5sum
+    names, *_, paddings = link_box_arrays(recorded)
+    assert names == ["arm", "hand"]
+    np.testing.assert_array_equal(paddings, [0.0, 0.0])

@@ -56,8 +56,8 @@ struct FoundTransform
   std::string error;  // empty when found
 };
 
-// The queries' transforms in order, up to and with the first that cannot be had: the ones after it
-// would only be waited for in vain. `lookUp` is the adapter's tf2 (it may wait).
+// The queries' transforms in order, up to and with the first required one that cannot be had: the
+// ones after it would only be waited for in vain. `lookUp` is the adapter's tf2 (it may wait).
 std::vector<FoundTransform> lookUpInOrder(const std::vector<TransformQuery>& queries,
                                           const std::function<FoundTransform(const TransformQuery&)>& lookUp);
 
@@ -99,7 +99,7 @@ struct Plan
   std::optional<std::size_t> sensor_query;           // cloud <- ~sensor_frame at the stamp, for the ray test
   std::optional<PointTime> point_time;               // the points' times (~time_field), for the ray test
   // The ray test's body (with per-point times): the boxes, then the first one after the sweep when
-  // it has come, each posed at its own stamp; the queries only it needs come last, optional (wait false).
+  // it has come, each posed at its own stamp; the queries only it needs are optional (wait false).
   std::optional<StampedBox> after;
   std::vector<std::size_t> ray_query;  // per box, then the one after
   std::vector<double> box_times;       // likewise: its stamp, s after the cloud's
@@ -174,10 +174,12 @@ private:
   static void queryScanPoses(Plan& plan, int64_t first, int64_t last, const std::string& frame_id);
   static void queryRayPoses(Plan& plan, int64_t stamp_ns, const std::string& frame_id);
   static std::size_t queryOnce(Plan& plan, const TransformQuery& query);
-  // Why the plan's required transforms cannot be used ('' when they can), and them; `optional`
-  // says whether the optional ones (the ray test's own) can be used too.
+  // Why the plan's required transforms cannot be used ('' when they can), and them, one per query;
+  // `usable` says which can be (an optional one, the ray test's own, may be missing: identity).
   static std::string posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                             std::vector<Eigen::Isometry3d>& poses, bool* optional = nullptr);
+                             std::vector<Eigen::Isometry3d>& poses, std::vector<bool>* usable = nullptr);
+  static void rayBody(const Plan& plan, const std::vector<Box>& boxes, const std::vector<Eigen::Isometry3d>& poses,
+                      const std::vector<bool>& usable, CropOptions& crop);
   Plan select(const Guard&, const FilterConfig& config, int64_t start, int64_t end, const char* kind);
   // Counts a message in (kind "cloud" or "scan"; none for a box) and the ones its publisher's
   // header.seq says were lost; on a jump back of ROS time forgets every time-stamped state.

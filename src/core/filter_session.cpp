@@ -61,7 +61,7 @@ std::vector<FoundTransform> lookUpInOrder(const std::vector<TransformQuery>& que
   for (const TransformQuery& q : queries)
   {
     found.push_back(lookUp(q));
-    if (!found.back().error.empty())
+    if (!found.back().error.empty() && q.wait)
       break;
   }
   return found;
@@ -366,12 +366,10 @@ Plan FilterSession::select(const Guard& guard, const FilterConfig& config, int64
 }
 
 std::string FilterSession::posesOf(const Plan& plan, const std::vector<FoundTransform>& found,
-                                   std::vector<Eigen::Isometry3d>& poses, bool* optional)
+                                   std::vector<Eigen::Isometry3d>& poses, std::vector<bool>* usable)
 {
   if (plan.outcome.verdict != Verdict::Ok)
     throw std::logic_error("filtering needs a plan whose verdict is Ok");
-  if (optional)
-    *optional = true;
   for (std::size_t i = 0; i < plan.queries.size(); ++i)
   {
     std::string error = i < found.size() ? found[i].error : "not looked up";
@@ -379,15 +377,31 @@ std::string FilterSession::posesOf(const Plan& plan, const std::vector<FoundTran
       error = unusable(found[i]);
     if (!error.empty() && plan.queries[i].wait)
       return "no usable transform " + at(plan.queries[i]) + ": " + error;
-    if (!error.empty())  // an optional one: they come last
-    {
-      if (optional)
-        *optional = false;
-      break;
-    }
-    poses.push_back(poseOf(found[i].translation, found[i].rotation_xyzw));
+    if (usable)
+      usable->push_back(error.empty());
+    poses.push_back(error.empty() ? poseOf(found[i].translation, found[i].rotation_xyzw) : Eigen::Isometry3d::Identity());
   }
   return "";
+}
+
+// The ray test's body: each box at its own stamp, then the box after the sweep. Where an optional
+// pose is missing, a box keeps the containment's pose and its time, and the box after is left out.
+void FilterSession::rayBody(const Plan& plan, const std::vector<Box>& boxes, const std::vector<Eigen::Isometry3d>& poses,
+                            const std::vector<bool>& usable, CropOptions& crop)
+{
+  crop.ray.time = plan.point_time;
+  crop.ray_boxes = boxes;
+  crop.ray.box_times.assign(plan.box_times.begin(), plan.box_times.begin() + boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    if (usable[plan.ray_query[k]])
+      crop.ray_boxes[k].box_from_cloud = poses[plan.ray_query[k]];
+    else
+      crop.ray.box_times[k] += (plan.queries[plan.first_query[k]].stamp_ns - plan.boxes[k].stamp_ns) * 1e-9;
+  if (plan.after && usable[plan.ray_query.back()])
+  {
+    crop.ray_boxes.push_back(Box{plan.after->min, plan.after->max, poses[plan.ray_query.back()], plan.after->parts});
+    crop.ray.box_times.push_back(plan.box_times.back());
+  }
 }
 
 CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<FoundTransform>& found,
@@ -395,8 +409,8 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
                                        uint8_t* removed_out)
 {
   std::vector<Eigen::Isometry3d> poses;
-  bool ray_posed = false;
-  const std::string no_pose = posesOf(plan, found, poses, &ray_posed);
+  std::vector<bool> usable;
+  const std::string no_pose = posesOf(plan, found, poses, &usable);
   CloudResult result;
   std::string malformed;
   if (no_pose.empty())
@@ -409,20 +423,7 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
         plan.sensor_query ? poses[*plan.sensor_query].translation() : Eigen::Vector3d::Zero().eval();
     CropOptions crop{config->invert, config->keep_organized, rayOptions(*config, origin), {}};
     if (!plan.ray_query.empty())
-    {
-      crop.ray.time = plan.point_time;
-      crop.ray.box_times = plan.box_times;
-      if (ray_posed)
-      {
-        crop.ray_boxes = boxes;  // each at its own stamp, then the box after the sweep
-        for (std::size_t k = 0; k < boxes.size(); ++k)
-          crop.ray_boxes[k].box_from_cloud = poses[plan.ray_query[k]];
-        if (plan.after)
-          crop.ray_boxes.push_back(Box{plan.after->min, plan.after->max, poses[plan.ray_query.back()], plan.after->parts});
-      }
-      else  // the containment's boxes, posed at their times clamped into the sweep
-        crop.ray.box_times.resize(plan.boxes.size());
-    }
+      rayBody(plan, boxes, poses, usable, crop);
     try
     {
       result.crop = cropCloud(data, size, layout, boxes, crop, out, removed_out);

@@ -225,8 +225,9 @@ void bindSession(py::module& m)
         return found;
       },
       py::arg("queries"), py::arg("look_up"),
-      "[look_up(query) for query in queries] up to and with the first that is an error str (the rest would\n"
-      "only be waited for in vain); look_up gives (tx, ty, tz, qx, qy, qz, qw) or why not (a str).");
+      "[look_up(query) for query in queries] up to and with the first required one (query.wait) that is an\n"
+      "error str (the rest would only be waited for in vain); look_up gives (tx, ty, tz, qx, qy, qz, qw) or\n"
+      "why not (a str).");
 
   py::class_<CloudLayout>(m, "CloudLayout", "A PointCloud2's shape and fields, without its data.")
       .def(py::init(&makeLayout), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),

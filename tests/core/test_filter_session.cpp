@@ -2,9 +2,12 @@
 // arriving while clouds are filtered.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cstring>
+#include <memory>
 #include <thread>
+#include <tuple>
 
 #include "aabb_body_filter/filter_session.hpp"
 
@@ -28,6 +31,27 @@ std::pair<CloudLayout, std::vector<uint8_t>> line(uint32_t n)
 }
 
 FoundTransform identity() { return FoundTransform{}; }
+
+// Points x, y, z and their time t (s after the stamp, FLOAT32 each).
+std::pair<CloudLayout, std::vector<uint8_t>> timedPoints(const std::vector<std::array<float, 4>>& points)
+{
+  const auto n = uint32_t(points.size());
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"t", 12, 7, 1}}, n, 1, 16, 16 * n, false, true};
+  std::vector<uint8_t> data(layout.row_step);
+  std::memcpy(data.data(), points.data(), data.size());
+  return {layout, data};
+}
+
+// A session with per-point times and the box min, size at -10, 40 and 120 ms: around a sweep of 0 to 90 ms.
+std::unique_ptr<FilterSession> boxesAroundTheSweep(const Eigen::Vector3d& min, const Eigen::Vector3d& size)
+{
+  FilterConfig config;
+  config.time_field = "t";
+  auto s = std::make_unique<FilterSession>(config);
+  for (int ms : {-10, 40, 120})
+    EXPECT_EQ(s->addAabb(S + ms * S / 1000, "base_link", min, size).verdict, Verdict::Ok);
+  return s;
+}
 }  // namespace
 
 TEST(LookUpInOrder, StopsAtTheFirstTransformThatCannotBeHad)
@@ -109,16 +133,9 @@ TEST(FilterSession, TheRayTestsOwnPosesAreOptional)
   // per-point times, boxes at -10, 40 and 120 ms around a sweep of 0 to 90 ms: the containment
   // poses the first one at the sweep's start; the ray test asks for it at its stamp and for the box
   // after the sweep, without waiting: the cloud is filtered without them too
-  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"t", 12, 7, 1}}, 2, 1, 16, 32, false, true};
-  std::vector<uint8_t> data(32, 0);
-  const float late = 0.09f, x = 5;
-  std::memcpy(data.data() + 16 + 12, &late, 4);
-  std::memcpy(data.data(), &x, 4);
-  FilterConfig config;
-  config.time_field = "t";
-  FilterSession s{config};
-  for (int ms : {-10, 40, 120})
-    ASSERT_EQ(s.addAabb(S + ms * S / 1000, "base_link", {1, -1, -1}, {2, 2, 2}).verdict, Verdict::Ok);
+  const auto [layout, data] = timedPoints({{5, 0, 0, 0}, {0, 0, 0, 0.09f}});
+  const auto session = boxesAroundTheSweep({1, -1, -1}, {2, 2, 2});
+  FilterSession& s = *session;
   const Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
   ASSERT_EQ(plan.outcome.verdict, Verdict::Ok);
   std::vector<bool> waits;
@@ -136,6 +153,38 @@ TEST(FilterSession, TheRayTestsOwnPosesAreOptional)
   }
   const CloudResult r = s.filterCloud(plan, std::vector<FoundTransform>(1), layout, data.data(), data.size(), out.data());
   EXPECT_EQ(r.outcome.reason, Reason::Tf) << "a pose the containment needs";
+}
+
+TEST(FilterSession, ABoxWithoutItsOwnPoseKeepsTheContainmentsPoseAndTime)
+{
+  // a 0.1 m cube at x = 1 m, boxes at -10, 40 and 120 ms around a sweep of 0 to 90 ms; a point 1 m
+  // behind the cube's centre line at 0 ms. The containment poses the first box at the sweep's start.
+  CloudLayout layout;  // not a structured binding: the lambdas below capture it
+  std::vector<uint8_t> data;
+  std::tie(layout, data) = timedPoints({{2, 0, 0, 0}, {0, 3, 0, 0.09f}});  // behind the cube; beside it, late
+  const auto session = boxesAroundTheSweep({0.95, -0.05, -0.05}, {0.1, 0.1, 0.1});
+  FilterSession& s = *session;
+  const Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());
+  ASSERT_EQ(plan.outcome.verdict, Verdict::Ok);
+  ASSERT_EQ(plan.queries.size(), 4u);  // box 0 at 0 ms, box 1 at 40 ms; optional: box 0 at -10 ms, the box after
+  const auto at_y = [](double y) {  // the cube's centre at y in the cloud's frame
+    FoundTransform t;
+    t.translation.y() = -y;
+    return t;
+  };
+  const auto removed = [&](const std::vector<FoundTransform>& found) {
+    std::vector<uint8_t> out(data.size());
+    const CloudResult r = s.filterCloud(plan, found, layout, data.data(), data.size(), out.data());
+    EXPECT_EQ(r.outcome.verdict, Verdict::Ok);
+    return r.crop.removed_points;
+  };
+  // without the optional poses: box 0 at the sweep's start as the containment poses it, where it
+  // hides the point (posed at its stamp, -10 ms, it would be a fifth of the way to box 1 at 0 ms)
+  EXPECT_EQ(removed({at_y(0), at_y(0.4)}), 1u);
+  EXPECT_EQ(removed({at_y(0.3), at_y(0.4)}), 0u) << "the containment's pose, elsewhere";
+  // with box 0's own pose but not the box after's: box 0 at -10 ms, at 0 ms a fifth of the way to box 1
+  EXPECT_EQ(removed({at_y(0.3), at_y(0.4), at_y(-0.1)}), 1u);
+  EXPECT_EQ(removed({at_y(0.3), at_y(0.4), at_y(-0.2)}), 0u) << "its own pose, elsewhere";
 }
 
 TEST(FilterSession, ThePartsLeftOutOfTheRayTestAreSaidOnce)
