@@ -98,8 +98,9 @@ target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_pcl_refer
 add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 # `catkin_make run_tests` in a workspace runs the pytest suite (catkin has no pytest helper: a
-# run_tests target of its own, junit output beside the rostests') and the rostests that need no
-# display (make test runs all).
+# run_tests target of its own, junit output beside the rostests') and every rostest in tests/, found
+# by a glob so that the list cannot drift from the files (rviz_display.test needs a display: run
+# under xvfb-run where there is none).
 if(CATKIN_ENABLE_TESTING)
   set(PYTEST_RESULTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
   catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
@@ -109,10 +110,9 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)
-    foreach(test_file aabb_publisher bad_parameters bag_loop body_filter body_filter_faults body_filter_scan body_shapes
-        demo demo_links demo_robot filter_bag_equivalence launch_files link_boxes nodelet_equivalence reconfigure
-        time_robustness)
-      add_rostest(tests/${test_file}.test)
+    file(GLOB ROSTEST_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/*.test)
+    foreach(test_file ${ROSTEST_FILES})
+      add_rostest(${test_file})
     endforeach()
   endif()
 endif()
@@ -122,7 +122,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(core_tests
     tests/core/test_aabb_check.cpp tests/core/test_box_history.cpp tests/core/test_field_range.cpp
-    tests/core/test_filter_counters.cpp tests/core/test_filter_session.cpp tests/core/test_param_table.cpp
+    tests/core/test_filter_counters.cpp tests/core/test_filter_session.cpp tests/core/test_param_table.cpp tests/core/test_part_shape.cpp
     tests/core/test_ray_test.cpp tests/core/test_rotation.cpp tests/core/test_shapes.cpp tests/core/test_time_jump.cpp)
   if(TARGET core_tests)
     target_link_libraries(core_tests aabb_body_filter_core ${GTEST_MAIN_LIBRARIES})

@@ -88,15 +88,15 @@ def body_shapes(box):
                        [[0, 0, 1, half[2]], [0, 0, -1, half[2]]]])
     vertices, triangles = _mesh.polytope(prism, 0.0)
     none, no_triangles = np.zeros((0, 3)), np.zeros((0, 3), np.uint32)
-    kinds = [(_core.CYLINDER_TYPE, [2 * half[2], r], none, no_triangles),
-             (_core.SPHERE_TYPE, [float(half.min())], none, no_triangles),
-             (_core.HULL_TYPE, [], vertices, triangles),
-             (_core.BOX_TYPE, list(2 * half), none, no_triangles)]
-    shapes = types.SimpleNamespace(links=["link%d" % i for i in range(30)], types=[], dimensions=[], vertices=[],
+    kinds = [(_core.PartShape.CYLINDER, [2 * half[2], r], none, no_triangles),
+             (_core.PartShape.SPHERE, [float(half.min())], none, no_triangles),
+             (_core.PartShape.HULL, [], vertices, triangles),
+             (_core.PartShape.BOX, list(2 * half), none, no_triangles)]
+    shapes = types.SimpleNamespace(links=["link%d" % i for i in range(30)], kinds=[], dimensions=[], vertices=[],
                                    triangles=[], paddings=[0.0] * 30)
     for i in range(30):
         kind, dimensions, v, t = kinds[i % 4]
-        shapes.types.append(kind)
+        shapes.kinds.append(kind)
         shapes.dimensions.append(dimensions)
         shapes.vertices.append(v)
         shapes.triangles.append(t)

@@ -50,6 +50,13 @@ void ShapeVisual::setShape(const PlacedShape& s, const Ogre::Vector3& frame_posi
       shape_->setScale(Ogre::Vector3(2 * s.radius, s.length, 2 * s.radius));
       break;
     case PartShape::Sphere: shape_->setScale(Ogre::Vector3(2 * s.radius)); break;
+    case PartShape::Cone:
+      // rviz's cone stands on its y axis, its tip at +y (as rviz's arrows use it): onto z, centred in
+      // its bounds (base at min.z, tip at max.z)
+      shape_->setOrientation(Ogre::Quaternion(Ogre::Degree(90), Ogre::Vector3::UNIT_X));
+      shape_->setPosition(s.min + s.size / 2);
+      shape_->setScale(Ogre::Vector3(2 * s.radius, s.length, 2 * s.radius));
+      break;
     case PartShape::Hull: break;
   }
   updateEdges();
@@ -65,6 +72,7 @@ void ShapeVisual::rebuild(const PlacedShape& s)
     case PartShape::Box: shape_.reset(new rviz::Shape(rviz::Shape::Cube, scene_manager_, frame_node_)); break;
     case PartShape::Cylinder: shape_.reset(new rviz::Shape(rviz::Shape::Cylinder, scene_manager_, frame_node_)); break;
     case PartShape::Sphere: shape_.reset(new rviz::Shape(rviz::Shape::Sphere, scene_manager_, frame_node_)); break;
+    case PartShape::Cone: shape_.reset(new rviz::Shape(rviz::Shape::Cone, scene_manager_, frame_node_)); break;
     case PartShape::Hull:
     {
       auto* mesh = new rviz::MeshShape(scene_manager_, frame_node_);

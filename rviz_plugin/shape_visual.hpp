@@ -1,5 +1,5 @@
 // The Ogre objects of one body part under one scene node: a transparent box with its 12 edges, a
-// cylinder, a sphere or a convex hull's triangles.
+// cylinder, a sphere, a cone or a convex hull's triangles.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +9,7 @@
 #include <OgreQuaternion.h>
 #include <OgreVector3.h>
 
-#include "aabb_body_filter/modes.hpp"
+#include "aabb_body_filter/part_shape.hpp"
 
 namespace Ogre
 {
@@ -33,7 +33,7 @@ struct PlacedShape
   PartShape kind = PartShape::Box;
   Ogre::Vector3 min = Ogre::Vector3::ZERO;   // Box: its minimum corner
   Ogre::Vector3 size = Ogre::Vector3::ZERO;  // Box: its size
-  float radius = 0, length = 0;              // Cylinder (about z), Sphere (radius)
+  float radius = 0, length = 0;              // Cylinder and Cone (about z), Sphere (radius)
   std::vector<Ogre::Vector3> vertices;       // Hull, with its outward triangles
   std::vector<uint32_t> triangles;           // Hull: three vertex indices each
 };

@@ -163,7 +163,8 @@ class RvizDisplayTest(unittest.TestCase):
 
     def body_shapes(self, radius=0.4):
         """In base_link (1 m along x of map): a cylinder (radius, 0.2 m high, about z) centred at map (-2, 0),
-        a ball of 0.3 m at map (-2, 1.5) and a triangular prism (a hull) at map (-2, -1.5)."""
+        a ball of 0.3 m at map (-2, 1.5), a triangular prism (a hull) at map (-2, -1.5) and a cone (0.6 m
+        high, radius 0.3) lying along map x at (-3, 0.75), its tip towards +x."""
         msg = BodyShapes()
         msg.header.frame_id = "base_link"
         triangle = [(0.4, 0.0), (-0.2, 0.35), (-0.2, -0.35)]
@@ -179,6 +180,10 @@ class RvizDisplayTest(unittest.TestCase):
                 s.hull.vertices = prism
                 s.hull.triangles = [MeshTriangle(vertex_indices=list(f)) for f in faces]
             msg.shapes.append(s)
+        cone = BodyShape(link="cone", primitive=SolidPrimitive(type=SolidPrimitive.CONE, dimensions=[0.6, 0.3]))
+        cone.pose.position.x, cone.pose.position.y = -4.0, 0.75
+        cone.pose.orientation.y = cone.pose.orientation.w = np.sqrt(0.5)  # its z axis along x
+        msg.shapes.append(cone)
         return msg
 
     def show_shapes(self, msg, name, want_shapes):
@@ -186,15 +191,19 @@ class RvizDisplayTest(unittest.TestCase):
             return {where: colourfulness(image, centre, x, y, 0, half=5) for where, (x, y) in {
                 "cylinder": (-2.0, 0.0), "cylinder's box corner": (-2.0 + 0.34, 0.34), "cylinder's rim": (-2.0 + 0.3, 0.0),
                 "ball": (-2.0, 1.5), "ball's box corner": (-2.0 + 0.26, 1.5 + 0.26),
-                "hull": (-2.0, -1.5), "hull's box corner": (-2.0 + 0.3, -1.5 + 0.3), "between": (-2.0, 0.75)}.items()}
+                "hull": (-2.0, -1.5), "hull's box corner": (-2.0 + 0.3, -1.5 + 0.3), "between": (-2.0, 0.75),
+                # 0.1 m from its base its radius is 0.25, 0.1 m from its tip 0.05: beside both at 0.15
+                "cone": (-3.1, 0.75), "beside the cone's base": (-3.2, 0.9), "beside the cone's tip": (-2.8, 0.9),
+            }.items()}
         return self.show_until(self.shapes_pub, msg, "rviz_shapes_%s.png" % name, measure,
                                lambda values: (values["cylinder"] > 0.2) == want_shapes)
 
     def test_body_shapes_drawn_as_themselves(self):
         shown = self.show_shapes(self.body_shapes(), "valid", want_shapes=True)
-        for where in ("cylinder", "cylinder's rim", "ball", "hull"):
+        for where in ("cylinder", "cylinder's rim", "ball", "hull", "cone", "beside the cone's base"):
             self.assertGreater(shown[where], 0.2, "no shape colour at the %s: %s" % (where, shown))
-        for where in ("cylinder's box corner", "ball's box corner", "hull's box corner", "between"):
+        for where in ("cylinder's box corner", "ball's box corner", "hull's box corner", "between",
+                      "beside the cone's tip"):
             self.assertLess(shown[where], 0.05, "shape colour at the %s (a box drawn?): %s" % (where, shown))
         hidden = self.show_shapes(self.body_shapes(radius=0.0), "invalid", want_shapes=False)
         self.assertLess(hidden["cylinder"], 0.05, "shapes with a cylinder of radius 0 were drawn")

@@ -68,18 +68,18 @@ def test_a_flat_mesh_has_no_hull_and_is_published_as_its_box(tmp_path):
         "link 'plate': its mesh's vertices span no volume (fewer than 4 not in one plane); using its box",
         "link 'rod': a cylinder of radius 0; using its box"]
     padded = PaddedShapes(shapes, 1.0, 0.01)
-    assert padded.types == [_core.BOX_TYPE, _core.BOX_TYPE]
+    assert padded.kinds == [_core.PartShape.BOX, _core.PartShape.BOX]
     np.testing.assert_allclose(padded.dimensions, [[0.22, 0.12, 0.02], [0.02, 0.02, 0.22]])
 
 
 def test_primitives_grow_by_the_link_padding_scaled_and_the_shape_padding():
-    shapes = ShapeSet([ShapeExtent("a", np.eye(4), np.array([0.1, 0.2, 0.3]), pad=0.01, kind="box"),
-                       ShapeExtent("b", np.eye(4), np.array([0, 0, 0.25]), disc=0.04, kind="cylinder"),
-                       ShapeExtent("c", np.eye(4), np.zeros(3), ball=0.06, pad=0.02, kind="sphere"),
-                       ShapeExtent("d", np.eye(4), np.array([0.1, 0.2, 0.3]), kind="mesh",
+    shapes = ShapeSet([ShapeExtent("a", np.eye(4), np.array([0.1, 0.2, 0.3]), pad=0.01, kind=_core.PartShape.BOX),
+                       ShapeExtent("b", np.eye(4), np.array([0, 0, 0.25]), disc=0.04, kind=_core.PartShape.CYLINDER),
+                       ShapeExtent("c", np.eye(4), np.zeros(3), ball=0.06, pad=0.02, kind=_core.PartShape.SPHERE),
+                       ShapeExtent("d", np.eye(4), np.array([0.1, 0.2, 0.3]), kind=_core.PartShape.HULL,
                                    hull=_mesh.hull_planes(CUBE, 64))])
     p = PaddedShapes(shapes, 2.0, 0.005)
-    assert p.types == [_core.BOX_TYPE, _core.CYLINDER_TYPE, _core.SPHERE_TYPE, _core.HULL_TYPE]
+    assert p.kinds == [_core.PartShape.BOX, _core.PartShape.CYLINDER, _core.PartShape.SPHERE, _core.PartShape.HULL]
     np.testing.assert_allclose(p.dimensions[0], [0.25, 0.45, 0.65])  # 2 * (half + 2 * 0.01 + 0.005)
     np.testing.assert_allclose(p.dimensions[1], [0.51, 0.045])  # height, radius
     np.testing.assert_allclose(p.dimensions[2], [0.105])
@@ -120,17 +120,17 @@ def test_the_crop_removes_what_lies_in_each_shape(layout):
 def test_bad_shapes_name_their_link_and_change_nothing():
     s = _core.FilterSession(_core.FilterConfig.from_params({}))
     empty = np.zeros((0, 3))
-    outcome = s.add_body_shapes(1000, "base_link", ["leg"], [_core.CYLINDER_TYPE], [[0.3, 0.0]], [[0, 0, 0]],
+    outcome = s.add_body_shapes(1000, "base_link", ["leg"], [_core.PartShape.CYLINDER.primitive], [[0.3, 0.0]], [[0, 0, 0]],
                                 [[0, 0, 0, 1]], [empty], [empty.astype(np.uint32)])
     assert (outcome.verdict, outcome.reason) == (_core.Verdict.DROP, _core.Reason.INVALID_AABB)
     assert "link 'leg': dimension 1 is 0" in outcome.warning
     few = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
-    outcome = s.add_body_shapes(1000, "base_link", ["hand"], [_core.HULL_TYPE], [[]], [[0, 0, 0]], [[0, 0, 0, 1]],
+    outcome = s.add_body_shapes(1000, "base_link", ["hand"], [_core.PartShape.HULL.primitive], [[]], [[0, 0, 0]], [[0, 0, 0, 1]],
                                 [few], [np.array([[0, 1, 2]], np.uint32)])
     assert outcome.reason == _core.Reason.INVALID_AABB
     assert dict(s.report()[2])["dropped: invalid_aabb"] == "2"
     with pytest.raises(ValueError, match="one item per link"):
-        s.add_body_shapes(1000, "base_link", ["a", "b"], [_core.BOX_TYPE], [[1, 1, 1]], [[0, 0, 0]], [[0, 0, 0, 1]],
+        s.add_body_shapes(1000, "base_link", ["a", "b"], [_core.PartShape.BOX.primitive], [[1, 1, 1]], [[0, 0, 0]], [[0, 0, 0, 1]],
                           [empty], [empty.astype(np.uint32)])
 
 
@@ -138,7 +138,7 @@ def test_the_tightest_model_wins_and_says_so_once():
     s = _core.FilterSession(_core.FilterConfig.from_params({}))
     empty = np.zeros((0, 3))
     assert s.add_aabb(1000, "base_link", [-1, -1, -1], [2, 2, 2]).reason == _core.Reason.NONE
-    shapes = dict(links=["ball"], types=[_core.SPHERE_TYPE], dimensions=[[0.1]], positions=[[0, 0, 0]],
+    shapes = dict(links=["ball"], types=[_core.PartShape.SPHERE.primitive], dimensions=[[0.1]], positions=[[0, 0, 0]],
                   orientations=[[0, 0, 0, 1]], vertices=[empty], triangles=[empty.astype(np.uint32)])
     first = s.add_body_shapes(2000, "base_link", **shapes)
     assert first.verdict == _core.Verdict.OK and "body shapes arrive (1 shapes)" in first.warning

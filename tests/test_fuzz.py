@@ -56,6 +56,24 @@ def read_xyz(layout, data):
     return np.array(rows, dtype=dtype).reshape(-1, 3)
 
 
+SIZES = {1: 1, 2: 1, 3: 2, 4: 2, 5: 4, 6: 4, 7: 4, 8: 8}
+
+
+def layout_problem(layout, size):
+    """Whether the layout cannot be read, worked out here from PointCloud2's rules (the reference for
+    which inputs must be refused): not the core's own check."""
+    f, names = layout["fields"], [n for n, *_ in layout["fields"]]
+    if layout["is_bigendian"] or size != layout["row_step"] * layout["height"]:
+        return True
+    if (layout["row_step"] == 0 and layout["height"] > 1) or layout["width"] * layout["point_step"] > layout["row_step"]:
+        return True
+    if len(set(names)) != len(names) or any(d not in SIZES or o + SIZES[d] * c > layout["point_step"]
+                                            for _, o, d, c in f):
+        return True
+    xyz = {n: (d, c) for n, _, d, c in f if n in "xyz" and n}
+    return len(xyz) != 3 or len(set(xyz.values())) != 1 or xyz["x"] not in ((7, 1), (8, 1))
+
+
 def point_bytes(layout, data, mask):
     step, out = layout["point_step"], []
     for i in np.flatnonzero(mask):
@@ -72,7 +90,9 @@ def test_crop_is_a_value_error_or_the_reference(cloud, box_list, invert):
     try:
         r = _core.crop(data=data, **layout, boxes=box_list, invert=invert, keep_organized=False, return_removed=True)
     except ValueError:
+        assert layout_problem(layout, len(data)), "a readable cloud was refused"
         return
+    assert not layout_problem(layout, len(data)), "an unreadable cloud was cropped"
     xyz = read_xyz(layout, data)
     remove = inside_reference(xyz, box_list) != invert
     assert r["removed_count"] == remove.sum()

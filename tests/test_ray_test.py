@@ -18,7 +18,7 @@ def session(**params):
     config.update(params)
     s = _core.FilterSession(_core.FilterConfig.from_params(config))
     # the leg as aabb_publisher publishes it: a cylinder about z at (1, 0, 0), padded by PAD
-    s.add_body_shapes(S, "base_link", ["leg"], [_core.CYLINDER_TYPE], [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]],
+    s.add_body_shapes(S, "base_link", ["leg"], [_core.PartShape.CYLINDER.primitive], [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]],
                       [[1.0, 0, 0]], [[0, 0, 0, 1]], [NONE3], [NONE_T], [PAD])
     return s
 
@@ -41,7 +41,7 @@ def test_noisy_returns_and_the_veil_of_a_leg_are_removed_and_the_scene_beside_it
     azimuth, elevation = np.meshgrid(np.linspace(-0.3, 0.3, 600), np.linspace(-0.2, 0.2, 40))
     directions = np.column_stack([(np.cos(elevation) * np.cos(azimuth)).ravel(),
                                   (np.cos(elevation) * np.sin(azimuth)).ravel(), np.sin(elevation).ravel()])
-    leg = [Solid("cylinder", homogeneous(translation=(1.0, 0.0, 0.0)), radius=LEG_RADIUS, half_length=LEG_HALF)]
+    leg = [Solid(_core.PartShape.CYLINDER, homogeneous(translation=(1.0, 0.0, 0.0)), radius=LEG_RADIUS, half_length=LEG_HALF)]
     wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
     distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
     xyz = directions * distance[:, None]
@@ -63,7 +63,7 @@ def test_the_default_tolerance_takes_the_range_noise_of_a_3_cm_lidar():
     lidar's 5 sigma, one in 3.5 million returns, left 1 robot return a minute in the demo); one farther
     in front, beyond the tolerance and the padding, is something between the sensor and the leg."""
     s = _core.FilterSession(_core.FilterConfig.from_params({}))
-    s.add_body_shapes(S, "base_link", ["leg"], [_core.CYLINDER_TYPE], [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]],
+    s.add_body_shapes(S, "base_link", ["leg"], [_core.PartShape.CYLINDER.primitive], [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]],
                       [[1.0, 0, 0]], [[0, 0, 0, 1]], [NONE3], [NONE_T], [PAD])
     offsets = np.array([0.0, 0.01, -0.02, 0.025])  # the rays' y: through the axis to beside the rim
     surface = 1.0 - np.sqrt(LEG_RADIUS ** 2 - offsets ** 2)
@@ -120,7 +120,7 @@ def moving_leg_sweep(seed, start=-0.05):
     label = np.empty(azimuth.shape, np.uint8)
     for columns in np.array_split(np.arange(azimuth.shape[1]), SLICES):
         t = (columns[0] + columns[-1] + 1) / 2 / azimuth.shape[1] * PERIOD
-        leg = [Solid("cylinder", homogeneous(translation=(1.0, leg_y(t, start), 0.0)), radius=LEG_RADIUS,
+        leg = [Solid(_core.PartShape.CYLINDER, homogeneous(translation=(1.0, leg_y(t, start), 0.0)), radius=LEG_RADIUS,
                      half_length=LEG_HALF)]
         d = directions[:, columns].reshape(-1, 3)
         distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
@@ -139,7 +139,7 @@ def removed_from_sweep(points, box_ms, lookups=None, start=-0.05, **params):
     config.update(params)
     s = _core.FilterSession(_core.FilterConfig.from_params(config))
     for ms in box_ms:
-        s.add_body_shapes(S + ms * S // 1000, "base_link", ["leg"], [_core.CYLINDER_TYPE],
+        s.add_body_shapes(S + ms * S // 1000, "base_link", ["leg"], [_core.PartShape.CYLINDER.primitive],
                           [[2 * (LEG_HALF + PAD), LEG_RADIUS + PAD]], [[1.0, leg_y(ms / 1000, start), 0]], [[0, 0, 0, 1]],
                           [NONE3], [NONE_T], [PAD])
     h, w = points.shape

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from aabb_body_filter import _core
 from aabb_body_filter.demo import raycast
 from aabb_body_filter.transforms import homogeneous, rpy_matrix
 
@@ -54,7 +55,7 @@ def test_a_real_beam_makes_mixed_pixels_at_an_edge_and_noise_along_it():
     """A robot box (x 1 to 1.2) in front of a wall (x = 3), beams from the origin sweeping across its edge
     at y = 0.1: footprints straddling it give a return between the two surfaces, labelled veil."""
     from aabb_body_filter.demo.lidar_sim import ENVIRONMENT, ROBOT, VEIL, Beam, Solid, cast_beams
-    robot = [Solid("box", homogeneous(translation=(1.1, 0.0, 0.0)), half=np.array([0.1, 0.1, 0.1]))]
+    robot = [Solid(_core.PartShape.BOX, homogeneous(translation=(1.1, 0.0, 0.0)), half=np.array([0.1, 0.1, 0.1]))]
     scene = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
     angles = np.linspace(0.0, 0.2, 2001)
     directions = np.column_stack([np.cos(angles), np.sin(angles), np.zeros_like(angles)])
@@ -74,9 +75,9 @@ def test_footprints_are_cast_where_they_can_touch_an_edge_and_give_what_casting_
     """The simulator casts a beam's footprint only near a robot shape's edge; casting every beam's
     footprint must label every return the same and put it within float noise of the same range."""
     from aabb_body_filter.demo.lidar_sim import Beam, Solid, cast_beams, footprint_returns, footprints
-    robot = [Solid("box", homogeneous(translation=(0.6, 0.1, -0.1)), half=np.array([0.05, 0.08, 0.03])),
-             Solid("cylinder", homogeneous(translation=(0.5, -0.15, -0.2)), radius=0.02, half_length=0.12),
-             Solid("sphere", homogeneous(translation=(0.45, -0.1, -0.32)), radius=0.025)]
+    robot = [Solid(_core.PartShape.BOX, homogeneous(translation=(0.6, 0.1, -0.1)), half=np.array([0.05, 0.08, 0.03])),
+             Solid(_core.PartShape.CYLINDER, homogeneous(translation=(0.5, -0.15, -0.2)), radius=0.02, half_length=0.12),
+             Solid(_core.PartShape.SPHERE, homogeneous(translation=(0.45, -0.1, -0.32)), radius=0.025)]
     scene = ([(np.array([0, 0, -0.35]), np.array([0.0, 0, 1]))], [])
     az, el = np.meshgrid(np.linspace(-0.6, 0.6, 400), np.linspace(-0.9, 0.1, 300))
     directions = np.column_stack([(np.cos(el) * np.cos(az)).ravel(), (np.cos(el) * np.sin(az)).ravel(),

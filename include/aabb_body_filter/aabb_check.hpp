@@ -36,33 +36,18 @@ std::string linkBoxesProblem(const std::string& frame_id, const std::vector<Link
 // have no problem.
 std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links);
 
-// A body shape's type as shape_msgs/SolidPrimitive numbers it; 0: a convex hull (shape_msgs/Mesh).
-enum Primitive : uint8_t
-{
-  kHull = 0,
-  kBox = 1,
-  kSphere = 2,
-  kCylinder = 3,
-};
-
-// One collision shape as the exact body model (BodyShapes) carries it, padded, posed in the
-// message's frame. dimensions as shape_msgs/SolidPrimitive's: box (x, y, z), cylinder (height,
-// radius), sphere (radius); a hull is its vertices and outward triangles.
-struct PosedShape
+// One collision shape as the exact body model (BodyShapes) carries it (part_shape.hpp's
+// description), padded, posed in the message's frame.
+struct PosedShape : ShapeDescription
 {
   std::string link;
-  uint8_t type = kBox;  // a Primitive; anything else is refused
-  std::vector<double> dimensions;
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<uint32_t, 3>> triangles;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector4d orientation_xyzw = Eigen::Vector4d(0, 0, 0, 1);
   double padding = 0;  // m the shape was grown by on every side
 };
 
-// As linkBoxesProblem for shapes: no shapes, dimensions missing, not finite or not above 0, a hull
-// of fewer than 4 vertices or planes, a triangle naming no vertex, a hull that is not convex with
-// outward triangles, or a bad pose; named by its link.
+// As linkBoxesProblem for shapes: no shapes, a description that is no part (descriptionProblem),
+// a padding that is no length, or a bad pose; named by its link.
 std::string bodyShapesProblem(const std::string& frame_id, const std::vector<PosedShape>& shapes);
 
 // The shapes as parts of one box in the message's frame; the message must have no problem.

@@ -8,44 +8,10 @@
 
 #include <Eigen/Geometry>
 
-#include "aabb_body_filter/modes.hpp"
+#include "aabb_body_filter/part_shape.hpp"
 
 namespace aabb_body_filter
 {
-// A body part inside a box: one link's box or one collision shape, in its own frame, and where the
-// enclosing box's frame is relative to it (part <- box, the inverse of the part's pose). [min, max]
-// bounds the shape and is tested first.
-struct BoxPart
-{
-  Eigen::Vector3d min = Eigen::Vector3d::Zero();
-  Eigen::Vector3d max = Eigen::Vector3d::Zero();
-  Eigen::Isometry3d part_from_box = Eigen::Isometry3d::Identity();
-  PartShape shape = PartShape::Box;
-  double radius = 0;
-  std::vector<Eigen::Vector4d> planes;  // Hull: (normal, offset), inside where normal . q <= offset
-  std::string name;                     // its link, for the log
-  double padding = 0;                   // m it was grown by on every side (the ray test takes it off)
-};
-
-// Whether a point q of the part's frame that lies within [min, max] lies in the part's shape
-// (inclusive: the surface is inside).
-template <typename Scalar>
-inline bool insideShape(const BoxPart& part, Scalar x, Scalar y, Scalar z)
-{
-  switch (part.shape)
-  {
-    case PartShape::Box: return true;
-    case PartShape::Cylinder: return double(x) * x + double(y) * y <= part.radius * part.radius;
-    case PartShape::Sphere: return double(x) * x + double(y) * y + double(z) * z <= part.radius * part.radius;
-    case PartShape::Hull:
-      for (const Eigen::Vector4d& p : part.planes)
-        if (p[0] * x + p[1] * y + p[2] * z > p[3])
-          return false;
-      return true;
-  }
-  return false;
-}
-
 struct Box
 {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  // inclusive lower corner, box frame, metres

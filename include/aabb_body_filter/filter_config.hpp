@@ -37,7 +37,6 @@ struct FilterConfig : Configuration<FilterConfig>
   int64_t maxAabbAgeNs() const { return int64_t(max_aabb_age * 1e9); }
   int64_t aabbHistoryNs() const { return int64_t(aabb_history * 1e9); }
   int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }
-  int64_t tfTimeoutNs() const { return int64_t(tf_timeout * 1e9); }
 };
 
 }  // namespace aabb_body_filter

@@ -43,15 +43,6 @@ enum class Boxes  // the body models, loosest to tightest; aabb_publisher ~boxes
   Shapes,  // also every collision shape as itself on body_shapes
 };
 
-// What a body part is, inside its bounds [min, max] in its own frame.
-enum class PartShape : uint8_t
-{
-  Box,       // the bounds themselves
-  Cylinder,  // about the frame's z axis, `radius`, its length [min.z, max.z]
-  Sphere,    // about the frame's origin, `radius`
-  Hull,      // a convex polytope: `planes`
-};
-
 enum class Verdict  // what becomes of one message
 {
   Ok,    // go on: look up the queries (plan), publish the filtered message (result), box stored
@@ -114,16 +105,6 @@ struct EnumNames<Boxes>
   static constexpr const char* type = "Boxes";
   static constexpr std::pair<Boxes, const char*> values[] = {
       {Boxes::Robot, "robot"}, {Boxes::Links, "links"}, {Boxes::Shapes, "shapes"}};
-};
-
-template <>
-struct EnumNames<PartShape>
-{
-  static constexpr const char* type = "PartShape";
-  static constexpr std::pair<PartShape, const char*> values[] = {{PartShape::Box, "box"},
-                                                                  {PartShape::Cylinder, "cylinder"},
-                                                                  {PartShape::Sphere, "sphere"},
-                                                                  {PartShape::Hull, "hull"}};
 };
 
 template <>

@@ -12,7 +12,6 @@
 
 #include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/params.hpp"
-#include "aabb_body_filter/text_format.hpp"
 
 namespace aabb_body_filter
 {
@@ -299,7 +298,7 @@ struct Configuration
     std::string line;
     for (const auto& spec : Config::table())
     {
-      line += (line.empty() ? "" : ", ") + spec.name + " " + describeValue(spec.value(self()));
+      line += (line.empty() ? "" : ", ") + spec.name + " " + spec.value(self()).logged();
       if (!spec.unit.empty())
         line += " " + spec.unit;
     }
@@ -311,31 +310,6 @@ private:
   {
     for (const auto& spec : Config::table())
       spec.read(p, c);
-  }
-
-  // As the log shows it: numbers to the millimetre (or millisecond), strings bare.
-  static std::string describeValue(const ParamValue& v)
-  {
-    switch (v.type)
-    {
-      case ParamValue::Type::Double: return fixed(v.number);
-      case ParamValue::Type::String: return v.text.empty() ? "''" : v.text;
-      case ParamValue::Type::List:
-      {
-        std::string s = "[";
-        for (std::size_t i = 0; i < v.items.size(); ++i)
-          s += (i ? ", " : "") + describeValue(v.items[i]);
-        return s + "]";
-      }
-      case ParamValue::Type::Dict:
-      {
-        std::string s = "{";
-        for (const auto& [key, item] : v.entries)
-          s += (s.size() > 1 ? ", " : "") + key + ": " + describeValue(item);
-        return s + "}";
-      }
-      default: return v.repr();
-    }
   }
 
   const Config& self() const { return static_cast<const Config&>(*this); }

@@ -40,6 +40,8 @@ struct ParamValue
 
   // As YAML would write it: true, 3, 2.7, 'false', [1, 2], {a: 1}.
   std::string repr() const;
+  // As the start-up log shows it: numbers to the millimetre when that is exact, strings bare.
+  std::string logged() const;
   // "a bool", "an integer", "a double", "a string", "a list", "a dict".
   std::string typeName() const;
 };

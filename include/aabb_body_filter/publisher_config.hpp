@@ -31,7 +31,6 @@ struct PublisherConfig : Configuration<PublisherConfig>
   static const ParamTable<PublisherConfig>& table();
   // The rules between parameters (~mode points needs ~frames).
   static void check(const PublisherConfig& c);
-  int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }
 };
 
 }  // namespace aabb_body_filter

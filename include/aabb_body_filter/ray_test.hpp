@@ -68,8 +68,6 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 // padding, grown by kRaySlack; the part frames are relative to the box.
 std::vector<BoxPart> rayParts(const Box& box);
 
-// The part grown on every side by `delta` (m, negative: shrunk, to no less than a point).
-BoxPart grownBy(const BoxPart& part, double delta);
 
 // The ray test of one cloud's boxes, prepared once: parts that contain the origin left out, the
 // parts' bounding spheres as seen from the origin for the prefilter.

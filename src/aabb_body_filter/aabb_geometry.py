@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from aabb_body_filter import _core
+
 
 @dataclass(frozen=True)
 class ShapeExtent:
@@ -22,7 +24,7 @@ class ShapeExtent:
     disc: float = 0.0  # radius of a disc in the shape's x-y plane, metres
     ball: float = 0.0  # radius of a ball, metres
     pad: float = 0.0  # the link's padding on every side, metres (scaled by ~padding_scale)
-    kind: str = "box"  # the URDF shape: box, cylinder, sphere or mesh
+    kind: _core.PartShape = _core.PartShape.BOX  # the URDF shape (a mesh: HULL)
     hull: np.ndarray = None  # a mesh's convex hull in the shape's frame, planes (M, 4); None: not made or flat
 
 

@@ -94,7 +94,8 @@ class BagFilter:
         for session in self.sessions.values():
             if boxes.shapes is not None:  # the tighter model first, as the node publishes them
                 shapes = boxes.shapes
-                self._log(session.add_body_shapes(boxes.stamp_ns, config.base_frame, shapes.links, shapes.types,
+                self._log(session.add_body_shapes(boxes.stamp_ns, config.base_frame, shapes.links,
+                                                  [kind.primitive for kind in shapes.kinds],
                                                   shapes.dimensions, boxes.shape_positions, boxes.shape_orientations,
                                                   shapes.vertices, shapes.triangles, shapes.paddings, arrival=arrival))
             if boxes.link_mins is not None:

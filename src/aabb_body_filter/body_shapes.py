@@ -12,33 +12,33 @@ NO_TRIANGLES = np.zeros((0, 3), dtype=np.uint32)
 
 
 class PaddedShapes:
-    """The shapes of a ShapeSet padded once: per shape its type (shape_msgs/SolidPrimitive's number, 0
-    for a hull), dimensions, and a hull's vertices and triangles (empty for primitives), in the shape's
+    """The shapes of a ShapeSet padded once: per shape its kind (_core.PartShape), dimensions (as
+    shape_msgs/SolidPrimitive's), and a hull's vertices and triangles (empty for primitives), in the shape's
     own frame, and what each was padded by (m)."""
 
     def __init__(self, shape_set, padding_scale, shape_padding):
         self.links = [s.link for s in shape_set.shapes]
-        self.types, self.dimensions, self.vertices, self.triangles, self.paddings = [], [], [], [], []
+        self.kinds, self.dimensions, self.vertices, self.triangles, self.paddings = [], [], [], [], []
         for shape in shape_set.shapes:
             pad = shape.pad * padding_scale + shape_padding
             self.paddings.append(pad)
             kind, dimensions, vertices, triangles = padded(shape, pad)
-            self.types.append(kind)
+            self.kinds.append(kind)
             self.dimensions.append(dimensions)
             self.vertices.append(vertices)
             self.triangles.append(triangles)
 
 
 def padded(shape, pad):
-    """(type, dimensions, hull vertices, hull triangles) of one ShapeExtent grown by pad (m)."""
-    if shape.kind == "cylinder" and shape.disc > 0:
-        return _core.CYLINDER_TYPE, [2 * (shape.half[2] + pad), shape.disc + pad], NO_VERTICES, NO_TRIANGLES
-    if shape.kind == "sphere" and shape.ball > 0:
-        return _core.SPHERE_TYPE, [shape.ball + pad], NO_VERTICES, NO_TRIANGLES
-    if shape.kind == "mesh" and shape.hull is not None:
+    """(kind, dimensions, hull vertices, hull triangles) of one ShapeExtent grown by pad (m)."""
+    if shape.kind == _core.PartShape.CYLINDER and shape.disc > 0:
+        return _core.PartShape.CYLINDER, [2 * (shape.half[2] + pad), shape.disc + pad], NO_VERTICES, NO_TRIANGLES
+    if shape.kind == _core.PartShape.SPHERE and shape.ball > 0:
+        return _core.PartShape.SPHERE, [shape.ball + pad], NO_VERTICES, NO_TRIANGLES
+    if shape.kind == _core.PartShape.HULL and shape.hull is not None:
         vertices, triangles = _mesh.polytope(shape.hull, pad)
-        return _core.HULL_TYPE, [], vertices, triangles
-    return _core.BOX_TYPE, [float(v) for v in 2 * (box_half(shape) + pad)], NO_VERTICES, NO_TRIANGLES
+        return _core.PartShape.HULL, [], vertices, triangles
+    return _core.PartShape.BOX, [float(v) for v in 2 * (box_half(shape) + pad)], NO_VERTICES, NO_TRIANGLES
 
 
 def box_half(shape):
@@ -50,9 +50,9 @@ def boxed_shapes(shape_set):
     """Why shapes of the set are published as their boxes, one line each (the start-up log)."""
     lines = []
     for s in shape_set.shapes:
-        if s.kind == "mesh" and s.hull is None:
+        if s.kind == _core.PartShape.HULL and s.hull is None:
             lines.append("link '%s': its mesh's vertices span no volume (fewer than 4 not in one plane); "
                          "using its box" % s.link)
-        elif (s.kind == "cylinder" and s.disc <= 0) or (s.kind == "sphere" and s.ball <= 0):
-            lines.append("link '%s': a %s of radius 0; using its box" % (s.link, s.kind))
+        elif (s.kind == _core.PartShape.CYLINDER and s.disc <= 0) or (s.kind == _core.PartShape.SPHERE and s.ball <= 0):
+            lines.append("link '%s': a %s of radius 0; using its box" % (s.link, s.kind.name.lower()))
     return lines

@@ -77,11 +77,11 @@ def body_shape_messages(shape_cls, primitive_cls, point_cls, triangle_cls, padde
     """One BodyShape message per shape of a PaddedShapes, posed at the identity: what stays the same
     from one robot state to the next (make_body_shapes poses them)."""
     shapes = []
-    for link, kind, dimensions, vertices, triangles, padding in zip(padded.links, padded.types, padded.dimensions,
+    for link, kind, dimensions, vertices, triangles, padding in zip(padded.links, padded.kinds, padded.dimensions,
                                                                    padded.vertices, padded.triangles, padded.paddings):
         s = shape_cls(link=link, padding=float(padding))
         s.pose.orientation.w = 1.0
-        s.primitive = primitive_cls(type=kind, dimensions=list(dimensions))
+        s.primitive = primitive_cls(type=kind.primitive, dimensions=list(dimensions))
         s.hull.vertices = [point_cls(*map(float, v)) for v in vertices]
         s.hull.triangles = [triangle_cls(vertex_indices=[int(i) for i in t]) for t in triangles]
         shapes.append(s)

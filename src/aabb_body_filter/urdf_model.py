@@ -4,6 +4,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+from . import _core
 from .aabb_geometry import ShapeExtent
 from .mesh_bounds import MeshError, hull_planes, resolve_uri, vertices
 from .transforms import homogeneous, rpy_matrix
@@ -46,13 +47,13 @@ def _shape(link, origin, geometry, what, package_path, max_hull_planes=None):
     shape = shapes[0]
     if shape.tag == "box":
         size = _floats(shape.get("size"), 3, what + " box size")
-        return ShapeExtent(link, origin, np.abs(size) / 2.0, kind="box")
+        return ShapeExtent(link, origin, np.abs(size) / 2.0, kind=_core.PartShape.BOX)
     if shape.tag == "cylinder":
         radius = _positive(shape, "radius", what + " cylinder")
         length = _positive(shape, "length", what + " cylinder")
-        return ShapeExtent(link, origin, np.array([0.0, 0.0, length / 2.0]), disc=radius, kind="cylinder")
+        return ShapeExtent(link, origin, np.array([0.0, 0.0, length / 2.0]), disc=radius, kind=_core.PartShape.CYLINDER)
     if shape.tag == "sphere":
-        return ShapeExtent(link, origin, np.zeros(3), ball=_positive(shape, "radius", what + " sphere"), kind="sphere")
+        return ShapeExtent(link, origin, np.zeros(3), ball=_positive(shape, "radius", what + " sphere"), kind=_core.PartShape.SPHERE)
     if shape.tag == "mesh":
         uri = shape.get("filename")
         if not uri:
@@ -65,7 +66,7 @@ def _shape(link, origin, geometry, what, package_path, max_hull_planes=None):
         lo, hi = points.min(axis=0), points.max(axis=0)
         centre = (lo + hi) / 2.0
         hull = None if max_hull_planes is None else hull_planes(points - centre, max_hull_planes)
-        return ShapeExtent(link, origin @ homogeneous(translation=centre), (hi - lo) / 2.0, kind="mesh", hull=hull)
+        return ShapeExtent(link, origin @ homogeneous(translation=centre), (hi - lo) / 2.0, kind=_core.PartShape.HULL, hull=hull)
     raise UrdfError("%s: unknown shape <%s>" % (what, shape.tag))
 
 

@@ -10,6 +10,7 @@ add_library(aabb_body_filter_core
   filter_counters.cpp
   filter_session.cpp
   params.cpp
+  part_shape.cpp
   publisher_config.cpp
   publisher_counters.cpp
   ray_test.cpp

@@ -44,14 +44,9 @@ void validatePart(const BoxPart& part)
 {
   validateCorners(part.min, part.max);
   validateRigid(part.part_from_box.matrix());
-  if ((part.shape == PartShape::Cylinder || part.shape == PartShape::Sphere) &&
-      !(std::isfinite(part.radius) && part.radius > 0))
-    throw std::invalid_argument("a round part needs a finite radius above 0");
-  if (part.shape == PartShape::Hull && part.planes.size() < 4)
-    throw std::invalid_argument("a hull part needs at least 4 planes");
-  for (const Eigen::Vector4d& p : part.planes)
-    if (!p.allFinite() || std::abs(p.head<3>().norm() - 1) > kRigidTolerance)
-      throw std::invalid_argument("a hull plane needs a finite unit normal and a finite offset");
+  const std::string rule = shapeRuleProblem(part);
+  if (!rule.empty())
+    throw std::invalid_argument(rule);
 }
 
 void validateBox(const Box& box)

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "aabb_body_filter/text_format.hpp"
+
 namespace aabb_body_filter
 {
 namespace
@@ -97,32 +99,47 @@ ParamValue ParamValue::dict(std::map<std::string, ParamValue> entries)
   return p;
 }
 
-std::string ParamValue::repr() const
+namespace
 {
-  switch (type)
+// As the start-up log shows a number: to the millimetre (or millisecond) when that is exact, else in full.
+std::string loggedNumber(double v)
+{
+  const std::string short_form = fixed(v);
+  return std::strtod(short_form.c_str(), nullptr) == v ? short_form : formatNumber(v);
+}
+
+// The one walk over a value: as YAML reads it back (repr) or as the log shows it (strings bare).
+std::string written(const ParamValue& v, bool logged)
+{
+  switch (v.type)
   {
-    case Type::Bool: return boolean ? "true" : "false";
-    case Type::Int: return std::to_string(integer);
-    case Type::Double: return formatNumber(number);
-    case Type::String: return "'" + text + "'";
-    case Type::List:
+    case ParamValue::Type::Bool: return v.boolean ? "true" : "false";
+    case ParamValue::Type::Int: return std::to_string(v.integer);
+    case ParamValue::Type::Double: return logged ? loggedNumber(v.number) : formatNumber(v.number);
+    case ParamValue::Type::String: return logged && !v.text.empty() ? v.text : "'" + v.text + "'";
+    case ParamValue::Type::List:
     {
       std::string s = "[";
-      for (std::size_t i = 0; i < items.size(); ++i)
-        s += (i ? ", " : "") + items[i].repr();
+      for (std::size_t i = 0; i < v.items.size(); ++i)
+        s += (i ? ", " : "") + written(v.items[i], logged);
       return s + "]";
     }
-    case Type::Dict:
+    case ParamValue::Type::Dict:
     {
       std::string s = "{";
-      for (const auto& [key, value] : entries)
-        s += (s.size() > 1 ? ", " : "") + key + ": " + value.repr();
+      for (const auto& [key, value] : v.entries)
+        s += (s.size() > 1 ? ", " : "") + key + ": " + written(value, logged);
       return s + "}";
     }
-    case Type::Other: break;
+    case ParamValue::Type::Other: break;
   }
   return "(a value of an unsupported type)";
 }
+}  // namespace
+
+std::string ParamValue::repr() const { return written(*this, false); }
+
+std::string ParamValue::logged() const { return written(*this, true); }
 
 std::string ParamValue::typeName() const
 {

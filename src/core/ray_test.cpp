@@ -9,37 +9,6 @@ namespace aabb_body_filter
 {
 namespace
 {
-constexpr double kParallel = 1e-12;
-
-// Clips the ray's interval [t0, t1] to a ray interval [s0, s1] of a shape; false when empty.
-bool clip(double& t0, double& t1, double s0, double s1)
-{
-  t0 = std::max(t0, s0);
-  t1 = std::min(t1, s1);
-  return t0 <= t1;
-}
-
-// The interval of the ray (o, u) within a * t^2 + 2 b t + c <= 0 (a > 0), or false.
-bool quadratic(double a, double b, double c, double& s0, double& s1)
-{
-  const double disc = b * b - a * c;
-  if (disc < 0)
-    return false;
-  const double root = std::sqrt(disc);
-  s0 = (-b - root) / a;
-  s1 = (-b + root) / a;
-  return true;
-}
-
-// The distance from q (part frame) to a box or a cylinder (about z, bounded by min/max along it).
-double distanceTo(const BoxPart& part, const Eigen::Vector3d& q)
-{
-  const Eigen::Vector3d out = (part.min - q).cwiseMax(0.0) + (q - part.max).cwiseMax(0.0);
-  if (part.shape == PartShape::Cylinder)
-    return std::hypot(std::max(std::hypot(q.x(), q.y()) - part.radius, 0.0), out.z());
-  return out.norm();
-}
-
 // Each bound moving out by spread * t grows a box as a cube around it: beside an edge, a corner or
 // a cylinder's rim that reaches up to sqrt(3) times the footprint's radius. The footprint touches
 // the part where distance(o + t u) <= spread * t; the difference is convex in t (a convex part), so
@@ -87,52 +56,13 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
     return -1;
   const Eigen::Vector3d u = d / length;
   double t0 = 0, t1 = length + extend;
-  // slope * t <= room: each bound of the part, moving out by spread * t along the ray, is one
-  const auto clipLinear = [&](double slope, double room) {
-    if (std::abs(slope) < kParallel)
-      return room >= 0;
-    const double t = room / slope, inf = std::numeric_limits<double>::infinity();
-    return slope > 0 ? clip(t0, t1, -inf, t) : clip(t0, t1, t, inf);
-  };
-  for (int i = 0; i < 3; ++i)  // the part's bounds: its slabs
-    if (!clipLinear(-(u[i] + spread), o[i] - part.min[i]) || !clipLinear(u[i] - spread, part.max[i] - o[i]))
-      return -1;
-  double s0 = 0, s1 = 0;
-  switch (part.shape)
+  switch (clipToShape(part, o, u, spread, t0, t1))
   {
-    case PartShape::Box: break;
-    case PartShape::Sphere:  // |o + t u| <= radius + spread t
-      if (!quadratic(1.0 - spread * spread, o.dot(u) - spread * part.radius, o.squaredNorm() - part.radius * part.radius,
-                     s0, s1) ||
-          !clip(t0, t1, s0, s1))
-        return -1;
-      break;
-    case PartShape::Cylinder:  // |(o + t u)_xy| <= radius + spread t
-    {
-      const double a = u.x() * u.x() + u.y() * u.y(), b = o.x() * u.x() + o.y() * u.y(), c = o.x() * o.x() + o.y() * o.y();
-      double radius = part.radius, slope = spread;
-      if (a - spread * spread < kParallel)  // within the spread of the axis: the widest radius on the ray
-      {
-        radius += spread * t1;
-        slope = 0;
-      }
-      if (a < kParallel)
-      {
-        if (c > radius * radius)
-          return -1;
-        break;  // along the axis, within the radius: the slabs hold it
-      }
-      if (!quadratic(a - slope * slope, b - slope * radius, c - radius * radius, s0, s1) || !clip(t0, t1, s0, s1))
-        return -1;
-      break;
-    }
-    case PartShape::Hull:
-      for (const Eigen::Vector4d& plane : part.planes)
-        if (!clipLinear(plane.head<3>().dot(u) - spread, plane[3] - plane.head<3>().dot(o)))
-          return -1;
-      return t0;  // a hull beside an edge: as wide as its planes moved out (no closed distance)
+    case Clip::Missed: return -1;
+    case Clip::Final: return t0;
+    case Clip::Refine: return exactEntry(part, o, u, spread, t0, t1);
   }
-  return spread > 0 && part.shape != PartShape::Sphere ? exactEntry(part, o, u, spread, t0, t1) : t0;
+  return -1;
 }
 
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
@@ -145,19 +75,6 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
 {
   return (o.array() >= part.min.array()).all() && (o.array() <= part.max.array()).all() &&
          insideShape(part, o.x(), o.y(), o.z());
-}
-
-BoxPart grownBy(const BoxPart& part, double delta)
-{
-  BoxPart out = part;
-  const Eigen::Vector3d centre = (part.min + part.max) / 2;
-  out.min = (part.min.array() - delta).min(centre.array());
-  out.max = (part.max.array() + delta).max(centre.array());
-  out.radius = std::max(part.radius + delta, 1e-9);
-  for (Eigen::Vector4d& plane : out.planes)
-    plane[3] += delta;
-  out.padding = 0;
-  return out;
 }
 
 std::vector<BoxPart> rayParts(const Box& box)

@@ -92,7 +92,7 @@ PYBIND11_MODULE(_core, m)
            py::arg("planes") = std::vector<Eigen::Vector4d>{},
            "A part within [min, max] of its own frame: the box itself, or a cylinder about z (radius, length\n"
            "[min.z, max.z]), a sphere about the origin (radius), a convex hull (planes (nx, ny, nz, d):\n"
-           "inside where n . q <= d). Raises ValueError for a part that cannot be used.")
+           "inside where n . q <= d), a cone about z (its base of radius at min.z, its tip at max.z). Raises ValueError for a part that cannot be used.")
       .def_readonly("shape", &BoxPart::shape)
       .def_readonly("radius", &BoxPart::radius)
       .def_property_readonly("min", [](const BoxPart& p) { return Eigen::Vector3d(p.min); })

@@ -30,7 +30,7 @@ py::dict toPython(const ParamMap& values);
 // A Python enum of E, its members named as at the ROS edge, upper-cased ("no_aabb" -> NO_AABB,
 // "" -> NONE); str(member.name.lower()) is that name again.
 template <typename E>
-void bindEnum(py::module& m)
+py::enum_<E> bindEnum(py::module& m)
 {
   py::enum_<E> e(m, EnumNames<E>::type);
   for (const auto& [value, name] : EnumNames<E>::values)
@@ -40,6 +40,7 @@ void bindEnum(py::module& m)
       c = char(std::toupper(static_cast<unsigned char>(c)));
     e.value(strdup(upper.c_str()), value);  // pybind11 keeps the pointer
   }
+  return e;
 }
 
 // Config's class: from_params, retuned, describe, the names, the values as the parameter server and

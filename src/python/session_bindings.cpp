@@ -142,12 +142,18 @@ void bindModes(py::module& m)
   bindEnum<Boxes>(m);
   bindEnum<Verdict>(m);
   bindEnum<Reason>(m);
-  bindEnum<PartShape>(m);
-  // PosedShape types: shape_msgs/SolidPrimitive's numbers, 0 for a hull
-  m.attr("HULL_TYPE") = int(kHull);
-  m.attr("BOX_TYPE") = int(kBox);
-  m.attr("SPHERE_TYPE") = int(kSphere);
-  m.attr("CYLINDER_TYPE") = int(kCylinder);
+  bindEnum<PartShape>(m)
+      .def_property_readonly("primitive", &primitiveOf,
+                             "Its shape_msgs/SolidPrimitive type number (0: a hull, BodyShape's mesh).")
+      .def_static(
+          "of_primitive",
+          [](uint8_t type) {
+            const std::optional<PartShape> shape = shapeOfPrimitive(type);
+            if (!shape)
+              throw py::value_error("shape type " + std::to_string(type) + " is no PartShape");
+            return *shape;
+          },
+          py::arg("type"), "The kind of a shape_msgs/SolidPrimitive type number (0: a hull).");
   py::enum_<ParamKind>(m, "ParamKind")
       .value("BOOL", ParamKind::Bool)
       .value("INT", ParamKind::Int)

@@ -5,7 +5,9 @@
 #include <array>
 #include <atomic>
 #include <cstring>
+#include <map>
 #include <memory>
+#include <string>
 #include <thread>
 #include <tuple>
 
@@ -124,8 +126,12 @@ TEST(FilterSession, BoxesArriveWhileCloudsAreFilteredAndRetuned)
   boxes.join();
   tuner.join();
   EXPECT_GT(filtered, 0u);
-  const DiagnosticReport report = s.report();
-  EXPECT_FALSE(report.values.empty());
+  // every cloud counted once, in and out, while boxes, reports and retuning raced it
+  std::map<std::string, std::string> values;
+  for (const auto& [key, value] : s.report().values)
+    values[key] = value;
+  EXPECT_EQ(values["clouds in"], "200");
+  EXPECT_EQ(values["clouds out"], std::to_string(filtered));
 }
 
 TEST(FilterSession, TheRayTestsOwnPosesAreOptional)

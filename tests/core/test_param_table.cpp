@@ -30,10 +30,31 @@ bool contains(const std::vector<std::string>& names, const std::string& name)
 }
 }  // namespace
 
+// A value of the wrong type for the row: a dict for everything but a map of numbers.
+template <typename Config>
+void expectEveryRowRead()
+{
+  for (const auto& spec : Config::table())
+  {
+    const ParamValue wrong = spec.kind == ParamKind::NumberMap ? ParamValue::of(std::string("x"))
+                                                               : ParamValue::dict({});
+    try
+    {
+      Config::fromParams({{spec.name, wrong}});
+      ADD_FAILURE() << spec.name << " took a value of the wrong type";
+    }
+    catch (const ParamError& e)
+    {
+      EXPECT_EQ(std::string(e.what()).rfind("~" + spec.name + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(ParamTable, EveryRowIsReadAndNamedOnce)
 {
+  expectEveryRowRead<FilterConfig>();
+  expectEveryRowRead<PublisherConfig>();
   const std::vector<std::string> names = FilterConfig::parameterNames();
-  EXPECT_EQ(names.size(), FilterConfig::table().size());
   for (const std::string& name : names)
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
   EXPECT_EQ(FilterConfig::tunableNames(), (std::vector<std::string>{"max_aabb_age", "on_missing_aabb", "invert",

@@ -12,11 +12,11 @@ using namespace aabb_body_filter;
 
 namespace
 {
-PosedShape primitive(uint8_t type, std::vector<double> dimensions, Eigen::Vector3d position = Eigen::Vector3d::Zero())
+PosedShape primitive(PartShape shape, std::vector<double> dimensions, Eigen::Vector3d position = Eigen::Vector3d::Zero())
 {
   PosedShape s;
   s.link = "link";
-  s.type = type;
+  s.type = primitiveOf(shape);
   s.dimensions = std::move(dimensions);
   s.position = position;
   return s;
@@ -27,7 +27,7 @@ PosedShape cubeHull(double half)
 {
   PosedShape s;
   s.link = "mesh_link";
-  s.type = kHull;
+  s.type = primitiveOf(PartShape::Hull);
   for (int i = 0; i < 8; ++i)
     s.vertices.emplace_back(i & 1 ? half : -half, i & 2 ? half : -half, i & 4 ? half : -half);
   // two outward triangles per face
@@ -49,7 +49,7 @@ std::string problemOf(const PosedShape& s) { return bodyShapesProblem("base_link
 TEST(Shapes, CylinderContainsItsSurfaceAndNotItsBoxCorners)
 {
   // radius 1/8 and length 1/2 about x = 1: the boundary in exact binary fractions
-  const BoxPart c = partsOf({primitive(kCylinder, {0.5, 0.125}, {1, 0, 0})})[0];
+  const BoxPart c = partsOf({primitive(PartShape::Cylinder, {0.5, 0.125}, {1, 0, 0})})[0];
   EXPECT_TRUE(inside(c, {1.125, 0, 0.25})) << "the rim, at the end: inclusive";
   EXPECT_TRUE(inside(c, {1, 0, -0.25}));
   EXPECT_FALSE(inside(c, {1.125 + 1e-9, 0, 0}));
@@ -60,11 +60,11 @@ TEST(Shapes, CylinderContainsItsSurfaceAndNotItsBoxCorners)
 
 TEST(Shapes, SphereAndBox)
 {
-  const BoxPart s = partsOf({primitive(kSphere, {0.5})})[0];
+  const BoxPart s = partsOf({primitive(PartShape::Sphere, {0.5})})[0];
   EXPECT_TRUE(inside(s, {0.5, 0, 0}));
   EXPECT_TRUE(inside(s, {0.25, 0.25, 0.25}));
   EXPECT_FALSE(inside(s, {0.3, 0.3, 0.3})) << "inside its box, outside the ball";
-  const BoxPart b = partsOf({primitive(kBox, {0.25, 0.5, 0.0})})[0];
+  const BoxPart b = partsOf({primitive(PartShape::Box, {0.25, 0.5, 0.0})})[0];
   EXPECT_TRUE(inside(b, {0.125, -0.25, 0})) << "a flat box is a box";
   EXPECT_FALSE(inside(b, {0.125, -0.25, 1e-9}));
 }
@@ -85,11 +85,14 @@ TEST(Shapes, HullPlanesFromItsTriangles)
 
 TEST(Shapes, BadShapesAreNamedByTheirLink)
 {
-  EXPECT_EQ(problemOf(primitive(kCylinder, {0.4, 0.1})), "");
-  EXPECT_EQ(problemOf(primitive(kCylinder, {0.4, 0.0})),
+  EXPECT_EQ(problemOf(primitive(PartShape::Cylinder, {0.4, 0.1})), "");
+  EXPECT_EQ(problemOf(primitive(PartShape::Cylinder, {0.4, 0.0})),
             "link 'link': dimension 1 is 0: it must be finite and above 0");
-  EXPECT_EQ(problemOf(primitive(kSphere, {})), "link 'link': needs 1 dimensions, got 0");
-  EXPECT_EQ(problemOf(primitive(4, {1, 1})), "link 'link': shape type 4 is no box (1), sphere (2), cylinder (3) or hull (0)");
+  EXPECT_EQ(problemOf(primitive(PartShape::Sphere, {})), "link 'link': needs 1 dimensions, got 0");
+  PosedShape unknown = primitive(PartShape::Box, {1, 1, 1});
+  unknown.type = 6;
+  EXPECT_EQ(problemOf(unknown),
+            "link 'link': shape type 6 is no box (1), cylinder (3), sphere (2), hull (0) or cone (4)");
   PosedShape few = cubeHull(0.5);
   few.vertices.resize(3);
   few.triangles = {{0, 1, 2}};
@@ -116,7 +119,7 @@ TEST(Shapes, CropRemovesWhatLiesInTheShapesOnly)
   for (std::size_t i = 0; i < points.size(); ++i)
     std::memcpy(data.data() + 12 * i, points[i].data(), 12);
   Box box;
-  box.parts = partsOf({primitive(kCylinder, {0.4, 0.1}, {1, 0, 0}), primitive(kSphere, {0.2}, {2, 0, 0})});
+  box.parts = partsOf({primitive(PartShape::Cylinder, {0.4, 0.1}, {1, 0, 0}), primitive(PartShape::Sphere, {0.2}, {2, 0, 0})});
   std::tie(box.min, box.max) = boundsOfParts(box.parts);
   const CropResult r = cropCloud(data.data(), data.size(), layout, {box}, CropOptions{false, true}, out.data());
   ASSERT_EQ(r.width, 3u);

@@ -35,36 +35,36 @@ def beam_directions(width, height, vertical_fov):
 
 @dataclass
 class Solid:
-    """One shape to cast against: kind 'box' (half), 'cylinder' (radius, half_length along z), 'sphere'."""
-    kind: str
+    """One shape to cast against: a _core.PartShape BOX (half), CYLINDER (radius, half_length along z) or SPHERE."""
+    kind: _core.PartShape
     pose: np.ndarray  # 4x4, base <- shape centre
     half: np.ndarray = None
     radius: float = 0.0
     half_length: float = 0.0
 
     def bounding_radius(self):
-        if self.kind == "box":
+        if self.kind == _core.PartShape.BOX:
             return float(np.linalg.norm(self.half))
-        if self.kind == "cylinder":
+        if self.kind == _core.PartShape.CYLINDER:
             return float(np.hypot(self.radius, self.half_length))
         return self.radius
 
     def grown(self, delta):
         """The solid grown by delta (m) on every side (a box its Minkowski sum holds), or None when a
         negative delta leaves nothing."""
-        if self.kind == "box":
+        if self.kind == _core.PartShape.BOX:
             half = np.asarray(self.half) + delta
-            return Solid("box", self.pose, half=half) if np.all(half > 0) else None
+            return Solid(_core.PartShape.BOX, self.pose, half=half) if np.all(half > 0) else None
         radius = self.radius + delta
-        if self.kind == "cylinder":
+        if self.kind == _core.PartShape.CYLINDER:
             half_length = self.half_length + delta
-            return Solid("cylinder", self.pose, radius=radius, half_length=half_length) if min(radius, half_length) > 0 else None
-        return Solid("sphere", self.pose, radius=radius) if radius > 0 else None
+            return Solid(_core.PartShape.CYLINDER, self.pose, radius=radius, half_length=half_length) if min(radius, half_length) > 0 else None
+        return Solid(_core.PartShape.SPHERE, self.pose, radius=radius) if radius > 0 else None
 
     def exact_distance(self, o, d):
-        if self.kind == "box":
+        if self.kind == _core.PartShape.BOX:
             return raycast.box(o, d, self.pose, self.half)
-        if self.kind == "cylinder":
+        if self.kind == _core.PartShape.CYLINDER:
             return raycast.cylinder(o, d, self.pose, self.radius, self.half_length)
         return raycast.sphere(o, d, self.pose[:3, 3], self.radius)
 
@@ -95,11 +95,11 @@ def solids_of_shapes(shapes, base_from_links):
     for shape in shapes:
         pose = base_from_links[shape.link] @ shape.link_from_shape
         if shape.disc > 0:
-            out.append(Solid("cylinder", pose, radius=shape.disc, half_length=shape.half[2]))
+            out.append(Solid(_core.PartShape.CYLINDER, pose, radius=shape.disc, half_length=shape.half[2]))
         elif shape.ball > 0 and not np.any(shape.half):
-            out.append(Solid("sphere", pose, radius=shape.ball))
+            out.append(Solid(_core.PartShape.SPHERE, pose, radius=shape.ball))
         else:
-            out.append(Solid("box", pose, half=np.asarray(shape.half)))
+            out.append(Solid(_core.PartShape.BOX, pose, half=np.asarray(shape.half)))
     return out
 
 
@@ -111,7 +111,7 @@ def scene_from_config(items):
             planes.append((np.asarray(item["point"], float), np.asarray(item["normal"], float)))
         elif item["type"] == "box":
             pose = homogeneous(rpy_matrix(0, 0, float(item.get("yaw", 0.0))), item["centre"])
-            solids.append(Solid("box", pose, half=np.asarray(item["size"], float) / 2))
+            solids.append(Solid(_core.PartShape.BOX, pose, half=np.asarray(item["size"], float) / 2))
         else:
             raise ValueError("unknown scene item type '%s'" % item["type"])
     return planes, solids
