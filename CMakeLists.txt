@@ -120,10 +120,8 @@ endif()
 # The core's own tests (gtest), one file per unit: `make test` runs them, and again under the
 # sanitizers (tools/run_sanitizers.sh); `catkin_make run_tests` too.
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(core_tests
-    tests/core/test_aabb_check.cpp tests/core/test_box_history.cpp tests/core/test_field_range.cpp
-    tests/core/test_filter_counters.cpp tests/core/test_filter_session.cpp tests/core/test_param_table.cpp tests/core/test_part_shape.cpp
-    tests/core/test_ray_test.cpp tests/core/test_rotation.cpp tests/core/test_shapes.cpp tests/core/test_time_jump.cpp)
+  file(GLOB CORE_TEST_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/core/test_*.cpp)
+  catkin_add_gtest(core_tests ${CORE_TEST_FILES})
   if(TARGET core_tests)
     target_link_libraries(core_tests aabb_body_filter_core ${GTEST_MAIN_LIBRARIES})
   endif()

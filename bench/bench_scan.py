@@ -35,7 +35,7 @@ def make_scan(n, rate):
 
 
 def core_seconds(scan):
-    box = _core.ScanBox(min=[-0.5, -0.4, -0.1], max=[1.5, 0.4, 0.1])
+    box = _core.Box(min=[-0.5, -0.4, -0.1], max=[1.5, 0.4, 0.1])
     ranges = np.asarray(scan.ranges, np.float32)
     times = []
     for _ in range(200):

@@ -151,7 +151,7 @@ def test_the_tightest_model_wins_and_says_so_once():
 def test_scan_beams_in_a_round_part_are_removed_and_in_its_box_corner_kept():
     cylinder = part(_core.PartShape.CYLINDER, 0.5, lo=(-0.5, -0.5, -0.1), hi=(0.5, 0.5, 0.1), at=pose(translation=(2, 0, 0)))
     lo, hi = _core_testing.bounds_of_parts([cylinder])
-    box = _core.ScanBox(min=lo, max=hi, parts=[cylinder])
+    box = _core.Box(min=lo, max=hi, parts=[cylinder])
     # returns at (1.6, 0) and (2.3, 0.3): in the cylinder; (1.55, 0.45): in its box, 0.64 m from its axis
     points = np.array([[1.6, 0.0], [2.3, 0.3], [1.55, 0.45]])
     for (x, y), inside in zip(points, [True, True, False]):

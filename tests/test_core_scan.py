@@ -24,7 +24,7 @@ def beam_points(ranges):
 
 def test_beams_inside_a_box_are_removed():
     ranges = np.full(N, 2.0)
-    box = _core.ScanBox(min=[1.0, -0.5, -0.1], max=[3.0, 0.5, 0.1])
+    box = _core.Box(min=[1.0, -0.5, -0.1], max=[3.0, 0.5, 0.1])
     out, removed, count = scan(ranges, [box])
     truth = inside_box(beam_points(ranges), [1.0, -0.5, -0.1], [3.0, 0.5, 0.1])
     assert 0 < truth.sum() < N and count == truth.sum()
@@ -38,8 +38,7 @@ def test_tilted_scan_plane_and_offset():
     box_from_scan = base_from_scan  # the box is axis-aligned in base_link
     lo, hi = np.array([0.4, -0.3, -0.2]), np.array([1.5, 0.6, 0.25])
     ranges = np.linspace(0.3, 2.0, N)
-    out, removed, _ = scan(ranges, [_core.ScanBox(min=lo, max=hi, box_from_scan_first=box_from_scan,
-                                                  box_from_scan_last=box_from_scan)])
+    out, removed, _ = scan(ranges, [_core.Box(min=lo, max=hi, box_from_cloud=box_from_scan)])
     p = beam_points(ranges) @ box_from_scan[:3, :3].T + box_from_scan[:3, 3]
     truth = inside_box(p, lo, hi)
     assert 0 < truth.sum() < N
@@ -53,7 +52,7 @@ def test_moving_frame_is_interpolated_over_the_scan():
     first, last = pose(yaw=0.0, translation=(0.2, 0, 0)), pose(yaw=0.6, translation=(0.4, 0, 0))
     lo, hi = np.array([0.9, 0.3, -0.1]), np.array([1.3, 0.9, 0.1])
     ranges = np.full(N, 1.0)
-    out, removed, _ = scan(ranges, [_core.ScanBox(min=lo, max=hi, box_from_scan_first=first, box_from_scan_last=last)])
+    out, removed, _ = scan(ranges, [_core.Box(min=lo, max=hi, box_from_cloud=first, box_from_cloud_end=last)])
     f = np.arange(N) / (N - 1)
     yaw = 0.6 * f
     pts = beam_points(ranges)
@@ -67,7 +66,7 @@ def test_moving_frame_is_interpolated_over_the_scan():
 
 def test_beams_without_return_are_left_alone():
     ranges = np.array([np.nan, np.inf, -np.inf, 0.01, 50.0] + [1.0] * (N - 5))
-    box = _core.ScanBox(min=[-100, -100, -1], max=[100, 100, 1])
+    box = _core.Box(min=[-100, -100, -1], max=[100, 100, 1])
     out, removed, count = scan(ranges, [box], removed_value=float("inf"))
     assert count == N - 5
     assert np.isnan(out[0]) and out[1] == np.inf and out[2] == -np.inf and out[3] == np.float32(0.01) and out[4] == 50
@@ -75,7 +74,7 @@ def test_beams_without_return_are_left_alone():
 
 
 def test_bad_scans_raise():
-    box = _core.ScanBox(min=[0, 0, 0], max=[1, 1, 1])
+    box = _core.Box(min=[0, 0, 0], max=[1, 1, 1])
     with pytest.raises(ValueError, match="angle"):
         _core.filter_scan(ranges=np.ones(3, np.float32), angle_min=0.0, angle_increment=float("nan"),
                           range_min=0.0, range_max=1.0, boxes=[box])
@@ -83,13 +82,13 @@ def test_bad_scans_raise():
         _core.filter_scan(ranges=np.ones(3, np.float32), angle_min=0.0, angle_increment=0.1,
                           range_min=2.0, range_max=1.0, boxes=[box])
     with pytest.raises(ValueError, match="not rigid"):
-        _core.ScanBox(min=[0, 0, 0], max=[1, 1, 1], box_from_scan_first=np.diag([2.0, 1, 1, 1]))
+        _core.Box(min=[0, 0, 0], max=[1, 1, 1], box_from_cloud=np.diag([2.0, 1, 1, 1]))
 
 
 def test_invert_removes_the_beams_with_a_return_outside_every_box():
     ranges = np.full(N, 2.0)
     ranges[:10] = np.nan  # no return: left alone either way
-    box = _core.ScanBox(min=[1.0, -0.5, -0.1], max=[3.0, 0.5, 0.1])
+    box = _core.Box(min=[1.0, -0.5, -0.1], max=[3.0, 0.5, 0.1])
     _, removed, _ = scan(ranges, [box])
     out, inverted, count = _core.filter_scan(ranges=np.asarray(ranges, np.float32), angle_min=ANGLES[0],
                                              angle_increment=ANGLES[1] - ANGLES[0], range_min=0.05, range_max=30.0,

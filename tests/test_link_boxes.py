@@ -122,7 +122,7 @@ def test_scan_beams_in_a_part_are_removed_and_between_parts_kept():
     parts = [_core.BoxPart(min=[-0.1, -0.1, -0.1], max=[0.1, 0.1, 0.1], part_from_box=np.linalg.inv(pose(translation=(x, 0, 0))))
              for x in (1.0, 3.0)]
     lo, hi = _core_testing.bounds_of_parts(parts)
-    box = _core.ScanBox(min=lo, max=hi, parts=parts)
+    box = _core.Box(min=lo, max=hi, parts=parts)
     ranges = np.array([1.0, 2.0, 3.0, 4.0], np.float32)  # all along x: angle 0
     out, removed, count = _core.filter_scan(ranges=ranges, angle_min=0.0, angle_increment=0.0, range_min=0.1,
                                             range_max=10.0, boxes=[box])

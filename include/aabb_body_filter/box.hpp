@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,15 @@ struct Box
   // Empty: the box itself. Otherwise a point is inside only when it is inside [min, max] and inside
   // one of the parts too; [min, max] bounds the parts and is tested first, so the parts cost little.
   std::vector<BoxPart> parts;
+  // When the sensor moves against the box during the sweep (a turning laser): box <- cloud at the
+  // sweep's end, box_from_cloud being at its start. Each point is tested with the pose interpolated
+  // at its time (CropOptions::clock).
+  std::optional<Eigen::Isometry3d> box_from_cloud_end;
 };
+
+// box <- cloud a fraction f of the way through the sweep: translation linear, rotation slerp (as
+// laser_geometry interpolates a scan's beams); box_from_cloud without a pose at the end.
+Eigen::Isometry3d poseDuring(const Box& box, double f);
 
 // Throws std::invalid_argument for non-finite or inverted corners, or a transform that is not
 // rigid (rotation not orthonormal with determinant +1, or a projective last row), of the box or

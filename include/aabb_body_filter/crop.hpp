@@ -3,11 +3,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "aabb_body_filter/box.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/point_time.hpp"
 #include "aabb_body_filter/ray_test.hpp"
 
 namespace aabb_body_filter
@@ -18,6 +20,7 @@ struct CropOptions
   bool keep_organized = true;   // organized input (height > 1) keeps its shape: removed x, y, z become NaN
   RayOptions ray;               // the ray test too: the points it says are the robot's count as inside
   std::vector<Box> ray_boxes;   // the body the ray test meets when posed apart (ray.box_times); empty: the boxes
+  std::optional<SweepClock> clock;  // each point's place in the sweep, for boxes with a pose at its end
 };
 
 struct CropResult
@@ -36,6 +39,9 @@ struct CropResult
 // [min, max] on every axis (inclusive, as pcl::CropBox) and, for a box with parts, within one of
 // the parts as well. Removed points are the inside ones,
 // or with `invert` the others. Every byte of every kept point is copied unchanged.
+//
+// A box with a pose at the sweep's end (the sensor moving against it) tests each point with its pose
+// at the point's time, read by options.clock, which it needs.
 //
 // `out` must hold layout.row_step * layout.height bytes; so must `removed_out` when given
 // (removed points, compacted). Neither may overlap `data`. The layout is validated first;

@@ -17,17 +17,10 @@
 
 #include "aabb_body_filter/box.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/point_time.hpp"
 
 namespace aabb_body_filter
 {
-// A point's time from its per-point time field: raw * scale + shift, seconds after the cloud's stamp.
-struct PointTime
-{
-  uint32_t offset = 0;  // of the field in a point
-  FieldType type = FieldType::Float32;
-  double scale = 1, shift = 0;
-};
-
 struct RayOptions
 {
   bool enabled = false;
@@ -74,7 +67,8 @@ std::vector<BoxPart> rayParts(const Box& box);
 class RayTest
 {
 public:
-  RayTest(const std::vector<Box>& boxes, const RayOptions& options);
+  // Boxes with a pose at the sweep's end are posed at each point's time, read by `clock`.
+  RayTest(const std::vector<Box>& boxes, const RayOptions& options, const std::optional<SweepClock>& clock = std::nullopt);
 
   bool active() const { return options_.enabled || options_.min_range > 0; }
   // Sets inside[i] for the points of a chunk the ray test (or ~min_range) removes.
@@ -116,8 +110,19 @@ private:
   bool shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
                double towards_next) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
+  void leaveOut(const std::string& name);
+  bool shadowedMoving(const uint8_t* point, const Eigen::Vector3d& p) const;
+
+  // A box the sensor moves against, and its parts as the ray test sees them.
+  struct Moving
+  {
+    Box box;
+    std::vector<BoxPart> parts;
+  };
 
   RayOptions options_;
+  std::optional<SweepClock> clock_;
+  std::vector<Moving> moving_;
   std::size_t boxes_ = 0;
   bool by_time_ = false;
   std::vector<Part> parts_;                // every box's, box by box

@@ -9,7 +9,7 @@
 
 #include "aabb_body_filter/cloud_layout.hpp"
 #include "aabb_body_filter/filter_config.hpp"
-#include "aabb_body_filter/ray_test.hpp"
+#include "aabb_body_filter/point_time.hpp"
 
 namespace aabb_body_filter
 {

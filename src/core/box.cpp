@@ -53,6 +53,8 @@ void validateBox(const Box& box)
 {
   validateCorners(box.min, box.max);
   validateRigid(box.box_from_cloud.matrix());
+  if (box.box_from_cloud_end)
+    validateRigid(box.box_from_cloud_end->matrix());
   for (const BoxPart& part : box.parts)
     validatePart(part);
 }
@@ -73,6 +75,19 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> boundsOfParts(const std::vector<BoxP
     hi = hi.cwiseMax(centre + half);
   }
   return {lo, hi};
+}
+
+Eigen::Isometry3d poseDuring(const Box& box, double f)
+{
+  if (!box.box_from_cloud_end)
+    return box.box_from_cloud;
+  const Eigen::Isometry3d& first = box.box_from_cloud;
+  const Eigen::Isometry3d& last = *box.box_from_cloud_end;
+  const Eigen::Quaterniond q0(first.linear()), q1(last.linear());
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = q0.slerp(f, q1).toRotationMatrix();
+  m.translation() = (1 - f) * first.translation() + f * last.translation();
+  return m;
 }
 
 Box makeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <limits>
 
 namespace aabb_body_filter
@@ -166,6 +167,40 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
     inside[s.index[j]] |= s.hit[j];
 }
 
+// Marks the points of a chunk inside boxes the sensor moves against, each box posed at the point's
+// own time: per point, for the few points of a scan.
+template <typename Scalar>
+void markInsideMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                      const std::vector<const Box*>& boxes, const SweepClock& clock, uint8_t* inside)
+{
+  const auto within = [](const Eigen::Vector3d& q, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
+  };
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    const uint8_t* point = chunk + i * step;
+    const Eigen::Vector3d p(load<Scalar>(point + xyz.x), load<Scalar>(point + xyz.y), load<Scalar>(point + xyz.z));
+    if (inside[i] || !p.allFinite())
+      continue;
+    const double f = clock.fraction(point);
+    for (const Box* box : boxes)
+    {
+      const Eigen::Vector3d q = poseDuring(*box, f) * p;
+      const bool in = within(q, box->min, box->max) &&
+                      (box->parts.empty() || std::any_of(box->parts.begin(), box->parts.end(), [&](const BoxPart& part) {
+                         const Eigen::Vector3d in_part = part.part_from_box * q;
+                         return within(in_part, part.min, part.max) &&
+                                insideShape(part, in_part.x(), in_part.y(), in_part.z());
+                       }));
+      if (in)
+      {
+        inside[i] = 1;
+        break;
+      }
+    }
+  }
+}
+
 template <typename Scalar>
 inline void setXyzNaN(uint8_t* point, const XyzAccess& xyz)
 {
@@ -179,8 +214,15 @@ template <typename Scalar>
 CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAccess& xyz,
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)
 {
-  const auto tests = prepareBoxes<Scalar>(boxes);
-  const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, options.ray);
+  std::vector<Box> still;
+  std::vector<const Box*> moving;
+  for (const Box& box : boxes)
+    if (box.box_from_cloud_end)
+      moving.push_back(&box);
+    else
+      still.push_back(box);
+  const auto tests = prepareBoxes<Scalar>(still);
+  const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, options.ray, options.clock);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
   uint8_t inside[kChunkPoints];
@@ -204,6 +246,8 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
           markInside<Scalar>(chunk, n, step, xyz, box.bound, inside);
         else
           markInsideParts<Scalar>(chunk, n, step, xyz, box, scratch, inside);
+      if (!moving.empty())
+        markInsideMoving<Scalar>(chunk, n, step, xyz, moving, *options.clock, inside);
       if (ray.active())
         ray.mark<Scalar>(chunk, n, step, xyz, inside);
       uint32_t m = 0;
@@ -276,8 +320,15 @@ CropResult cropCloud(const uint8_t* data, std::size_t data_size, const CloudLayo
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)
 {
   const XyzAccess xyz = validateLayout(layout, data_size);
-  for (const Box& b : boxes)
-    validateBox(b);
+  for (const std::vector<Box>* list : {&boxes, &options.ray_boxes})
+    for (const Box& b : *list)
+    {
+      validateBox(b);
+      if (b.box_from_cloud_end && !options.clock)
+        throw std::invalid_argument("a box with a pose at the sweep's end needs the points' times");
+    }
+  if (options.clock && options.clock->time.offset + fieldTypeSize(uint8_t(options.clock->time.type)) > layout.point_step)
+    throw std::invalid_argument("the points' time field does not fit in point_step");
   if (xyz.type == FieldType::Float64)
     return cropTyped<double>(data, layout, xyz, boxes, options, out, removed_out);
   return cropTyped<float>(data, layout, xyz, boxes, options, out, removed_out);

@@ -452,10 +452,14 @@ ScanResult FilterSession::filterScan(const Plan& plan, const std::vector<FoundTr
   std::vector<std::string> left_out;
   if (no_pose.empty())
   {
-    std::vector<ScanBox> boxes;
+    std::vector<Box> boxes;
     for (std::size_t k = 0; k < plan.boxes.size(); ++k)
-      boxes.push_back(ScanBox{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]],
-                              poses[plan.last_query[k]], plan.boxes[k].parts});
+    {
+      boxes.push_back(Box{plan.boxes[k].min, plan.boxes[k].max, poses[plan.first_query[k]], plan.boxes[k].parts});
+      const Eigen::Isometry3d& last = poses[plan.last_query[k]];
+      if (!last.isApprox(boxes.back().box_from_cloud, 1e-12))  // the laser turns during the scan
+        boxes.back().box_from_cloud_end = last;
+    }
     const std::shared_ptr<const FilterConfig> config = tuning_.current();
     const float removed_value = config->scan_removed_value == ScanRemoved::Inf ? std::numeric_limits<float>::infinity()
                                                                                : std::numeric_limits<float>::quiet_NaN();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 
 namespace aabb_body_filter
@@ -88,12 +89,40 @@ std::vector<BoxPart> rayParts(const Box& box)
   return parts;
 }
 
-RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options)
-  : options_(options), boxes_(boxes.size()), by_time_(options.time && options.box_times.size() == boxes.size() && boxes.size() > 1)
+namespace
+{
+std::vector<Box> stillBoxes(const std::vector<Box>& boxes)
+{
+  std::vector<Box> still;
+  std::copy_if(boxes.begin(), boxes.end(), std::back_inserter(still), [](const Box& b) { return !b.box_from_cloud_end; });
+  return still;
+}
+}  // namespace
+
+void RayTest::leaveOut(const std::string& name)
+{
+  if (std::find(left_out_.begin(), left_out_.end(), name) == left_out_.end())
+    left_out_.push_back(name);
+}
+
+RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, const std::optional<SweepClock>& clock)
+  : options_(options), clock_(clock)
 {
   first_of_box_.push_back(0);
   if (!options.enabled)
     return;
+  for (const Box& box : all_boxes)
+    if (box.box_from_cloud_end)
+    {
+      moving_.push_back(Moving{box, rayParts(box)});
+      for (const BoxPart& part : moving_.back().parts)  // at either end of the sweep
+        for (const Eigen::Isometry3d& pose : {box.box_from_cloud, *box.box_from_cloud_end})
+          if (containsPoint(part, part.part_from_box * pose * options.origin))
+            leaveOut(part.name);
+    }
+  const std::vector<Box> boxes = stillBoxes(all_boxes);
+  boxes_ = boxes.size();
+  by_time_ = options.time && options.box_times.size() == boxes.size() && boxes.size() > 1;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   std::vector<std::size_t> parts_of_box;
   for (std::size_t k = 0; k < boxes.size(); ++k)
@@ -109,8 +138,7 @@ RayTest::RayTest(const std::vector<Box>& boxes, const RayOptions& options)
       p.origin = p.part_from_cloud * options.origin;
       if (containsPoint(part, p.origin))
       {
-        if (std::find(left_out_.begin(), left_out_.end(), part.name) == left_out_.end())
-          left_out_.push_back(part.name);
+        leaveOut(part.name);
         p.tested = false;  // kept in its place: box k's part i is parts_[first_of_box_[k] + i]
         parts_.push_back(std::move(p));
         continue;
@@ -185,8 +213,7 @@ std::optional<RayTest::When> RayTest::whenOf(const uint8_t* point) const
 {
   if (!by_time_)
     return std::nullopt;
-  const PointTime& pt = *options_.time;
-  const double t = readScalar(point + pt.offset, pt.type) * pt.scale + pt.shift;
+  const double t = options_.time->of(point);
   if (!std::isfinite(t))
     return std::nullopt;
   const std::vector<double>& times = options_.box_times;
@@ -219,6 +246,24 @@ bool RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::V
   return shadowedBy(part.part, o, q, options_);
 }
 
+// Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
+bool RayTest::shadowedMoving(const uint8_t* point, const Eigen::Vector3d& p) const
+{
+  const double f = clock_->fraction(point);
+  for (const Moving& box : moving_)
+  {
+    const Eigen::Isometry3d box_from_cloud = poseDuring(box.box, f);
+    for (const BoxPart& part : box.parts)
+    {
+      const Eigen::Isometry3d part_from_cloud = part.part_from_box * box_from_cloud;
+      const Eigen::Vector3d o = part_from_cloud * options_.origin;
+      if (!containsPoint(part, o) && shadowedBy(part, o, part_from_cloud * p, options_))
+        return true;
+    }
+  }
+  return false;
+}
+
 template <typename Scalar>
 void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const
 {
@@ -238,6 +283,11 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     const Eigen::Vector3d d = p - options_.origin;
     const double range2 = d.squaredNorm();
     if (range2 < min_range2)
+    {
+      inside[i] = 1;
+      continue;
+    }
+    if (!moving_.empty() && shadowedMoving(point, p))
     {
       inside[i] = 1;
       continue;

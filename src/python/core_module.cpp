@@ -49,7 +49,7 @@ py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uin
 
 py::tuple filterScanPy(const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges, double angle_min,
                        double angle_increment, double range_min, double range_max,
-                       const std::vector<ScanBox>& boxes, float removed_value, bool invert)
+                       const std::vector<Box>& boxes, float removed_value, bool invert)
 {
   const std::size_t n = std::size_t(ranges.size());
   py::array_t<float> out{py::ssize_t(n)};
@@ -141,17 +141,20 @@ PYBIND11_MODULE(_core, m)
 
   py::class_<Box>(m, "Box", "An axis-aligned box in its own frame and the transform box <- cloud.")
       .def(py::init([](const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud,
-                       const std::vector<BoxPart>& parts) {
+                       const std::vector<BoxPart>& parts, const std::optional<Eigen::Matrix4d>& box_from_cloud_end) {
              Box box = makeBox(min, max, box_from_cloud);
              box.parts = parts;
+             if (box_from_cloud_end)
+               box.box_from_cloud_end = makeBox(min, max, *box_from_cloud_end).box_from_cloud;
              return box;
            }),
            py::arg("min"), py::arg("max"), py::arg("box_from_cloud") = Eigen::Matrix4d::Identity(),
-           py::arg("parts") = std::vector<BoxPart>{},
+           py::arg("parts") = std::vector<BoxPart>{}, py::arg("box_from_cloud_end") = py::none(),
            "min, max: inclusive corners in the box frame (metres). box_from_cloud: 4x4 rigid transform mapping\n"
            "cloud-frame points into the box frame (as pcl::CropBox::setTransform). parts: a point is inside only\n"
-           "when inside one of them too. Raises ValueError for non-finite or inverted corners or a non-rigid\n"
-           "transform.")
+           "when inside one of them too. box_from_cloud_end: box <- cloud at the sweep's end when the sensor\n"
+           "moves against the box (a turning laser; filter_scan interpolates it per beam). Raises ValueError for\n"
+           "non-finite or inverted corners or a non-rigid transform.")
       .def_readonly("parts", &Box::parts)
       .def_property_readonly("min", [](const Box& b) { return Eigen::Vector3d(b.min); })
       .def_property_readonly("max", [](const Box& b) { return Eigen::Vector3d(b.max); })
@@ -162,29 +165,13 @@ PYBIND11_MODULE(_core, m)
                ", " + std::to_string(b.max.z()) + "])";
       });
 
-  py::class_<ScanBox>(m, "ScanBox",
-                      "A box (corners in its frame, m) and box <- scan when the first and the last beam were measured.")
-      .def(py::init([](Eigen::Vector3d min, Eigen::Vector3d max, Eigen::Matrix4d first, Eigen::Matrix4d last,
-                       const std::vector<BoxPart>& parts) {
-             ScanBox b;
-             b.min = min;
-             b.max = max;
-             b.box_from_scan_first = makeBox(min, max, first).box_from_cloud;
-             b.box_from_scan_last = makeBox(min, max, last).box_from_cloud;
-             b.parts = parts;
-             return b;
-           }),
-           py::arg("min"), py::arg("max"), py::arg("box_from_scan_first") = Eigen::Matrix4d::Identity(),
-           py::arg("box_from_scan_last") = Eigen::Matrix4d::Identity(), py::arg("parts") = std::vector<BoxPart>{},
-           "Raises ValueError for non-finite or inverted corners or a non-rigid transform.");
-
   m.def("filter_scan", &filterScanPy, py::arg("ranges"), py::arg("angle_min"), py::arg("angle_increment"),
         py::arg("range_min"), py::arg("range_max"), py::arg("boxes"),
         py::arg("removed_value") = std::numeric_limits<float>::quiet_NaN(), py::arg("invert") = false,
         "Replaces by removed_value the ranges of beams whose return lies inside a box (outside every box\n"
         "with invert); beams without a\n"
-        "return (NaN, inf, outside [range_min, range_max]) are left as they are. The transforms of each box\n"
-        "are interpolated over the scan. Returns (ranges float32 array, removed bool array, removed count).");
+        "return (NaN, inf, outside [range_min, range_max]) are left as they are. A box with a pose at the\n"
+        "scan's end is posed per beam between its two. Returns (ranges float32 array, removed bool array, removed count).");
 
   m.def("crop", &crop, py::arg("data"), py::arg("fields"), py::arg("width"), py::arg("height"), py::arg("point_step"),
         py::arg("row_step"), py::arg("is_bigendian") = false, py::arg("is_dense") = false,
