@@ -94,8 +94,8 @@ def main(folder):
     print("  plain copy (rosbag raw read + raw write): %.2f s" % copy_s)
     print("  filter_bag                              : %.2f s = %.2fx the copy, %.1fx faster than real time"
           % (filter_s, filter_s / copy_s, recording / filter_s))
-    print("  clouds in %s, out %s; points in %s, out %s" % (report["clouds in"], report["clouds out"],
-                                                           report["points in"], report["points out"]))
+    print("  clouds in %s, out %s; points in %s, out %s" % (report["messages in"], report["messages out"],
+                                                           report["points or beams in"], report["points or beams out"]))
     for name in ("in.bag", "copy.bag", "filtered.bag"):
         os.unlink(paths[name])
 

@@ -89,7 +89,7 @@ def main():
                     time.sleep(1.0 / rate)
                 time.sleep(1.5)
                 after = diagnostics.get(ns, {})
-                n0, n1 = int(before.get("clouds out", 0)), int(after.get("clouds out", 0))
+                n0, n1 = int(before.get("messages out", 0)), int(after.get("messages out", 0))
                 m0, m1 = (float(d.get("mean processing time (ms)", 0.0)) for d in (before, after))
                 mean = (m1 * n1 - m0 * n0) / max(n1 - n0, 1)  # the diagnostics' mean is over the whole run
                 print("  %-7s: %d of %d scans filtered, mean %.3f ms per scan in the filter"

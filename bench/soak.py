@@ -92,8 +92,8 @@ def main():
             cloud_drops = sum(v for k, v in drops.items() if k not in ("invalid_aabb", "future_aabb"))
             print("  %s: in %s, out %s, dropped %d %s -> in %s out + drops; received downstream %d; "
                   "resident memory %.1f MB at 1 min, %.1f MB at the end"
-                  % (name, d.get("clouds in"), d.get("clouds out"), cloud_drops, drops,
-                     "==" if int(d.get("clouds in", -1)) == int(d.get("clouds out", -2)) + cloud_drops else "!=",
+                  % (name, d.get("messages in"), d.get("messages out"), cloud_drops, drops,
+                     "==" if int(d.get("messages in", -1)) == int(d.get("messages out", -2)) + cloud_drops else "!=",
                      c.received, memory.get("1 min", {}).get(name, float("nan")), memory["end"][name]))
     finally:
         procs.stop()

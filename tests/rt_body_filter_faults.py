@@ -120,7 +120,7 @@ class FaultTest(unittest.TestCase):
         self.assertIsNone(self.send(t + rospy.Duration(0.11), mangle=rows_of_nothing), "empty rows published")
         self.assert_counted("dropped: malformed_cloud", 3)
         self.assert_filters_good_cloud(t + rospy.Duration(0.12))
-        self.assertEqual(self.diagnostics.wait_until("clouds passed unfiltered", lambda v: True), 0)
+        self.assertEqual(self.diagnostics.wait_until("messages passed unfiltered", lambda v: True), 0)
 
     def test_queue_drops_old_clouds_in_a_burst_and_counts_them(self):
         for ns in DROPPING.values():
@@ -129,7 +129,7 @@ class FaultTest(unittest.TestCase):
 
     def check_burst(self):
         rospy.sleep(1.5)  # a diagnostics period: the counts before the burst
-        in_before = int(self.diagnostics.values["clouds in"])
+        in_before = int(self.diagnostics.values["messages in"])
         big = make_cloud("ouster", np.random.default_rng(0).uniform(-5, 5, (2048 * 64, 3)), height=64)
         start = rospy.Time.now() - rospy.Duration(3.0)  # away from the other test's boxes
         self.boxes.publish(aabb(*BOX, start))
@@ -148,8 +148,8 @@ class FaultTest(unittest.TestCase):
         rospy.sleep(2.5)  # two diagnostics periods
         d = self.diagnostics.values
         drops = sum(int(v) for k, v in d.items() if k.startswith("dropped: ") and k not in BOX_REASONS)
-        self.assertEqual(int(d["clouds in"]) - in_before, len(stamps), "%s: %s" % (self.ns, d))
-        self.assertEqual(int(d["clouds in"]), int(d["clouds out"]) + drops, "%s: %s" % (self.ns, d))
+        self.assertEqual(int(d["messages in"]) - in_before, len(stamps), "%s: %s" % (self.ns, d))
+        self.assertEqual(int(d["messages in"]), int(d["messages out"]) + drops, "%s: %s" % (self.ns, d))
 
     def test_random_messages_never_stop_a_filter(self):
         rng = np.random.default_rng(7)
@@ -165,7 +165,7 @@ class FaultTest(unittest.TestCase):
             rospy.sleep(2.5)
             d = self.diagnostics.values
             drops = sum(int(v) for k, v in d.items() if k.startswith("dropped: ") and k not in BOX_REASONS)
-            self.assertEqual(int(d["clouds in"]), int(d["clouds out"]) + drops, "%s: %s" % (self.ns, d))
+            self.assertEqual(int(d["messages in"]), int(d["messages out"]) + drops, "%s: %s" % (self.ns, d))
 
     def test_missing_aabb_passes_the_cloud_when_asked_and_says_so(self):
         self.connect("/passing")
@@ -173,7 +173,7 @@ class FaultTest(unittest.TestCase):
         out = self.send(now)
         self.assertIsNotNone(out, "on_missing_aabb: pass did not pass the cloud")
         self.assertEqual(out.data, self.cloud.buffer.tobytes())
-        self.assert_counted("clouds passed unfiltered")
+        self.assert_counted("messages passed unfiltered")
         self.boxes.publish(aabb(*BOX, now))
         rospy.sleep(0.3)
         self.assert_filters_good_cloud(now + rospy.Duration(0.01))

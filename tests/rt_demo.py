@@ -39,7 +39,7 @@ class DemoTest(unittest.TestCase):
         if rospy.has_param("~veil_left_bound_percent"):
             self.assertGreater(report["veil returns in input"], 100, "the noisy lidar should make a veil")
             self.assertLessEqual(report["veil left (%)"], rospy.get_param("~veil_left_bound_percent"))
-        self.assertGreater(report["points out"], 0.8 * report["points in"])
+        self.assertGreater(report["points or beams out"], 0.8 * report["points or beams in"])
         for reason in ("no_aabb", "stale_aabb", "tf", "malformed_cloud", "invalid_aabb"):
             self.assertIn("dropped: " + reason, report)
         with open(os.path.join(folder, "demo.png"), "rb") as f:

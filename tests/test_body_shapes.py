@@ -144,7 +144,7 @@ def test_the_tightest_model_wins_and_says_so_once():
     assert first.verdict == _core.Verdict.OK and "body shapes arrive (1 shapes)" in first.warning
     assert s.add_body_shapes(3000, "base_link", **shapes).warning == ""
     later = s.add_link_boxes(3000, "base_link", ["ball"], [[-1, -1, -1]], [[2, 2, 2]], [[0, 0, 0]], [[0, 0, 0, 1]])
-    assert (later.verdict, later.reason) == (_core.Verdict.OK, _core.Reason.SUPERSEDED)
+    assert (later.verdict, later.reason) == (_core.Verdict.IGNORE, _core.Reason.SUPERSEDED)
     assert s.add_aabb(3000, "base_link", [-1, -1, -1], [2, 2, 2]).reason == _core.Reason.SUPERSEDED
 
 

@@ -15,7 +15,7 @@ def test_score_counts_robot_left_and_environment_removed():
     score.add(raw, robot, out)
     score.latencies += [0.010, 0.020, 0.030]
     s = score.summary()
-    assert (s["points in"], s["points out"]) == (5, 3)
+    assert (s["points or beams in"], s["points or beams out"]) == (5, 3)
     assert (s["robot returns in input"], s["robot returns left in output"]) == (2, 1)
     assert (s["environment returns"], s["environment returns removed"]) == (3, 1)
     assert abs(s["environment removed (%)"] - 100 / 3) < 1e-9

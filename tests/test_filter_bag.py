@@ -53,9 +53,9 @@ def test_filters_clouds_and_scans_and_copies_the_rest(tmp_path):
     counters = json.loads(open(report).read())["topics"]
     assert set(counters) == {"/points", "/scan"}
     points = counters["/points"]
-    assert int(points["clouds in"]) == len(clouds_in)
-    assert int(points["clouds out"]) == len(clouds_out)
-    assert int(points["clouds in"]) - int(points["clouds out"]) == int(points["dropped: no_aabb"])
+    assert int(points["messages in"]) == len(clouds_in)
+    assert int(points["messages out"]) == len(clouds_out)
+    assert int(points["messages in"]) - int(points["messages out"]) == int(points["dropped: no_aabb"])
     assert not [f for f in os.listdir(tmp_path) if "partial" in f]
 
 

@@ -67,7 +67,7 @@ def test_no_box_stale_box_and_pass_through():
     plan = passing.plan_cloud(S, "lidar", layout, data)
     assert (plan.outcome.verdict, plan.outcome.reason) == (_core.Verdict.PASS, _core.Reason.NO_AABB)
     assert "UNFILTERED" in plan.outcome.warning
-    assert values(passing.report())["clouds passed unfiltered"] == "1"
+    assert values(passing.report())["messages passed unfiltered"] == "1"
     with pytest.raises(RuntimeError):
         passing.filter_cloud(plan, [], layout, data)
 
@@ -228,7 +228,7 @@ def test_gaps_in_header_seq_are_counted_as_lost_to_the_queue():
                 for seq in (5, 6, 9, 10)]
     assert "2 cloud(s) from /os_cloud lost before the filter (header.seq 6 -> 9)" in warnings[2]
     v = values(s.report())
-    assert (v["clouds in"], v["dropped: queue"], v["dropped: no_aabb"]) == ("6", "2", "4")
+    assert (v["messages in"], v["dropped: queue"], v["dropped: no_aabb"]) == ("6", "2", "4")
     # another publisher, a restarted one (seq back to 0) and a constant seq count nothing
     for publisher, seq in [("/other", 100), ("/os_cloud", 0), ("/os_cloud", 0), ("/os_cloud", 1)]:
         s.plan_cloud(S, "lidar", layout, data, arrival=_core.Arrival(now_ns=S, publisher=publisher, seq=seq))

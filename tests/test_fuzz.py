@@ -123,7 +123,7 @@ def test_the_cloud_path_never_raises_and_counts_every_cloud(cloud, time_field, s
     v = dict(s.report()[2])
     drops = sum(int(n) for k, n in v.items() if k.startswith("dropped: ") and k not in
                 ("dropped: invalid_aabb", "dropped: future_aabb"))
-    assert (v["clouds in"], int(v["clouds out"]) + drops) == ("1", 1)
+    assert (v["messages in"], int(v["messages out"]) + drops) == ("1", 1)
 
 
 @settings(max_examples=300, deadline=None)

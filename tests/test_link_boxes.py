@@ -98,7 +98,7 @@ def test_link_boxes_win_over_whole_robot_boxes():
     session, first = session_with_links(mins, sizes, np.array([np.eye(4)]))
     assert "per-link" in first.warning
     outcome = session.add_aabb(1000, "base_link", [-5, -5, -5], [10, 10, 10])
-    assert (outcome.verdict, outcome.reason) == (_core.Verdict.OK, _core.Reason.SUPERSEDED)
+    assert (outcome.verdict, outcome.reason) == (_core.Verdict.IGNORE, _core.Reason.SUPERSEDED)
     assert filter_points(session, [[0, 0, 0], [1, 0, 0]]).tolist() == [[1, 0, 0]]
 
 

@@ -6,9 +6,50 @@
 
 #include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/param_table.hpp"
+#include "aabb_body_filter/ray_test.hpp"
 
 namespace aabb_body_filter
 {
+enum class Sweep  // body_filter ~sweep_stamp: what a cloud's stamp is
+{
+  Start,  // the sweep's first point (ouster-ros)
+  End,    // its last (velodyne_pointcloud)
+};
+
+enum class OnMissing  // body_filter ~on_missing_aabb: a message without a usable box
+{
+  Drop,
+  Pass,  // published unfiltered, with a warning
+};
+
+enum class ScanRemoved  // body_filter ~scan_removed_value: the range of a removed LaserScan beam
+{
+  Nan,
+  Inf,
+};
+
+template <>
+struct EnumNames<Sweep>
+{
+  static constexpr const char* type = "Sweep";
+  static constexpr std::pair<Sweep, const char*> values[] = {{Sweep::Start, "start"}, {Sweep::End, "end"}};
+};
+
+template <>
+struct EnumNames<OnMissing>
+{
+  static constexpr const char* type = "OnMissing";
+  static constexpr std::pair<OnMissing, const char*> values[] = {{OnMissing::Drop, "drop"}, {OnMissing::Pass, "pass"}};
+};
+
+template <>
+struct EnumNames<ScanRemoved>
+{
+  static constexpr const char* type = "ScanRemoved";
+  static constexpr std::pair<ScanRemoved, const char*> values[] = {{ScanRemoved::Nan, "nan"},
+                                                                    {ScanRemoved::Inf, "inf"}};
+};
+
 struct FilterConfig : Configuration<FilterConfig>
 {
   double scan_duration = 0.1;  // s
@@ -37,6 +78,10 @@ struct FilterConfig : Configuration<FilterConfig>
   int64_t maxAabbAgeNs() const { return int64_t(max_aabb_age * 1e9); }
   int64_t aabbHistoryNs() const { return int64_t(aabb_history * 1e9); }
   int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }
+  // The ray test's options for a message whose sensor origin is `origin` (in its frame).
+  RayOptions rayOptions(const Eigen::Vector3d& origin) const;
+  // The range a removed LaserScan beam gets.
+  float scanRemovedValue() const;
 };
 
 }  // namespace aabb_body_filter

@@ -10,25 +10,12 @@
 #include <utility>
 #include <vector>
 
+#include "aabb_body_filter/diagnostic_report.hpp"
 #include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/recent_window.hpp"
 
 namespace aabb_body_filter
 {
-// As diagnostic_msgs/DiagnosticStatus: level, message, key/values.
-struct DiagnosticReport
-{
-  enum Level : uint8_t
-  {
-    OK = 0,
-    WARN = 1,
-    ERROR = 2,
-  };
-  uint8_t level = OK;
-  std::string summary;
-  std::vector<std::pair<std::string, std::string>> values;
-};
-
 class FilterCounters
 {
 public:

@@ -12,42 +12,18 @@
 
 namespace aabb_body_filter
 {
-enum class Sweep  // body_filter ~sweep_stamp: what a cloud's stamp is
-{
-  Start,  // the sweep's first point (ouster-ros)
-  End,    // its last (velodyne_pointcloud)
-};
-
-enum class OnMissing  // body_filter ~on_missing_aabb: a message without a usable box
-{
-  Drop,
-  Pass,  // published unfiltered, with a warning
-};
-
-enum class ScanRemoved  // body_filter ~scan_removed_value: the range of a removed LaserScan beam
-{
-  Nan,
-  Inf,
-};
-
-enum class Source  // aabb_publisher ~mode: what the box encloses
-{
-  Geometry,  // the counted links' collision shapes
-  Points,    // the origins of ~frames
-};
-
-enum class Boxes  // the body models, loosest to tightest; aabb_publisher ~boxes: what it publishes besides the AABB
-{
-  Robot,   // the AABB alone
-  Links,   // also one box per link on aabb_links
-  Shapes,  // also every collision shape as itself on body_shapes
-};
-
 enum class Verdict  // what becomes of one message
 {
-  Ok,    // go on: look up the queries (plan), publish the filtered message (result), box stored
-  Pass,  // publish the input unfiltered (~on_missing_aabb: pass)
-  Drop,  // publish nothing; counted under its reason
+  Ok,      // go on: look up the queries (plan), publish the filtered message (result), box stored
+  Pass,    // publish the input unfiltered (~on_missing_aabb: pass)
+  Drop,    // publish nothing; counted under its reason
+  Ignore,  // a box not stored, and no fault: a tighter body model is in use (Reason::Superseded)
+};
+
+enum class MessageKind  // what a filter filters
+{
+  Cloud,  // sensor_msgs/PointCloud2
+  Scan,   // sensor_msgs/LaserScan
 };
 
 // Why a message or a box was not filtered (None: it was, or nothing to say).
@@ -70,49 +46,19 @@ template <typename E>
 struct EnumNames;
 
 template <>
-struct EnumNames<Sweep>
-{
-  static constexpr const char* type = "Sweep";
-  static constexpr std::pair<Sweep, const char*> values[] = {{Sweep::Start, "start"}, {Sweep::End, "end"}};
-};
-
-template <>
-struct EnumNames<OnMissing>
-{
-  static constexpr const char* type = "OnMissing";
-  static constexpr std::pair<OnMissing, const char*> values[] = {{OnMissing::Drop, "drop"}, {OnMissing::Pass, "pass"}};
-};
-
-template <>
-struct EnumNames<ScanRemoved>
-{
-  static constexpr const char* type = "ScanRemoved";
-  static constexpr std::pair<ScanRemoved, const char*> values[] = {{ScanRemoved::Nan, "nan"},
-                                                                    {ScanRemoved::Inf, "inf"}};
-};
-
-template <>
-struct EnumNames<Source>
-{
-  static constexpr const char* type = "Source";
-  static constexpr std::pair<Source, const char*> values[] = {{Source::Geometry, "geometry"},
-                                                               {Source::Points, "points"}};
-};
-
-template <>
-struct EnumNames<Boxes>
-{
-  static constexpr const char* type = "Boxes";
-  static constexpr std::pair<Boxes, const char*> values[] = {
-      {Boxes::Robot, "robot"}, {Boxes::Links, "links"}, {Boxes::Shapes, "shapes"}};
-};
-
-template <>
 struct EnumNames<Verdict>
 {
   static constexpr const char* type = "Verdict";
   static constexpr std::pair<Verdict, const char*> values[] = {
-      {Verdict::Ok, "ok"}, {Verdict::Pass, "pass"}, {Verdict::Drop, "drop"}};
+      {Verdict::Ok, "ok"}, {Verdict::Pass, "pass"}, {Verdict::Drop, "drop"}, {Verdict::Ignore, "ignore"}};
+};
+
+template <>
+struct EnumNames<MessageKind>
+{
+  static constexpr const char* type = "MessageKind";
+  static constexpr std::pair<MessageKind, const char*> values[] = {{MessageKind::Cloud, "cloud"},
+                                                                    {MessageKind::Scan, "scan"}};
 };
 
 template <>
@@ -159,6 +105,14 @@ std::vector<std::string> namesOf()
     names.emplace_back(entry.second);
   return names;
 }
+
+// What becomes of one message; `warning` is a line to log now (empty: none, or throttled).
+struct Outcome
+{
+  Verdict verdict = Verdict::Ok;
+  Reason reason = Reason::None;
+  std::string warning;
+};
 
 // The reasons a message or a box is dropped, in the order the diagnostics list them.
 constexpr Reason kDropReasons[] = {Reason::NoAabb,         Reason::StaleAabb,     Reason::InvalidAabb,

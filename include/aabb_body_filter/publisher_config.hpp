@@ -11,6 +11,35 @@
 
 namespace aabb_body_filter
 {
+enum class Source  // aabb_publisher ~mode: what the box encloses
+{
+  Geometry,  // the counted links' collision shapes
+  Points,    // the origins of ~frames
+};
+
+enum class Boxes  // aabb_publisher ~boxes: what it publishes besides the AABB, loosest to tightest
+{
+  Robot,   // the AABB alone
+  Links,   // also one box per link on aabb_links
+  Shapes,  // also every collision shape as itself on body_shapes
+};
+
+template <>
+struct EnumNames<Source>
+{
+  static constexpr const char* type = "Source";
+  static constexpr std::pair<Source, const char*> values[] = {{Source::Geometry, "geometry"},
+                                                               {Source::Points, "points"}};
+};
+
+template <>
+struct EnumNames<Boxes>
+{
+  static constexpr const char* type = "Boxes";
+  static constexpr std::pair<Boxes, const char*> values[] = {
+      {Boxes::Robot, "robot"}, {Boxes::Links, "links"}, {Boxes::Shapes, "shapes"}};
+};
+
 struct PublisherConfig : Configuration<PublisherConfig>
 {
   std::string base_frame = "base_link";

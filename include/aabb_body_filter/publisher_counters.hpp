@@ -9,7 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "aabb_body_filter/filter_counters.hpp"
+#include "aabb_body_filter/diagnostic_report.hpp"
+#include "aabb_body_filter/recent_window.hpp"
 
 namespace aabb_body_filter
 {

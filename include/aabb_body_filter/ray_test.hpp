@@ -62,6 +62,9 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 std::vector<BoxPart> rayParts(const Box& box);
 
 
+// What the log says of the parts the ray test leaves out ("" for a whole-robot box).
+std::string leftOutLine(const std::vector<std::string>& parts);
+
 // The ray test of one cloud's boxes, prepared once: parts that contain the origin left out, the
 // parts' bounding spheres as seen from the origin for the prefilter.
 class RayTest

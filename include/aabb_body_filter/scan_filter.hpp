@@ -12,6 +12,22 @@
 
 namespace aabb_body_filter
 {
+// The parts of a sensor_msgs/LaserScan the policy reads.
+struct ScanInfo
+{
+  int64_t stamp_ns = 0;
+  std::string frame_id;
+  std::size_t ranges = 0;
+  std::size_t intensities = 0;
+  double angle_min = 0, angle_increment = 0, time_increment = 0, range_min = 0, range_max = 0;
+};
+
+// s from the first beam to the last (negative for a laser that counts its beams backwards in time).
+double scanDuration(const ScanInfo& scan);
+// Why the scan cannot be filtered ('' when it can): intensities of another length than its ranges,
+// non-finite angles, a sweep that is no scan's.
+std::string scanProblem(const ScanInfo& scan);
+
 struct ScanLayout
 {
   double angle_min = 0;        // rad, beam 0

@@ -240,8 +240,8 @@ def print_summary(report, out):
         drops = ", ".join("%s %s" % (k[len("dropped: "):], v) for k, v in values.items()
                           if k.startswith("dropped: ") and v != "0") or "none"
         print("  %s: %s in %s, out %s (unfiltered %s), %s in %s, out %s; dropped: %s"
-              % (topic, kind, values["clouds in"], values["clouds out"], values["clouds passed unfiltered"],
-                 points, values["points in"], values["points out"], drops), file=out)
+              % (topic, kind, values["messages in"], values["messages out"], values["messages passed unfiltered"],
+                 points, values["points or beams in"], values["points or beams out"], drops), file=out)
     for line, count in report["warnings"].items():
         print("  %s%s" % (line.replace("\n", "\n  "), " (x%d)" % count if count > 1 else ""), file=out)
 

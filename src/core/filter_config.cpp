@@ -1,5 +1,7 @@
 #include "aabb_body_filter/filter_config.hpp"
 
+#include <limits>
+
 namespace aabb_body_filter
 {
 namespace
@@ -60,6 +62,24 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                   "The full angle of the lidar's beam footprint: the ray test widens each part along each ray by its radius."),
   };
   return rows;
+}
+
+RayOptions FilterConfig::rayOptions(const Eigen::Vector3d& origin) const
+{
+  RayOptions ray;
+  ray.enabled = shadow_test;
+  ray.origin = origin;
+  ray.range_tolerance = range_tolerance;
+  ray.max_shadow = max_shadow_distance;
+  ray.min_range = min_range;
+  ray.spread = footprintSpread(beam_divergence);
+  return ray;
+}
+
+float FilterConfig::scanRemovedValue() const
+{
+  return scan_removed_value == ScanRemoved::Inf ? std::numeric_limits<float>::infinity()
+                                                : std::numeric_limits<float>::quiet_NaN();
 }
 
 }  // namespace aabb_body_filter

@@ -105,6 +105,17 @@ void RayTest::leaveOut(const std::string& name)
     left_out_.push_back(name);
 }
 
+std::string leftOutLine(const std::vector<std::string>& parts)
+{
+  if (parts.empty())
+    return "the ray test now tests every body part";
+  std::string names;
+  for (const std::string& p : parts)
+    names += (names.empty() ? "" : ", ") + (p.empty() ? std::string("the whole-robot AABB") : "link '" + p + "'");
+  return "the ray test leaves out the parts that contain the sensor's origin (" + names +
+         "): every return would lie behind them; they still remove what lies inside them";
+}
+
 RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, const std::optional<SweepClock>& clock)
   : options_(options), clock_(clock)
 {

@@ -1,10 +1,12 @@
 #include "aabb_body_filter/scan_filter.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 #include "aabb_body_filter/crop.hpp"
+#include "aabb_body_filter/sweep_span.hpp"
 
 namespace aabb_body_filter
 {
@@ -30,6 +32,29 @@ void validate(const ScanLayout& layout)
     throw std::invalid_argument("scan range_min must be finite and not above range_max");
 }
 }  // namespace
+
+double scanDuration(const ScanInfo& scan)
+{
+  return double(scan.ranges > 0 ? scan.ranges - 1 : 0) * scan.time_increment;
+}
+
+std::string scanProblem(const ScanInfo& scan)
+{
+  const double duration = scanDuration(scan);
+  if (scan.intensities != 0 && scan.intensities != scan.ranges)
+    return "ranges and intensities have different lengths (" + std::to_string(scan.ranges) + ", " +
+           std::to_string(scan.intensities) + ")";
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment))
+    return "non-finite angle_min or angle_increment";
+  if (!std::isfinite(duration) || std::abs(duration) > kMaxSpan)
+  {
+    char text[96];
+    std::snprintf(text, sizeof text, "time_increment %g s over %g beams is no scan", scan.time_increment,
+                  double(scan.ranges));
+    return text;
+  }
+  return "";
+}
 
 std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& layout, const std::vector<Box>& boxes,
                        float removed_value, float* out, uint8_t* removed, bool invert, const RayOptions& ray,

@@ -37,7 +37,7 @@ TEST(FilterCounters, JudgeARecentWindow)
   EXPECT_EQ(r.level, DiagnosticReport::WARN);
   EXPECT_EQ(r.summary, "1 of 11 messages dropped in the last 1.0 s (tf)");
   EXPECT_EQ(values(r)["input rate (Hz)"], "11.000");
-  EXPECT_EQ(values(r)["points out"], "900");
+  EXPECT_EQ(values(r)["points or beams out"], "900");
   for (int t = 2; t < 8; ++t)
   {
     c.messageIn();
@@ -84,6 +84,6 @@ TEST(FilterCounters, EveryDropReasonIsListedAndBoxesAreCountedApart)
     EXPECT_EQ(v.count(std::string("dropped: ") + nameOf(reason)), 1u) << nameOf(reason);
   EXPECT_EQ(v["dropped: future_aabb"], "2");
   EXPECT_EQ(v["dropped: queue"], "3");
-  EXPECT_EQ(v["clouds in"], "4");
+  EXPECT_EQ(v["messages in"], "4");
   EXPECT_EQ(r.summary, "3 of 4 messages dropped in the last 1.0 s (queue)") << "boxes are not messages";
 }

@@ -130,8 +130,8 @@ TEST(FilterSession, BoxesArriveWhileCloudsAreFilteredAndRetuned)
   std::map<std::string, std::string> values;
   for (const auto& [key, value] : s.report().values)
     values[key] = value;
-  EXPECT_EQ(values["clouds in"], "200");
-  EXPECT_EQ(values["clouds out"], std::to_string(filtered));
+  EXPECT_EQ(values["messages in"], "200");
+  EXPECT_EQ(values["messages out"], std::to_string(filtered));
 }
 
 TEST(FilterSession, TheRayTestsOwnPosesAreOptional)

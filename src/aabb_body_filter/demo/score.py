@@ -42,8 +42,8 @@ class Score:
         lat = np.array(self.latencies) * 1e3 if self.latencies else np.array([np.nan])
         return {
             "clouds filtered": self.clouds,
-            "points in": self.points_in,
-            "points out": self.points_out,
+            "points or beams in": self.points_in,
+            "points or beams out": self.points_out,
             "robot returns in input": self.robot_in,
             "robot returns left in output": self.robot_left,
             "environment returns": self.env_in,
