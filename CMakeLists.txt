@@ -8,7 +8,7 @@ find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs shape_msgs sensor_msgs roscpp rviz pluginlib
   nodelet tf2 tf2_msgs tf2_ros tf2_eigen diagnostic_updater pcl_conversions dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common filters)  # the reference of tests and benchmarks only
+find_package(PCL REQUIRED COMPONENTS common filters)  # ~crop_engine pcl, and the benchmarks' baseline
 find_package(assimp REQUIRED)  # meshes, as rviz reads them
 find_python_and_pybind11()
 
@@ -25,14 +25,12 @@ catkin_package(
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs sensor_msgs dynamic_reconfigure
   DEPENDS EIGEN3)
 
-# The core, `aabb_body_filter._core`, `_mesh` (meshes through assimp) and `_pcl_reference`,
-# beside the generated messages.
+# The core, `aabb_body_filter._core` and `_mesh` (meshes through assimp), beside the generated messages.
 set(AABB_PYTHON_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 add_subdirectory(src/core)
 add_subdirectory(src/python)
 add_subdirectory(src/core_testing)
 add_subdirectory(src/mesh)
-add_subdirectory(src/pcl_reference)
 
 # tf2 for many frames at once (ROS glue): aabb_body_filter._tf.
 pybind11_add_module(_tf src/ros_glue/tf_module.cpp src/ros_glue/tf_intake.cpp)
@@ -89,12 +87,17 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 
 # Benchmarks (make bench).
 add_executable(bench_core bench/bench_core.cpp)
-target_link_libraries(bench_core aabb_body_filter_pcl_reference)
+target_include_directories(bench_core PRIVATE src/core)
+target_include_directories(bench_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(bench_core aabb_body_filter_core ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 add_library(aabb_body_filter_bench_nodelets bench/bench_nodelets.cpp)
 target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_pcl_reference ${catkin_LIBRARIES})
+target_include_directories(aabb_body_filter_bench_nodelets PRIVATE src/core)
+target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_core ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES}
+  ${catkin_LIBRARIES})
 add_dependencies(aabb_body_filter_bench_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 # `catkin_make run_tests` in a workspace runs the pytest suite (catkin has no pytest helper: a
@@ -106,7 +109,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
     COMMAND "${CMAKE_COMMAND} -E make_directory ${PYTEST_RESULTS}"
             "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests --junitxml=${PYTEST_RESULTS}/pytest-tests.xml"
-    DEPENDENCIES _core _core_testing _pcl_reference _tf _mesh ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
+    DEPENDENCIES _core _core_testing _tf _mesh ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)

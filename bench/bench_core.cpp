@@ -11,7 +11,7 @@
 
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/filter_config.hpp"
-#include "pcl_reference.hpp"
+#include "pcl_crop_box.hpp"
 #include "lidar_clouds.hpp"
 
 namespace
@@ -143,16 +143,21 @@ int main(int argc, char** argv)
   // the ray test from the sensor's origin (the cloud's), as body_filter's defaults set it
   const aabb_body_filter::FilterConfig defaults;
   aabb_body_filter::CropOptions ray;
-  ray.ray.enabled = defaults.shadow_test;
-  ray.ray.range_tolerance = defaults.range_tolerance;
-  ray.ray.max_shadow = defaults.max_shadow_distance;
-  ray.ray.spread = aabb_body_filter::footprintSpread(defaults.beam_divergence);
+  ray.ray = defaults.rayOptions(Eigen::Vector3d::Zero());
   const LinkFigures off = runLinkBoxes(ouster, 40, bench::bodyShapes());
   const LinkFigures on = runLinkBoxes(ouster, 40, bench::bodyShapes(), ray);
   std::printf("ouster 2048x128 against 30 exact shapes with the ray test: %.3f ms vs without %.3f ms: %.2fx (removed "
               "%.2f%% vs %.2f%%)\n",
               on.links_s * 1e3, off.links_s * 1e3, on.links_s / off.links_s, 100.0 * on.links_removed / on.points,
               100.0 * off.links_removed / off.points);
+  // ~crop_engine pcl: pcl::CropBox for the box stage of the same body, the same output
+  aabb_body_filter::CropOptions pcl_engine = ray;
+  pcl_engine.engine = aabb_body_filter::CropEngine::Pcl;
+  const LinkFigures pcl = runLinkBoxes(ouster, 40, bench::bodyShapes(), pcl_engine);
+  std::printf("ouster 2048x128 against 30 exact shapes with the ray test, ~crop_engine pcl: %.3f ms vs native %.3f ms: "
+              "%.2fx (removed %.2f%% vs %.2f%%)\n",
+              pcl.links_s * 1e3, on.links_s * 1e3, pcl.links_s / on.links_s, 100.0 * pcl.links_removed / pcl.points,
+              100.0 * on.links_removed / on.points);
   if (argc > 1)
     std::ofstream(std::string(argv[1]) + "/core.json") << json << "}\n";
   return 0;

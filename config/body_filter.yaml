@@ -18,3 +18,4 @@ range_tolerance: 0.1      # m beyond each return (range noise: 3 sigma of a 3 cm
 sensor_frame: ""          # the sensor's frame if not the cloud's (ouster-ros: os_sensor clouds, os_lidar origin)
 min_range: 0.0            # m: returns closer to the sensor are removed (its housing); 0: none
 beam_divergence: 0.0035   # rad, the beam's footprint (Ouster OS1: about 0.2 degrees)
+crop_engine: native       # native or pcl (pcl::CropBox tests the bounds: the same output, slower)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""rostest node: the nodelet and the rospy node publish byte-for-byte the same clouds for the same
-inputs (tilted lidar, organized and not, moving boxes) and drop and count the same faults."""
+"""rostest node: the nodelet and the rospy node, with either crop engine, publish byte-for-byte the same
+clouds for the same inputs (tilted lidar, organized and not, moving boxes) and drop and count the same
+faults."""
 import unittest
 
 import numpy as np
@@ -12,7 +13,8 @@ from aabb_body_filter.transforms import apply
 from filter_test_helpers import aabb, broadcast_lidar_pose, cloud_message, FilterUnderTest, make_cloud
 from rt_body_filter import BOX, OFFSET, PITCH, base_from_lidar, designed_points
 
-FILTERS = ("/py", "/cpp", "/cpp2")  # the rospy node, and two nodelets in one manager
+# the rospy node, two nodelets in one manager, the second with ~crop_engine pcl, and the rospy node with it
+FILTERS = ("/py", "/cpp", "/cpp2", "/py_pcl")
 REASONS = ("no_aabb", "stale_aabb", "invalid_aabb", "tf", "malformed_cloud", "malformed_scan")
 
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from aabb_body_filter import _core, _pcl_reference
+from aabb_body_filter import _core
 from aabb_body_filter.transforms import pose
 from clouds import Cloud, inside_reference, with_xyz_nan
 
@@ -169,14 +169,34 @@ def test_accepts_any_buffer_without_changing_it():
         _core.crop(data=array[::2], **dict(kw, width=500, row_step=500 * 22), boxes=boxes)
 
 
-def test_matches_pcl_cropbox():
+@pytest.mark.parametrize("layout", ["ouster", "velodyne", "livox", "hesai"])
+@pytest.mark.parametrize("height", [1, 3])
+def test_the_pcl_engine_matches_the_native_pass_and_the_reference(layout, height):
+    """~crop_engine pcl: pcl::CropBox finds what lies in the bounds, the exact shapes and the ray test
+    run on it: the same bytes as the native pass, for every real lidar layout, organized or not."""
     rng = np.random.default_rng(13)
-    cloud = Cloud("ouster", 3000, 1, rng)
+    cloud = Cloud(layout, 3000, height, rng)
     b = box([-0.8, -1.1, -0.5], [0.7, 0.9, 1.2], TRANSFORMS["tilted_offset"])
+    ball = _core.BoxPart(min=[-0.6] * 3, max=[0.6] * 3, shape=_core.PartShape.SPHERE, radius=0.6)
+    shapes = _core.Box(min=[-0.6] * 3, max=[0.6] * 3, box_from_cloud=TRANSFORMS["tilted_offset"], parts=[ball])
     kw = cloud.kwargs()
-    pcl = _pcl_reference.pcl_inside_indices(**kw, box=b)
-    ours = np.flatnonzero(inside_reference(cloud.xyz(), [b]))
-    assert len(pcl) > 100
-    np.testing.assert_array_equal(np.sort(pcl), ours)
-    r = _core.crop(**kw, boxes=[b], return_removed=True)
-    assert r["removed_data"] == cloud.points()[np.sort(pcl)].tobytes()
+    for boxes, ray in (([b], {}), ([shapes], dict(ray_origin=[0.0, 0.0, 0.0], range_tolerance=0.1, max_shadow=2.0))):
+        native = _core.crop(**kw, boxes=boxes, return_removed=True, **ray)
+        pcl = _core.crop(**kw, boxes=boxes, return_removed=True, engine=_core.CropEngine.PCL, **ray)
+        assert native["removed_count"] > 20 * height
+        assert (pcl["data"], pcl["removed_data"], pcl["width"], pcl["height"]) == (
+            native["data"], native["removed_data"], native["width"], native["height"])
+    inside = np.flatnonzero(inside_reference(cloud.xyz(), [b]))
+    r = _core.crop(**kw, boxes=[b], return_removed=True, engine=_core.CropEngine.PCL)
+    assert r["removed_data"] == cloud.points()[inside].tobytes()
+
+
+def test_the_pcl_engine_leaves_to_the_native_pass_what_cropbox_cannot_read():
+    rng = np.random.default_rng(14)
+    cloud = Cloud("ouster", 500, 2, rng)
+    b = box([-0.8, -1.1, -0.5], [0.7, 0.9, 1.2])
+    kw = cloud.kwargs()
+    padded = dict(kw, row_step=kw["row_step"] + 8,
+                  data=b"".join(row.tobytes() + bytes(8) for row in np.frombuffer(kw["data"], np.uint8).reshape(2, -1)))
+    assert _core.crop(**padded, boxes=[b], engine=_core.CropEngine.PCL) == _core.crop(**padded, boxes=[b])
+    assert "FLOAT32" in _core.pcl_engine_limits()

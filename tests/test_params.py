@@ -42,7 +42,9 @@ def test_filter_defaults_and_accepted_values():
     assert set(_core.FilterConfig.parameter_names()) == {
         "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "max_aabb_age", "aabb_history",
         "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value",
-        "shadow_test", "max_shadow_distance", "range_tolerance", "sensor_frame", "min_range", "beam_divergence"}
+        "shadow_test", "max_shadow_distance", "range_tolerance", "sensor_frame", "min_range", "beam_divergence",
+        "crop_engine"}
+    assert c.crop_engine == _core.CropEngine.NATIVE
     assert "max_aabb_age 2.000 s" in c.describe()
 
 

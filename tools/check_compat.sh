@@ -56,7 +56,7 @@ PYTHONPATH="$PWD/$dir/build/python" "$venv/bin/python" -c \
   'import sys; from aabb_body_filter import _core; assert sys.version_info[:2] == (3, 8); print("check_compat: _core imported under Python", sys.version.split()[0], "from", _core.__file__)'
 tests=(test_aabb_geometry test_body_shapes test_ray_test test_core_bad_input test_core_scan test_demo_score test_filter_session test_link_boxes
        test_fuzz test_params test_raycast test_urdf_meshes)
-[ -e "$pkg"/_pcl_reference*.so ] && tests+=(test_core_crop test_core_properties)
+tests+=(test_core_crop test_core_properties)
 files=()
 for t in "${tests[@]}"; do files+=("tests/$t.py"); done
 PYTHONPATH="$PWD/$dir/build/python" "$venv/bin/python" -m pytest -q -p no:cacheprovider "${files[@]}" 2>&1 | tail -5

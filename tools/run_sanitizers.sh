@@ -10,7 +10,7 @@ dir=build/sanitize
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAABB_SANITIZE=ON \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -DPython_EXECUTABLE=/usr/bin/python3 \
   >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; exit 1; }
-make -C "$dir" -j2 _core _core_testing _pcl_reference core_tests >"$dir.build.log" 2>&1 || { tail -50 "$dir.build.log"; exit 1; }
+make -C "$dir" -j2 _core _core_testing core_tests >"$dir.build.log" 2>&1 || { tail -50 "$dir.build.log"; exit 1; }
 ASAN_OPTIONS=abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 "$dir/devel/lib/aabb_body_filter/core_tests"
 # Python itself is not instrumented: the runtimes come first; leaks of the interpreter are not ours.
 LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)" \

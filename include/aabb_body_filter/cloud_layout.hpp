@@ -42,38 +42,6 @@ struct CloudLayout
   std::size_t pointCount() const { return std::size_t(width) * height; }
 };
 
-// The layout of any cloud type with PointCloud2's members (sensor_msgs::PointCloud2,
-// pcl::PCLPointCloud2): the one place a layout is read from a message.
-template <typename Cloud>
-CloudLayout layoutOf(const Cloud& cloud)
-{
-  CloudLayout layout{{}, cloud.width, cloud.height, cloud.point_step, cloud.row_step, bool(cloud.is_bigendian),
-                     bool(cloud.is_dense)};
-  for (const auto& f : cloud.fields)
-    layout.fields.push_back(PointField{f.name, f.offset, f.datatype, f.count});
-  return layout;
-}
-
-// Gives such a cloud the layout's shape and fields.
-template <typename Cloud>
-void setLayout(Cloud& cloud, const CloudLayout& layout)
-{
-  cloud.width = layout.width;
-  cloud.height = layout.height;
-  cloud.point_step = layout.point_step;
-  cloud.row_step = layout.row_step;
-  cloud.is_bigendian = layout.is_bigendian;
-  cloud.is_dense = layout.is_dense;
-  cloud.fields.resize(layout.fields.size());
-  for (std::size_t i = 0; i < layout.fields.size(); ++i)
-  {
-    cloud.fields[i].name = layout.fields[i].name;
-    cloud.fields[i].offset = layout.fields[i].offset;
-    cloud.fields[i].datatype = layout.fields[i].datatype;
-    cloud.fields[i].count = layout.fields[i].count;
-  }
-}
-
 // Where x, y and z sit inside one point, and their common scalar type.
 struct XyzAccess
 {

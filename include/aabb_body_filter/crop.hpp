@@ -9,11 +9,32 @@
 
 #include "aabb_body_filter/box.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/point_time.hpp"
 #include "aabb_body_filter/ray_test.hpp"
 
 namespace aabb_body_filter
 {
+// What tests the boxes' bounds (~crop_engine): the native single pass, or pcl::CropBox over a copy
+// of the cloud (its exact shapes and the ray test then run on what CropBox found, as in the native
+// pass). Both give the same bytes; CropBox cannot read every layout (pclEngineLimits).
+enum class CropEngine
+{
+  Native,
+  Pcl,
+};
+
+template <>
+struct EnumNames<CropEngine>
+{
+  static constexpr const char* type = "CropEngine";
+  static constexpr std::pair<CropEngine, const char*> values[] = {{CropEngine::Native, "native"},
+                                                                   {CropEngine::Pcl, "pcl"}};
+};
+
+// What pcl::CropBox cannot do, for the start-up log: the clouds the native pass crops instead.
+std::string pclEngineLimits();
+
 struct CropOptions
 {
   bool invert = false;          // keep only the points inside a box instead of removing them
@@ -21,6 +42,7 @@ struct CropOptions
   RayOptions ray;               // the ray test too: the points it says are the robot's count as inside
   std::vector<Box> ray_boxes;   // the body the ray test meets when posed apart (ray.box_times); empty: the boxes
   std::optional<SweepClock> clock;  // each point's place in the sweep, for boxes with a pose at its end
+  CropEngine engine = CropEngine::Native;
 };
 
 struct CropResult

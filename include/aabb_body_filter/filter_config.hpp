@@ -6,7 +6,7 @@
 
 #include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/param_table.hpp"
-#include "aabb_body_filter/ray_test.hpp"
+#include "aabb_body_filter/crop.hpp"
 
 namespace aabb_body_filter
 {
@@ -71,6 +71,7 @@ struct FilterConfig : Configuration<FilterConfig>
   std::string sensor_frame;
   double min_range = 0.0;            // m
   double beam_divergence = 0.0035;   // rad
+  CropEngine crop_engine = CropEngine::Native;
 
   static const ParamTable<FilterConfig>& table();
 
@@ -82,6 +83,8 @@ struct FilterConfig : Configuration<FilterConfig>
   RayOptions rayOptions(const Eigen::Vector3d& origin) const;
   // The range a removed LaserScan beam gets.
   float scanRemovedValue() const;
+  // A line to log at start-up beside describe() ('' when none): what ~crop_engine pcl cannot do.
+  std::string startupNote() const { return crop_engine == CropEngine::Pcl ? pclEngineLimits() : ""; }
 };
 
 }  // namespace aabb_body_filter

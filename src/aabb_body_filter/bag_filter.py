@@ -47,6 +47,7 @@ class BagFilter:
         self.box_seq = 0
         self.pending = collections.deque()
         self.warnings = collections.Counter()  # the lines the live nodes would log, and how often
+        self._log_line(filter_config.startup_note())
 
     def run(self, messages, write):
         """messages: (topic, (datatype, data, md5sum, position, pytype), record time, connection

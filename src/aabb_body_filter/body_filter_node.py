@@ -96,6 +96,8 @@ def main():
     rospy.init_node("body_filter")
     config = load_config(_core.FilterConfig, "body_filter")
     rospy.loginfo("body_filter: %s" % config.describe())
+    if config.startup_note():
+        rospy.loginfo("body_filter: %s" % config.startup_note())
     keep_freed_memory()
     node = BodyFilter(_core.FilterSession(config), TfFeed("body_filter", config.max_clock_skew_ns))
     start_diagnostics("body_filter", node.session.report)

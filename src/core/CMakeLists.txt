@@ -1,4 +1,4 @@
-# The ROS-free core: Eigen only.
+# The ROS-free core: Eigen, and PCL's filters for ~crop_engine pcl (kept out of its public headers).
 add_library(aabb_body_filter_core
   aabb_check.cpp
   box.cpp
@@ -13,6 +13,7 @@ add_library(aabb_body_filter_core
   filter_session.cpp
   params.cpp
   part_shape.cpp
+  pcl_crop_box.cpp
   publisher_config.cpp
   publisher_counters.cpp
   ray_test.cpp
@@ -22,3 +23,5 @@ add_library(aabb_body_filter_core
   time_jump.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(aabb_body_filter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(aabb_body_filter_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(aabb_body_filter_core PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES})

@@ -1,5 +1,7 @@
 #include "aabb_body_filter/crop.hpp"
 
+#include "pcl_crop_box.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
@@ -120,12 +122,18 @@ struct PartsScratch
   Scalar x[kChunkPoints], y[kChunkPoints], z[kChunkPoints];
 };
 
+// `in_bound`: the chunk's points within the bound as pcl::CropBox found them (none: tested here).
 template <typename Scalar>
 void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
-                     const BoxTests<Scalar>& box, PartsScratch<Scalar>& s, uint8_t* inside)
+                     const BoxTests<Scalar>& box, PartsScratch<Scalar>& s, uint8_t* inside, const uint8_t* in_bound)
 {
-  std::memset(s.candidate, 0, n);
-  markInside<Scalar>(chunk, n, step, xyz, box.bound, s.candidate);
+  if (in_bound)
+    std::memcpy(s.candidate, in_bound, n);
+  else
+  {
+    std::memset(s.candidate, 0, n);
+    markInside<Scalar>(chunk, n, step, xyz, box.bound, s.candidate);
+  }
   if (!std::memchr(s.candidate, 1, n))
     return;  // most chunks: nothing near the robot
   uint32_t c = 0;
@@ -222,6 +230,10 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
     else
       still.push_back(box);
   const auto tests = prepareBoxes<Scalar>(still);
+  // ~crop_engine pcl: pcl::CropBox finds what lies in each box's bounds, over the whole cloud first
+  std::vector<std::vector<uint8_t>> in_bounds;
+  if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still.empty())
+    in_bounds = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still);
   const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, options.ray, options.clock);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
@@ -241,11 +253,18 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
       const uint32_t n = std::min(kChunkPoints, layout.width - first);
       const uint8_t* chunk = row_in + std::size_t(first) * step;
       std::memset(inside, 0, n);
-      for (const auto& box : tests)
-        if (box.parts.empty())
-          markInside<Scalar>(chunk, n, step, xyz, box.bound, inside);
+      for (std::size_t k = 0; k < tests.size(); ++k)
+      {
+        const uint8_t* in_bound =
+            in_bounds.empty() ? nullptr : in_bounds[k].data() + std::size_t(row) * layout.width + first;
+        if (!tests[k].parts.empty())
+          markInsideParts<Scalar>(chunk, n, step, xyz, tests[k], scratch, inside, in_bound);
+        else if (in_bound)
+          for (uint32_t i = 0; i < n; ++i)
+            inside[i] |= in_bound[i];
         else
-          markInsideParts<Scalar>(chunk, n, step, xyz, box, scratch, inside);
+          markInside<Scalar>(chunk, n, step, xyz, tests[k].bound, inside);
+      }
       if (!moving.empty())
         markInsideMoving<Scalar>(chunk, n, step, xyz, moving, *options.clock, inside);
       if (ray.active())
@@ -315,6 +334,13 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   return result;
 }
 }  // namespace
+
+std::string pclEngineLimits()
+{
+  return "~crop_engine pcl: pcl::CropBox tests the boxes' bounds over a copy of each cloud; it reads x, y, z as "
+         "three FLOAT32 in a row and no padded rows, so clouds of other layouts (and scans) are cropped by the "
+         "native pass; the exact shapes, the ray test and boxes the sensor moves against are the native pass's";
+}
 
 CropResult cropCloud(const uint8_t* data, std::size_t data_size, const CloudLayout& layout,
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)

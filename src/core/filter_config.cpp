@@ -60,6 +60,8 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                   "Returns closer than this to the sensor are removed (its own housing); 0: none."),
       numberParam("beam_divergence", &C::beam_divergence, 0, kMaxDivergence, "rad", Tunable::Yes,
                   "The full angle of the lidar's beam footprint: the ray test widens each part along each ray by its radius."),
+      choiceParam("crop_engine", &C::crop_engine, Tunable::No,
+                  "What tests the boxes' bounds: the native single pass, or pcl::CropBox (the same output, slower)."),
   };
   return rows;
 }

@@ -197,7 +197,8 @@ CloudResult FilterSession::filterCloud(const Plan& plan, const std::vector<Found
     const std::vector<Box> boxes = containmentBoxes(plan, poses);
     const std::shared_ptr<const FilterConfig> config = tuning_.current();
     const Eigen::Vector3d origin = plan.sensor ? poses.poses[*plan.sensor].translation() : Eigen::Vector3d::Zero().eval();
-    CropOptions crop{config->invert, config->keep_organized, config->rayOptions(origin), {}};
+    CropOptions crop{config->invert, config->keep_organized, config->rayOptions(origin), {}, std::nullopt,
+                     config->crop_engine};
     if (plan.point_time)
       rayBody(plan, boxes, poses, crop);
     try

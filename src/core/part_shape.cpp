@@ -42,8 +42,7 @@ bool clipQuadratic(double a, double b, double c, double& t0, double& t1)
   const double root = std::sqrt(disc), s0 = (-b - root) / a, s1 = (-b + root) / a;
   if (a > 0)
     return clip(t0, t1, s0, s1);
-  const double inf = std::numeric_limits<double>::infinity();
-  const double near_t0 = t0, near_t1 = t1;
+  const double inf = std::numeric_limits<double>::infinity(), near_t0 = t0, near_t1 = t1;
   if (clip(t0, t1, -inf, s1))  // a < 0: s1 <= s0, the set is t <= s1 or t >= s0
     return true;
   t0 = near_t0, t1 = near_t1;
@@ -67,6 +66,7 @@ double segmentDistance(double x, double y, double ax, double ay, double bx, doub
   return std::hypot(x - ax - s * dx, y - ay - s * dy);
 }
 
+// How far q lies outside the bounds along each axis.
 Eigen::Vector3d outside(const BoxPart& part, const Eigen::Vector3d& q)
 {
   return (part.min - q).cwiseMax(0.0) + (q - part.max).cwiseMax(0.0);
@@ -80,13 +80,6 @@ void growBounds(BoxPart& part, double delta)
   part.max = (part.max.array() + delta).max(centre.array());
 }
 
-std::string format(const char* fmt, double a, double b = 0)
-{
-  char text[128];
-  std::snprintf(text, sizeof text, fmt, a, b);
-  return text;
-}
-
 // Each kind of part: its rule, distance, ray clipping and growth; its SolidPrimitive number and
 // dimensions. The bounds [min, max] are everyone's and are checked and clipped by the callers.
 struct BoxKind
@@ -95,9 +88,10 @@ struct BoxKind
   static constexpr std::size_t kDimensions = 3;  // x, y, z
   static std::string rule(const BoxPart&) { return ""; }
   static double distance(const BoxPart& part, const Eigen::Vector3d& q) { return outside(part, q).norm(); }
+  // each bound moving out is a cube beside the edges: refine there
   static Clip clip(const BoxPart&, const Eigen::Vector3d&, const Eigen::Vector3d&, double spread, double&, double&)
   {
-    return spread > 0 ? Clip::Refine : Clip::Final;  // each bound moving out is a cube beside edges
+    return spread > 0 ? Clip::Refine : Clip::Final;
   }
   static void grow(BoxPart& part, double delta) { growBounds(part, delta); }
   static void describe(BoxPart& part, const ShapeDescription& s)
@@ -333,12 +327,12 @@ std::string hullProblem(const ShapeDescription& s)
 
 std::string shapeRuleProblem(const BoxPart& part)
 {
-  return withKind(part.shape, [&](auto kind) { return decltype(kind)::rule(part); });
+  return withKind(part.shape, [&](auto k) { return decltype(k)::rule(part); });
 }
 
 double distanceTo(const BoxPart& part, const Eigen::Vector3d& q)
 {
-  return withKind(part.shape, [&](auto kind) { return decltype(kind)::distance(part, q); });
+  return withKind(part.shape, [&](auto k) { return decltype(k)::distance(part, q); });
 }
 
 Clip clipToShape(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
@@ -366,10 +360,7 @@ std::optional<PartShape> shapeOfPrimitive(uint8_t type)
   return std::nullopt;
 }
 
-uint8_t primitiveOf(PartShape shape)
-{
-  return withKind(shape, [](auto kind) { return decltype(kind)::kPrimitive; });
-}
+uint8_t primitiveOf(PartShape shape) { return withKind(shape, [](auto k) { return decltype(k)::kPrimitive; }); }
 
 std::string descriptionProblem(const ShapeDescription& s)
 {
@@ -383,9 +374,11 @@ std::string descriptionProblem(const ShapeDescription& s)
   for (std::size_t i = 0; i < wanted; ++i)
   {
     const double d = s.dimensions[i];
+    char text[96];
+    std::snprintf(text, sizeof text, "dimension %zu is %g: it must be finite and above 0%s", i, d,
+                  flat_allowed ? " or 0" : "");
     if (!std::isfinite(d) || d < 0 || (!flat_allowed && d == 0))
-      return "dimension " + std::to_string(i) + format(" is %g: it must be finite and above 0", d) +
-             (flat_allowed ? " or 0" : "");
+      return text;
   }
   if (*shape == PartShape::Hull)
   {

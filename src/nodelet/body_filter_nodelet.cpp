@@ -38,6 +38,8 @@ private:
     }
     const FilterConfig config = session_->config();
     NODELET_INFO("body_filter: %s", config.describe().c_str());
+    if (!config.startupNote().empty())
+      NODELET_INFO("body_filter: %s", config.startupNote().c_str());
     tf_timeout_ = ros::Duration(config.tf_timeout);
     publish_removed_ = config.publish_removed;
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(kTfCacheSeconds));

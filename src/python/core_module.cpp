@@ -29,7 +29,7 @@ namespace
 py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height,
               uint32_t point_step, uint32_t row_step, bool is_bigendian, bool is_dense, const std::vector<Box>& boxes,
               bool invert, bool keep_organized, bool return_removed, const std::optional<Eigen::Vector3d>& ray_origin,
-              double range_tolerance, double max_shadow, double min_range, double divergence)
+              double range_tolerance, double max_shadow, double min_range, double divergence, CropEngine engine)
 {
   const ByteView in(data);
   const RayOptions ray{bool(ray_origin), ray_origin.value_or(Eigen::Vector3d::Zero()), range_tolerance, max_shadow,
@@ -41,8 +41,9 @@ py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uin
   CropResult r;
   {
     py::gil_scoped_release release;
-    r = cropCloud(in.data(), in.size(), layout, boxes, CropOptions{invert, keep_organized, ray}, buffers.out(),
-                  buffers.removed());
+    CropOptions options{invert, keep_organized, ray};
+    options.engine = engine;
+    r = cropCloud(in.data(), in.size(), layout, boxes, options, buffers.out(), buffers.removed());
   }
   return buffers.result(r);
 }
@@ -178,14 +179,18 @@ PYBIND11_MODULE(_core, m)
         py::arg("boxes") = std::vector<Box>{}, py::arg("invert") = false, py::arg("keep_organized") = true,
         py::arg("return_removed") = false, py::arg("ray_origin") = py::none(), py::arg("range_tolerance") = 0.0,
         py::arg("max_shadow") = 0.0, py::arg("min_range") = 0.0, py::arg("divergence") = 0.0,
+        py::arg("engine") = CropEngine::Native,
         "Removes the finite points inside any box (or, with invert, all others) from a PointCloud2 buffer.\n\n"
         "fields: list of (name, offset, datatype, count) as sensor_msgs/PointField. data is read in place\n"
         "(no copy) with the GIL released. Returns a dict: data (bytes), width, height, row_step, is_dense,\n"
         "removed_count, removed_data (bytes of the removed points, compacted, or None).\n"
         "Organized clouds (height > 1) stay organized with keep_organized: removed points get NaN x, y, z.\n"
         "With ray_origin (the sensor's origin in the cloud's frame) also the ray test (ray_test.hpp) with\n"
-        "range_tolerance, max_shadow (0: unlimited), min_range and divergence.\n"
+        "range_tolerance, max_shadow (0: unlimited), min_range and divergence. engine: the CropEngine that\n"
+        "tests the boxes' bounds (CropEngine.PCL: pcl::CropBox).\n"
         "Raises ValueError naming the problem for a malformed cloud or box.");
+
+  m.def("pcl_engine_limits", &pclEngineLimits, "What pcl::CropBox cannot do (~crop_engine pcl), as the log says it.");
 
   bindSession(m);
 }

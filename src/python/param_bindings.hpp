@@ -47,7 +47,7 @@ py::enum_<E> bindEnum(py::module& m)
 // dynamic_reconfigure hold them, the table itself (for the docs and their checks), and one property
 // per parameter (an enum member for a choice; for a duration in s, also name_ns in integer ns).
 template <typename Config>
-void bindConfig(py::module& m, const char* name, const char* doc)
+py::class_<Config> bindConfig(py::module& m, const char* name, const char* doc)
 {
   py::class_<Config> c(m, name, doc);
   c.def_static(
@@ -109,6 +109,7 @@ void bindConfig(py::module& m, const char* name, const char* doc)
         return int64_t(row->value(config).number * 1e9);
       });
   }
+  return c;
 }
 
 // A ReconfigureAnswer as Python sees it: (values in force, line to log or '', refused).

@@ -142,6 +142,7 @@ void bindModes(py::module& m)
   bindEnum<Boxes>(m);
   bindEnum<Verdict>(m);
   bindEnum<Reason>(m);
+  bindEnum<CropEngine>(m);
   bindEnum<PartShape>(m)
       .def_property_readonly("primitive", &primitiveOf,
                              "Its shape_msgs/SolidPrimitive type number (0: a hull, BodyShape's mesh).")
@@ -212,7 +213,8 @@ void bindSession(py::module& m)
           },
           py::arg("name"), py::arg("fallback"));
 
-  bindConfig<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked (include/aabb_body_filter/filter_config.hpp).");
+  bindConfig<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked (include/aabb_body_filter/filter_config.hpp).")
+      .def("startup_note", &FilterConfig::startupNote, "A line to log at start-up beside describe() ('' when none).");
   bindConfig<PublisherConfig>(m, "PublisherConfig", "aabb_publisher's parameters, checked.");
   bindTuning<PublisherConfig>(m, "PublisherTuning");
 
