@@ -7,7 +7,7 @@
 #include <rviz/properties/color_property.h>
 #include <rviz/properties/float_property.h>
 
-#include "aabb_body_filter/node_settings.hpp"
+#include "ros_glue/node_settings.hpp"
 #include "rviz_plugin/shape_visual.hpp"
 
 namespace aabb_body_filter

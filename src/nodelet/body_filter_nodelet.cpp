@@ -10,7 +10,7 @@
 #include <tf2_ros/buffer.h>
 
 #include "aabb_body_filter/BodyFilterConfig.h"
-#include "aabb_body_filter/node_settings.hpp"
+#include "ros_glue/node_settings.hpp"
 #include "nodelet/cloud_pool.hpp"
 #include "ros_glue/conversions.hpp"
 #include "ros_glue/diagnostics.hpp"

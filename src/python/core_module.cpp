@@ -20,8 +20,9 @@ using namespace aabb_body_filter::python;
 
 namespace aabb_body_filter::python
 {
-void bindModes(py::module& m);    // session_bindings.cpp
-void bindSession(py::module& m);  // session_bindings.cpp
+void bindModes(py::module& m);        // node_bindings.cpp
+void bindNodeSupport(py::module& m);  // node_bindings.cpp
+void bindSession(py::module& m);      // session_bindings.cpp
 }
 
 namespace
@@ -192,5 +193,6 @@ PYBIND11_MODULE(_core, m)
 
   m.def("pcl_engine_limits", &pclEngineLimits, "What pcl::CropBox cannot do (~crop_engine pcl), as the log says it.");
 
+  bindNodeSupport(m);
   bindSession(m);
 }

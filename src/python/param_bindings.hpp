@@ -9,6 +9,7 @@
 #include <cstring>
 #include <string>
 
+#include "aabb_body_filter/diagnostic_report.hpp"
 #include "aabb_body_filter/modes.hpp"
 #include "aabb_body_filter/param_table.hpp"
 #include "aabb_body_filter/params.hpp"
@@ -29,6 +30,9 @@ py::dict toPython(const ParamMap& values);
 
 // A Python enum of E, its members named as at the ROS edge, upper-cased ("no_aabb" -> NO_AABB,
 // "" -> NONE); str(member.name.lower()) is that name again.
+// A DiagnosticReport as Python gets it: (level, summary, [(key, value)]).
+inline py::tuple reportTuple(const DiagnosticReport& r) { return py::make_tuple(r.level, r.summary, r.values); }
+
 template <typename E>
 py::enum_<E> bindEnum(py::module& m)
 {

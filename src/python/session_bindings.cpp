@@ -1,4 +1,4 @@
-// Bindings of the filter policy (FilterSession), its configuration and the parameter checks.
+// Bindings of the filter policy (FilterSession), its configuration and its messages' parts.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -6,9 +6,6 @@
 
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/filter_session.hpp"
-#include "aabb_body_filter/node_settings.hpp"
-#include "aabb_body_filter/publisher_config.hpp"
-#include "aabb_body_filter/publisher_counters.hpp"
 #include "aabb_body_filter/time_jump.hpp"
 #include "aabb_body_filter/rotation.hpp"
 #include "python/buffers.hpp"
@@ -40,24 +37,6 @@ std::vector<FoundTransform> toFound(const py::sequence& found)
     out.push_back(t);
   }
   return out;
-}
-
-// The parameters a node was given, read with the core's checks (ParamReader keeps a reference).
-struct GivenParams
-{
-  ParamMap given;
-  ParamReader reader() const { return ParamReader(given); }
-};
-
-py::tuple reportTuple(const DiagnosticReport& r) { return py::make_tuple(r.level, r.summary, r.values); }
-
-// Seconds of the steady clock (Python's time.monotonic) as a time point; none: now.
-std::chrono::steady_clock::time_point steadyTime(std::optional<double> s)
-{
-  if (!s)
-    return std::chrono::steady_clock::now();
-  return std::chrono::steady_clock::time_point(
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*s)));
 }
 
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -133,91 +112,10 @@ std::vector<PosedShape> toBodyShapes(const std::vector<std::string>& links, cons
 }
 }  // namespace
 
-void bindModes(py::module& m)
-{
-  bindEnum<Sweep>(m);
-  bindEnum<OnMissing>(m);
-  bindEnum<ScanRemoved>(m);
-  bindEnum<Source>(m);
-  bindEnum<Boxes>(m);
-  bindEnum<Verdict>(m);
-  bindEnum<Reason>(m);
-  bindEnum<CropEngine>(m);
-  bindEnum<PartShape>(m)
-      .def_property_readonly("primitive", &primitiveOf,
-                             "Its shape_msgs/SolidPrimitive type number (0: a hull, BodyShape's mesh).")
-      .def_static(
-          "of_primitive",
-          [](uint8_t type) {
-            const std::optional<PartShape> shape = shapeOfPrimitive(type);
-            if (!shape)
-              throw py::value_error("shape type " + std::to_string(type) + " is no PartShape");
-            return *shape;
-          },
-          py::arg("type"), "The kind of a shape_msgs/SolidPrimitive type number (0: a hull).");
-  py::enum_<ParamKind>(m, "ParamKind")
-      .value("BOOL", ParamKind::Bool)
-      .value("INT", ParamKind::Int)
-      .value("DOUBLE", ParamKind::Double)
-      .value("STRING", ParamKind::String)
-      .value("CHOICE", ParamKind::Choice)
-      .value("DOUBLES", ParamKind::Doubles)
-      .value("STRINGS", ParamKind::Strings)
-      .value("NUMBER_MAP", ParamKind::NumberMap);
-}
-
 void bindSession(py::module& m)
 {
-  m.attr("TF_CACHE_SECONDS") = kTfCacheSeconds;
-  m.attr("DIAGNOSTICS_PERIOD") = kDiagnosticsPeriod;
-  m.attr("AABB_QUEUE") = kAabbQueue;
-  m.attr("AABB_COLOR") = py::make_tuple(kAabbRgb[0] / 255.0, kAabbRgb[1] / 255.0, kAabbRgb[2] / 255.0, kAabbAlpha);
-
-
-  py::class_<GivenParams>(m, "ParamReader",
-                          "Typed reads of a node's parameters {name: value} with the checks every node uses: each\n"
-                          "returns the fallback when the name is absent and raises ValueError with one line naming\n"
-                          "the parameter, its value and what is expected for a wrong type or range.")
-      .def(py::init([](const py::dict& given) { return GivenParams{toParams(given)}; }), py::arg("params"))
-      .def(
-          "boolean", [](const GivenParams& g, const std::string& name, bool fallback) {
-            return g.reader().boolean(name, fallback);
-          },
-          py::arg("name"), py::arg("fallback"))
-      .def(
-          "integer",
-          [](const GivenParams& g, const std::string& name, int64_t fallback, int64_t lo, int64_t hi) {
-            return g.reader().integer(name, fallback, lo, hi);
-          },
-          py::arg("name"), py::arg("fallback"), py::arg("lo"), py::arg("hi"))
-      .def(
-          "number",
-          [](const GivenParams& g, const std::string& name, double fallback, double lo, double hi,
-             const std::string& unit) { return g.reader().number(name, fallback, lo, hi, unit); },
-          py::arg("name"), py::arg("fallback"), py::arg("lo"), py::arg("hi"), py::arg("unit") = "")
-      .def(
-          "text",
-          [](const GivenParams& g, const std::string& name, const std::string& fallback, bool allow_empty) {
-            return g.reader().text(name, fallback, allow_empty);
-          },
-          py::arg("name"), py::arg("fallback"), py::arg("allow_empty") = true)
-      .def(
-          "choice",
-          [](const GivenParams& g, const std::string& name, const std::string& fallback,
-             const std::vector<std::string>& choices) { return g.reader().choice(name, fallback, choices); },
-          py::arg("name"), py::arg("fallback"), py::arg("choices"))
-      .def(
-          "texts",
-          [](const GivenParams& g, const std::string& name, const std::vector<std::string>& fallback) {
-            return g.reader().texts(name, fallback);
-          },
-          py::arg("name"), py::arg("fallback"));
-
   bindConfig<FilterConfig>(m, "FilterConfig", "body_filter's parameters, checked (include/aabb_body_filter/filter_config.hpp).")
       .def("startup_note", &FilterConfig::startupNote, "A line to log at start-up beside describe() ('' when none).");
-  bindConfig<PublisherConfig>(m, "PublisherConfig", "aabb_publisher's parameters, checked.");
-  bindTuning<PublisherConfig>(m, "PublisherTuning");
-
   m.def(
       "look_up_in_order",
       [](const std::vector<TransformQuery>& queries, const py::function& look_up) {
@@ -267,24 +165,6 @@ void bindSession(py::module& m)
       .def_readonly("frame_id", &ScanInfo::frame_id)
       .def_readonly("ranges", &ScanInfo::ranges)
       .def_readonly("intensities", &ScanInfo::intensities);
-
-  py::class_<PublisherCounters>(m, "PublisherCounters", "aabb_publisher's counters and its diagnostics over a recent window.")
-      .def(py::init([](double rate_hz, double window_s, std::optional<double> start_s) {
-             return PublisherCounters(rate_hz, window_s, steadyTime(start_s));
-           }),
-           py::arg("rate_hz"), py::arg("window_s") = 5.0, py::arg("start_s") = py::none())
-      .def("turn", &PublisherCounters::turn, py::arg("seconds"))
-      .def("published", &PublisherCounters::published, py::arg("cpu_seconds"), py::arg("state_age_s"))
-      .def("missing", &PublisherCounters::missing, py::arg("frames"))
-      .def("time_jumped_back", &PublisherCounters::timeJumpedBack)
-      .def("transforms_ahead", &PublisherCounters::transformsAhead, py::arg("count"))
-      .def(
-          "report",
-          [](PublisherCounters& c, std::optional<double> now_s) { return reportTuple(c.report(steadyTime(now_s))); },
-          py::arg("now_s") = py::none(), "(level, summary, [(key, value)]) at a steady-clock time in s (default: now).");
-
-  m.def("transforms_ahead_warning", &transformsAheadWarning, py::arg("node"), py::arg("count"),
-        py::arg("max_clock_skew_s"), "The warning of a node whose tf left out transforms stamped beyond ~max_clock_skew.");
 
   py::class_<TransformQuery>(m, "TransformQuery", "A transform to look up: target <- source at stamp_ns.")
       .def_readonly("target_frame", &TransformQuery::target_frame)

@@ -10,7 +10,7 @@
 #include <ros/ros.h>
 
 #include "aabb_body_filter/filter_counters.hpp"
-#include "aabb_body_filter/node_settings.hpp"
+#include "ros_glue/node_settings.hpp"
 
 namespace aabb_body_filter
 {

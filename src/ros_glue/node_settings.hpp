@@ -1,4 +1,4 @@
-// Settings every adapter of the filter uses alike (bound to Python as _core.TF_CACHE_SECONDS, ...).
+// Settings every adapter of the filter uses alike, ROS glue (bound to Python as _core.TF_CACHE_SECONDS, ...).
 #pragma once
 
 namespace aabb_body_filter
