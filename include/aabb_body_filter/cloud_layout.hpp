@@ -42,6 +42,27 @@ struct CloudLayout
   std::size_t pointCount() const { return std::size_t(width) * height; }
 };
 
+// Gives a cloud type with PointCloud2's members (sensor_msgs::PointCloud2, pcl::PCLPointCloud2) the
+// layout's shape and fields: the one place a layout is written to a message or PCL's cloud.
+template <typename Cloud>
+void setLayout(Cloud& cloud, const CloudLayout& layout)
+{
+  cloud.width = layout.width;
+  cloud.height = layout.height;
+  cloud.point_step = layout.point_step;
+  cloud.row_step = layout.row_step;
+  cloud.is_bigendian = layout.is_bigendian;
+  cloud.is_dense = layout.is_dense;
+  cloud.fields.resize(layout.fields.size());
+  for (std::size_t i = 0; i < layout.fields.size(); ++i)
+  {
+    cloud.fields[i].name = layout.fields[i].name;
+    cloud.fields[i].offset = layout.fields[i].offset;
+    cloud.fields[i].datatype = layout.fields[i].datatype;
+    cloud.fields[i].count = layout.fields[i].count;
+  }
+}
+
 // Where x, y and z sit inside one point, and their common scalar type.
 struct XyzAccess
 {

@@ -39,23 +39,8 @@ pcl::PCLPointCloud2::Ptr toPclCloud(const uint8_t* data, std::size_t data_size, 
 {
   validateLayout(layout, data_size);
   pcl::PCLPointCloud2::Ptr cloud_ptr(new pcl::PCLPointCloud2);  // boost's (PCL 1.10) or std's shared_ptr
-  pcl::PCLPointCloud2& cloud = *cloud_ptr;
-  cloud.width = layout.width;
-  cloud.height = layout.height;
-  cloud.point_step = layout.point_step;
-  cloud.row_step = layout.row_step;
-  cloud.is_bigendian = layout.is_bigendian;
-  cloud.is_dense = layout.is_dense;
-  for (const PointField& f : layout.fields)
-  {
-    pcl::PCLPointField p;
-    p.name = f.name;
-    p.offset = f.offset;
-    p.datatype = f.datatype;
-    p.count = f.count;
-    cloud.fields.push_back(p);
-  }
-  cloud.data.assign(data, data + data_size);
+  setLayout(*cloud_ptr, layout);
+  cloud_ptr->data.assign(data, data + data_size);
   return cloud_ptr;
 }
 

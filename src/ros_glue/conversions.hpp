@@ -32,26 +32,6 @@ CloudLayout layoutOf(const Cloud& cloud)
   return layout;
 }
 
-// Gives such a cloud the layout's shape and fields.
-template <typename Cloud>
-void setLayout(Cloud& cloud, const CloudLayout& layout)
-{
-  cloud.width = layout.width;
-  cloud.height = layout.height;
-  cloud.point_step = layout.point_step;
-  cloud.row_step = layout.row_step;
-  cloud.is_bigendian = layout.is_bigendian;
-  cloud.is_dense = layout.is_dense;
-  cloud.fields.resize(layout.fields.size());
-  for (std::size_t i = 0; i < layout.fields.size(); ++i)
-  {
-    cloud.fields[i].name = layout.fields[i].name;
-    cloud.fields[i].offset = layout.fields[i].offset;
-    cloud.fields[i].datatype = layout.fields[i].datatype;
-    cloud.fields[i].count = layout.fields[i].count;
-  }
-}
-
 inline Eigen::Vector3d aabbMin(const AABB& msg) { return {msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z}; }
 inline Eigen::Vector3d aabbSize(const AABB& msg) { return {msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z}; }
 
