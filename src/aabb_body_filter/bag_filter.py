@@ -11,11 +11,10 @@ from aabb_body_filter import _core, _tf
 
 from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker
-from .ros_conversions import aabb_min_size, body_shape_arrays, link_box_arrays, scan_info, scan_like
+from .ros_conversions import AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, scan_info, scan_like
 
 TF_TOPICS = {"/tf": False, "/tf_static": True}
 CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
-AABB, LINKS, SHAPES = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray", "aabb_body_filter/BodyShapes"
 PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed boxes
 # A message as rosbag's read_messages(raw=True) gives it (and Bag.write(raw=True) takes it).
 RawMessage = collections.namedtuple("RawMessage", "datatype data md5sum position pytype")
@@ -61,7 +60,7 @@ class BagFilter:
             if topic in TF_TOPICS:
                 self._add_tf(raw, connection, TF_TOPICS[topic], now)
                 self._settle(now, write)
-            elif self.maker is None and raw.datatype in (AABB, LINKS, SHAPES):
+            elif self.maker is None and raw.datatype in (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE):
                 self._add_recorded_boxes(raw, connection, now)
             if topic in self.filtered:
                 if self.suffix:
@@ -120,16 +119,7 @@ class BagFilter:
         msg.deserialize(raw.data)
         arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
         for session in self.sessions.values():
-            if raw.datatype == SHAPES:
-                outcome = session.add_body_shapes(msg.header.stamp.to_nsec(), msg.header.frame_id,
-                                                  *body_shape_arrays(msg), arrival=arrival)
-            elif raw.datatype == LINKS:
-                outcome = session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
-                                                 arrival=arrival)
-            else:
-                outcome = session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, *aabb_min_size(msg),
-                                           arrival=arrival)
-            self._log(outcome)
+            self._log(add_body_message(session, msg, arrival))
 
     # body_filter's callback, split where the live node waits for tf.
     def _arrive(self, topic, raw, t, connection, now_ns, write):

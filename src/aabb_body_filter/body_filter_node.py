@@ -9,8 +9,7 @@ from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
 from .malloc_tuning import keep_freed_memory
 from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics
-from .ros_conversions import (aabb_min_size, arrival, body_shape_arrays, cloud_layout, cloud_like, link_box_arrays,
-                              scan_info, scan_like)
+from .ros_conversions import add_body_message, arrival, cloud_layout, cloud_like, scan_info, scan_like
 from .tf_feed import TfFeed
 
 
@@ -27,24 +26,14 @@ class BodyFilter:
             if config.publish_removed else None
         self.scan_removed_pub = rospy.Publisher("scan_removed", LaserScan, queue_size=2) \
             if config.publish_removed else None
-        rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=_core.AABB_QUEUE)
-        rospy.Subscriber("aabb_links", AABBArray, self.on_link_boxes, queue_size=_core.AABB_QUEUE)
-        rospy.Subscriber("body_shapes", BodyShapes, self.on_body_shapes, queue_size=_core.AABB_QUEUE)
+        for topic, kind in (("aabb", AABB), ("aabb_links", AABBArray), ("body_shapes", BodyShapes)):
+            rospy.Subscriber(topic, kind, self.on_body, queue_size=_core.AABB_QUEUE)
         rospy.Subscriber("cloud_in", PointCloud2, self.on_cloud, queue_size=config.queue_size,
                          buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("scan_in", LaserScan, self.on_scan, queue_size=config.queue_size)
 
-    def on_aabb(self, msg):
-        proceed(self.session.add_aabb(msg.header.stamp.to_nsec(), msg.header.frame_id, *aabb_min_size(msg),
-                                      arrival=arrival(msg)))
-
-    def on_link_boxes(self, msg):
-        proceed(self.session.add_link_boxes(msg.header.stamp.to_nsec(), msg.header.frame_id, *link_box_arrays(msg),
-                                            arrival=arrival(msg)))
-
-    def on_body_shapes(self, msg):
-        proceed(self.session.add_body_shapes(msg.header.stamp.to_nsec(), msg.header.frame_id, *body_shape_arrays(msg),
-                                             arrival=arrival(msg)))
+    def on_body(self, msg):
+        proceed(add_body_message(self.session, msg, arrival(msg)))
 
     def on_cloud(self, cloud):
         layout = cloud_layout(cloud)

@@ -14,7 +14,8 @@ import yaml
 
 from aabb_body_filter import _core
 
-from .bag_filter import AABB, CLOUD, LINKS, SCAN, SHAPES, TF_TOPICS, BagFilter
+from .bag_filter import CLOUD, SCAN, TF_TOPICS, BagFilter
+from .ros_conversions import AABB_TYPE, LINKS_TYPE, SHAPES_TYPE
 from .malloc_tuning import keep_freed_memory
 from .robot_boxes import BodyModel
 from .urdf_model import UrdfError
@@ -129,8 +130,8 @@ def check_sources(bag, args, publisher_config):
     """The box source: a BodyModel, or None with --use-recorded-boxes; any fault before output."""
     types = {info.msg_type for info in bag.get_type_and_topic_info().topics.values()}
     if args.use_recorded_boxes:
-        if not types & {AABB, LINKS, SHAPES}:
-            raise FilterBagError("--use-recorded-boxes: the bag has no %s, %s or %s messages" % (AABB, LINKS, SHAPES))
+        if not types & {AABB_TYPE, LINKS_TYPE, SHAPES_TYPE}:
+            raise FilterBagError("--use-recorded-boxes: the bag has no %s, %s or %s messages" % (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE))
         return None
     try:
         model = BodyModel(publisher_config, robot_description(args.urdf), rospkg.RosPack().get_path)

@@ -112,6 +112,20 @@ def body_shape_arrays(msg):
             [s.padding for s in shapes])
 
 
+AABB_TYPE, LINKS_TYPE, SHAPES_TYPE = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray", "aabb_body_filter/BodyShapes"
+
+
+def add_body_message(session, msg, arrival):
+    """Hands a body message (AABB, AABBArray or BodyShapes, live or from a bag of any age) to a
+    FilterSession: the one dispatch of body_filter and filter_bag. Returns its Outcome."""
+    stamp, frame = msg.header.stamp.to_nsec(), msg.header.frame_id
+    if msg._type == SHAPES_TYPE:
+        return session.add_body_shapes(stamp, frame, *body_shape_arrays(msg), arrival=arrival)
+    if msg._type == LINKS_TYPE:
+        return session.add_link_boxes(stamp, frame, *link_box_arrays(msg), arrival=arrival)
+    return session.add_aabb(stamp, frame, *aabb_min_size(msg), arrival=arrival)
+
+
 def cloud_layout(cloud):
     """The _core.CloudLayout of a sensor_msgs/PointCloud2."""
     return _core.CloudLayout(fields=[(f.name, f.offset, f.datatype, f.count) for f in cloud.fields],
