@@ -41,6 +41,15 @@ target_link_libraries(_tf PRIVATE aabb_body_filter_core ${tf2_LIBRARIES} ${roscp
 set_target_properties(_tf PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
+# Body messages from their serialized bytes into a session (ROS glue): aabb_body_filter._body_messages.
+pybind11_add_module(_body_messages src/ros_glue/body_messages_module.cpp)
+target_include_directories(_body_messages SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_include_directories(_body_messages PRIVATE include src)
+target_link_libraries(_body_messages PRIVATE aabb_body_filter_core ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})
+add_dependencies(_body_messages ${PROJECT_NAME}_generate_messages_cpp)
+set_target_properties(_body_messages PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
 # Nodelet: ROS glue around the same core.
 add_library(aabb_body_filter_nodelet src/nodelet/body_filter_nodelet.cpp src/nodelet/tf_listener.cpp
   src/ros_glue/tf_intake.cpp)
@@ -79,7 +88,7 @@ install(TARGETS aabb_body_filter_core aabb_body_filter_rviz aabb_body_filter_nod
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 # (pybind11_add_module makes these targets; catkin_lint does not know it)
 #catkin_lint: ignore_once undefined_target
-install(TARGETS _core _tf _mesh LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS _core _tf _mesh _body_messages LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES rviz_plugin/plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/rviz_plugin)
@@ -109,7 +118,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "tests" "pytest-tests.xml"
     COMMAND "${CMAKE_COMMAND} -E make_directory ${PYTEST_RESULTS}"
             "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests --junitxml=${PYTEST_RESULTS}/pytest-tests.xml"
-    DEPENDENCIES _core _core_testing _tf _mesh ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
+    DEPENDENCIES _core _core_testing _tf _mesh _body_messages ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest QUIET)
   if(rostest_FOUND)

@@ -9,7 +9,7 @@ import rospy
 import rostest
 
 from aabb_body_filter.msg import AABB, AABBArray
-from aabb_body_filter.ros_conversions import link_box_arrays, transform_matrix
+from aabb_body_filter.ros_conversions import transform_matrix
 from aabb_body_filter.transforms import apply, homogeneous
 from arm_scene import ArmScene
 from filter_test_helpers import Topic
@@ -25,7 +25,12 @@ EXPECTED = {
 
 
 def poses_of(msg):
-    names, mins, sizes, positions, quaternions, _ = link_box_arrays(msg)
+    names = [b.link for b in msg.boxes]
+    mins = np.array([(b.aabb_min.x, b.aabb_min.y, b.aabb_min.z) for b in msg.boxes])
+    sizes = np.array([(b.aabb_size.x, b.aabb_size.y, b.aabb_size.z) for b in msg.boxes])
+    positions = np.array([(b.pose.position.x, b.pose.position.y, b.pose.position.z) for b in msg.boxes])
+    quaternions = np.array([(b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w)
+                            for b in msg.boxes])
     m = np.array([homogeneous(r, t) for r, t in zip(quaternion_matrices(quaternions), positions)])
     return names, mins, mins + sizes, m
 

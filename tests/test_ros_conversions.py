@@ -1,4 +1,5 @@
 """The converter between ROS messages and the core's types: transforms, AABBs, clouds, scans."""
+import io
 import math
 
 import genpy
@@ -9,9 +10,10 @@ from geometry_msgs.msg import Transform
 from sensor_msgs.msg import LaserScan, PointCloud2, PointField
 
 from aabb_body_filter.msg import AABB, AABBArray, LinkAABB
-from aabb_body_filter.ros_conversions import (aabb_min_size, cloud_layout, cloud_like, link_box_arrays, make_aabb,
-                                              make_link_boxes, scan_info, scan_like, transform_matrices,
-                                              transform_matrix)
+from aabb_body_filter import _core
+from aabb_body_filter.ros_conversions import (LINKS_TYPE, aabb_min_size, add_body_message, cloud_layout, cloud_like,
+                                              current_definition, make_aabb, make_link_boxes, scan_info, scan_like,
+                                              transform_matrices, transform_matrix)
 from aabb_body_filter.transforms import rpy_matrix
 
 
@@ -75,8 +77,16 @@ def test_link_boxes_keep_their_paddings_and_bags_from_before_the_field_read_as_n
               np.array([[1, 2, 3], [4, 5, 6]], float), np.array([[0, 0, 0, 1], [0, 0, 1, 0]], float),
               np.array([0.02, 0.035]))
     msg = make_link_boxes(AABBArray, LinkAABB, "base_link", genpy.Time(1), *arrays)
-    for got, want in zip(link_box_arrays(msg), arrays):
-        np.testing.assert_array_equal(got, want)
+    assert [b.padding for b in msg.boxes] == [0.02, 0.035]
+    # the bytes as a bag or an AnyMsg subscriber gives them, through the C++ conversion
+    data = io.BytesIO()
+    msg.serialize(data)
+    session = _core.FilterSession(_core.FilterConfig.from_params({}))
+    assert add_body_message(session, LINKS_TYPE, data.getvalue(), 0, "").verdict == _core.Verdict.OK
+    with pytest.raises(ValueError, match="no body message"):
+        add_body_message(session, "sensor_msgs/PointCloud2", data.getvalue(), 0, "")
+    with pytest.raises(ValueError, match="not a serialized aabb_body_filter/AABBArray"):
+        add_body_message(session, LINKS_TYPE, data.getvalue()[:-5], 0, "")
     # a bag recorded before LinkAABB had its padding: rosbag reads it with the definition it holds
     old_text = AABBArray._full_text.replace("float64 padding\n", "")
     old = genpy.dynamic.generate_dynamic("aabb_body_filter/AABBArray", old_text)
@@ -85,8 +95,13 @@ def test_link_boxes_keep_their_paddings_and_bags_from_before_the_field_read_as_n
     with rosbag.Bag(path, "w") as bag:
         bag.write("/aabb_links", old_msg, genpy.Time(1))
     with rosbag.Bag(path) as bag:
-        (_, recorded, _), = bag.read_messages()
-    assert not hasattr(recorded, "padding") and recorded._md5sum != AABBArray._md5sum
-    names, *_, paddings = link_box_arrays(recorded)
-    assert names == ["arm", "hand"]
-    np.testing.assert_array_equal(paddings, [0.0, 0.0])
+        (_, raw, _), = bag.read_messages(raw=True)
+    datatype, data, md5sum, _, pytype = raw
+    assert md5sum != AABBArray._md5sum
+    current = AABBArray()
+    current.deserialize(current_definition(datatype, data, md5sum, pytype))
+    assert [b.link for b in current.boxes] == ["arm", "hand"]
+    assert [b.padding for b in current.boxes] == [0.0, 0.0]
+    fresh = io.BytesIO()
+    current.serialize(fresh)
+    assert current_definition(LINKS_TYPE, fresh.getvalue(), AABBArray._md5sum, AABBArray) == fresh.getvalue()

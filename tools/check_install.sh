@@ -23,7 +23,7 @@ mv src build devel "$work/moved/"
 "${clean_env[@]}" bash -e -c '
   set +u; source install/setup.bash; set -u
   fail() { echo "check_install: FAILED: $*"; exit 1; }
-  /usr/bin/python3 -c "from aabb_body_filter import _core, _tf, _mesh; from aabb_body_filter.msg import AABB, AABBArray; from aabb_body_filter.cfg import BodyFilterConfig, AabbPublisherConfig; print(\"check_install: bindings and messages from\", _core.__file__)"
+  /usr/bin/python3 -c "from aabb_body_filter import _core, _tf, _mesh, _body_messages; from aabb_body_filter.msg import AABB, AABBArray; from aabb_body_filter.cfg import BodyFilterConfig, AabbPublisherConfig; print(\"check_install: bindings and messages from\", _core.__file__)"
   share=$(rospack find aabb_body_filter)
   case "$share" in "$PWD"/install/*) ;; *) fail "rospack finds the package at $share, not in the install space";; esac
   rospack plugins --attrib=plugin nodelet | grep -q "^aabb_body_filter $PWD/install/" || fail "nodelet plugin not exported"

@@ -1,6 +1,6 @@
 // The kinds of body part, each in one place: what it is, its checks, whether a point is inside it,
 // how far a point is from it, where a ray enters it, how it grows, and which shape_msgs number it has.
-// Adding a kind is one enum value, one struct in part_shape.cpp and one case in its dispatch.
+// Adding a kind is one enum value, one struct in src/core/part_kinds.hpp and one case in its dispatch.
 #pragma once
 
 #include <array>
@@ -97,6 +97,12 @@ enum class Clip
 // (its bounds, then its shape), each face moved out by `spread` per metre along the ray.
 Clip clipToShape(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
                  double& t1);
+
+// Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
+// enters the part grown by `spread` (m per m along the ray, the footprint's): its distance from o,
+// or a negative value when it misses.
+double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend,
+                double spread = 0);
 
 // The part grown on every side by `delta` (m; negative: shrunk, to no less than a point), padding 0.
 BoxPart grownBy(const BoxPart& part, double delta);

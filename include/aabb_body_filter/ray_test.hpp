@@ -45,12 +45,6 @@ constexpr double kRaySlack = 1e-6;
 // The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
 inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
 
-// Where the ray from o through p (both in the part's frame), extended by `extend` beyond p, first
-// enters the part grown by `spread` (m per m along the ray, the footprint's): its distance from o,
-// or a negative value when it misses.
-double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend,
-                double spread = 0);
-
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
 
@@ -114,7 +108,8 @@ private:
                double towards_next) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
-  bool shadowedMoving(const uint8_t* point, const Eigen::Vector3d& p) const;
+  template <typename Scalar>
+  void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const;
 
   // A box the sensor moves against, and its parts as the ray test sees them.
   struct Moving

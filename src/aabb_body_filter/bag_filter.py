@@ -11,7 +11,8 @@ from aabb_body_filter import _core, _tf
 
 from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker
-from .ros_conversions import AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, scan_info, scan_like
+from .ros_conversions import (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, current_definition, scan_info,
+                              scan_like)
 
 TF_TOPICS = {"/tf": False, "/tf_static": True}
 CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
@@ -115,11 +116,9 @@ class BagFilter:
                                                           self.publisher_config.max_clock_skew))
 
     def _add_recorded_boxes(self, raw, connection, now_ns):
-        msg = raw.pytype()
-        msg.deserialize(raw.data)
-        arrival = _core.Arrival(now_ns=now_ns, publisher=connection.get("callerid", ""), seq=msg.header.seq)
+        data = current_definition(raw.datatype, raw.data, raw.md5sum, raw.pytype)
         for session in self.sessions.values():
-            self._log(add_body_message(session, msg, arrival))
+            self._log(add_body_message(session, raw.datatype, data, now_ns, connection.get("callerid", "")))
 
     # body_filter's callback, split where the live node waits for tf.
     def _arrive(self, topic, raw, t, connection, now_ns, write):

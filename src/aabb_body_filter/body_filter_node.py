@@ -5,7 +5,6 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import BodyFilterConfig
-from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
 from .malloc_tuning import keep_freed_memory
 from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics
@@ -26,14 +25,22 @@ class BodyFilter:
             if config.publish_removed else None
         self.scan_removed_pub = rospy.Publisher("scan_removed", LaserScan, queue_size=2) \
             if config.publish_removed else None
-        for topic, kind in (("aabb", AABB), ("aabb_links", AABBArray), ("body_shapes", BodyShapes)):
-            rospy.Subscriber(topic, kind, self.on_body, queue_size=_core.AABB_QUEUE)
+        # raw bytes, converted in C++ as the nodelet does (whichever body message a topic carries)
+        for topic in ("aabb", "aabb_links", "body_shapes"):
+            rospy.Subscriber(topic, rospy.AnyMsg, self.on_body, queue_size=_core.AABB_QUEUE)
         rospy.Subscriber("cloud_in", PointCloud2, self.on_cloud, queue_size=config.queue_size,
                          buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("scan_in", LaserScan, self.on_scan, queue_size=config.queue_size)
 
     def on_body(self, msg):
-        proceed(add_body_message(self.session, msg, arrival(msg)))
+        header = msg._connection_header
+        try:
+            outcome = add_body_message(self.session, header["type"], msg._buff, rospy.get_rostime().to_nsec(),
+                                       header.get("callerid", ""))
+        except ValueError as error:  # a topic remapped onto another type, or bytes that are no message
+            rospy.logwarn_throttle(5.0, "body_filter: ignoring a message on %s: %s" % (header.get("topic", "?"), error))
+            return
+        proceed(outcome)
 
     def on_cloud(self, cloud):
         layout = cloud_layout(cloud)

@@ -1,9 +1,12 @@
 """The one place where rospy messages meet the core's types: transforms, AABBs, clouds, scans."""
+import io
+
 import numpy as np
+import roslib.message
 import rospy
 from sensor_msgs.msg import LaserScan, PointCloud2
 
-from aabb_body_filter import _core
+from aabb_body_filter import _body_messages, _core
 
 
 def transform_matrices(transforms):
@@ -42,19 +45,6 @@ def aabb_min_size(msg):
     """(aabb_min, aabb_size) of an AABB message as numpy vectors."""
     return (np.array([msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z]),
             np.array([msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z]))
-
-
-def link_box_arrays(msg):
-    """An AABBArray as FilterSession.add_link_boxes takes it: names, mins, sizes, positions, orientations,
-    paddings (0 in bags recorded before LinkAABB had one)."""
-    boxes = msg.boxes
-    return ([b.link for b in boxes],
-            np.array([(b.aabb_min.x, b.aabb_min.y, b.aabb_min.z) for b in boxes], float).reshape(-1, 3),
-            np.array([(b.aabb_size.x, b.aabb_size.y, b.aabb_size.z) for b in boxes], float).reshape(-1, 3),
-            np.array([(b.pose.position.x, b.pose.position.y, b.pose.position.z) for b in boxes], float).reshape(-1, 3),
-            np.array([(b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w)
-                      for b in boxes], float).reshape(-1, 4),
-            np.array([getattr(b, "padding", 0.0) for b in boxes], float))
 
 
 def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, positions, orientations, paddings):
@@ -99,31 +89,43 @@ def make_body_shapes(shapes_cls, frame_id, stamp, shapes, positions, orientation
     return msg
 
 
-def body_shape_arrays(msg):
-    """A BodyShapes as FilterSession.add_body_shapes takes it: links, types, dimensions, positions,
-    orientations, hull vertices and triangles, paddings."""
-    shapes = msg.shapes
-    return ([s.link for s in shapes], [s.primitive.type for s in shapes], [list(s.primitive.dimensions) for s in shapes],
-            np.array([(s.pose.position.x, s.pose.position.y, s.pose.position.z) for s in shapes], float).reshape(-1, 3),
-            np.array([(s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w)
-                      for s in shapes], float).reshape(-1, 4),
-            [np.array([(v.x, v.y, v.z) for v in s.hull.vertices], float).reshape(-1, 3) for s in shapes],
-            [np.array([t.vertex_indices for t in s.hull.triangles], np.uint32).reshape(-1, 3) for s in shapes],
-            [s.padding for s in shapes])
-
-
 AABB_TYPE, LINKS_TYPE, SHAPES_TYPE = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray", "aabb_body_filter/BodyShapes"
 
 
-def add_body_message(session, msg, arrival):
-    """Hands a body message (AABB, AABBArray or BodyShapes, live or from a bag of any age) to a
-    FilterSession: the one dispatch of body_filter and filter_bag. Returns its Outcome."""
-    stamp, frame = msg.header.stamp.to_nsec(), msg.header.frame_id
-    if msg._type == SHAPES_TYPE:
-        return session.add_body_shapes(stamp, frame, *body_shape_arrays(msg), arrival=arrival)
-    if msg._type == LINKS_TYPE:
-        return session.add_link_boxes(stamp, frame, *link_box_arrays(msg), arrival=arrival)
-    return session.add_aabb(stamp, frame, *aabb_min_size(msg), arrival=arrival)
+def add_body_message(session, datatype, raw, now_ns, publisher):
+    """Hands a serialized body message (AABB, AABBArray or BodyShapes of this package's definitions) to
+    a FilterSession through the C++ conversions the nodelet uses: the one path of body_filter and
+    filter_bag. Returns its Outcome."""
+    return _body_messages.add(session, datatype, raw, now_ns=now_ns, publisher=publisher)
+
+
+def current_definition(datatype, data, md5sum, pytype):
+    """The bytes of a recorded body message in this package's definition of its type: as they are, or
+    for a bag recorded with an older one (before LinkAABB.padding, say) its fields copied into the
+    current message, those it lacks at their defaults."""
+    if md5sum == _body_messages.MD5SUMS[datatype]:
+        return data
+    old = pytype()
+    old.deserialize(data)
+    out = io.BytesIO()
+    _migrated(old, roslib.message.get_message_class(datatype)).serialize(out)
+    return out.getvalue()
+
+
+def _migrated(old, cls):
+    new = cls()
+    for slot, slot_type in zip(cls.__slots__, cls._slot_types):
+        if not hasattr(old, slot):
+            continue
+        value, base = getattr(old, slot), slot_type.split("[")[0]
+        element = roslib.message.get_message_class(base) if "/" in base else None
+        if element is None:
+            setattr(new, slot, value)
+        elif slot_type.endswith("]"):
+            setattr(new, slot, [_migrated(v, element) for v in value])
+        else:
+            setattr(new, slot, _migrated(value, element))
+    return new
 
 
 def cloud_layout(cloud):

@@ -13,6 +13,7 @@ add_library(aabb_body_filter_core
   filter_session.cpp
   params.cpp
   part_shape.cpp
+  shape_description.cpp
   pcl_crop_box.cpp
   publisher_config.cpp
   publisher_counters.cpp

@@ -8,64 +8,6 @@
 
 namespace aabb_body_filter
 {
-namespace
-{
-// Each bound moving out by spread * t grows a box as a cube around it: beside an edge, a corner or
-// a cylinder's rim that reaches up to sqrt(3) times the footprint's radius. The footprint touches
-// the part where distance(o + t u) <= spread * t; the difference is convex in t (a convex part), so
-// a golden-section search on [t0, t1] finds whether it does, and a bisection where it first does.
-double exactEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double t0,
-                  double t1)
-{
-  constexpr double kTolerance = 1e-12, kPrecision = 1e-7;  // m
-  const auto gap = [&](double t) { return distanceTo(part, o + t * u) - spread * t; };
-  if (gap(t0) <= kTolerance)
-    return t0;  // entered through a face: the cube and the footprint agree there
-  const double golden = (std::sqrt(5.0) - 1) / 2;
-  double a = t0, b = t1, c = b - golden * (b - a), d = a + golden * (b - a), gc = gap(c), gd = gap(d);
-  while (b - a > kPrecision && std::min(gc, gd) > kTolerance)
-  {
-    if (gc < gd)
-    {
-      b = d, d = c, gd = gc;
-      c = b - golden * (b - a), gc = gap(c);
-    }
-    else
-    {
-      a = c, c = d, gc = gd;
-      d = a + golden * (b - a), gd = gap(d);
-    }
-  }
-  double inside = gc <= gd ? c : d;
-  if (gap(inside) > kTolerance)
-    return -1;
-  double outside = t0;
-  while (inside - outside > kPrecision)
-  {
-    const double mid = (inside + outside) / 2;
-    (gap(mid) <= kTolerance ? inside : outside) = mid;
-  }
-  return inside;
-}
-}  // namespace
-
-double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double extend, double spread)
-{
-  const Eigen::Vector3d d = p - o;
-  const double length = d.norm();
-  if (!(length > 0))
-    return -1;
-  const Eigen::Vector3d u = d / length;
-  double t0 = 0, t1 = length + extend;
-  switch (clipToShape(part, o, u, spread, t0, t1))
-  {
-    case Clip::Missed: return -1;
-    case Clip::Final: return t0;
-    case Clip::Refine: return exactEntry(part, o, u, spread, t0, t1);
-  }
-  return -1;
-}
-
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
   const double entry = rayEntry(part, o, p, options.range_tolerance, options.spread);
@@ -258,26 +200,43 @@ bool RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::V
 }
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
-bool RayTest::shadowedMoving(const uint8_t* point, const Eigen::Vector3d& p) const
+template <typename Scalar>
+void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const
 {
-  const double f = clock_->fraction(point);
-  for (const Moving& box : moving_)
+  for (uint32_t i = 0; i < n; ++i)
   {
-    const Eigen::Isometry3d box_from_cloud = poseDuring(box.box, f);
-    for (const BoxPart& part : box.parts)
-    {
-      const Eigen::Isometry3d part_from_cloud = part.part_from_box * box_from_cloud;
-      const Eigen::Vector3d o = part_from_cloud * options_.origin;
-      if (!containsPoint(part, o) && shadowedBy(part, o, part_from_cloud * p, options_))
-        return true;
-    }
+    const uint8_t* point = chunk + i * step;
+    Scalar x, y, z;
+    std::memcpy(&x, point + xyz.x, sizeof x);
+    std::memcpy(&y, point + xyz.y, sizeof y);
+    std::memcpy(&z, point + xyz.z, sizeof z);
+    const Eigen::Vector3d p(x, y, z);
+    if (inside[i] || !p.allFinite())
+      continue;
+    const double f = clock_->fraction(point);
+    const auto shadowed = [&] {
+      for (const Moving& box : moving_)
+      {
+        const Eigen::Isometry3d box_from_cloud = poseDuring(box.box, f);
+        for (const BoxPart& part : box.parts)
+        {
+          const Eigen::Isometry3d part_from_cloud = part.part_from_box * box_from_cloud;
+          const Eigen::Vector3d o = part_from_cloud * options_.origin;
+          if (!containsPoint(part, o) && shadowedBy(part, o, part_from_cloud * p, options_))
+            return true;
+        }
+      }
+      return false;
+    };
+    inside[i] = shadowed();
   }
-  return false;
 }
 
 template <typename Scalar>
 void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const
 {
+  if (!moving_.empty())
+    markMoving<Scalar>(chunk, n, step, xyz, inside);
   const double min_range2 = options_.min_range * options_.min_range;
   for (uint32_t i = 0; i < n; ++i)
   {
@@ -294,11 +253,6 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     const Eigen::Vector3d d = p - options_.origin;
     const double range2 = d.squaredNorm();
     if (range2 < min_range2)
-    {
-      inside[i] = 1;
-      continue;
-    }
-    if (!moving_.empty() && shadowedMoving(point, p))
     {
       inside[i] = 1;
       continue;
