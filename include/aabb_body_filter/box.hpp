@@ -29,9 +29,24 @@ struct Box
   std::optional<Eigen::Isometry3d> box_from_cloud_end;
 };
 
-// box <- cloud a fraction f of the way through the sweep: translation linear, rotation slerp (as
-// laser_geometry interpolates a scan's beams); box_from_cloud without a pose at the end.
-Eigen::Isometry3d poseDuring(const Box& box, double f);
+// A box's motion during the sweep, prepared once: at(f) is box <- cloud a fraction f of the way
+// through it, translation linear, rotation slerp (as laser_geometry interpolates a scan's beams);
+// box_from_cloud throughout for a box without a pose at the end.
+struct BoxMotion
+{
+  explicit BoxMotion(const Box& box);
+  Eigen::Isometry3d at(double f) const  // inline: per point of a scan
+  {
+    Eigen::Isometry3d m;
+    m.linear() = q0.slerp(f, q1).toRotationMatrix();
+    m.translation() = (1 - f) * t0 + f * t1;
+    m.makeAffine();
+    return m;
+  }
+
+  Eigen::Quaterniond q0, q1;
+  Eigen::Vector3d t0, t1;
+};
 
 // Throws std::invalid_argument for non-finite or inverted corners, or a transform that is not
 // rigid (rotation not orthonormal with determinant +1, or a projective last row), of the box or

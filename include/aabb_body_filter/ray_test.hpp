@@ -68,9 +68,12 @@ public:
   RayTest(const std::vector<Box>& boxes, const RayOptions& options, const std::optional<SweepClock>& clock = std::nullopt);
 
   bool active() const { return options_.enabled || options_.min_range > 0; }
-  // Sets inside[i] for the points of a chunk the ray test (or ~min_range) removes.
+  // Sets inside[i] for the points of a chunk the ray test (or ~min_range) removes. `moving_poses`:
+  // the chunk's points' poses of the boxes with a pose at the sweep's end, poses[i * boxes + k], when
+  // the caller has them (none: made here).
   template <typename Scalar>
-  void mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const;
+  void mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
+            const Eigen::Isometry3d* moving_poses = nullptr) const;
   // The names of the parts left out for containing the origin ("" for a whole-robot box).
   const std::vector<std::string>& leftOut() const { return left_out_; }
 
@@ -109,12 +112,13 @@ private:
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
   template <typename Scalar>
-  void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const;
+  void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
+                  const Eigen::Isometry3d* poses) const;
 
   // A box the sensor moves against, and its parts as the ray test sees them.
   struct Moving
   {
-    Box box;
+    BoxMotion motion;
     std::vector<BoxPart> parts;
   };
 

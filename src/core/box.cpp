@@ -77,18 +77,14 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> boundsOfParts(const std::vector<BoxP
   return {lo, hi};
 }
 
-Eigen::Isometry3d poseDuring(const Box& box, double f)
+BoxMotion::BoxMotion(const Box& box)
+  : q0(box.box_from_cloud.linear()),
+    q1(box.box_from_cloud_end.value_or(box.box_from_cloud).linear()),
+    t0(box.box_from_cloud.translation()),
+    t1(box.box_from_cloud_end.value_or(box.box_from_cloud).translation())
 {
-  if (!box.box_from_cloud_end)
-    return box.box_from_cloud;
-  const Eigen::Isometry3d& first = box.box_from_cloud;
-  const Eigen::Isometry3d& last = *box.box_from_cloud_end;
-  const Eigen::Quaterniond q0(first.linear()), q1(last.linear());
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  m.linear() = q0.slerp(f, q1).toRotationMatrix();
-  m.translation() = (1 - f) * first.translation() + f * last.translation();
-  return m;
 }
+
 
 Box makeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Matrix4d& box_from_cloud)
 {

@@ -175,11 +175,26 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
     inside[s.index[j]] |= s.hit[j];
 }
 
+// Each point of a chunk's pose of each box the sensor moves against, at the point's own time
+// (poses[i * boxes + k]): once per point for the containment and the ray test.
+void posesDuring(const uint8_t* chunk, uint32_t n, std::size_t step, const std::vector<BoxMotion>& motions,
+                 const SweepClock& clock, std::vector<Eigen::Isometry3d>& poses)
+{
+  poses.resize(std::size_t(n) * motions.size());
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    const double f = clock.fraction(chunk + i * step);
+    for (std::size_t k = 0; k < motions.size(); ++k)
+      poses[i * motions.size() + k] = motions[k].at(f);
+  }
+}
+
 // Marks the points of a chunk inside boxes the sensor moves against, each box posed at the point's
 // own time: per point, for the few points of a scan.
 template <typename Scalar>
 void markInsideMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
-                      const std::vector<const Box*>& boxes, const SweepClock& clock, uint8_t* inside)
+                      const std::vector<const Box*>& boxes, const std::vector<Eigen::Isometry3d>& poses,
+                      uint8_t* inside)
 {
   const auto within = [](const Eigen::Vector3d& q, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
     return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
@@ -190,10 +205,10 @@ void markInsideMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const 
     const Eigen::Vector3d p(load<Scalar>(point + xyz.x), load<Scalar>(point + xyz.y), load<Scalar>(point + xyz.z));
     if (inside[i] || !p.allFinite())
       continue;
-    const double f = clock.fraction(point);
-    for (const Box* box : boxes)
+    for (std::size_t k = 0; k < boxes.size(); ++k)
     {
-      const Eigen::Vector3d q = poseDuring(*box, f) * p;
+      const Box* box = boxes[k];
+      const Eigen::Vector3d q = poses[i * boxes.size() + k] * p;  // the box's frame at the point's time
       const bool in = within(q, box->min, box->max) &&
                       (box->parts.empty() || std::any_of(box->parts.begin(), box->parts.end(), [&](const BoxPart& part) {
                          const Eigen::Vector3d in_part = part.part_from_box * q;
@@ -224,11 +239,18 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
 {
   std::vector<Box> still;
   std::vector<const Box*> moving;
+  std::vector<BoxMotion> motions;
   for (const Box& box : boxes)
     if (box.box_from_cloud_end)
+    {
       moving.push_back(&box);
+      motions.emplace_back(box);
+    }
     else
       still.push_back(box);
+  std::vector<Eigen::Isometry3d> poses;  // of the moving boxes, per point of a chunk
+  // the ray test's moving boxes are these, in this order, unless it has a body of its own
+  const bool shared_poses = options.ray_boxes.empty();
   const auto tests = prepareBoxes<Scalar>(still);
   // ~crop_engine pcl: pcl::CropBox finds what lies in each box's bounds, over the whole cloud first
   std::vector<std::vector<uint8_t>> in_bounds;
@@ -266,9 +288,12 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
           markInside<Scalar>(chunk, n, step, xyz, tests[k].bound, inside);
       }
       if (!moving.empty())
-        markInsideMoving<Scalar>(chunk, n, step, xyz, moving, *options.clock, inside);
+      {
+        posesDuring(chunk, n, step, motions, *options.clock, poses);
+        markInsideMoving<Scalar>(chunk, n, step, xyz, moving, poses, inside);
+      }
       if (ray.active())
-        ray.mark<Scalar>(chunk, n, step, xyz, inside);
+        ray.mark<Scalar>(chunk, n, step, xyz, inside, shared_poses && !moving.empty() ? poses.data() : nullptr);
       uint32_t m = 0;
       for (uint32_t i = 0; i < n; ++i)  // branch-free append
       {

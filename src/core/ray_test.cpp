@@ -67,7 +67,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   for (const Box& box : all_boxes)
     if (box.box_from_cloud_end)
     {
-      moving_.push_back(Moving{box, rayParts(box)});
+      moving_.push_back(Moving{BoxMotion(box), rayParts(box)});
       for (const BoxPart& part : moving_.back().parts)  // at either end of the sweep
         for (const Eigen::Isometry3d& pose : {box.box_from_cloud, *box.box_from_cloud_end})
           if (containsPoint(part, part.part_from_box * pose * options.origin))
@@ -201,7 +201,8 @@ bool RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::V
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
 template <typename Scalar>
-void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const
+void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
+                         const Eigen::Isometry3d* poses) const
 {
   for (uint32_t i = 0; i < n; ++i)
   {
@@ -213,16 +214,16 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
     const Eigen::Vector3d p(x, y, z);
     if (inside[i] || !p.allFinite())
       continue;
-    const double f = clock_->fraction(point);
+    const double f = poses ? 0 : clock_->fraction(point);
     const auto shadowed = [&] {
-      for (const Moving& box : moving_)
+      for (std::size_t k = 0; k < moving_.size(); ++k)
       {
-        const Eigen::Isometry3d box_from_cloud = poseDuring(box.box, f);
-        for (const BoxPart& part : box.parts)
+        const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
+        const Eigen::Vector3d p_box = box_from_cloud * p, o_box = box_from_cloud * options_.origin;
+        for (const BoxPart& part : moving_[k].parts)
         {
-          const Eigen::Isometry3d part_from_cloud = part.part_from_box * box_from_cloud;
-          const Eigen::Vector3d o = part_from_cloud * options_.origin;
-          if (!containsPoint(part, o) && shadowedBy(part, o, part_from_cloud * p, options_))
+          const Eigen::Vector3d o = part.part_from_box * o_box;
+          if (!containsPoint(part, o) && shadowedBy(part, o, part.part_from_box * p_box, options_))
             return true;
         }
       }
@@ -233,10 +234,13 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
 }
 
 template <typename Scalar>
-void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside) const
+void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
+                   const Eigen::Isometry3d* moving_poses) const
 {
   if (!moving_.empty())
-    markMoving<Scalar>(chunk, n, step, xyz, inside);
+    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses);
+  if (!any_tested_ && options_.min_range <= 0)
+    return;  // every box moves (a scan's): nothing left to test here
   const double min_range2 = options_.min_range * options_.min_range;
   for (uint32_t i = 0; i < n; ++i)
   {
@@ -271,7 +275,9 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   }
 }
 
-template void RayTest::mark<float>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*) const;
-template void RayTest::mark<double>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*) const;
+template void RayTest::mark<float>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*,
+                                   const Eigen::Isometry3d*) const;
+template void RayTest::mark<double>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*,
+                                    const Eigen::Isometry3d*) const;
 
 }  // namespace aabb_body_filter

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 
 #include "aabb_body_filter/crop.hpp"
@@ -61,7 +62,7 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
                        std::vector<std::string>* left_out)
 {
   validate(layout);
-  std::vector<uint8_t> returns(n * kStep);
+  const std::unique_ptr<uint8_t[]> returns(new uint8_t[n * kStep]);  // written before it is read
   uint32_t count = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -72,7 +73,7 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     if (!std::isfinite(r) || r < layout.range_min || r > layout.range_max)
       continue;  // no return: left as it is
     const double angle = layout.angle_min + double(i) * layout.angle_increment;
-    uint8_t* point = returns.data() + std::size_t(count++) * kStep;
+    uint8_t* point = returns.get() + std::size_t(count++) * kStep;
     put(point, 0, r * std::cos(angle));
     put(point, 8, r * std::sin(angle));
     put(point, 16, 0.0);
@@ -85,12 +86,12 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     return 0;
   const CloudLayout cloud = returnsLayout(count);
   CropOptions options{invert, false, ray, {}, SweepClock{PointTime{kPlace, FieldType::Float64, 1, 0}, 0, 1}};
-  std::vector<uint8_t> kept(count * kStep), gone(count * kStep);
-  const CropResult r = cropCloud(returns.data(), cloud.row_step, cloud, boxes, options, kept.data(), gone.data());
+  const std::unique_ptr<uint8_t[]> kept(new uint8_t[cloud.row_step]), gone(new uint8_t[cloud.row_step]);
+  const CropResult r = cropCloud(returns.get(), cloud.row_step, cloud, boxes, options, kept.get(), gone.get());
   for (std::size_t k = 0; k < r.removed_points; ++k)
   {
     double beam = 0;
-    std::memcpy(&beam, gone.data() + k * kStep + kBeam, sizeof beam);
+    std::memcpy(&beam, gone.get() + k * kStep + kBeam, sizeof beam);
     out[std::size_t(beam)] = removed_value;
     if (removed)
       removed[std::size_t(beam)] = 1;
