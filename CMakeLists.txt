@@ -96,14 +96,13 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 
 # Benchmarks (make bench).
 add_executable(bench_core bench/bench_core.cpp)
-target_include_directories(bench_core PRIVATE src/core)
+target_include_directories(bench_core PRIVATE src)
 target_include_directories(bench_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(bench_core aabb_body_filter_core ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 add_library(aabb_body_filter_bench_nodelets bench/bench_nodelets.cpp)
 target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_include_directories(aabb_body_filter_bench_nodelets PRIVATE src/core)
 target_include_directories(aabb_body_filter_bench_nodelets SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_bench_nodelets aabb_body_filter_core ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES}
   ${catkin_LIBRARIES})

@@ -11,7 +11,7 @@
 
 #include "aabb_body_filter/crop.hpp"
 #include "aabb_body_filter/filter_config.hpp"
-#include "pcl_crop_box.hpp"
+#include "core/pcl_crop_box.hpp"
 #include "lidar_clouds.hpp"
 
 namespace
