@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <memory>
+#include <vector>
 #include <stdexcept>
 
 #include "aabb_body_filter/crop.hpp"
@@ -62,7 +62,12 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
                        std::vector<std::string>* left_out)
 {
   validate(layout);
-  const std::unique_ptr<uint8_t[]> returns(new uint8_t[n * kStep]);  // written before it is read
+  // The returns, what the crop keeps and what it removes, in one buffer kept from scan to scan: freed
+  // and allocated anew, glibc hands it back to the kernel and each scan pays its page faults again.
+  thread_local std::vector<uint8_t> buffer;
+  if (buffer.size() < 3 * n * kStep)
+    buffer.resize(3 * n * kStep);
+  uint8_t* const returns = buffer.data();
   uint32_t count = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -73,7 +78,7 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     if (!std::isfinite(r) || r < layout.range_min || r > layout.range_max)
       continue;  // no return: left as it is
     const double angle = layout.angle_min + double(i) * layout.angle_increment;
-    uint8_t* point = returns.get() + std::size_t(count++) * kStep;
+    uint8_t* point = returns + std::size_t(count++) * kStep;
     put(point, 0, r * std::cos(angle));
     put(point, 8, r * std::sin(angle));
     put(point, 16, 0.0);
@@ -86,12 +91,12 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     return 0;
   const CloudLayout cloud = returnsLayout(count);
   CropOptions options{invert, false, ray, {}, SweepClock{PointTime{kPlace, FieldType::Float64, 1, 0}, 0, 1}};
-  const std::unique_ptr<uint8_t[]> kept(new uint8_t[cloud.row_step]), gone(new uint8_t[cloud.row_step]);
-  const CropResult r = cropCloud(returns.get(), cloud.row_step, cloud, boxes, options, kept.get(), gone.get());
+  uint8_t *const kept = returns + n * kStep, *const gone = kept + n * kStep;
+  const CropResult r = cropCloud(returns, cloud.row_step, cloud, boxes, options, kept, gone);
   for (std::size_t k = 0; k < r.removed_points; ++k)
   {
     double beam = 0;
-    std::memcpy(&beam, gone.get() + k * kStep + kBeam, sizeof beam);
+    std::memcpy(&beam, gone + k * kStep + kBeam, sizeof beam);
     out[std::size_t(beam)] = removed_value;
     if (removed)
       removed[std::size_t(beam)] = 1;
