@@ -1,11 +1,11 @@
 #include "aabb_body_filter/crop.hpp"
 
-#include "pcl_crop_box.hpp"
-
 #include <algorithm>
 #include <cstring>
-#include <stdexcept>
 #include <limits>
+#include <stdexcept>
+
+#include "pcl_crop_box.hpp"
 
 namespace aabb_body_filter
 {
@@ -211,9 +211,7 @@ void markInsideMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const 
       const Eigen::Vector3d q = poses[i * boxes.size() + k] * p;  // the box's frame at the point's time
       const bool in = within(q, box->min, box->max) &&
                       (box->parts.empty() || std::any_of(box->parts.begin(), box->parts.end(), [&](const BoxPart& part) {
-                         const Eigen::Vector3d in_part = part.part_from_box * q;
-                         return within(in_part, part.min, part.max) &&
-                                insideShape(part, in_part.x(), in_part.y(), in_part.z());
+                         return containsPoint(part, part.part_from_box * q);
                        }));
       if (in)
       {
@@ -359,13 +357,6 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   return result;
 }
 }  // namespace
-
-std::string pclEngineLimits()
-{
-  return "~crop_engine pcl: pcl::CropBox tests the boxes' bounds over a copy of each cloud; it reads x, y, z as "
-         "three FLOAT32 in a row and no padded rows, so clouds of other layouts (and scans) are cropped by the "
-         "native pass; the exact shapes, the ray test and boxes the sensor moves against are the native pass's";
-}
 
 CropResult cropCloud(const uint8_t* data, std::size_t data_size, const CloudLayout& layout,
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)

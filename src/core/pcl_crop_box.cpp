@@ -2,6 +2,8 @@
 
 #include <pcl/filters/crop_box.h>
 
+#include "aabb_body_filter/crop.hpp"
+
 namespace aabb_body_filter
 {
 namespace
@@ -22,6 +24,13 @@ const PointField* field(const CloudLayout& layout, const char* name)
   return nullptr;
 }
 }  // namespace
+
+std::string pclEngineLimits()
+{
+  return "~crop_engine pcl: pcl::CropBox tests the boxes' bounds over a copy of each cloud; it reads x, y, z as "
+         "three FLOAT32 in a row and no padded rows, so clouds of other layouts (and scans) are cropped by the "
+         "native pass; the exact shapes, the ray test and boxes the sensor moves against are the native pass's";
+}
 
 std::string pclUnreadable(const CloudLayout& layout)
 {
