@@ -199,6 +199,20 @@ bool RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::V
   return shadowedBy(part.part, o, q, options_);
 }
 
+namespace
+{
+// A point's x, y, z (possibly unaligned, as in the Velodyne layout).
+template <typename Scalar>
+Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
+{
+  Scalar x, y, z;
+  std::memcpy(&x, point + xyz.x, sizeof x);
+  std::memcpy(&y, point + xyz.y, sizeof y);
+  std::memcpy(&z, point + xyz.z, sizeof z);
+  return Eigen::Vector3d(x, y, z);
+}
+}  // namespace
+
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
 template <typename Scalar>
 void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
@@ -207,11 +221,7 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
   for (uint32_t i = 0; i < n; ++i)
   {
     const uint8_t* point = chunk + i * step;
-    Scalar x, y, z;
-    std::memcpy(&x, point + xyz.x, sizeof x);
-    std::memcpy(&y, point + xyz.y, sizeof y);
-    std::memcpy(&z, point + xyz.z, sizeof z);
-    const Eigen::Vector3d p(x, y, z);
+    const Eigen::Vector3d p = pointAt<Scalar>(point, xyz);
     if (inside[i] || !p.allFinite())
       continue;
     const double f = poses ? 0 : clock_->fraction(point);
@@ -247,11 +257,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     if (inside[i])
       continue;
     const uint8_t* point = chunk + i * step;
-    Scalar x, y, z;
-    std::memcpy(&x, point + xyz.x, sizeof x);
-    std::memcpy(&y, point + xyz.y, sizeof y);
-    std::memcpy(&z, point + xyz.z, sizeof z);
-    const Eigen::Vector3d p(x, y, z);
+    const Eigen::Vector3d p = pointAt<Scalar>(point, xyz);
     if (!p.allFinite())
       continue;
     const Eigen::Vector3d d = p - options_.origin;
