@@ -43,7 +43,7 @@ def test_filter_defaults_and_accepted_values():
         "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "max_aabb_age", "aabb_history",
         "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value",
         "shadow_test", "max_shadow_distance", "range_tolerance", "sensor_frame", "min_range", "beam_divergence",
-        "crop_engine"}
+        "ray_padding", "crop_engine"}
     assert c.crop_engine == _core.CropEngine.NATIVE
     assert "max_aabb_age 2.000 s" in c.describe()
 
@@ -104,7 +104,7 @@ def test_retuned_changes_only_what_is_tunable_with_the_start_up_checks():
                                                    "[0.0, 3600.0] s"),
                           ({"queue_size": 2}, "~queue_size: got 2 (an integer); expected no change while the node "
                                               "runs (tunable: max_aabb_age, on_missing_aabb, invert, shadow_test, "
-                                              "max_shadow_distance, range_tolerance, min_range, beam_divergence)")]:
+                                              "max_shadow_distance, range_tolerance, min_range, beam_divergence, ray_padding)")]:
         with pytest.raises(ValueError) as err:
             config.retuned(changes)
         assert str(err.value) == line

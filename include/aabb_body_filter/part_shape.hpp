@@ -49,6 +49,7 @@ struct BoxPart
   std::vector<Eigen::Vector4d> planes;  // Hull: (normal, offset), inside where normal . q <= offset
   std::string name;                     // its link, for the log
   double padding = 0;                   // m it was grown by on every side (the ray test takes it off)
+  bool bound = false;  // a box around a link or the robot, air as much as body: it shadows nothing behind it
 };
 
 // Whether a point q of the part's frame that lies within [min, max] lies in the part's shape

@@ -2,10 +2,13 @@
 // sensor's origin o to p, extended by `range_tolerance` beyond p, meets a body part, and p lies no
 // farther than `max_shadow` behind where the segment enters it: noisy returns just in front of and
 // behind the surface, the mixed pixels ("veil") beside its edges, and anything seen "through" the
-// body, which a lidar cannot see. A part that contains the origin (the lidar's mount, an AABB
-// around a robot that carries its lidar) would shadow everything: it is left out of the test.
+// body, which a lidar cannot see. A box that is a bound (a link's or the robot's AABB, mostly air)
+// shadows only within `range_tolerance` behind its faces. A part that contains the origin (the
+// lidar's mount, an AABB around a robot that carries its lidar) would shadow everything: it is left
+// out of the test.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +32,8 @@ struct RayOptions
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
   double spread = 0;           // the footprint's radius per metre along the ray: footprintSpread(divergence)
+  double padding = 0;          // m each part grows by for the robot's error from its model, bounded in angle
+                               // near the origin (rayPadding)
   // With per-point times and one time per box (its stamp, s after the cloud's, ascending),
   // each point is tested against the body posed at its own time, between the boxes around it: a
   // sensor or a part that moves during the sweep would otherwise shadow with every pose it had.
@@ -37,10 +42,20 @@ struct RayOptions
 };
 
 // The ray test tests each part without its padding, grown along the ray by the beam's footprint
-// (its centre ray passes within distance * tan(divergence / 2) of a part the footprint touches) plus
-// this (m, float rounding of a float32 point): more would shadow real returns beside every part
-// (0.1 mm, 10% of the footprint's reach at 0.5 m, removed half the environment the demo lost).
+// (its centre ray passes within distance * tan(divergence / 2) of a part the footprint touches) and
+// by rayPadding, plus this (m, float rounding of a float32 point).
 constexpr double kRaySlack = 1e-6;
+
+// The angle (rad, 1 degree) a part's padding may add to it as seen from the origin: a part a few
+// centimetres from the lidar, grown by a centimetre, would shadow a cone of ten degrees around it.
+constexpr double kMaxPaddingAngle = 0.01745;
+
+// What a part `distance` m from the origin (at its nearest) grows by: `padding` (m), at most
+// distance * tan(kMaxPaddingAngle).
+inline double rayPadding(double padding, double distance)
+{
+  return std::min(padding, std::max(distance, 0.0) * std::tan(kMaxPaddingAngle));
+}
 
 // The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
 inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
@@ -51,9 +66,10 @@ bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
 // Whether o (in the part's frame) lies inside the part.
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 
-// A box's parts as the ray test sees them (the box itself when it has none), each without its
-// padding, grown by kRaySlack; the part frames are relative to the box.
-std::vector<BoxPart> rayParts(const Box& box);
+// A box's parts as the ray test sees them (the box itself, a bound, when it has none), each without
+// its padding, grown by kRaySlack and rayPadding(padding, its distance from `origin`, in the box's
+// frame); the part frames are relative to the box.
+std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, double padding);
 
 
 // What the log says of the parts the ray test leaves out ("" for a whole-robot box).

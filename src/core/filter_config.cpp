@@ -14,6 +14,7 @@ constexpr double kMaxShadow = 100.0;    // m: beyond any robot
 constexpr double kMaxTolerance = 1.0;   // m: a lidar noisier than that sees no robot
 constexpr double kMaxMinRange = 10.0;   // m
 constexpr double kMaxDivergence = 0.1;  // rad: about 6 degrees
+constexpr double kMaxRayPadding = 0.1;  // m: a model further off than that needs fixing
 }  // namespace
 
 const ParamTable<FilterConfig>& FilterConfig::table()
@@ -59,7 +60,11 @@ const ParamTable<FilterConfig>& FilterConfig::table()
       numberParam("min_range", &C::min_range, 0, kMaxMinRange, "m", Tunable::Yes,
                   "Returns closer than this to the sensor are removed (its own housing); 0: none."),
       numberParam("beam_divergence", &C::beam_divergence, 0, kMaxDivergence, "rad", Tunable::Yes,
-                  "The full angle of the lidar's beam footprint: the ray test widens each part along each ray by its radius."),
+                  "The full angle of the lidar's beam footprint at 1/e^2 of its peak: the ray test widens each part "
+                  "along each ray by its radius."),
+      numberParam("ray_padding", &C::ray_padding, 0, kMaxRayPadding, "m", Tunable::Yes,
+                  "How far the robot may stand off its model: the ray test grows each part by this, by at most "
+                  "1 degree as seen from the sensor."),
       choiceParam("crop_engine", &C::crop_engine, Tunable::No,
                   "What tests the boxes' bounds: the native single pass, or pcl::CropBox (the same output, slower)."),
   };
@@ -75,6 +80,7 @@ RayOptions FilterConfig::rayOptions(const Eigen::Vector3d& origin) const
   ray.max_shadow = max_shadow_distance;
   ray.min_range = min_range;
   ray.spread = footprintSpread(beam_divergence);
+  ray.padding = ray_padding;
   return ray;
 }
 

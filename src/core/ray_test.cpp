@@ -11,7 +11,12 @@ namespace aabb_body_filter
 bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
   const double entry = rayEntry(part, o, p, options.range_tolerance, options.spread);
-  return entry >= 0 && (options.max_shadow <= 0 || (p - o).norm() - entry <= options.max_shadow);
+  if (entry < 0)
+    return false;
+  const double behind = (p - o).norm() - entry;
+  if (part.bound)
+    return behind <= std::max(options.range_tolerance, kRaySlack);
+  return options.max_shadow <= 0 || behind <= options.max_shadow;
 }
 
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
@@ -20,14 +25,17 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
          insideShape(part, o.x(), o.y(), o.z());
 }
 
-std::vector<BoxPart> rayParts(const Box& box)
+std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, double padding)
 {
   std::vector<BoxPart> parts =
       box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
-                                                       0, {}, "", 0}}
+                                                       0, {}, "", 0, true}}
                         : box.parts;
   for (BoxPart& part : parts)
-    part = grownBy(part, kRaySlack - part.padding);
+  {
+    const BoxPart model = grownBy(part, -part.padding);
+    part = grownBy(model, kRaySlack + rayPadding(padding, distanceTo(model, part.part_from_box * origin)));
+  }
   return parts;
 }
 
@@ -67,7 +75,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   for (const Box& box : all_boxes)
     if (box.box_from_cloud_end)
     {
-      moving_.push_back(Moving{BoxMotion(box), rayParts(box)});
+      moving_.push_back(Moving{BoxMotion(box), rayParts(box, box.box_from_cloud * options.origin, options.padding)});
       for (const BoxPart& part : moving_.back().parts)  // at either end of the sweep
         for (const Eigen::Isometry3d& pose : {box.box_from_cloud, *box.box_from_cloud_end})
           if (containsPoint(part, part.part_from_box * pose * options.origin))
@@ -81,7 +89,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   for (std::size_t k = 0; k < boxes.size(); ++k)
   {
     const Box& box = boxes[k];
-    const std::vector<BoxPart> ray_parts = rayParts(box);
+    const std::vector<BoxPart> ray_parts = rayParts(box, box.box_from_cloud * options.origin, options.padding);
     parts_of_box.push_back(ray_parts.size());
     for (const BoxPart& part : ray_parts)
     {

@@ -30,11 +30,12 @@ namespace
 py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uint32_t width, uint32_t height,
               uint32_t point_step, uint32_t row_step, bool is_bigendian, bool is_dense, const std::vector<Box>& boxes,
               bool invert, bool keep_organized, bool return_removed, const std::optional<Eigen::Vector3d>& ray_origin,
-              double range_tolerance, double max_shadow, double min_range, double divergence, CropEngine engine)
+              double range_tolerance, double max_shadow, double min_range, double divergence, double ray_padding,
+              CropEngine engine)
 {
   const ByteView in(data);
   const RayOptions ray{bool(ray_origin), ray_origin.value_or(Eigen::Vector3d::Zero()), range_tolerance, max_shadow,
-                       min_range, footprintSpread(divergence), std::nullopt, {}};
+                       min_range, footprintSpread(divergence), ray_padding, std::nullopt, {}};
   const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, is_bigendian, is_dense);
   validateLayout(layout, in.size());  // before allocating anything
 
@@ -180,14 +181,14 @@ PYBIND11_MODULE(_core, m)
         py::arg("boxes") = std::vector<Box>{}, py::arg("invert") = false, py::arg("keep_organized") = true,
         py::arg("return_removed") = false, py::arg("ray_origin") = py::none(), py::arg("range_tolerance") = 0.0,
         py::arg("max_shadow") = 0.0, py::arg("min_range") = 0.0, py::arg("divergence") = 0.0,
-        py::arg("engine") = CropEngine::Native,
+        py::arg("ray_padding") = 0.0, py::arg("engine") = CropEngine::Native,
         "Removes the finite points inside any box (or, with invert, all others) from a PointCloud2 buffer.\n\n"
         "fields: list of (name, offset, datatype, count) as sensor_msgs/PointField. data is read in place\n"
         "(no copy) with the GIL released. Returns a dict: data (bytes), width, height, row_step, is_dense,\n"
         "removed_count, removed_data (bytes of the removed points, compacted, or None).\n"
         "Organized clouds (height > 1) stay organized with keep_organized: removed points get NaN x, y, z.\n"
         "With ray_origin (the sensor's origin in the cloud's frame) also the ray test (ray_test.hpp) with\n"
-        "range_tolerance, max_shadow (0: unlimited), min_range and divergence. engine: the CropEngine that\n"
+        "range_tolerance, max_shadow (0: unlimited), min_range, divergence and ray_padding. engine: the CropEngine that\n"
         "tests the boxes' bounds (CropEngine.PCL: pcl::CropBox).\n"
         "Raises ValueError naming the problem for a malformed cloud or box.");
 

@@ -163,11 +163,12 @@ TEST(FilterSession, TheRayTestsOwnPosesAreOptional)
 
 TEST(FilterSession, ABoxWithoutItsOwnPoseKeepsTheContainmentsPoseAndTime)
 {
-  // a 0.1 m cube at x = 1 m, boxes at -10, 40 and 120 ms around a sweep of 0 to 90 ms; a point 1 m
-  // behind the cube's centre line at 0 ms. The containment poses the first box at the sweep's start.
+  // a 0.1 m cube at x = 1 m, boxes at -10, 40 and 120 ms around a sweep of 0 to 90 ms; a point 5 cm
+  // in front of the cube (within ~range_tolerance: the ray test's) on its centre line at 0 ms.
+  // The containment poses the first box at the sweep's start.
   CloudLayout layout;  // not a structured binding: the lambdas below capture it
   std::vector<uint8_t> data;
-  std::tie(layout, data) = timedPoints({{2, 0, 0, 0}, {0, 3, 0, 0.09f}});  // behind the cube; beside it, late
+  std::tie(layout, data) = timedPoints({{0.9f, 0, 0, 0}, {0, 3, 0, 0.09f}});  // in front of the cube; beside it, late
   const auto session = boxesAroundTheSweep({0.95, -0.05, -0.05}, {0.1, 0.1, 0.1});
   FilterSession& s = *session;
   const Plan plan = s.planCloud(S, "base_link", layout, data.data(), data.size());

@@ -59,7 +59,8 @@ TEST(ParamTable, EveryRowIsReadAndNamedOnce)
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
   EXPECT_EQ(FilterConfig::tunableNames(), (std::vector<std::string>{"max_aabb_age", "on_missing_aabb", "invert",
                                                                      "shadow_test", "max_shadow_distance",
-                                                                     "range_tolerance", "min_range", "beam_divergence"}));
+                                                                     "range_tolerance", "min_range", "beam_divergence",
+                                                                     "ray_padding"}));
   EXPECT_EQ(PublisherConfig::tunableNames(), (std::vector<std::string>{"tolerance", "padding_scale", "shape_padding"}));
 }
 
@@ -101,7 +102,7 @@ TEST(ParamTable, OnlyTunablesChangeWhileRunning)
   EXPECT_EQ(c.retuned({{"invert", ParamValue::of(true)}}).invert, true);
   EXPECT_EQ(errorOf([&] { c.retuned({{"queue_size", ParamValue::of(int64_t(2))}}); }),
             "~queue_size: got 2 (an integer); expected no change while the node runs (tunable: max_aabb_age, "
-            "on_missing_aabb, invert, shadow_test, max_shadow_distance, range_tolerance, min_range, beam_divergence)");
+            "on_missing_aabb, invert, shadow_test, max_shadow_distance, range_tolerance, min_range, beam_divergence, ray_padding)");
 }
 
 TEST(ParamTable, ReconfigureSplitsAListOfThreeIntoAxes)

@@ -34,6 +34,19 @@ RayOptions options(double tolerance, double shadow, Eigen::Vector3d origin = Eig
 }
 
 const Eigen::Vector3d kSensor(-2, 0, 0);
+
+// Whether the ray test of one box removes one float point.
+struct RayTestProbe
+{
+  static bool shadowed(const Box& box, const RayOptions& ray, const Eigen::Vector3d& p)
+  {
+    const float xyz[3] = {float(p.x()), float(p.y()), float(p.z())};
+    uint8_t inside = 0;
+    RayTest(std::vector<Box>{box}, ray).mark<float>(reinterpret_cast<const uint8_t*>(xyz), 1, 12, XyzAccess{0, 4, 8},
+                                                     &inside);
+    return inside;
+  }
+};
 }  // namespace
 
 TEST(RayTest, EntryIntoEachKind)
@@ -72,6 +85,40 @@ TEST(RayTest, WhatAPartShadows)
   EXPECT_FALSE(shadowedBy(body, kSensor, {-0.6, 0, 0}, o)) << "in front beyond it";
 }
 
+TEST(RayTest, ABoundShadowsOnlyWithinTheRangeTolerance)
+{
+  BoxPart bound = cube(0.5);
+  bound.bound = true;  // a link's AABB: mostly air
+  const RayOptions o = options(0.05, 2.0);
+  EXPECT_TRUE(shadowedBy(bound, kSensor, {-0.54, 0, 0}, o)) << "just in front of it";
+  EXPECT_FALSE(shadowedBy(bound, kSensor, {0.54, 0, 0}, o)) << "just behind its far face";
+  EXPECT_FALSE(shadowedBy(bound, kSensor, {1.0, 0, 0}, o)) << "behind it";
+  EXPECT_TRUE(shadowedBy(cube(0.5), kSensor, {1.0, 0, 0}, o)) << "a shape shadows";
+}
+
+TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
+{
+  EXPECT_DOUBLE_EQ(rayPadding(0.01, 2.0), 0.01);
+  EXPECT_NEAR(rayPadding(0.01, 0.08), 0.08 * std::tan(kMaxPaddingAngle), 1e-12) << "8 cm away: 1.4 mm";
+  EXPECT_EQ(rayPadding(0.01, -1.0), 0.0);
+  // a 0.5 m cube 2 m away grows by 1 cm; a 5 cm cube 5 cm from the sensor by 0.9 mm
+  Box far;
+  far.min = Eigen::Vector3d::Constant(-0.5);
+  far.max = Eigen::Vector3d::Constant(0.5);
+  far.parts = {cube(0.5)};
+  EXPECT_NEAR(rayParts(far, {-2.5, 0, 0}, 0.01)[0].max.y(), 0.51, 1e-5);
+  Box near = far;
+  near.parts = {cube(0.05)};
+  EXPECT_NEAR(rayParts(near, {-0.1, 0, 0}, 0.01)[0].max.y(), 0.05 + 0.05 * std::tan(kMaxPaddingAngle), 1e-5);
+  // a return whose ray passes 5 mm beside the far cube is the body's with the padding, not without it
+  RayOptions padded = options(0.05, 2.0, {-2.5, 0, 0});
+  padded.padding = 0.01;
+  const Eigen::Vector3d beside(1.0, 0.505 * 3.5 / 2, 0);  // y = 0.505 at the near face, x = -0.5
+  EXPECT_TRUE(RayTestProbe::shadowed(far, padded, beside));
+  padded.padding = 0;
+  EXPECT_FALSE(RayTestProbe::shadowed(far, padded, beside));
+}
+
 TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
 {
   Box robot;  // the whole-robot box holds the sensor; a link box in front of it does not
@@ -103,6 +150,7 @@ TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
   Box box;
   box.min = Eigen::Vector3d::Constant(-0.5);
   box.max = Eigen::Vector3d::Constant(0.5);
+  box.parts = {cube(0.5)};  // a shape: it shadows up to ~max_shadow_distance behind it
   RayOptions ray = options(0.05, 2.0);
   ray.min_range = 0.2;  // (-1.9, 0, 0) lies 0.1 m from the sensor
   const CropResult r = cropCloud(data.data(), data.size(), layout, {box}, CropOptions{false, true, ray}, out.data(),

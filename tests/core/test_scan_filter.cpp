@@ -18,6 +18,14 @@ constexpr std::size_t kBeams = 181;
 
 Box box(const Eigen::Vector3d& min, const Eigen::Vector3d& max) { return makeBox(min, max, Eigen::Matrix4d::Identity()); }
 
+// A box that is a body shape (not a bound: the ray test shadows behind it).
+Box shapeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max)
+{
+  Box b = box(min, max);
+  b.parts = {BoxPart{min, max, Eigen::Isometry3d::Identity(), PartShape::Box, 0, {}, "cube", 0}};
+  return b;
+}
+
 std::vector<uint8_t> removedBeams(const std::vector<float>& ranges, const std::vector<Box>& boxes, bool invert = false,
                                   const RayOptions& ray = {})
 {
@@ -101,7 +109,7 @@ TEST(ScanFilter, TheRayTestAndTheMinimumRangeWorkOnScansToo)
   near.range_min = 0.0;
   std::vector<float> out(kBeams);
   std::vector<uint8_t> removed(kBeams);
-  filterScan(ranges.data(), kBeams, near, {box({0.9, -0.1, -0.1}, {1.1, 0.1, 0.1})},
+  filterScan(ranges.data(), kBeams, near, {shapeBox({0.9, -0.1, -0.1}, {1.1, 0.1, 0.1})},
              std::numeric_limits<float>::quiet_NaN(), out.data(), removed.data(), false, ray);
   EXPECT_TRUE(removed[90]) << "seen through the box";
   EXPECT_TRUE(removed[0]) << "within the minimum range";

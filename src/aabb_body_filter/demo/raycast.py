@@ -77,3 +77,21 @@ def sphere(o, d, centre, radius):
     with np.errstate(invalid="ignore"):
         t = -b - np.sqrt(disc)  # NaN where the ray misses
     return _nearest(t)
+
+
+def polytope(o, d, pose, planes):
+    """A convex polytope: planes (M, 4) of (normal, offset) in the pose's frame, inside where
+    normal . q <= offset (a box or a polygonal prism: the rendered robot's cylinders)."""
+    lo, ld = to_local(pose, o, d)
+    normals, offsets = planes[:, :3], planes[:, 3]
+    gap = offsets - normals @ lo  # > 0: the origin is on the inner side of that plane
+    if np.all(gap >= 0):
+        return np.full(len(d), np.inf)
+    rate = ld @ normals.T  # (N, M): how fast each ray approaches each plane
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = gap[None, :] / rate
+    entering, leaving = rate < 0, rate > 0
+    near = np.max(np.where(entering, t, -np.inf), axis=1)
+    far = np.min(np.where(leaving, t, np.inf), axis=1)
+    parallel_outside = np.any((rate == 0) & (gap[None, :] < 0), axis=1)
+    return _nearest(np.where((far >= np.maximum(near, 0.0)) & ~parallel_outside, near, np.inf))
