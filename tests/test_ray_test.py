@@ -9,11 +9,14 @@ from aabb_body_filter.transforms import homogeneous
 S = 1_000_000_000
 IDENTITY = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
 LEG_RADIUS, LEG_HALF, PAD = 0.03, 0.3, 0.01
+OS1_BEAM = Beam(divergence=0.0031, noise=0.01)  # an Ouster OS1's: 0.18 degrees at half maximum, 1 cm of noise
+# where the ray test's leg ends, seen from 1 m: its radius, ~ray_padding and the footprint's 1/e^2 radius
+TESTED_RADIUS = LEG_RADIUS + 0.01 + 0.0026
 NONE3, NONE_T = np.zeros((0, 3)), np.zeros((0, 3), np.uint32)
 
 
 def session(**params):
-    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5, beam_divergence=0.0035,
+    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5,
                   scan_duration=0.0)
     config.update(params)
     s = _core.FilterSession(_core.FilterConfig.from_params(config))
@@ -43,17 +46,17 @@ def test_noisy_returns_and_the_veil_of_a_leg_are_removed_and_the_scene_beside_it
                                   (np.cos(elevation) * np.sin(azimuth)).ravel(), np.sin(elevation).ravel()])
     leg = [Solid(_core.PartShape.CYLINDER, homogeneous(translation=(1.0, 0.0, 0.0)), radius=LEG_RADIUS, half_length=LEG_HALF)]
     wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
-    distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
+    distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, OS1_BEAM, rng)
     xyz = directions * distance[:, None]
     removed = filtered(session(), xyz)
     robot, veil, env = label == ROBOT, label == VEIL, label == ENVIRONMENT
     assert robot.sum() > 500 and veil.sum() > 20
     assert not (robot & ~removed).any(), "robot returns left"
     assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
-    # the wall is kept wherever the ray passes the leg by more than the padding's width
+    # the wall is kept wherever the ray passes the leg by more than the ray test's padding and footprint
     u = directions
     axis_distance = np.abs(u[:, 1] / np.hypot(u[:, 0], u[:, 1]))  # the ray's from the leg's axis, seen from above
-    beside = env & (axis_distance > LEG_RADIUS + PAD)
+    beside = env & (axis_distance > TESTED_RADIUS)
     assert beside.sum() > 1000 and not (beside & removed).any(), "the wall beside the leg removed"
     assert (env & removed).sum() <= 0.05 * env.sum()
 
@@ -123,7 +126,7 @@ def moving_leg_sweep(seed, start=-0.05):
         leg = [Solid(_core.PartShape.CYLINDER, homogeneous(translation=(1.0, leg_y(t, start), 0.0)), radius=LEG_RADIUS,
                      half_length=LEG_HALF)]
         d = directions[:, columns].reshape(-1, 3)
-        distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, Beam(divergence=0.0035, noise=0.01), rng)
+        distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, OS1_BEAM, rng)
         xyz = (d * distance[:, None]).reshape(-1, len(columns), 3)
         points["x"][:, columns], points["y"][:, columns], points["z"][:, columns] = xyz[..., 0], xyz[..., 1], xyz[..., 2]
         label[:, columns] = lab.reshape(-1, len(columns))
@@ -134,7 +137,7 @@ def moving_leg_sweep(seed, start=-0.05):
 def removed_from_sweep(points, box_ms, lookups=None, start=-0.05, **params):
     """What FilterSession removes from the sweep with the leg's boxes at box_ms (ms after the stamp),
     given the first `lookups` of the plan's transforms (default: all, identities)."""
-    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5, beam_divergence=0.0035,
+    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5,
                   time_field="t")
     config.update(params)
     s = _core.FilterSession(_core.FilterConfig.from_params(config))
@@ -154,11 +157,11 @@ def removed_from_sweep(points, box_ms, lookups=None, start=-0.05, **params):
 
 
 def beside_the_leg(points, label, directions, start=-0.05):
-    """The wall where the ray passes the leg of its own time by more than the padding's width."""
+    """The wall where the ray passes the leg of its own time by more than the ray test's padding and footprint."""
     y_at = leg_y(points["t"] / S, start)
     u = directions
     return (label == ENVIRONMENT) & (np.abs(u[..., 1] - y_at * u[..., 0]) / np.hypot(u[..., 0], u[..., 1]) >
-                                     LEG_RADIUS + PAD)
+                                     TESTED_RADIUS)
 
 
 def test_a_leg_that_moves_during_the_sweep_is_tested_where_it_was_at_each_return():
@@ -196,5 +199,8 @@ def test_the_end_of_the_sweep_meets_the_leg_blended_towards_the_box_after_it():
     assert not (robot & ~removed).any(), "robot returns left"
     assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
     assert not (beside_the_leg(points, label, directions, start) & removed).any(), "the wall beside the leg removed"
-    in_sweep, _ = removed_from_sweep(points, boxes, lookups=4, start=start)
+    # without ~ray_padding (which covers that much of the robot's error from its model)
+    blended, _ = removed_from_sweep(points, boxes, start=start, ray_padding=0.0)
+    assert not (robot & ~blended).any(), "robot returns left without the padding"
+    in_sweep, _ = removed_from_sweep(points, boxes, lookups=4, start=start, ray_padding=0.0)
     assert (robot & late & ~in_sweep).sum() > 0, "the returns after the last box of the sweep met the leg at 90 ms"

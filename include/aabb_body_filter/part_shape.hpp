@@ -39,6 +39,14 @@ struct EnumNames<PartShape>
 // A body part inside a box: one link's box or one collision shape, in its own frame, and where the
 // enclosing box's frame is relative to it (part <- box, the inverse of the part's pose). [min, max]
 // bounds the shape and is tested first.
+// What a part is to the ray test: the body itself, or a box around it that holds air as well.
+enum class PartFill
+{
+  Body,      // a collision shape: it hides what lies behind it
+  LinkBox,   // one link's box: the link reaches its faces, so only rays beside its outline meet the link
+  RobotBox,  // the whole robot's AABB: mostly air; it hides nothing
+};
+
 struct BoxPart
 {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
@@ -49,7 +57,7 @@ struct BoxPart
   std::vector<Eigen::Vector4d> planes;  // Hull: (normal, offset), inside where normal . q <= offset
   std::string name;                     // its link, for the log
   double padding = 0;                   // m it was grown by on every side (the ray test takes it off)
-  bool bound = false;  // a box around a link or the robot, air as much as body: it shadows nothing behind it
+  PartFill fill = PartFill::Body;
 };
 
 // Whether a point q of the part's frame that lies within [min, max] lies in the part's shape

@@ -2,10 +2,10 @@
 // sensor's origin o to p, extended by `range_tolerance` beyond p, meets a body part, and p lies no
 // farther than `max_shadow` behind where the segment enters it: noisy returns just in front of and
 // behind the surface, the mixed pixels ("veil") beside its edges, and anything seen "through" the
-// body, which a lidar cannot see. A box that is a bound (a link's or the robot's AABB, mostly air)
-// shadows only within `range_tolerance` behind its faces. A part that contains the origin (the
-// lidar's mount, an AABB around a robot that carries its lidar) would shadow everything: it is left
-// out of the test.
+// body, which a lidar cannot see. Boxes around the body hold air too (PartFill): a link's box hides
+// only what lies behind its outline (its core is air as much as link), the robot's AABB nothing
+// beyond `range_tolerance`. A part that contains the origin (the lidar's mount, an AABB around a
+// robot that carries its lidar) would shadow everything: it is left out of the test.
 #pragma once
 
 #include <algorithm>
@@ -60,16 +60,24 @@ inline double rayPadding(double padding, double distance)
 // The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
 inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
 
+// A part as the ray test sees it, and for a link's box its core: the box shrunk by what the part
+// grew by (none when nothing is left). A ray through the core sees through the box's air.
+struct RayPart
+{
+  BoxPart part;
+  std::optional<BoxPart> core;
+};
+
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
-bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
+bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
 
 // Whether o (in the part's frame) lies inside the part.
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 
-// A box's parts as the ray test sees them (the box itself, a bound, when it has none), each without
-// its padding, grown by kRaySlack and rayPadding(padding, its distance from `origin`, in the box's
-// frame); the part frames are relative to the box.
-std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, double padding);
+// A box's parts as the ray test sees them (the box itself, the robot's AABB, when it has none), each
+// without its padding, grown by kRaySlack and rayPadding(options.padding, its distance from `origin`,
+// in the box's frame); the part frames are relative to the box.
+std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options);
 
 
 // What the log says of the parts the ray test leaves out ("" for a whole-robot box).
@@ -104,7 +112,7 @@ private:
   static constexpr std::size_t kNone = std::size_t(-1);
   struct Part
   {
-    BoxPart part;
+    RayPart part;
     Eigen::Isometry3d part_from_cloud;
     Eigen::Vector3d origin;  // in the part's frame
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // of its bounding sphere, cloud frame
@@ -135,7 +143,7 @@ private:
   struct Moving
   {
     BoxMotion motion;
-    std::vector<BoxPart> parts;
+    std::vector<RayPart> parts;
   };
 
   RayOptions options_;

@@ -10,7 +10,7 @@ import collections
 from aabb_body_filter import _core, _tf
 
 from .cloud_bytes import parse_cloud
-from .robot_boxes import BoxMaker
+from .robot_boxes import BoxMaker, add_robot_boxes
 from .ros_conversions import (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, current_definition, scan_info,
                               scan_like)
 
@@ -93,18 +93,8 @@ class BagFilter:
         self.box_seq += 1
         arrival = _core.Arrival(now_ns=turn_ns, publisher=PUBLISHER, seq=self.box_seq)
         for session in self.sessions.values():
-            if boxes.shapes is not None:  # the tighter model first, as the node publishes them
-                shapes = boxes.shapes
-                self._log(session.add_body_shapes(boxes.stamp_ns, config.base_frame, shapes.links,
-                                                  [kind.primitive for kind in shapes.kinds],
-                                                  shapes.dimensions, boxes.shape_positions, boxes.shape_orientations,
-                                                  shapes.vertices, shapes.triangles, shapes.paddings, arrival=arrival))
-            if boxes.link_mins is not None:
-                self._log(session.add_link_boxes(boxes.stamp_ns, config.base_frame, self.maker.model.frames,
-                                                 boxes.link_mins, boxes.link_sizes, boxes.link_positions,
-                                                 boxes.link_orientations, boxes.link_paddings, arrival=arrival))
-            self._log(session.add_aabb(boxes.stamp_ns, config.base_frame, boxes.aabb_min, boxes.aabb_size,
-                                       arrival=arrival))
+            for outcome in add_robot_boxes(session, boxes, config.base_frame, self.maker.model.frames, arrival):
+                self._log(outcome)
 
     def _add_tf(self, raw, connection, is_static, now_ns):
         """As aabb_publisher's tf feed when boxes are made here (transforms stamped beyond its

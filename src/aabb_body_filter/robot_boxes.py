@@ -111,3 +111,21 @@ class BoxMaker:
             paddings = self.model.shapes.link_paddings(config.padding_scale) + tolerance_margin(config.tolerance)
             self._link_boxes = (key, (*apply_tolerance(lo, hi, config.tolerance), paddings))
         return self._link_boxes[1]
+
+
+def add_robot_boxes(session, boxes, base_frame, frames, arrival):
+    """Hands RobotBoxes to a FilterSession as aabb_publisher's messages: the tightest model first, as
+    the node publishes them. The outcomes, one per message."""
+    outcomes = []
+    if boxes.shapes is not None:
+        shapes = boxes.shapes
+        outcomes.append(session.add_body_shapes(boxes.stamp_ns, base_frame, shapes.links,
+                                                [kind.primitive for kind in shapes.kinds], shapes.dimensions,
+                                                boxes.shape_positions, boxes.shape_orientations, shapes.vertices,
+                                                shapes.triangles, shapes.paddings, arrival=arrival))
+    if boxes.link_mins is not None:
+        outcomes.append(session.add_link_boxes(boxes.stamp_ns, base_frame, frames, boxes.link_mins, boxes.link_sizes,
+                                               boxes.link_positions, boxes.link_orientations, boxes.link_paddings,
+                                               arrival=arrival))
+    outcomes.append(session.add_aabb(boxes.stamp_ns, base_frame, boxes.aabb_min, boxes.aabb_size, arrival=arrival))
+    return outcomes

@@ -82,7 +82,7 @@ std::vector<BoxPart> partsOf(const std::vector<LinkBox>& links)
   for (const LinkBox& l : links)
     parts.push_back(
         BoxPart{l.min, l.min + l.size, poseOf(l.position, l.orientation_xyzw).inverse(), PartShape::Box, 0, {}, l.link,
-                l.padding, true});
+                l.padding, PartFill::LinkBox});
   return parts;
 }
 

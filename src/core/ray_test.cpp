@@ -8,15 +8,23 @@
 
 namespace aabb_body_filter
 {
-bool shadowedBy(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
-  const double entry = rayEntry(part, o, p, options.range_tolerance, options.spread);
+  const double entry = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
   if (entry < 0)
     return false;
   const double behind = (p - o).norm() - entry;
-  if (part.bound)
-    return behind <= std::max(options.range_tolerance, kRaySlack);
-  return options.max_shadow <= 0 || behind <= options.max_shadow;
+  if (behind <= std::max(options.range_tolerance, kRaySlack))
+    return true;  // noise about its surface
+  if (options.max_shadow > 0 && behind > options.max_shadow)
+    return false;
+  switch (part.part.fill)
+  {
+    case PartFill::Body: return true;
+    case PartFill::LinkBox: return !part.core || rayEntry(*part.core, o, p, 0, 0) < 0;
+    case PartFill::RobotBox: return false;
+  }
+  return false;
 }
 
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
@@ -25,18 +33,26 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
          insideShape(part, o.x(), o.y(), o.z());
 }
 
-std::vector<BoxPart> rayParts(const Box& box, const Eigen::Vector3d& origin, double padding)
+std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options)
 {
-  std::vector<BoxPart> parts =
+  const std::vector<BoxPart> parts =
       box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
-                                                       0, {}, "", 0, true}}
+                                                       0, {}, "", 0, PartFill::RobotBox}}
                         : box.parts;
-  for (BoxPart& part : parts)
+  std::vector<RayPart> out;
+  for (const BoxPart& part : parts)
   {
     const BoxPart model = grownBy(part, -part.padding);
-    part = grownBy(model, kRaySlack + rayPadding(padding, distanceTo(model, part.part_from_box * origin)));
+    const double distance = distanceTo(model, part.part_from_box * origin);
+    const double growth = kRaySlack + rayPadding(options.padding, distance);
+    RayPart ray{grownBy(model, growth), std::nullopt};
+    // the core: what the part's outline, grown by that and the footprint there, leaves of the box
+    const BoxPart core = grownBy(model, -(growth + options.spread * distance));
+    if (part.fill == PartFill::LinkBox && (core.min.array() < core.max.array()).all())
+      ray.core = core;
+    out.push_back(std::move(ray));
   }
-  return parts;
+  return out;
 }
 
 namespace
@@ -75,11 +91,11 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   for (const Box& box : all_boxes)
     if (box.box_from_cloud_end)
     {
-      moving_.push_back(Moving{BoxMotion(box), rayParts(box, box.box_from_cloud * options.origin, options.padding)});
-      for (const BoxPart& part : moving_.back().parts)  // at either end of the sweep
+      moving_.push_back(Moving{BoxMotion(box), rayParts(box, box.box_from_cloud * options.origin, options)});
+      for (const RayPart& ray : moving_.back().parts)  // at either end of the sweep
         for (const Eigen::Isometry3d& pose : {box.box_from_cloud, *box.box_from_cloud_end})
-          if (containsPoint(part, part.part_from_box * pose * options.origin))
-            leaveOut(part.name);
+          if (containsPoint(ray.part, ray.part.part_from_box * pose * options.origin))
+            leaveOut(ray.part.name);
     }
   const std::vector<Box> boxes = stillBoxes(all_boxes);
   boxes_ = boxes.size();
@@ -89,12 +105,13 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   for (std::size_t k = 0; k < boxes.size(); ++k)
   {
     const Box& box = boxes[k];
-    const std::vector<BoxPart> ray_parts = rayParts(box, box.box_from_cloud * options.origin, options.padding);
+    const std::vector<RayPart> ray_parts = rayParts(box, box.box_from_cloud * options.origin, options);
     parts_of_box.push_back(ray_parts.size());
-    for (const BoxPart& part : ray_parts)
+    for (const RayPart& ray : ray_parts)
     {
+      const BoxPart& part = ray.part;
       Part p;
-      p.part = part;
+      p.part = ray;
       p.part_from_cloud = part.part_from_box * box.box_from_cloud;
       p.origin = p.part_from_cloud * options.origin;
       if (containsPoint(part, p.origin))
@@ -136,7 +153,8 @@ void RayTest::linkToNextBox(const std::vector<std::size_t>& parts_of_box)
     {
       Part& part = parts_[first_of_box_[k] + i];
       const Part& next = parts_[first_of_box_[k + 1] + i];
-      if (!part.tested || !next.tested || part.part.shape != next.part.shape || part.part.name != next.part.name)
+      if (!part.tested || !next.tested || part.part.part.shape != next.part.part.shape ||
+          part.part.part.name != next.part.part.name)
         continue;
       part.next = first_of_box_[k + 1] + i;
       part.swept = sphereOf((part.centre + next.centre) / 2,
@@ -238,10 +256,10 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
       {
         const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
         const Eigen::Vector3d p_box = box_from_cloud * p, o_box = box_from_cloud * options_.origin;
-        for (const BoxPart& part : moving_[k].parts)
+        for (const RayPart& ray : moving_[k].parts)
         {
-          const Eigen::Vector3d o = part.part_from_box * o_box;
-          if (!containsPoint(part, o) && shadowedBy(part, o, part.part_from_box * p_box, options_))
+          const Eigen::Vector3d o = ray.part.part_from_box * o_box;
+          if (!containsPoint(ray.part, o) && shadowedBy(ray, o, ray.part.part_from_box * p_box, options_))
             return true;
         }
       }

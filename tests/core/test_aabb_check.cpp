@@ -49,7 +49,7 @@ TEST(AabbCheck, TheRayTestTakesALinkBoxsPaddingOff)
   LinkBox link{"arm", {-0.1, -0.1, -0.1}, {0.2, 0.2, 0.2}, {0, 0, 0}, {0, 0, 0, 1}, 0.05};
   Box box;
   box.parts = partsOf({link});
-  const BoxPart part = rayParts(box, Eigen::Vector3d(5, 0, 0), 0)[0];
+  const BoxPart part = rayParts(box, Eigen::Vector3d(5, 0, 0), RayOptions{})[0].part;
   EXPECT_NEAR(part.max.x(), 0.05, 1e-5);
   EXPECT_NEAR(part.min.y(), -0.05, 1e-5);
 }

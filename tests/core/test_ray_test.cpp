@@ -76,24 +76,42 @@ TEST(RayTest, WhatAPartShadows)
 {
   const BoxPart body = cube(0.5);
   const RayOptions o = options(0.05, 2.0);
-  EXPECT_TRUE(shadowedBy(body, kSensor, {1.0, 0, 0}, o)) << "straight behind, within the distance";
-  EXPECT_TRUE(shadowedBy(body, kSensor, {1.4, 0.1, 0}, o)) << "1.9 m behind the entry";
-  EXPECT_FALSE(shadowedBy(body, kSensor, {3.0, 0, 0}, o)) << "beyond ~max_shadow_distance";
-  EXPECT_TRUE(shadowedBy(body, kSensor, {3.0, 0, 0}, options(0.05, 0.0))) << "0: unlimited";
-  EXPECT_FALSE(shadowedBy(body, kSensor, {1.0, 1.0, 0}, o)) << "beside";
-  EXPECT_TRUE(shadowedBy(body, kSensor, {-0.54, 0, 0}, o)) << "in front within ~range_tolerance";
-  EXPECT_FALSE(shadowedBy(body, kSensor, {-0.6, 0, 0}, o)) << "in front beyond it";
+  EXPECT_TRUE(shadowedBy({body, {}}, kSensor, {1.0, 0, 0}, o)) << "straight behind, within the distance";
+  EXPECT_TRUE(shadowedBy({body, {}}, kSensor, {1.4, 0.1, 0}, o)) << "1.9 m behind the entry";
+  EXPECT_FALSE(shadowedBy({body, {}}, kSensor, {3.0, 0, 0}, o)) << "beyond ~max_shadow_distance";
+  EXPECT_TRUE(shadowedBy({body, {}}, kSensor, {3.0, 0, 0}, options(0.05, 0.0))) << "0: unlimited";
+  EXPECT_FALSE(shadowedBy({body, {}}, kSensor, {1.0, 1.0, 0}, o)) << "beside";
+  EXPECT_TRUE(shadowedBy({body, {}}, kSensor, {-0.54, 0, 0}, o)) << "in front within ~range_tolerance";
+  EXPECT_FALSE(shadowedBy({body, {}}, kSensor, {-0.6, 0, 0}, o)) << "in front beyond it";
 }
 
 TEST(RayTest, ABoundShadowsOnlyWithinTheRangeTolerance)
 {
-  BoxPart bound = cube(0.5);
-  bound.bound = true;  // a link's AABB: mostly air
+  BoxPart robot = cube(0.5);
+  robot.fill = PartFill::RobotBox;  // the robot's AABB: mostly air
   const RayOptions o = options(0.05, 2.0);
-  EXPECT_TRUE(shadowedBy(bound, kSensor, {-0.54, 0, 0}, o)) << "just in front of it";
-  EXPECT_FALSE(shadowedBy(bound, kSensor, {0.54, 0, 0}, o)) << "just behind its far face";
-  EXPECT_FALSE(shadowedBy(bound, kSensor, {1.0, 0, 0}, o)) << "behind it";
-  EXPECT_TRUE(shadowedBy(cube(0.5), kSensor, {1.0, 0, 0}, o)) << "a shape shadows";
+  EXPECT_TRUE(shadowedBy({robot, {}}, kSensor, {-0.54, 0, 0}, o)) << "just in front of it";
+  EXPECT_FALSE(shadowedBy({robot, {}}, kSensor, {0.54, 0, 0}, o)) << "just behind its far face";
+  EXPECT_FALSE(shadowedBy({robot, {}}, kSensor, {1.0, 0, 0}, o)) << "behind it";
+  EXPECT_TRUE(shadowedBy({cube(0.5), {}}, kSensor, {1.0, 0, 0}, o)) << "a shape shadows";
+}
+
+TEST(RayTest, ALinkBoxHidesWhatLiesBehindItsOutlineOnly)
+{
+  // a link's box of 0.5 m half size, 2 m from the sensor, grown by 1 cm: its core is 0.49 m and less
+  Box box;
+  box.min = Eigen::Vector3d::Constant(-0.5);
+  box.max = Eigen::Vector3d::Constant(0.5);
+  box.parts = {cube(0.5)};
+  box.parts[0].fill = PartFill::LinkBox;
+  RayOptions o = options(0.05, 2.0, {-2.5, 0, 0});
+  o.padding = 0.01;
+  const std::vector<RayPart> parts = rayParts(box, o.origin, o);
+  ASSERT_TRUE(parts[0].core);
+  EXPECT_NEAR(parts[0].core->max.y(), 0.49, 1e-5);
+  EXPECT_FALSE(shadowedBy(parts[0], o.origin, {1.0, 0, 0}, o)) << "behind its middle: seen through its air";
+  EXPECT_TRUE(shadowedBy(parts[0], o.origin, {1.0, 0.495 * 3.5 / 2, 0}, o)) << "behind its outline";
+  EXPECT_TRUE(shadowedBy(parts[0], o.origin, {-0.54, 0, 0}, o)) << "just in front of it";
 }
 
 TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
@@ -106,13 +124,13 @@ TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
   far.min = Eigen::Vector3d::Constant(-0.5);
   far.max = Eigen::Vector3d::Constant(0.5);
   far.parts = {cube(0.5)};
-  EXPECT_NEAR(rayParts(far, {-2.5, 0, 0}, 0.01)[0].max.y(), 0.51, 1e-5);
-  Box near = far;
-  near.parts = {cube(0.05)};
-  EXPECT_NEAR(rayParts(near, {-0.1, 0, 0}, 0.01)[0].max.y(), 0.05 + 0.05 * std::tan(kMaxPaddingAngle), 1e-5);
-  // a return whose ray passes 5 mm beside the far cube is the body's with the padding, not without it
   RayOptions padded = options(0.05, 2.0, {-2.5, 0, 0});
   padded.padding = 0.01;
+  EXPECT_NEAR(rayParts(far, {-2.5, 0, 0}, padded)[0].part.max.y(), 0.51, 1e-5);
+  Box near = far;
+  near.parts = {cube(0.05)};
+  EXPECT_NEAR(rayParts(near, {-0.1, 0, 0}, padded)[0].part.max.y(), 0.05 + 0.05 * std::tan(kMaxPaddingAngle), 1e-5);
+  // a return whose ray passes 5 mm beside the far cube is the body's with the padding, not without it
   const Eigen::Vector3d beside(1.0, 0.505 * 3.5 / 2, 0);  // y = 0.505 at the near face, x = -0.5
   EXPECT_TRUE(RayTestProbe::shadowed(far, padded, beside));
   padded.padding = 0;

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _core
-from ..transforms import homogeneous
+from ..transforms import homogeneous, rpy_matrix
 from .lidar_sim import Solid
 
 
@@ -19,6 +19,16 @@ class ModelError:
     joint_latency: float = 0.005  # s: the joint states tell where the robot was this long ago
 
 
+def joint_origin(joint):
+    """A URDF joint's <origin> as a 4x4 pose (parent <- joint)."""
+    origin = joint.find("origin")
+    if origin is None:
+        return np.eye(4)
+    xyz = [float(v) for v in origin.get("xyz", "0 0 0").split()]
+    rpy = [float(v) for v in origin.get("rpy", "0 0 0").split()]
+    return homogeneous(rpy_matrix(*rpy), xyz)
+
+
 def _rotation(axis, angle):
     """4x4 rotation by angle (rad) about a unit axis (Rodrigues)."""
     k = np.asarray(axis, float) / np.linalg.norm(axis)
@@ -27,20 +37,40 @@ def _rotation(axis, angle):
 
 
 class JointChain:
-    """Each link's parent and the axis and offset of the joint that moves it, from a parsed URDF."""
+    """Each link's parent and the joint that moves it (its origin, axis, name and offset), from a
+    parsed URDF."""
 
     MOVING = ("revolute", "continuous")
 
     def __init__(self, root, joint_offset, rng):
-        self.parent, self.offset = {}, {}
+        self.parent, self.offset, self.joint = {}, {}, {}
         for joint in root.findall("joint"):
             child, parent = joint.find("child").get("link"), joint.find("parent").get("link")
             self.parent[child] = parent
-            if joint.get("type") in self.MOVING and joint_offset > 0:
-                axis_el = joint.find("axis")
-                axis = [float(v) for v in (axis_el.get("xyz") if axis_el is not None else "1 0 0").split()]
+            axis_el = joint.find("axis")
+            axis = [float(v) for v in (axis_el.get("xyz") if axis_el is not None else "1 0 0").split()]
+            moving = joint.get("type") in self.MOVING
+            self.joint[child] = (joint.get("name"), joint_origin(joint), axis if moving else None)
+            if moving and joint_offset > 0:
                 angle = joint_offset * rng.uniform(0.75, 1.25) * rng.choice([-1.0, 1.0])
                 self.offset[child] = _rotation(axis, angle)
+
+    def forward(self, positions, links):
+        """base <- link of the given links and their ancestors at joint positions {name: rad} (missing: 0),
+        as robot_state_publisher gives them."""
+        poses = {}
+
+        def pose(link):
+            if link not in poses:
+                if link not in self.parent:
+                    poses[link] = np.eye(4)
+                else:
+                    name, origin, axis = self.joint[link]
+                    turn = _rotation(axis, positions.get(name, 0.0)) if axis is not None else np.eye(4)
+                    poses[link] = pose(self.parent[link]) @ origin @ turn
+            return poses[link]
+
+        return {link: pose(link) for link in self.ancestors(links)}
 
     def ancestors(self, links):
         """The links and every link above them, roots last."""
