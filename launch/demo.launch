@@ -31,11 +31,6 @@
     <arg name="time_field" value="t"/>  <!-- the simulated lidar writes ouster-ros's per-point times -->
   </include>
   <rosparam command="load" ns="aabb_publisher" file="$(find aabb_body_filter)/config/hexapod.yaml"/>
-  <!-- One AABB is no body to cast rays against: the lidar sits just above it, and everything the
-       whole box hides within 2 m would go (19% of the room). Within 0.1 m, the ray test still removes
-       the noisy robot returns just behind its faces. -->
-  <param if="$(eval boxes == 'robot')" name="body_filter/max_shadow_distance" value="0.1"/>
-
   <node pkg="aabb_body_filter" type="demo_report" name="demo_report" output="screen" required="$(arg report_required)">
     <param name="duration" value="$(arg duration)"/>
     <param name="output_dir" value="$(arg output_dir)"/>

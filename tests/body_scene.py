@@ -7,13 +7,13 @@ import numpy as np
 
 from aabb_body_filter import _core
 from aabb_body_filter.demo.lidar_sim import ENVIRONMENT, ROBOT, VEIL, Beam, beam_directions, cast_beams, scene_from_config
-from aabb_body_filter.demo.sim_robot import JointChain, ModelError, rendered_shapes, solids_of_rendered
+from aabb_body_filter.demo.sim_robot import REAL_ROBOT, JointChain, rendered_shapes, solids_of_rendered
 from aabb_body_filter.robot_boxes import BodyModel, BoxMaker, add_robot_boxes
 from aabb_body_filter.urdf_model import collision_shapes, links_with_collision, parse_urdf
 
 S = 1_000_000_000
 HERE = os.path.dirname(os.path.abspath(__file__))
-OS1_BEAM = Beam(divergence=0.0031, noise=0.01)  # an Ouster OS1's: 0.18 degrees at half maximum, 1 cm of noise
+SIM_BEAM = Beam(divergence=0.0035, noise=0.01)  # simulated_lidar's: a 0.2 degree footprint, 1 cm of noise
 
 
 class Poses:
@@ -30,8 +30,8 @@ class Scene:
     """The robot of `urdf` at joint positions {name: rad}, its lidar in `lidar_frame`, in `scene` items
     (lidar_sim.scene_from_config), with `error` (sim_robot.ModelError, latency aside: it stands still)."""
 
-    def __init__(self, urdf, lidar_frame, positions, scene, error=ModelError(), seed=1, width=1024, height=64,
-                 vertical_fov=45.0, beam=OS1_BEAM):
+    def __init__(self, urdf, lidar_frame, positions, scene, error=REAL_ROBOT, seed=1, width=1024, height=64,
+                 vertical_fov=45.0, beam=SIM_BEAM):
         self.urdf = urdf
         self.lidar_frame = lidar_frame
         rng = np.random.default_rng(seed)

@@ -9,7 +9,7 @@ from aabb_body_filter.transforms import homogeneous
 S = 1_000_000_000
 IDENTITY = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
 LEG_RADIUS, LEG_HALF, PAD = 0.03, 0.3, 0.01
-OS1_BEAM = Beam(divergence=0.0031, noise=0.01)  # an Ouster OS1's: 0.18 degrees at half maximum, 1 cm of noise
+SIM_BEAM = Beam(divergence=0.0035, noise=0.01)  # simulated_lidar's: a 0.2 degree footprint, 1 cm of noise
 # where the ray test's leg ends, seen from 1 m: its radius, ~ray_padding and the footprint's 1/e^2 radius
 TESTED_RADIUS = LEG_RADIUS + 0.01 + 0.0026
 NONE3, NONE_T = np.zeros((0, 3)), np.zeros((0, 3), np.uint32)
@@ -46,7 +46,7 @@ def test_noisy_returns_and_the_veil_of_a_leg_are_removed_and_the_scene_beside_it
                                   (np.cos(elevation) * np.sin(azimuth)).ravel(), np.sin(elevation).ravel()])
     leg = [Solid(_core.PartShape.CYLINDER, homogeneous(translation=(1.0, 0.0, 0.0)), radius=LEG_RADIUS, half_length=LEG_HALF)]
     wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
-    distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, OS1_BEAM, rng)
+    distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, SIM_BEAM, rng)
     xyz = directions * distance[:, None]
     removed = filtered(session(), xyz)
     robot, veil, env = label == ROBOT, label == VEIL, label == ENVIRONMENT
@@ -126,7 +126,7 @@ def moving_leg_sweep(seed, start=-0.05):
         leg = [Solid(_core.PartShape.CYLINDER, homogeneous(translation=(1.0, leg_y(t, start), 0.0)), radius=LEG_RADIUS,
                      half_length=LEG_HALF)]
         d = directions[:, columns].reshape(-1, 3)
-        distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, OS1_BEAM, rng)
+        distance, lab = cast_beams(np.zeros(3), d, leg, wall, 50.0, SIM_BEAM, rng)
         xyz = (d * distance[:, None]).reshape(-1, len(columns), 3)
         points["x"][:, columns], points["y"][:, columns], points["z"][:, columns] = xyz[..., 0], xyz[..., 1], xyz[..., 2]
         label[:, columns] = lab.reshape(-1, len(columns))

@@ -32,8 +32,8 @@ struct RayOptions
   double max_shadow = 0;       // m behind the part; 0: unlimited
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
   double spread = 0;           // the footprint's radius per metre along the ray: footprintSpread(divergence)
-  double padding = 0;          // m each part grows by for the robot's error from its model, bounded in angle
-                               // near the origin (rayPadding)
+  double padding = 0;          // m each part grows by for the robot's error from its model (rayPadding)
+  bool organized = false;      // the returns beside each one in its row are known (RayTest::mark's row)
   // With per-point times and one time per box (its stamp, s after the cloud's, ascending),
   // each point is tested against the body posed at its own time, between the boxes around it: a
   // sensor or a part that moves during the sweep would otherwise shadow with every pose it had.
@@ -60,16 +60,40 @@ inline double rayPadding(double padding, double distance)
 // The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
 inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
 
-// A part as the ray test sees it, and for a link's box its core: the box shrunk by what the part
-// grew by (none when nothing is left). A ray through the core sees through the box's air.
+// A part as the ray test sees it; the part with its padding, when that reaches farther and does not
+// hold the origin: what lies within `range_tolerance` of it is the body's (range noise about a
+// surface that stands off its model); and for a link's box its core: the box shrunk by its padding
+// and what the part grew by (none when nothing is left). A ray through the core sees through the
+// box's air.
 struct RayPart
 {
   BoxPart part;
+  BoxPart model;  // without rayPadding: where the beam's footprint itself meets the part
+  std::optional<BoxPart> padded;
   std::optional<BoxPart> core;
 };
 
+// What a part does to a return.
+enum class Shadow
+{
+  None,
+  Body,  // the body's: about its surface, or behind where the beam's footprint meets it
+  Band,  // behind the part only where rayPadding grew it: the body's if it is a mixed pixel
+};
+
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
-bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
+Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
+inline bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+{
+  return shadowOf(part, o, p, options) != Shadow::None;
+}
+
+// A chunk's place in its row of an organized cloud (or a scan), for the returns beside each point.
+struct RowView
+{
+  uint32_t first = 0;  // the chunk's first column
+  uint32_t width = 0;  // the row's
+};
 
 // Whether o (in the part's frame) lies inside the part.
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
@@ -95,9 +119,12 @@ public:
   // Sets inside[i] for the points of a chunk the ray test (or ~min_range) removes. `moving_poses`:
   // the chunk's points' poses of the boxes with a pose at the sweep's end, poses[i * boxes + k], when
   // the caller has them (none: made here).
+  // `row`: where the chunk lies in its row, when the cloud is organized: a return behind a part's
+  // padding band is the body's only when a return beside it in the row lies farther by more than
+  // range_tolerance (a mixed pixel in front of the scene; none: always).
   template <typename Scalar>
   void mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
-            const Eigen::Isometry3d* moving_poses = nullptr) const;
+            const Eigen::Isometry3d* moving_poses = nullptr, const std::optional<RowView>& row = std::nullopt) const;
   // The names of the parts left out for containing the origin ("" for a whole-robot box).
   const std::vector<std::string>& leftOut() const { return left_out_; }
 
@@ -131,10 +158,13 @@ private:
   Sphere sphereOf(const Eigen::Vector3d& centre, double radius) const;
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
   std::optional<When> whenOf(const uint8_t* point) const;  // none: test every box
-  bool shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
-               double towards_next) const;
+  Shadow shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
+                 double towards_next) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
+  template <typename Scalar>
+  bool sceneBeyond(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                   double range) const;
   template <typename Scalar>
   void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                   const Eigen::Isometry3d* poses) const;

@@ -254,7 +254,9 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   std::vector<std::vector<uint8_t>> in_bounds;
   if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still.empty())
     in_bounds = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still);
-  const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, options.ray, options.clock);
+  RayOptions ray_options = options.ray;
+  ray_options.organized = layout.height > 1;
+  const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, ray_options, options.clock);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
   uint8_t inside[kChunkPoints];
@@ -291,7 +293,8 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
         markInsideMoving<Scalar>(chunk, n, step, xyz, moving, poses, inside);
       }
       if (ray.active())
-        ray.mark<Scalar>(chunk, n, step, xyz, inside, shared_poses && !moving.empty() ? poses.data() : nullptr);
+        ray.mark<Scalar>(chunk, n, step, xyz, inside, shared_poses && !moving.empty() ? poses.data() : nullptr,
+                         layout.height > 1 ? std::optional<RowView>(RowView{first, layout.width}) : std::nullopt);
       uint32_t m = 0;
       for (uint32_t i = 0; i < n; ++i)  // branch-free append
       {

@@ -8,23 +8,35 @@
 
 namespace aabb_body_filter
 {
-bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
+  const double range = (p - o).norm(), noise = std::max(options.range_tolerance, kRaySlack);
+  if (part.padded)
+  {
+    const double padded_entry = rayEntry(*part.padded, o, p, options.range_tolerance, options.spread);
+    if (padded_entry >= 0 && range - padded_entry <= noise)
+      return Shadow::Body;  // noise about a surface within its padding
+  }
   const double entry = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
   if (entry < 0)
-    return false;
-  const double behind = (p - o).norm() - entry;
-  if (behind <= std::max(options.range_tolerance, kRaySlack))
-    return true;  // noise about its surface
+    return Shadow::None;
+  const double behind = range - entry;
+  if (behind <= noise)
+    return Shadow::Body;  // noise about its surface
   if (options.max_shadow > 0 && behind > options.max_shadow)
-    return false;
+    return Shadow::None;
   switch (part.part.fill)
   {
-    case PartFill::Body: return true;
-    case PartFill::LinkBox: return !part.core || rayEntry(*part.core, o, p, 0, 0) < 0;
-    case PartFill::RobotBox: return false;
+    case PartFill::Body: break;
+    case PartFill::LinkBox:
+      if (part.core && rayEntry(*part.core, o, p, 0, 0) >= 0)
+        return Shadow::None;
+      break;
+    case PartFill::RobotBox: return Shadow::None;
   }
-  return false;
+  // behind where the beam's footprint meets the part: the body's; behind the padding only: a mixed
+  // pixel when it lies in front of the scene beside it
+  return rayEntry(part.model, o, p, options.range_tolerance, options.spread) >= 0 ? Shadow::Body : Shadow::Band;
 }
 
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
@@ -44,10 +56,14 @@ std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
   {
     const BoxPart model = grownBy(part, -part.padding);
     const double distance = distanceTo(model, part.part_from_box * origin);
-    const double growth = kRaySlack + rayPadding(options.padding, distance);
-    RayPart ray{grownBy(model, growth), std::nullopt};
-    // the core: what the part's outline, grown by that and the footprint there, leaves of the box
-    const BoxPart core = grownBy(model, -(growth + options.spread * distance));
+    // beside the returns of an organized cloud, the band is tested against them: no need to bound it
+    const double growth = kRaySlack + (options.organized ? options.padding : rayPadding(options.padding, distance));
+    RayPart ray{grownBy(model, growth), grownBy(model, kRaySlack), std::nullopt, std::nullopt};
+    if (options.padding > 0 && part.padding > growth && !containsPoint(part, part.part_from_box * origin))
+      ray.padded = part;
+    // the core: what the box's own padding (the publisher's margin for the link's motion and
+    // shapes), that growth and the footprint there leave of it
+    const BoxPart core = grownBy(model, -(part.padding + growth + options.spread * distance));
     if (part.fill == PartFill::LinkBox && (core.min.array() < core.max.array()).all())
       ray.core = core;
     out.push_back(std::move(ray));
@@ -124,7 +140,8 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       const Eigen::Isometry3d cloud_from_part = p.part_from_cloud.inverse();
       const Eigen::Vector3d centre = cloud_from_part * ((part.min + part.max) / 2);
       // the footprint's spread widens the part as seen from the origin: at most by its far side's reach
-      const double half = (part.max - part.min).norm() / 2;
+      const BoxPart& widest = ray.padded ? *ray.padded : part;
+      const double half = std::max((part.max - part.min).norm(), (widest.max - widest.min).norm()) / 2;
       const double radius = half + ((centre - options.origin).norm() + half) * options.spread;
       p.centre = centre;
       p.radius = radius;
@@ -208,21 +225,21 @@ std::optional<RayTest::When> RayTest::whenOf(const uint8_t* point) const
 // Whether the part, posed a fraction `towards_next` of the way to its pose in the next box (the
 // boxes are milliseconds apart: a linear blend of the point and the origin in the part's frame),
 // shadows p (d = p - origin, in the cloud's frame).
-bool RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
-                      double towards_next) const
+Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
+                        double towards_next) const
 {
   if (!part.tested)
-    return false;
+    return Shadow::None;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
   if (!inSphere(next ? part.swept : part.sphere, d, range2))
-    return false;
+    return Shadow::None;
   Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
   if (next)
   {
     q += towards_next * (next->part_from_cloud * p - q);
     o += towards_next * (next->origin - o);
   }
-  return shadowedBy(part.part, o, q, options_);
+  return shadowOf(part.part, o, q, options_);
 }
 
 namespace
@@ -238,6 +255,26 @@ Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
   return Eigen::Vector3d(x, y, z);
 }
 }  // namespace
+
+// Whether a return beside point i of the chunk in its row (two columns either way) lies farther from
+// the origin than `range` by more than range_tolerance: i is then in front of the scene beside it.
+template <typename Scalar>
+bool RayTest::sceneBeyond(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                          double range) const
+{
+  const double beyond = range + options_.range_tolerance;
+  const auto farther = [&](int64_t offset) {
+    const Eigen::Vector3d q = pointAt<Scalar>(chunk + int64_t(i) * int64_t(step) + offset, xyz);
+    return q.allFinite() && (q - options_.origin).squaredNorm() > beyond * beyond;
+  };
+  for (int k : {-2, -1, 1, 2})
+  {
+    const int64_t column = int64_t(row.first) + i + k;
+    if (column >= 0 && column < int64_t(row.width) && farther(k * int64_t(step)))
+      return true;
+  }
+  return false;
+}
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
 template <typename Scalar>
@@ -271,7 +308,7 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
 
 template <typename Scalar>
 void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
-                   const Eigen::Isometry3d* moving_poses) const
+                   const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
 {
   if (!moving_.empty())
     markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses);
@@ -298,18 +335,21 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     const std::optional<When> when = whenOf(point);
     const std::size_t begin = when ? first_of_box_[when->box] : 0;
     const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
-    for (std::size_t j = begin; j < end; ++j)
-      if (shadows(parts_[j], p, d, range2, when ? when->towards_next : 0))
-      {
-        inside[i] = 1;
-        break;
-      }
+    bool band = false;
+    for (std::size_t j = begin; j < end && !inside[i]; ++j)
+    {
+      const Shadow s = shadows(parts_[j], p, d, range2, when ? when->towards_next : 0);
+      inside[i] = s == Shadow::Body;
+      band |= s == Shadow::Band;
+    }
+    if (band && !inside[i])
+      inside[i] = !row || sceneBeyond<Scalar>(chunk, i, step, xyz, *row, std::sqrt(range2));
   }
 }
 
 template void RayTest::mark<float>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*,
-                                   const Eigen::Isometry3d*) const;
+                                   const Eigen::Isometry3d*, const std::optional<RowView>&) const;
 template void RayTest::mark<double>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*,
-                                    const Eigen::Isometry3d*) const;
+                                    const Eigen::Isometry3d*, const std::optional<RowView>&) const;
 
 }  // namespace aabb_body_filter

@@ -99,6 +99,7 @@ TEST(RayTest, ABoundShadowsOnlyWithinTheRangeTolerance)
 TEST(RayTest, ALinkBoxHidesWhatLiesBehindItsOutlineOnly)
 {
   // a link's box of 0.5 m half size, 2 m from the sensor, grown by 1 cm: its core is 0.49 m and less
+  // (no padding of its own here)
   Box box;
   box.min = Eigen::Vector3d::Constant(-0.5);
   box.max = Eigen::Vector3d::Constant(0.5);

@@ -43,8 +43,8 @@ class SimulatedLidar:
         self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
         self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
         fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
-        # an Ouster OS1's beam: 1 cm of range noise, 0.18 degrees (0.0031 rad) at half maximum
-        self.beam = Beam(divergence=p.number("beam_divergence", 0.0031, 0.0, 0.1, "rad"),
+        # an Ouster-like beam: 1 cm of range noise and a footprint of about 0.2 degrees (0.0035 rad)
+        self.beam = Beam(divergence=p.number("beam_divergence", 0.0035, 0.0, 0.1, "rad"),
                          noise=p.number("range_noise", 0.01, 0.0, 1.0, "m"))
         error = ModelError(surface=p.number("surface_error", ModelError.surface, 0.0, 0.05, "m"),
                            cylinder_sides=p.integer("cylinder_sides", ModelError.cylinder_sides, 0, 256),
@@ -68,7 +68,7 @@ class SimulatedLidar:
         self.pub = rospy.Publisher("points", PointCloud2, queue_size=2)
         self.truth_pub = rospy.Publisher("~robot_hits", PointCloud2, queue_size=2)
         rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps, range noise %.3f m, "
-                      "beam divergence %.4f rad (FWHM); the robot off its URDF by up to %.1f mm, cylinders of %d sides, "
+                      "beam divergence %.4f rad; the robot off its URDF by up to %.1f mm, cylinders of %d sides, "
                       "joints off by %.2f deg, joint states %.1f ms late"
                       % (self.width, self.height, self.rate, self.frame, len(shapes), self.substeps, self.beam.noise,
                          self.beam.divergence, error.surface * 1e3, error.cylinder_sides,

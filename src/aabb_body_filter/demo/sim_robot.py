@@ -13,10 +13,15 @@ from .lidar_sim import Solid
 
 @dataclass
 class ModelError:
-    surface: float = 0.003       # m: each shape's surfaces move out or in by up to this (uniform, per shape)
-    cylinder_sides: int = 10     # cylinders are rendered as prisms of this many sides (0: round)
-    joint_offset: float = 0.007  # rad: each moving joint is off by 0.75-1.25x this, either way
-    joint_latency: float = 0.005  # s: the joint states tell where the robot was this long ago
+    surface: float = 0.0         # m: each shape's surfaces move out or in by up to this (uniform, per shape)
+    cylinder_sides: int = 0      # cylinders are rendered as prisms of this many sides (0: round)
+    joint_offset: float = 0.0    # rad: each moving joint is off by 0.75-1.25x this, either way
+    joint_latency: float = 0.0   # s: the joint states tell where the robot was this long ago
+
+
+# A real robot's error from its URDF: surfaces 3 mm off, cylinders of 10 sides, joints 0.4 degrees
+# off, joint states 5 ms late.
+REAL_ROBOT = ModelError(surface=0.003, cylinder_sides=10, joint_offset=0.007, joint_latency=0.005)
 
 
 def joint_origin(joint):
