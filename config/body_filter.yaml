@@ -17,6 +17,6 @@ max_shadow_distance: 2.0  # m behind the body; 0: unlimited
 range_tolerance: 0.1      # m beyond each return (range noise: 3 sigma of a 3 cm lidar, 10 of a 1 cm one)
 sensor_frame: ""          # the sensor's frame if not the cloud's (ouster-ros: os_sensor clouds, os_lidar origin)
 min_range: 0.0            # m: returns closer to the sensor are removed (its housing); 0: none
-beam_divergence: 0.0035   # rad, the beam's footprint (Ouster OS1: about 0.2 degrees)
-ray_padding: 0.0          # m the robot may stand off its model (the ray test); 0: none
+beam_divergence: 0.0052   # rad, the beam's footprint at 1/e^2 (Ouster OS1: 0.18 degrees FWHM, about 0.3 at 1/e^2)
+ray_padding: 0.01         # m the robot may stand off its model (the ray test); 0: none
 crop_engine: native       # native or pcl (pcl::CropBox tests the bounds: the same output, slower)

@@ -9,11 +9,12 @@ from aabb_body_filter import _core
 from aabb_body_filter.demo.lidar_sim import ENVIRONMENT, ROBOT, VEIL, Beam, beam_directions, cast_beams, scene_from_config
 from aabb_body_filter.demo.sim_robot import REAL_ROBOT, JointChain, rendered_shapes, solids_of_rendered
 from aabb_body_filter.robot_boxes import BodyModel, BoxMaker, add_robot_boxes
+from aabb_body_filter.transforms import homogeneous, rpy_matrix
 from aabb_body_filter.urdf_model import collision_shapes, links_with_collision, parse_urdf
 
 S = 1_000_000_000
 HERE = os.path.dirname(os.path.abspath(__file__))
-SIM_BEAM = Beam(divergence=0.0035, noise=0.01)  # simulated_lidar's: a 0.2 degree footprint, 1 cm of noise
+SIM_BEAM = Beam(divergence=0.0031, noise=0.01)  # an Ouster OS1's: 0.18 degrees at half maximum, 1 cm of noise
 
 
 class Poses:
@@ -28,10 +29,11 @@ class Poses:
 
 class Scene:
     """The robot of `urdf` at joint positions {name: rad}, its lidar in `lidar_frame`, in `scene` items
-    (lidar_sim.scene_from_config), with `error` (sim_robot.ModelError, latency aside: it stands still)."""
+    (lidar_sim.scene_from_config), with `error` (sim_robot.ModelError, latency aside: it stands still).
+    `pitch` (rad) tilts the sensor's frame, "sensor", about the lidar's y axis (a scan plane looking down)."""
 
     def __init__(self, urdf, lidar_frame, positions, scene, error=REAL_ROBOT, seed=1, width=1024, height=64,
-                 vertical_fov=45.0, beam=SIM_BEAM):
+                 vertical_fov=45.0, beam=SIM_BEAM, pitch=0.0):
         self.urdf = urdf
         self.lidar_frame = lidar_frame
         rng = np.random.default_rng(seed)
@@ -41,18 +43,21 @@ class Scene:
         self.measured = chain.forward(positions, links + [lidar_frame])
         true = chain.true_poses(self.measured, "base_link")
         robot = solids_of_rendered(rendered_shapes(collision_shapes(root, links, None), error, rng), true)
-        lidar = true[lidar_frame]
+        tilt = homogeneous(rpy_matrix(0.0, pitch, 0.0))
+        self.measured["sensor"] = self.measured[lidar_frame] @ tilt
+        lidar = true[lidar_frame] @ tilt
         directions = beam_directions(width, height, np.radians(vertical_fov))
         d, self.labels = cast_beams(lidar[:3, 3], directions.reshape(-1, 3) @ lidar[:3, :3].T, robot,
                                     scene_from_config(scene), 50.0, beam, rng)
         self.labels = self.labels.reshape(height, width)
-        xyz = directions * d.reshape(height, width)[..., None]  # lidar frame: misses are inf
-        self.xyz = np.where(np.isfinite(xyz), xyz, np.nan).astype(np.float32)
+        hit = np.isfinite(d.reshape(height, width))[..., None]
+        xyz = directions * np.where(hit, d.reshape(height, width)[..., None], 0.0)
+        self.xyz = np.where(hit, xyz, np.nan).astype(np.float32)  # the sensor's frame; no return: NaN
 
-    def removed(self, publisher=None, **filter_params):
-        """Which returns FilterSession removes, (height, width), with the boxes aabb_publisher makes
-        with `publisher` parameters (its defaults otherwise, the lidar's link ignored) and the
-        filter's parameters (its defaults otherwise)."""
+    def session(self, publisher=None, **filter_params):
+        """A FilterSession (the filter's parameters, its defaults otherwise) holding the boxes
+        aabb_publisher makes with `publisher` parameters (its defaults otherwise, the lidar's link
+        ignored)."""
         params = dict(ignore_links=[self.lidar_frame])
         params.update(publisher or {})
         config = _core.PublisherConfig.from_params(params)
@@ -63,11 +68,30 @@ class Scene:
         arrival = _core.Arrival(now_ns=S, publisher="/aabb_publisher", seq=1)
         for outcome in add_robot_boxes(session, boxes, config.base_frame, maker.model.frames, arrival):
             assert outcome.verdict != _core.Verdict.DROP, outcome.warning
+        return session
+
+    def removed_beams(self, publisher=None, **filter_params):
+        """As removed, for the scene's one row as a LaserScan (beam 0 along x, counter-clockwise)."""
+        session = self.session(publisher, **filter_params)
+        ranges = np.linalg.norm(self.xyz[0], axis=1).astype(np.float32)  # NaN: no return
+        w = len(ranges)
+        info = _core.ScanInfo(stamp_ns=S, frame_id="sensor", ranges=w, intensities=0, angle_min=0.0,
+                              angle_increment=2 * np.pi / w, time_increment=0.0, range_min=0.01, range_max=50.0)
+        plan = session.plan_scan(info)
+        assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
+        found = [self._transform(q.target_frame, q.source_frame) for q in plan.queries]
+        outcome, out, _ = session.filter_scan(plan, found, info, ranges)
+        assert outcome.verdict == _core.Verdict.OK, outcome.warning
+        return (np.isnan(out) & np.isfinite(ranges))[None, :]
+
+    def removed(self, publisher=None, **filter_params):
+        """Which returns FilterSession removes, (height, width), with the boxes of session()."""
+        session = self.session(publisher, **filter_params)
         h, w = self.labels.shape
         layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=w, height=h,
                                    point_step=12, row_step=12 * w)
         data = self.xyz.tobytes()
-        plan = session.plan_cloud(S, self.lidar_frame, layout, data)
+        plan = session.plan_cloud(S, "sensor", layout, data)
         assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
         found = [self._transform(q.target_frame, q.source_frame) for q in plan.queries]
         outcome, r = session.filter_cloud(plan, found, layout, data)

@@ -48,14 +48,15 @@ def test_the_simulated_robot_stands_off_its_model_by_millimetres():
 
 
 @pytest.mark.parametrize("boxes", ["shapes", "links"])
-def test_ray_padding_removes_what_the_model_error_leaves_and_keeps_the_scene(scenes, boxes):
-    plain = total(scenes, boxes)
-    padded = total(scenes, boxes, ray_padding=0.01)
-    assert plain["robot left"] > 20, "the model alone leaves noisy returns of the real robot"
-    assert padded["robot left"] <= 0.1 * plain["robot left"]
-    assert padded["veil left (%)"] < 0.4 * plain["veil left (%)"]
-    # the returns behind the padding band stay unless they lie in front of the scene beside them
-    assert padded["environment removed (%)"] <= plain["environment removed (%)"] + 0.15
+def test_the_defaults_remove_the_real_robot_and_its_veil_and_keep_the_scene(scenes, boxes):
+    filtered = total(scenes, boxes)
+    assert filtered["robot left"] == 0
+    assert filtered["veil left (%)"] <= 10.0
+    assert filtered["environment removed (%)"] <= 0.2
+    # without ~ray_padding the model alone leaves the real robot's noisy returns and its veil
+    unpadded = total(scenes, boxes, ray_padding=0.0)
+    assert unpadded["robot left"] > 20
+    assert unpadded["veil left (%)"] > 4 * filtered["veil left (%)"]
 
 
 def test_the_robots_aabb_hides_nothing_behind_it(scenes):
@@ -63,3 +64,42 @@ def test_the_robots_aabb_hides_nothing_behind_it(scenes):
     containment = total(scenes, "robot", shadow_test=False)
     assert with_ray["robot left"] == 0
     assert with_ray["environment removed (%)"] <= containment["environment removed (%)"] + 0.1
+
+
+QUADRUPED_STANDING = {leg + joint: angle for leg in ("fl", "fr", "rl", "rr")
+                      for joint, angle in (("_thigh_joint", 0.6), ("_calf_joint", -1.2))}
+OPEN_GROUND = [{"type": "plane", "point": [0, 0, -0.385], "normal": [0, 0, 1]}] + [
+    {"type": "box", "centre": centre, "size": size, "yaw": 0.0}
+    for centre, size in (([5.0, 0, 1.0], [0.2, 10.0, 3.0]), ([-5.0, 0, 1.0], [0.2, 10.0, 3.0]),
+                         ([0, 5.0, 1.0], [10.0, 0.2, 3.0]), ([0, -5.0, 1.0], [10.0, 0.2, 3.0]))]
+# another engine's robot: its hips stand up to 6 mm off the URDF's cylinders
+OTHER_ENGINE = ModelError(surface=0.006, cylinder_sides=10, joint_offset=0.007)
+
+
+def test_a_quadruped_with_its_lidar_2_cm_from_its_padded_trunk_keeps_its_scene():
+    """The lidar on the front of the trunk, 2 cm from its padded face, the front hips 9 cm away: the
+    padding bounded in angle near the sensor, the scene around it stays."""
+    urdf = open("tests/urdf/quadruped.urdf").read()
+    quadruped = [Scene(urdf, "lidar_link", QUADRUPED_STANDING, OPEN_GROUND, error=OTHER_ENGINE, seed=seed)
+                 for seed in (2, 5)]
+    filtered = total(quadruped, "shapes")
+    assert filtered["robot"] > 20000
+    assert filtered["robot left"] == 0
+    assert filtered["environment removed (%)"] <= 1.0
+    assert total(quadruped, "shapes", ray_padding=0.0)["robot left"] > 0
+
+
+def test_a_laser_scan_through_the_legs_is_filtered_as_the_cloud_is():
+    """A LaserScan whose plane looks down through the hexapod's legs (its sensor frame pitched by 0.5 rad)."""
+    urdf = open("urdf/hexapod.urdf").read()
+    room = demo_config("demo_scene")["scene"]
+    scan = Scene(urdf, "lidar_link", joint_positions(0.3), room, seed=3, height=1, vertical_fov=0.0, width=2048,
+                 pitch=0.5)
+    params = dict(demo_config("hexapod"), boxes="shapes")
+    filtered = scan.score(scan.removed_beams(params))
+    assert filtered["robot"] > 300 and filtered["veil"] > 10
+    assert filtered["robot left"] == 0
+    assert filtered["veil left (%)"] <= 10.0
+    assert filtered["environment removed (%)"] <= 0.5
+    unpadded = scan.score(scan.removed_beams(params, ray_padding=0.0))
+    assert unpadded["robot left"] > 50 and unpadded["veil left (%)"] > 50

@@ -9,14 +9,14 @@ from aabb_body_filter.transforms import homogeneous
 S = 1_000_000_000
 IDENTITY = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
 LEG_RADIUS, LEG_HALF, PAD = 0.03, 0.3, 0.01
-SIM_BEAM = Beam(divergence=0.0035, noise=0.01)  # simulated_lidar's: a 0.2 degree footprint, 1 cm of noise
+SIM_BEAM = Beam(divergence=0.0031, noise=0.01)  # an Ouster OS1's: 0.18 degrees at half maximum, 1 cm of noise
 # where the ray test's leg ends, seen from 1 m: its radius, ~ray_padding and the footprint's 1/e^2 radius
 TESTED_RADIUS = LEG_RADIUS + 0.01 + 0.0026
 NONE3, NONE_T = np.zeros((0, 3)), np.zeros((0, 3), np.uint32)
 
 
 def session(**params):
-    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5,
+    config = dict(shadow_test=True, max_shadow_distance=2.5,
                   scan_duration=0.0)
     config.update(params)
     s = _core.FilterSession(_core.FilterConfig.from_params(config))
@@ -26,10 +26,11 @@ def session(**params):
     return s
 
 
-def filtered(s, xyz, frame="base_link", found=(IDENTITY,)):
-    """Which of the points (N, 3) the session removes (an organized cloud: removed points become NaN)."""
-    xyz = np.asarray(xyz, np.float32).reshape(2, -1, 3)
-    layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=xyz.shape[1], height=2,
+def filtered(s, xyz, frame="base_link", found=(IDENTITY,), rows=2):
+    """Which of the points (N, 3), `rows` rows of the lidar's grid, the session removes (an organized
+    cloud: removed points become NaN)."""
+    xyz = np.asarray(xyz, np.float32).reshape(rows, -1, 3)
+    layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=xyz.shape[1], height=rows,
                                point_step=12, row_step=12 * xyz.shape[1])
     data = xyz.tobytes()
     plan = s.plan_cloud(S, frame, layout, data)
@@ -48,7 +49,7 @@ def test_noisy_returns_and_the_veil_of_a_leg_are_removed_and_the_scene_beside_it
     wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
     distance, label = cast_beams(np.zeros(3), directions, leg, wall, 50.0, SIM_BEAM, rng)
     xyz = directions * distance[:, None]
-    removed = filtered(session(), xyz)
+    removed = filtered(session(), xyz, rows=40)
     robot, veil, env = label == ROBOT, label == VEIL, label == ENVIRONMENT
     assert robot.sum() > 500 and veil.sum() > 20
     assert not (robot & ~removed).any(), "robot returns left"
@@ -113,9 +114,9 @@ def leg_y(t, start=-0.05):
 
 def moving_leg_sweep(seed, start=-0.05):
     """The simulator's noisy sweep (azimuth -0.25 to 0.25 rad) of a leg moving across it from y = start
-    at 1 m, posed at each slice's time: points (x, y, z, t ns), labels and directions, organized (40, 800)."""
+    at 1 m, posed at each slice's time: points (x, y, z, t ns), labels and directions, organized (40, 200): 0.14 degrees a column, as a 2560-column lidar."""
     rng = np.random.default_rng(seed)
-    azimuth, elevation = np.meshgrid(np.linspace(-0.25, 0.25, 800), np.linspace(-0.2, 0.2, 40))
+    azimuth, elevation = np.meshgrid(np.linspace(-0.25, 0.25, 200), np.linspace(-0.2, 0.2, 40))
     directions = np.stack([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
                            np.sin(elevation)], axis=-1)
     wall = ([(np.array([3.0, 0, 0]), np.array([-1.0, 0, 0]))], [])
@@ -137,7 +138,7 @@ def moving_leg_sweep(seed, start=-0.05):
 def removed_from_sweep(points, box_ms, lookups=None, start=-0.05, **params):
     """What FilterSession removes from the sweep with the leg's boxes at box_ms (ms after the stamp),
     given the first `lookups` of the plan's transforms (default: all, identities)."""
-    config = dict(shadow_test=True, range_tolerance=0.05, max_shadow_distance=2.5,
+    config = dict(shadow_test=True, max_shadow_distance=2.5,
                   time_field="t")
     config.update(params)
     s = _core.FilterSession(_core.FilterConfig.from_params(config))

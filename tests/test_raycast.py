@@ -62,9 +62,13 @@ def test_a_real_beam_makes_mixed_pixels_at_an_edge_and_noise_along_it():
     beam = Beam(divergence=0.01, noise=0.0)
     distance, label = cast_beams(np.zeros(3), directions, robot, scene, 50.0, beam, np.random.default_rng(0))
     edge = np.arctan2(0.1, 1.0)
-    assert np.all(label[angles < edge - 0.006] == ROBOT) and np.all(label[angles > edge + 0.006] == ENVIRONMENT)
+    # a mixed pixel holds at least 2.6% of each surface's energy (5 cm of the 1.9 m between them):
+    # its centre ray lies within 1.94 sigma of the edge, inside the 1/e^2 radius (2 sigma)
+    reach = 2 * beam.sigma
+    assert np.all(label[angles < edge - reach] == ROBOT) and np.all(label[angles > edge + reach] == ENVIRONMENT)
     veil = label == VEIL
-    assert veil.sum() > 10 and np.all(np.abs(angles[veil] - edge) < 0.006)
+    assert veil.sum() > 10 and np.all(np.abs(angles[veil] - edge) < reach)
+    assert np.any(np.abs(angles[veil] - edge) > beam.divergence / 2), "the tails make mixed pixels past the FWHM"
     assert np.all((distance[veil] > 1.05) & (distance[veil] < 2.95)), "a mixed pixel lies on neither surface"
     noisy, _ = cast_beams(np.zeros(3), directions, robot, scene, 50.0, Beam(noise=0.01), np.random.default_rng(1))
     far = angles > 0.15
@@ -84,8 +88,8 @@ def test_footprints_are_cast_where_they_can_touch_an_edge_and_give_what_casting_
                                   np.sin(el).ravel()])
     beam = Beam(divergence=0.0035)
     distance, label = cast_beams(np.zeros(3), directions, robot, scene, 50.0, beam, np.random.default_rng(0))
-    sub_d, sub_robot = footprints(np.zeros(3), directions, robot, scene, beam)
-    all_distance, all_label = footprint_returns(sub_d, sub_robot, beam)
+    sub_d, sub_robot, weights = footprints(np.zeros(3), directions, robot, scene, beam)
+    all_distance, all_label = footprint_returns(sub_d, sub_robot, weights, beam)
     assert (label == 2).sum() > 50, "the scene has edges with something behind them"
     np.testing.assert_array_equal(label, all_label)
     # straddling the robot and something else: the same mean; wholly on one shape: its centre ray, within

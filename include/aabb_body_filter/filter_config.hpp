@@ -70,8 +70,8 @@ struct FilterConfig : Configuration<FilterConfig>
   double range_tolerance = 0.1;      // m
   std::string sensor_frame;
   double min_range = 0.0;            // m
-  double beam_divergence = 0.0035;   // rad
-  double ray_padding = 0.0;          // m
+  double beam_divergence = 0.0052;   // rad
+  double ray_padding = 0.01;         // m
   CropEngine crop_engine = CropEngine::Native;
 
   static const ParamTable<FilterConfig>& table();

@@ -33,7 +33,7 @@ struct RayOptions
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
   double spread = 0;           // the footprint's radius per metre along the ray: footprintSpread(divergence)
   double padding = 0;          // m each part grows by for the robot's error from its model (rayPadding)
-  bool organized = false;      // the returns beside each one in its row are known (RayTest::mark's row)
+  bool organized = false;      // the returns beside each one are known (RayTest::mark's row)
   // With per-point times and one time per box (its stamp, s after the cloud's, ascending),
   // each point is tested against the body posed at its own time, between the boxes around it: a
   // sensor or a part that moves during the sweep would otherwise shadow with every pose it had.
@@ -46,9 +46,9 @@ struct RayOptions
 // by rayPadding, plus this (m, float rounding of a float32 point).
 constexpr double kRaySlack = 1e-6;
 
-// The angle (rad, 1 degree) a part's padding may add to it as seen from the origin: a part a few
-// centimetres from the lidar, grown by a centimetre, would shadow a cone of ten degrees around it.
-constexpr double kMaxPaddingAngle = 0.01745;
+// The angle (rad, 3 degrees) a part's padding may add to it as seen from the origin: a part a few
+// centimetres from the lidar, grown by a centimetre, would put a wide cone of the scene in its band.
+constexpr double kMaxPaddingAngle = 0.05236;
 
 // What a part `distance` m from the origin (at its nearest) grows by: `padding` (m), at most
 // distance * tan(kMaxPaddingAngle).
@@ -60,25 +60,37 @@ inline double rayPadding(double padding, double distance)
 // The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
 inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
 
-// A part as the ray test sees it; the part with its padding, when that reaches farther and does not
-// hold the origin: what lies within `range_tolerance` of it is the body's (range noise about a
-// surface that stands off its model); and for a link's box its core: the box shrunk by its padding
-// and what the part grew by (none when nothing is left). A ray through the core sees through the
-// box's air.
+// A part as the ray test sees it (grown by rayPadding), the part shrunk by as much (what surely is the
+// body's: the real one stands within the padding of its model, either way), and for a link's box its
+// core: the box shrunk by its padding and what the part grew by (none when nothing is left). A ray
+// through the core sees through the box's air.
 struct RayPart
 {
   BoxPart part;
-  BoxPart model;  // without rayPadding: where the beam's footprint itself meets the part
-  std::optional<BoxPart> padded;
+  BoxPart inner;
   std::optional<BoxPart> core;
 };
+
+// A Gaussian beam's width at half maximum over its width at 1/e^2 (~beam_divergence): 1 / 1.699.
+// Behind the part its half maximum meets, a return is the body's; behind its tails, a mixed pixel
+// only when it lies in front of the scene beside it.
+constexpr double kHalfMaximumShare = 0.5887;
+
+// A mixed pixel lies between two returns beside it by more than this share of range_tolerance each
+// way (5 cm of 0.1 m: 2 sigma of a 1 cm lidar's surface carried over from two returns beyond, and
+// the return on the other side must be nearer by as much).
+constexpr double kJumpShare = 0.5;
+
+// How many returns beside one inFrontOfScene climbs to find the scene: a beam whose footprint's
+// tails span twelve steps of the grid makes a ramp of mixed pixels that long.
+constexpr int kRampSteps = 12;
 
 // What a part does to a return.
 enum class Shadow
 {
   None,
-  Body,  // the body's: about its surface, or behind where the beam's footprint meets it
-  Band,  // behind the part only where rayPadding grew it: the body's if it is a mixed pixel
+  Body,  // the body's: about its surface, or behind where the beam's half maximum meets its model
+  Band,  // behind the part only where the beam's tails or rayPadding meet it: the body's if a mixed pixel
 };
 
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
@@ -88,11 +100,14 @@ inline bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eige
   return shadowOf(part, o, p, options) != Shadow::None;
 }
 
-// A chunk's place in its row of an organized cloud (or a scan), for the returns beside each point.
+// A chunk's place in an organized cloud (or a scan: one row), for the returns beside each point.
 struct RowView
 {
   uint32_t first = 0;  // the chunk's first column
-  uint32_t width = 0;  // the row's
+  uint32_t width = 0;
+  uint32_t row = 0;
+  uint32_t height = 1;
+  std::size_t row_step = 0;
 };
 
 // Whether o (in the part's frame) lies inside the part.
@@ -119,9 +134,8 @@ public:
   // Sets inside[i] for the points of a chunk the ray test (or ~min_range) removes. `moving_poses`:
   // the chunk's points' poses of the boxes with a pose at the sweep's end, poses[i * boxes + k], when
   // the caller has them (none: made here).
-  // `row`: where the chunk lies in its row, when the cloud is organized: a return behind a part's
-  // padding band is the body's only when a return beside it in the row lies farther by more than
-  // range_tolerance (a mixed pixel in front of the scene; none: always).
+  // `row`: where the chunk lies, when the cloud is organized: a return behind a part's band is the
+  // body's only when it lies in front of the scene beside it (inFrontOfScene; none: always).
   template <typename Scalar>
   void mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
             const Eigen::Isometry3d* moving_poses = nullptr, const std::optional<RowView>& row = std::nullopt) const;
@@ -163,11 +177,11 @@ private:
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
   template <typename Scalar>
-  bool sceneBeyond(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
-                   double range) const;
+  bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                      double range) const;
   template <typename Scalar>
   void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
-                  const Eigen::Isometry3d* poses) const;
+                  const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const;
 
   // A box the sensor moves against, and its parts as the ray test sees them.
   struct Moving

@@ -255,7 +255,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still.empty())
     in_bounds = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still);
   RayOptions ray_options = options.ray;
-  ray_options.organized = layout.height > 1;
+  ray_options.organized |= layout.height > 1;  // a scan's one row is organized too
   const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, ray_options, options.clock);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
@@ -294,7 +294,9 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
       }
       if (ray.active())
         ray.mark<Scalar>(chunk, n, step, xyz, inside, shared_poses && !moving.empty() ? poses.data() : nullptr,
-                         layout.height > 1 ? std::optional<RowView>(RowView{first, layout.width}) : std::nullopt);
+                         ray_options.organized ? std::optional<RowView>(RowView{first, layout.width, row, layout.height,
+                                                                                layout.row_step})
+                                               : std::nullopt);
       uint32_t m = 0;
       for (uint32_t i = 0; i < n; ++i)  // branch-free append
       {

@@ -11,12 +11,6 @@ namespace aabb_body_filter
 Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
   const double range = (p - o).norm(), noise = std::max(options.range_tolerance, kRaySlack);
-  if (part.padded)
-  {
-    const double padded_entry = rayEntry(*part.padded, o, p, options.range_tolerance, options.spread);
-    if (padded_entry >= 0 && range - padded_entry <= noise)
-      return Shadow::Body;  // noise about a surface within its padding
-  }
   const double entry = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
   if (entry < 0)
     return Shadow::None;
@@ -34,9 +28,8 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
       break;
     case PartFill::RobotBox: return Shadow::None;
   }
-  // behind where the beam's footprint meets the part: the body's; behind the padding only: a mixed
-  // pixel when it lies in front of the scene beside it
-  return rayEntry(part.model, o, p, options.range_tolerance, options.spread) >= 0 ? Shadow::Body : Shadow::Band;
+  const double core_spread = options.spread * kHalfMaximumShare;
+  return rayEntry(part.inner, o, p, options.range_tolerance, core_spread) >= 0 ? Shadow::Body : Shadow::Band;
 }
 
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
@@ -56,11 +49,9 @@ std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
   {
     const BoxPart model = grownBy(part, -part.padding);
     const double distance = distanceTo(model, part.part_from_box * origin);
-    // beside the returns of an organized cloud, the band is tested against them: no need to bound it
-    const double growth = kRaySlack + (options.organized ? options.padding : rayPadding(options.padding, distance));
-    RayPart ray{grownBy(model, growth), grownBy(model, kRaySlack), std::nullopt, std::nullopt};
-    if (options.padding > 0 && part.padding > growth && !containsPoint(part, part.part_from_box * origin))
-      ray.padded = part;
+    const double growth = kRaySlack + rayPadding(options.padding, distance);
+    // the model is as uncertain inside its surface as outside: what lies behind its rim only is a Band
+    RayPart ray{grownBy(model, growth), grownBy(model, 2 * kRaySlack - growth), std::nullopt};
     // the core: what the box's own padding (the publisher's margin for the link's motion and
     // shapes), that growth and the footprint there leave of it
     const BoxPart core = grownBy(model, -(part.padding + growth + options.spread * distance));
@@ -140,8 +131,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       const Eigen::Isometry3d cloud_from_part = p.part_from_cloud.inverse();
       const Eigen::Vector3d centre = cloud_from_part * ((part.min + part.max) / 2);
       // the footprint's spread widens the part as seen from the origin: at most by its far side's reach
-      const BoxPart& widest = ray.padded ? *ray.padded : part;
-      const double half = std::max((part.max - part.min).norm(), (widest.max - widest.min).norm()) / 2;
+      const double half = (part.max - part.min).norm() / 2;
       const double radius = half + ((centre - options.origin).norm() + half) * options.spread;
       p.centre = centre;
       p.radius = radius;
@@ -256,22 +246,46 @@ Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
 }
 }  // namespace
 
-// Whether a return beside point i of the chunk in its row (two columns either way) lies farther from
-// the origin than `range` by more than range_tolerance: i is then in front of the scene beside it.
+// Whether point i of the chunk lies in front of the scene beside it: in one of the four directions
+// of the grid, something nearer lies on one side (the body, or another mixed pixel), and on the
+// other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
+// grid's step), the first two returns that are one surface (as near as jump = range_tolerance *
+// kJumpShare, or in a line with the next), carried back to it, lie farther by more than jump. A mixed pixel between the body and what lies behind it
+// does; a return of a surface seen past the body (the ground, even at a grazing angle) lies on that
+// surface and does not.
 template <typename Scalar>
-bool RayTest::sceneBeyond(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
-                          double range) const
+bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+                             const RowView& row, double range) const
 {
-  const double beyond = range + options_.range_tolerance;
-  const auto farther = [&](int64_t offset) {
-    const Eigen::Vector3d q = pointAt<Scalar>(chunk + int64_t(i) * int64_t(step) + offset, xyz);
-    return q.allFinite() && (q - options_.origin).squaredNorm() > beyond * beyond;
+  const uint8_t* point = chunk + std::size_t(i) * step;
+  const int64_t column = int64_t(row.first) + i;
+  const auto rangeAt = [&](int64_t dc, int64_t dr) {
+    const int64_t c = column + dc, r = int64_t(row.row) + dr;
+    if (c < 0 || c >= int64_t(row.width) || r < 0 || r >= int64_t(row.height))
+      return std::numeric_limits<double>::quiet_NaN();
+    const Eigen::Vector3d q = pointAt<Scalar>(point + dc * int64_t(step) + dr * int64_t(row.row_step), xyz);
+    return (q - options_.origin).norm();  // NaN for a missing return
   };
-  for (int k : {-2, -1, 1, 2})
+  const double tolerance = options_.range_tolerance, jump = tolerance * kJumpShare;
+  for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
-    const int64_t column = int64_t(row.first) + i + k;
-    if (column >= 0 && column < int64_t(row.width) && farther(k * int64_t(step)))
-      return true;
+    if (!(rangeAt(-dc, -dr) < range - jump))
+      continue;  // nothing nearer on the other side: no body beside it (NaN compares false)
+    double r[kRampSteps + 2];
+    for (int k = 1; k <= kRampSteps + 1; ++k)
+      r[k] = rangeAt(k * dc, k * dr);
+    r[0] = range;
+    for (int k = 1; k <= kRampSteps - 1 && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
+    {
+      const double a = r[k], b = r[k + 1], c = r[k + 2];
+      const bool one_surface = std::abs(b - a) <= jump || std::abs(c - 2 * b + a) <= jump;
+      if (one_surface)
+      {
+        if (a - k * (b - a) - range > jump)
+          return true;
+        break;  // the nearest surface beyond lies where this one is
+      }
+    }
   }
   return false;
 }
@@ -279,7 +293,7 @@ bool RayTest::sceneBeyond(const uint8_t* chunk, uint32_t i, std::size_t step, co
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
 template <typename Scalar>
 void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
-                         const Eigen::Isometry3d* poses) const
+                         const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const
 {
   for (uint32_t i = 0; i < n; ++i)
   {
@@ -288,7 +302,8 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
     if (inside[i] || !p.allFinite())
       continue;
     const double f = poses ? 0 : clock_->fraction(point);
-    const auto shadowed = [&] {
+    const auto shadow = [&] {
+      Shadow most = Shadow::None;
       for (std::size_t k = 0; k < moving_.size(); ++k)
       {
         const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
@@ -296,13 +311,17 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
         for (const RayPart& ray : moving_[k].parts)
         {
           const Eigen::Vector3d o = ray.part.part_from_box * o_box;
-          if (!containsPoint(ray.part, o) && shadowedBy(ray, o, ray.part.part_from_box * p_box, options_))
-            return true;
+          const Shadow s = containsPoint(ray.part, o) ? Shadow::None : shadowOf(ray, o, ray.part.part_from_box * p_box, options_);
+          if (s == Shadow::Body)
+            return s;
+          most = std::max(most, s);
         }
       }
-      return false;
+      return most;
     };
-    inside[i] = shadowed();
+    const Shadow s = shadow();
+    inside[i] = s == Shadow::Body ||
+                (s == Shadow::Band && (!row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, (p - options_.origin).norm())));
   }
 }
 
@@ -311,7 +330,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
                    const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
 {
   if (!moving_.empty())
-    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses);
+    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses, row);
   if (!any_tested_ && options_.min_range <= 0)
     return;  // every box moves (a scan's): nothing left to test here
   const double min_range2 = options_.min_range * options_.min_range;
@@ -343,7 +362,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
       band |= s == Shadow::Band;
     }
     if (band && !inside[i])
-      inside[i] = !row || sceneBeyond<Scalar>(chunk, i, step, xyz, *row, std::sqrt(range2));
+      inside[i] = !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, std::sqrt(range2));
   }
 }
 

@@ -91,6 +91,7 @@ std::size_t filterScan(const float* ranges, std::size_t n, const ScanLayout& lay
     return 0;
   const CloudLayout cloud = returnsLayout(count);
   CropOptions options{invert, false, ray, {}, SweepClock{PointTime{kPlace, FieldType::Float64, 1, 0}, 0, 1}};
+  options.ray.organized = true;  // the returns in beam order: each one's neighbours lie beside it
   uint8_t *const kept = returns + n * kStep, *const gone = kept + n * kStep;
   const CropResult r = cropCloud(returns, cloud.row_step, cloud, boxes, options, kept, gone);
   for (std::size_t k = 0; k < r.removed_points; ++k)

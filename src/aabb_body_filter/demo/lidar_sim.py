@@ -132,20 +132,42 @@ def cast(origin, directions, robot, scene, max_range):
     return distance, np.isfinite(distance) & (body <= env)
 
 
+# A Gaussian beam's footprint sampled in rings (radii in sigmas, rays each), each ring standing for
+# the annulus between the radii around it: out to 3.2 sigma, 1.6 times the 1/e^2 radius, where
+# 0.6% of the energy is left.
+_RING_EDGES = np.array([0.0, 0.35, 1.0, 1.6, 2.3, 3.2])  # sigmas
+_RING_RAYS = (1, 6, 8, 10, 12)
+
+
 @dataclass
 class Beam:
-    """A real lidar's beam: a round footprint of full angle `divergence` (rad; sampled by its centre ray
-    and `ring` rays on its rim) and range noise (m, 1 sigma, along the beam). Where the footprint
-    straddles two surfaces more than `mixed_gap` apart, the return is their mean (full-waveform
-    averaging): a mixed pixel."""
+    """A real lidar's beam: a round Gaussian footprint of full width at half maximum `divergence` (rad)
+    whose tails reach past it, and range noise (m, 1 sigma, along the beam). Where the footprint
+    straddles two surfaces, the return is their energy-weighted mean range (full-waveform averaging):
+    a mixed pixel when it lies more than `mixed_gap` from both."""
     divergence: float = 0.0
     noise: float = 0.0
     mixed_gap: float = 0.05  # m
-    ring: int = 8
+
+    @property
+    def sigma(self):
+        """The footprint's angular 1 sigma (rad)."""
+        return self.divergence / (2 * np.sqrt(2 * np.log(2)))
 
     def reach(self, distance):
-        """How far from the centre ray the footprint reaches at a distance (m)."""
-        return distance * np.tan(self.divergence / 2)
+        """How far from the centre ray the sampled footprint reaches at a distance (m)."""
+        return distance * np.tan(_RING_EDGES[-1] * self.sigma)
+
+    def samples(self):
+        """The footprint's rays: (radius (rad), angle (rad), weight) each, weights summing to 1."""
+        energy = -np.diff(np.exp(-_RING_EDGES ** 2 / 2))
+        energy /= energy.sum()
+        out = []
+        for k, rays in enumerate(_RING_RAYS):
+            radius = 0.0 if k == 0 else (_RING_EDGES[k] + _RING_EDGES[k + 1]) / 2 * self.sigma
+            turn = 0.5 * (k % 2)  # alternate rings half a step apart
+            out += [(radius, 2 * np.pi * (j + turn) / rays, energy[k] / rays) for j in range(rays)]
+        return np.array(out)
 
 
 def cast_beams(origin, directions, robot, scene, max_range, beam, rng):
@@ -168,17 +190,26 @@ def cast_beams(origin, directions, robot, scene, max_range, beam, rng):
     return distance, label
 
 
-def footprint_returns(sub_d, sub_robot, beam):
-    """Each footprint's return (N,) and label (N,) from its rays' distances (N, k) and robot hits (N, k)."""
+def footprint_returns(sub_d, sub_robot, weights, beam):
+    """Each footprint's return (N,) and label (N,) from its rays' distances (N, k), robot hits (N, k)
+    and energies (k,): the mean range of what the rays hit, weighted by their energy; labelled by
+    the surface it lies on (the robot's or the environment's mean range within mixed_gap, the
+    nearer when both), veil when on neither."""
     hits = np.isfinite(sub_d)
-    any_hit = hits.any(axis=1)
-    with np.errstate(invalid="ignore"):
-        mean = np.where(any_hit, np.nansum(np.where(hits, sub_d, np.nan), axis=1) / np.maximum(hits.sum(1), 1), np.inf)
-    spread = np.where(any_hit, np.nanmax(np.where(hits, sub_d, -np.inf), axis=1) -
-                      np.nanmin(np.where(hits, sub_d, np.inf), axis=1), 0.0)
-    robot_share = (sub_robot & hits).sum(axis=1) / np.maximum(hits.sum(axis=1), 1)
-    mixed = (robot_share > 0) & (robot_share < 1) & (spread > beam.mixed_gap)
-    return mean, np.where(mixed, VEIL, np.where(robot_share >= 0.5, ROBOT, ENVIRONMENT))
+    w = np.where(hits, weights[None, :], 0.0)
+    d = np.where(hits, sub_d, 0.0)
+    robot_w, env_w = np.where(sub_robot, w, 0.0), np.where(sub_robot, 0.0, w)
+    total = w.sum(axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = np.where(total > 0, (w * d).sum(axis=1) / total, np.inf)
+        robot_range = (robot_w * d).sum(axis=1) / robot_w.sum(axis=1)  # NaN: no ray on the robot
+        env_range = (env_w * d).sum(axis=1) / env_w.sum(axis=1)
+    off_robot = np.where(np.isnan(robot_range), np.inf, np.abs(mean - robot_range))
+    off_env = np.where(np.isnan(env_range), np.inf, np.abs(mean - env_range))
+    label = np.where(np.isfinite(off_robot) & (off_robot <= off_env), ROBOT, ENVIRONMENT)
+    on_neither = np.isfinite(off_robot) & np.isfinite(off_env) & (np.minimum(off_robot, off_env) > beam.mixed_gap)
+    label = np.where(on_neither, VEIL, label)
+    return mean, label
 
 
 def _near_an_edge(origin, directions, robot, env, near, reach):
@@ -198,19 +229,19 @@ def _near_an_edge(origin, directions, robot, env, near, reach):
 
 
 def footprints(origin, directions, robot, scene, beam):
-    """Per beam, the distances (N, k) of its footprint's rays (the centre, then the rim) and which hit the robot."""
+    """Per beam, the distances (N, k) of its footprint's rays (beam.samples()), which hit the robot,
+    and the rays' energies (k,)."""
     helper = np.where(np.abs(directions[:, 2:3]) < 0.9, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
     a = np.cross(directions, helper)
     a /= np.linalg.norm(a, axis=1)[:, None]
     b = np.cross(directions, a)
-    rim = beam.reach(1.0)
-    angles = 2 * np.pi * np.arange(beam.ring) / beam.ring
-    subs = np.concatenate([directions] + [directions + rim * (np.cos(q) * a + np.sin(q) * b) for q in angles])
+    samples = beam.samples()
+    subs = np.concatenate([directions + np.tan(r) * (np.cos(q) * a + np.sin(q) * b) for r, q, _ in samples])
     subs /= np.linalg.norm(subs, axis=1)[:, None]
     env, body = surfaces(origin, subs, robot, scene)
-    k = beam.ring + 1
+    k = len(samples)
     d = np.minimum(env, body).reshape(k, -1).T
-    return d, (body <= env).reshape(k, -1).T & np.isfinite(d)
+    return d, (body <= env).reshape(k, -1).T & np.isfinite(d), samples[:, 2]
 
 
 def ouster_points(directions_lidar, distance, column_time_ns):

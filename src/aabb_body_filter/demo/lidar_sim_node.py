@@ -21,7 +21,7 @@ from sensor_msgs.msg import PointCloud2, PointField
 from aabb_body_filter import _core
 
 from .lidar_sim import Beam, beam_directions, cast_beams, interpolated_poses, ouster_points, scene_from_config
-from .sim_robot import JointChain, ModelError, rendered_shapes, solids_of_rendered
+from .sim_robot import REAL_ROBOT, JointChain, ModelError, rendered_shapes, solids_of_rendered
 from ..lidar_layouts import LAYOUTS
 from ..node_support import private_params
 from ..ros_conversions import transform_matrix
@@ -43,13 +43,13 @@ class SimulatedLidar:
         self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
         self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
         fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
-        # an Ouster-like beam: 1 cm of range noise and a footprint of about 0.2 degrees (0.0035 rad)
-        self.beam = Beam(divergence=p.number("beam_divergence", 0.0035, 0.0, 0.1, "rad"),
+        # an Ouster OS1's beam: 1 cm of range noise, 0.18 degrees (0.0031 rad) at half maximum
+        self.beam = Beam(divergence=p.number("beam_divergence", 0.0031, 0.0, 0.1, "rad"),
                          noise=p.number("range_noise", 0.01, 0.0, 1.0, "m"))
-        error = ModelError(surface=p.number("surface_error", ModelError.surface, 0.0, 0.05, "m"),
-                           cylinder_sides=p.integer("cylinder_sides", ModelError.cylinder_sides, 0, 256),
-                           joint_offset=p.number("joint_offset", ModelError.joint_offset, 0.0, 0.1, "rad"),
-                           joint_latency=p.number("joint_latency", ModelError.joint_latency, 0.0, 1.0, "s"))
+        error = ModelError(surface=p.number("surface_error", REAL_ROBOT.surface, 0.0, 0.05, "m"),
+                           cylinder_sides=p.integer("cylinder_sides", REAL_ROBOT.cylinder_sides, 0, 256),
+                           joint_offset=p.number("joint_offset", REAL_ROBOT.joint_offset, 0.0, 0.1, "rad"),
+                           joint_latency=p.number("joint_latency", REAL_ROBOT.joint_latency, 0.0, 1.0, "s"))
         self.joint_latency = error.joint_latency
         self.rng = np.random.default_rng(p.integer("seed", 1, 0, 2 ** 31 - 1))
         root = parse_urdf(rospy.get_param("robot_description"))
@@ -68,7 +68,7 @@ class SimulatedLidar:
         self.pub = rospy.Publisher("points", PointCloud2, queue_size=2)
         self.truth_pub = rospy.Publisher("~robot_hits", PointCloud2, queue_size=2)
         rospy.loginfo("simulated_lidar: %dx%d at %.1f Hz in %s, %d robot shapes, %d substeps, range noise %.3f m, "
-                      "beam divergence %.4f rad; the robot off its URDF by up to %.1f mm, cylinders of %d sides, "
+                      "beam divergence %.4f rad at half maximum; the robot off its URDF by up to %.1f mm, cylinders of %d sides, "
                       "joints off by %.2f deg, joint states %.1f ms late"
                       % (self.width, self.height, self.rate, self.frame, len(shapes), self.substeps, self.beam.noise,
                          self.beam.divergence, error.surface * 1e3, error.cylinder_sides,

@@ -116,18 +116,13 @@ def _prism_planes(radius, half_length, sides):
     return np.concatenate([sides_planes, caps])
 
 
-def _box_planes(half):
-    eye = np.eye(3)
-    return np.concatenate([np.column_stack([eye, half]), np.column_stack([-eye, half])])
-
-
 @dataclass
 class RenderedShape:
     """One collision shape as the simulated robot has it, in its link's frame."""
     link: str
     link_from_shape: np.ndarray
     kind: _core.PartShape
-    planes: np.ndarray = None  # HULL: the polytope
+    planes: np.ndarray = None  # HULL: the polytope; BOX: its half size; CYLINDER: radius, half length
     radius: float = 0.0        # SPHERE
     reach: float = 0.0         # m from its centre to its farthest point
 
@@ -153,7 +148,7 @@ def rendered_shapes(shapes, error, rng):
                                      radius=shape.ball + delta, reach=shape.ball + delta))
         else:
             half = np.maximum(np.asarray(shape.half, float) + delta, 1e-4)
-            out.append(RenderedShape(shape.link, shape.link_from_shape, _core.PartShape.HULL, planes=_box_planes(half),
+            out.append(RenderedShape(shape.link, shape.link_from_shape, _core.PartShape.BOX, planes=half,
                                      reach=float(np.linalg.norm(half))))
     return out
 
@@ -165,6 +160,8 @@ def solids_of_rendered(rendered, base_from_links):
         pose = base_from_links[shape.link] @ shape.link_from_shape
         if shape.kind == _core.PartShape.HULL:
             out.append(Solid(_core.PartShape.HULL, pose, planes=shape.planes, radius=shape.reach))
+        elif shape.kind == _core.PartShape.BOX:
+            out.append(Solid(_core.PartShape.BOX, pose, half=shape.planes))
         elif shape.kind == _core.PartShape.CYLINDER:
             out.append(Solid(_core.PartShape.CYLINDER, pose, radius=shape.planes[0], half_length=shape.planes[1]))
         else:
