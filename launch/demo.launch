@@ -8,6 +8,7 @@
   <arg name="width" default="1024"/>
   <arg name="height" default="64"/>
   <arg name="report_required" default="true" doc="end the launch when the report is written"/>
+  <arg name="filter_config" default="$(find aabb_body_filter)/config/body_filter.yaml" doc="body_filter's parameters"/>
 
   <param name="robot_description" textfile="$(find aabb_body_filter)/urdf/hexapod.urdf"/>
   <node pkg="aabb_body_filter" type="hexapod_gait" name="hexapod_gait"/>
@@ -29,6 +30,7 @@
     <arg name="cloud_out" value="lidar/points_filtered"/>
     <arg name="boxes" value="$(arg boxes)"/>
     <arg name="time_field" value="t"/>  <!-- the simulated lidar writes ouster-ros's per-point times -->
+    <arg name="filter_config" value="$(arg filter_config)"/>
   </include>
   <rosparam command="load" ns="aabb_publisher" file="$(find aabb_body_filter)/config/hexapod.yaml"/>
   <node pkg="aabb_body_filter" type="demo_report" name="demo_report" output="screen" required="$(arg report_required)">

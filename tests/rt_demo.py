@@ -33,7 +33,9 @@ class DemoTest(unittest.TestCase):
             report = json.load(f)
         self.assertGreaterEqual(report["clouds filtered"], 5)
         self.assertGreater(report["robot returns in input"], 1000, "the lidar should see the robot")
-        self.assertEqual(report["robot returns left in output"], 0)
+        # the simulated robot stands off its URDF as a real one does: a few in a million may stay
+        self.assertLessEqual(report["robot returns left in output"],
+                             1e-6 * rospy.get_param("~robot_left_bound_ppm", 0) * report["robot returns in input"])
         self.assertLessEqual(report["environment removed (%)"],
                              rospy.get_param("~env_removed_bound_percent", ENV_REMOVED_BOUND_PERCENT))
         if rospy.has_param("~veil_left_bound_percent"):
