@@ -112,6 +112,7 @@ class Scene:
                 "environment": int(env.sum()), "environment removed (%)": 100.0 * (env & removed).sum() / max(env.sum(), 1)}
 
 
-def urdf_text(name):
-    with open(os.path.join(HERE, "urdf", name)) as f:
+def package_text(path):
+    """A file of the package (a path from its root) as text."""
+    with open(os.path.join(os.path.dirname(HERE), path)) as f:
         return f.read()

@@ -8,19 +8,18 @@ import yaml
 from aabb_body_filter.demo.gait import joint_positions
 from aabb_body_filter.demo.lidar_sim import Beam
 from aabb_body_filter.demo.sim_robot import REAL_ROBOT, ModelError
-from body_scene import Scene
+from body_scene import Scene, package_text
 
 EXACT = ModelError()
 
 
 def demo_config(name):
-    with open("config/%s.yaml" % name) as f:
-        return yaml.safe_load(f)
+    return yaml.safe_load(package_text("config/%s.yaml" % name))
 
 
 @pytest.fixture(scope="module")
 def scenes():
-    urdf = open("urdf/hexapod.urdf").read()
+    urdf = package_text("urdf/hexapod.urdf")
     room = demo_config("demo_scene")["scene"]
     return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed) for t, seed in ((0.3, 3), (0.9, 9))]
 
@@ -35,7 +34,7 @@ def total(scenes, boxes, **params):
 
 
 def test_the_simulated_robot_stands_off_its_model_by_millimetres():
-    urdf = open("urdf/hexapod.urdf").read()
+    urdf = package_text("urdf/hexapod.urdf")
     room = demo_config("demo_scene")["scene"]
     ideal = Beam(divergence=0.0, noise=0.0)
     exact = Scene(urdf, "lidar_link", joint_positions(0.3), room, error=EXACT, beam=ideal)
@@ -79,7 +78,7 @@ OTHER_ENGINE = ModelError(surface=0.006, cylinder_sides=10, joint_offset=0.007)
 def test_a_quadruped_with_its_lidar_2_cm_from_its_padded_trunk_keeps_its_scene():
     """The lidar on the front of the trunk, 2 cm from its padded face, the front hips 9 cm away: the
     padding bounded in angle near the sensor, the scene around it stays."""
-    urdf = open("tests/urdf/quadruped.urdf").read()
+    urdf = package_text("tests/urdf/quadruped.urdf")
     quadruped = [Scene(urdf, "lidar_link", QUADRUPED_STANDING, OPEN_GROUND, error=OTHER_ENGINE, seed=seed)
                  for seed in (2, 5)]
     filtered = total(quadruped, "shapes")
@@ -91,7 +90,7 @@ def test_a_quadruped_with_its_lidar_2_cm_from_its_padded_trunk_keeps_its_scene()
 
 def test_a_laser_scan_through_the_legs_is_filtered_as_the_cloud_is():
     """A LaserScan whose plane looks down through the hexapod's legs (its sensor frame pitched by 0.5 rad)."""
-    urdf = open("urdf/hexapod.urdf").read()
+    urdf = package_text("urdf/hexapod.urdf")
     room = demo_config("demo_scene")["scene"]
     scan = Scene(urdf, "lidar_link", joint_positions(0.3), room, seed=3, height=1, vertical_fov=0.0, width=2048,
                  pitch=0.5)
