@@ -2,7 +2,9 @@
 // holding the sensor, and the crop with it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/crop.hpp"
@@ -136,6 +138,56 @@ TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
   EXPECT_TRUE(RayTestProbe::shadowed(far, padded, beside));
   padded.padding = 0;
   EXPECT_FALSE(RayTestProbe::shadowed(far, padded, beside));
+}
+
+namespace
+{
+// One row of returns along rays from the origin in the x-y plane at these slopes (y / x) and these
+// x, under a row of no returns: which the crop removes against a 0.2 m cube at x = 1 m, grown and
+// shrunk by 1 cm (its band: slopes 0.0947 to 0.1222 at its near face).
+std::vector<bool> removedInRow(const std::vector<std::pair<double, double>>& slope_and_x)
+{
+  const uint32_t n = uint32_t(slope_and_x.size());
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, n, 2, 12, 12 * n, false, false};
+  std::vector<float> xyz(6 * n, std::numeric_limits<float>::quiet_NaN());
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    xyz[3 * i] = float(slope_and_x[i].second);
+    xyz[3 * i + 1] = float(slope_and_x[i].first * slope_and_x[i].second);
+    xyz[3 * i + 2] = 0;
+  }
+  Box box;
+  box.min = Eigen::Vector3d(0.9, -0.1, -0.1);
+  box.max = Eigen::Vector3d(1.1, 0.1, 0.1);
+  box.parts = {cube(0.1)};
+  box.parts[0].part_from_box.translation() = Eigen::Vector3d(-1, 0, 0);
+  RayOptions ray = options(0.1, 2.5, Eigen::Vector3d::Zero());
+  ray.padding = 0.01;
+  std::vector<uint8_t> out(xyz.size() * 4);
+  cropCloud(reinterpret_cast<const uint8_t*>(xyz.data()), out.size(), layout, {box}, CropOptions{false, true, ray},
+            out.data());
+  std::vector<bool> removed;
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    float x;
+    std::memcpy(&x, out.data() + 12 * i, 4);
+    removed.push_back(std::isnan(x));
+  }
+  return removed;
+}
+}  // namespace
+
+TEST(RayTest, BehindThePaddingBandOnlyWhatLiesInFrontOfTheSceneBesideIt)
+{
+  // the cube's face at 0.9 m; a mixed pixel at 2 m in its band; the wall at 3 m
+  const std::vector<bool> veil = removedInRow({{0.05, 0.9}, {0.08, 0.9}, {0.1, 2.0}, {0.115, 3.0}, {0.13, 3.0},
+                                               {0.145, 3.0}, {0.16, 3.0}});
+  EXPECT_EQ(veil, (std::vector<bool>{true, true, true, false, false, false, false}))
+      << "the mixed pixel goes; the wall in the band beside it stays";
+  // the same ray at 2 m, but on a surface seen at a grazing angle (x rising 0.2 m a column): it stays
+  const std::vector<bool> ground = removedInRow({{0.05, 0.9}, {0.08, 0.9}, {0.1, 2.0}, {0.115, 2.2}, {0.13, 2.4},
+                                                 {0.145, 2.6}, {0.16, 2.8}});
+  EXPECT_FALSE(ground[2]) << "on a surface that goes on beyond it";
 }
 
 TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
