@@ -85,12 +85,12 @@ constexpr double kJumpShare = 0.5;
 // tails span twelve steps of the grid makes a ramp of mixed pixels that long.
 constexpr int kRampSteps = 12;
 
-// What a part does to a return.
+// What a part does to a return, in rising order: of several parts, the highest says.
 enum class Shadow
 {
   None,
-  Body,  // the body's: about its surface, or behind where the beam's half maximum meets its model
   Band,  // behind the part only where the beam's tails or rayPadding meet it: the body's if a mixed pixel
+  Body,  // the body's: about its surface, or behind where the beam's half maximum meets its model
 };
 
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
@@ -176,6 +176,9 @@ private:
                  double towards_next) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
+  template <typename Scalar>
+  bool isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+              const std::optional<RowView>& row, double range) const;
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range) const;

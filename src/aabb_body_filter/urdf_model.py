@@ -24,7 +24,8 @@ def _floats(text, count, what):
     return values
 
 
-def _origin(element, what):
+def origin_pose(element, what):
+    """An element's <origin> as a 4x4 pose (identity without one); UrdfError names `what` when it is bad."""
     origin = element.find("origin")
     if origin is None:
         return np.eye(4)
@@ -99,7 +100,7 @@ def collision_shapes(root, links, package_path, padding=None, max_hull_planes=No
             geometry = collision.find("geometry")
             if geometry is None:
                 raise UrdfError("%s has no <geometry>" % what)
-            shape = _shape(name, _origin(collision, what), geometry, what, package_path, max_hull_planes)
+            shape = _shape(name, origin_pose(collision, what), geometry, what, package_path, max_hull_planes)
             shapes.append(dataclasses.replace(shape, pad=float(padding.get(name, 0.0))))
     return shapes
 

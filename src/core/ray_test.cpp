@@ -250,9 +250,9 @@ Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
 // of the grid, something nearer lies on one side (the body, or another mixed pixel), and on the
 // other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
 // grid's step), the first two returns that are one surface (as near as jump = range_tolerance *
-// kJumpShare, or in a line with the next), carried back to it, lie farther by more than jump. A mixed pixel between the body and what lies behind it
-// does; a return of a surface seen past the body (the ground, even at a grazing angle) lies on that
-// surface and does not.
+// kJumpShare, or in a line with the next), carried back to it, lie farther by more than jump. A
+// mixed pixel between the body and what lies behind it does; a return of a surface seen past the
+// body (the ground, even at a grazing angle) lies on that surface and does not.
 template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                              const RowView& row, double range) const
@@ -266,17 +266,16 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
     const Eigen::Vector3d q = pointAt<Scalar>(point + dc * int64_t(step) + dr * int64_t(row.row_step), xyz);
     return (q - options_.origin).norm();  // NaN for a missing return
   };
-  const double tolerance = options_.range_tolerance, jump = tolerance * kJumpShare;
+  const double jump = options_.range_tolerance * kJumpShare;
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
     if (!(rangeAt(-dc, -dr) < range - jump))
       continue;  // nothing nearer on the other side: no body beside it (NaN compares false)
-    double r[kRampSteps + 2];
-    for (int k = 1; k <= kRampSteps + 1; ++k)
-      r[k] = rangeAt(k * dc, k * dr);
-    r[0] = range;
+    // the returns beyond, read as the climb needs them: most climbs stop at the first step
+    double r[kRampSteps + 2] = {range, rangeAt(dc, dr), rangeAt(2 * dc, 2 * dr)};
     for (int k = 1; k <= kRampSteps - 1 && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
     {
+      r[k + 2] = rangeAt((k + 2) * dc, (k + 2) * dr);
       const double a = r[k], b = r[k + 1], c = r[k + 2];
       const bool one_surface = std::abs(b - a) <= jump || std::abs(c - 2 * b + a) <= jump;
       if (one_surface)
@@ -288,6 +287,17 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
     }
   }
   return false;
+}
+
+// Whether a return the parts cast `shadow` on is the body's: behind the band only when it lies in
+// front of the scene beside it, which a cloud without its grid cannot tell (then it is).
+template <typename Scalar>
+bool RayTest::isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+                     const std::optional<RowView>& row, double range) const
+{
+  if (shadow != Shadow::Band)
+    return shadow == Shadow::Body;
+  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range);
 }
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
@@ -319,9 +329,7 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
       }
       return most;
     };
-    const Shadow s = shadow();
-    inside[i] = s == Shadow::Body ||
-                (s == Shadow::Band && (!row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, (p - options_.origin).norm())));
+    inside[i] = isBody<Scalar>(shadow(), chunk, i, step, xyz, row, (p - options_.origin).norm());
   }
 }
 
@@ -354,15 +362,10 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     const std::optional<When> when = whenOf(point);
     const std::size_t begin = when ? first_of_box_[when->box] : 0;
     const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
-    bool band = false;
-    for (std::size_t j = begin; j < end && !inside[i]; ++j)
-    {
-      const Shadow s = shadows(parts_[j], p, d, range2, when ? when->towards_next : 0);
-      inside[i] = s == Shadow::Body;
-      band |= s == Shadow::Band;
-    }
-    if (band && !inside[i])
-      inside[i] = !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, std::sqrt(range2));
+    Shadow most = Shadow::None;
+    for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
+      most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0));
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2));
   }
 }
 

@@ -2,12 +2,14 @@
 millimetres off the collision shapes (cylinders rendered as polygonal prisms), its joints a few
 tenths of a degree off what the joint states say, and those joint states late. The filter reads the
 URDF and the joint states; the simulator casts against this robot, so the truth is what it hit."""
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from .. import _core
-from ..transforms import homogeneous, rpy_matrix
+from ..transforms import homogeneous
+from ..urdf_model import origin_pose
 from .lidar_sim import Solid
 
 
@@ -22,16 +24,6 @@ class ModelError:
 # A real robot's error from its URDF: surfaces 3 mm off, cylinders of 10 sides, joints 0.4 degrees
 # off, joint states 5 ms late.
 REAL_ROBOT = ModelError(surface=0.003, cylinder_sides=10, joint_offset=0.007, joint_latency=0.005)
-
-
-def joint_origin(joint):
-    """A URDF joint's <origin> as a 4x4 pose (parent <- joint)."""
-    origin = joint.find("origin")
-    if origin is None:
-        return np.eye(4)
-    xyz = [float(v) for v in origin.get("xyz", "0 0 0").split()]
-    rpy = [float(v) for v in origin.get("rpy", "0 0 0").split()]
-    return homogeneous(rpy_matrix(*rpy), xyz)
 
 
 def _rotation(axis, angle):
@@ -55,7 +47,7 @@ class JointChain:
             axis_el = joint.find("axis")
             axis = [float(v) for v in (axis_el.get("xyz") if axis_el is not None else "1 0 0").split()]
             moving = joint.get("type") in self.MOVING
-            self.joint[child] = (joint.get("name"), joint_origin(joint), axis if moving else None)
+            self.joint[child] = (joint.get("name"), origin_pose(joint, "joint '%s'" % joint.get("name")), axis if moving else None)
             if moving and joint_offset > 0:
                 angle = joint_offset * rng.uniform(0.75, 1.25) * rng.choice([-1.0, 1.0])
                 self.offset[child] = _rotation(axis, angle)
@@ -116,54 +108,30 @@ def _prism_planes(radius, half_length, sides):
     return np.concatenate([sides_planes, caps])
 
 
-@dataclass
-class RenderedShape:
-    """One collision shape as the simulated robot has it, in its link's frame."""
-    link: str
-    link_from_shape: np.ndarray
-    kind: _core.PartShape
-    planes: np.ndarray = None  # HULL: the polytope; BOX: its half size; CYLINDER: radius, half length
-    radius: float = 0.0        # SPHERE
-    reach: float = 0.0         # m from its centre to its farthest point
-
-
 def rendered_shapes(shapes, error, rng):
-    """ShapeExtents (box, cylinder, sphere; meshes as their bounding box) as the real robot has them:
-    each grown or shrunk by its own uniform draw within error.surface, cylinders as prisms of
-    error.cylinder_sides sides with their corners on the grown radius."""
+    """(link, Solid posed in the link's frame) of ShapeExtents (box, cylinder, sphere; meshes as their
+    bounding box) as the real robot has them: each grown or shrunk by its own uniform draw within
+    error.surface, cylinders as prisms of error.cylinder_sides sides with their corners on the grown
+    radius."""
     out = []
     for shape in shapes:
         delta = rng.uniform(-error.surface, error.surface) if error.surface > 0 else 0.0
+        pose = shape.link_from_shape
         if shape.disc > 0:
             radius, half_length = shape.disc + delta, shape.half[2] + delta
             if error.cylinder_sides >= 3:
-                planes = _prism_planes(radius, half_length, error.cylinder_sides)
-                out.append(RenderedShape(shape.link, shape.link_from_shape, _core.PartShape.HULL, planes=planes,
-                                         reach=float(np.hypot(radius, half_length))))
+                solid = Solid(_core.PartShape.HULL, pose, radius=float(np.hypot(radius, half_length)),
+                              planes=_prism_planes(radius, half_length, error.cylinder_sides))
             else:
-                out.append(RenderedShape(shape.link, shape.link_from_shape, _core.PartShape.CYLINDER,
-                                         planes=np.array([radius, half_length]), reach=float(np.hypot(radius, half_length))))
+                solid = Solid(_core.PartShape.CYLINDER, pose, radius=radius, half_length=half_length)
         elif shape.ball > 0 and not np.any(shape.half):
-            out.append(RenderedShape(shape.link, shape.link_from_shape, _core.PartShape.SPHERE,
-                                     radius=shape.ball + delta, reach=shape.ball + delta))
+            solid = Solid(_core.PartShape.SPHERE, pose, radius=shape.ball + delta)
         else:
-            half = np.maximum(np.asarray(shape.half, float) + delta, 1e-4)
-            out.append(RenderedShape(shape.link, shape.link_from_shape, _core.PartShape.BOX, planes=half,
-                                     reach=float(np.linalg.norm(half))))
+            solid = Solid(_core.PartShape.BOX, pose, half=np.maximum(np.asarray(shape.half, float) + delta, 1e-4))
+        out.append((shape.link, solid))
     return out
 
 
 def solids_of_rendered(rendered, base_from_links):
-    """Solids to cast against, posed in base."""
-    out = []
-    for shape in rendered:
-        pose = base_from_links[shape.link] @ shape.link_from_shape
-        if shape.kind == _core.PartShape.HULL:
-            out.append(Solid(_core.PartShape.HULL, pose, planes=shape.planes, radius=shape.reach))
-        elif shape.kind == _core.PartShape.BOX:
-            out.append(Solid(_core.PartShape.BOX, pose, half=shape.planes))
-        elif shape.kind == _core.PartShape.CYLINDER:
-            out.append(Solid(_core.PartShape.CYLINDER, pose, radius=shape.planes[0], half_length=shape.planes[1]))
-        else:
-            out.append(Solid(_core.PartShape.SPHERE, pose, radius=shape.radius))
-    return out
+    """The rendered shapes' Solids posed in base."""
+    return [dataclasses.replace(solid, pose=base_from_links[link] @ solid.pose) for link, solid in rendered]
