@@ -21,7 +21,8 @@ def demo_config(name):
 def scenes():
     urdf = package_text("urdf/hexapod.urdf")
     room = demo_config("demo_scene")["scene"]
-    return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed) for t, seed in ((0.3, 3), (0.9, 9))]
+    # at 2.1 s (seed 7) the rendered head stands 3 mm outside its box, 8 cm below the lidar
+    return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed) for t, seed in ((0.3, 3), (0.9, 9), (2.1, 7))]
 
 
 def total(scenes, boxes, **params):
@@ -46,12 +47,12 @@ def test_the_simulated_robot_stands_off_its_model_by_millimetres():
     assert (exact.labels != real.labels).sum() > 50, "rays that hit one robot and miss the other"
 
 
-@pytest.mark.parametrize("boxes", ["shapes", "links"])
-def test_the_defaults_remove_the_real_robot_and_its_veil_and_keep_the_scene(scenes, boxes):
+@pytest.mark.parametrize("boxes, environment_removed", [("shapes", 0.1), ("links", 0.15)])
+def test_the_defaults_remove_the_real_robot_and_its_veil_and_keep_the_scene(scenes, boxes, environment_removed):
     filtered = total(scenes, boxes)
     assert filtered["robot left"] == 0
-    assert filtered["veil left (%)"] <= 10.0
-    assert filtered["environment removed (%)"] <= 0.2
+    assert filtered["veil left (%)"] <= 6.0
+    assert filtered["environment removed (%)"] <= environment_removed
     # without ~ray_padding the model alone leaves the real robot's noisy returns and its veil
     unpadded = total(scenes, boxes, ray_padding=0.0)
     assert unpadded["robot left"] > 20

@@ -50,8 +50,8 @@ constexpr double kRaySlack = 1e-6;
 // centimetres from the lidar, grown by a centimetre, would put a wide cone of the scene in its band.
 constexpr double kMaxPaddingAngle = 0.05236;
 
-// What a part `distance` m from the origin (at its nearest) grows by: `padding` (m), at most
-// distance * tan(kMaxPaddingAngle).
+// What a part grows by `distance` m from the origin: `padding` (m), at most distance *
+// tan(kMaxPaddingAngle).
 inline double rayPadding(double padding, double distance)
 {
   return std::min(padding, std::max(distance, 0.0) * std::tan(kMaxPaddingAngle));
@@ -60,13 +60,18 @@ inline double rayPadding(double padding, double distance)
 // The footprint's radius per metre along the ray of a beam whose footprint has this full angle (rad).
 inline double footprintSpread(double divergence) { return std::tan(divergence / 2); }
 
-// A part as the ray test sees it (grown by rayPadding), the part shrunk by as much (what surely is the
-// body's: the real one stands within the padding of its model, either way), and for a link's box its
-// core: the box shrunk by its padding and what the part grew by (none when nothing is left). A ray
-// through the core sees through the box's air.
+// A part as the ray test sees it: grown by the padding, and where the padding would reach past
+// kMaxPaddingAngle (`near` the origin) met by the ray within that angle of the model as well, so the
+// band is rayPadding wide where the ray passes the part's rim. Beside them the model (what the origin
+// must lie outside of), the part shrunk by rayPadding at its nearest (what surely is the body's: the
+// real one stands within the padding of its model, either way), and for a link's box its core: the
+// box shrunk by its padding and that growth (none when nothing is left). A ray through the core sees
+// through the box's air.
 struct RayPart
 {
   BoxPart part;
+  BoxPart model;
+  bool near = false;
   BoxPart inner;
   std::optional<BoxPart> core;
 };
@@ -85,6 +90,11 @@ constexpr double kJumpShare = 0.5;
 // tails span twelve steps of the grid makes a ramp of mixed pixels that long.
 constexpr int kRampSteps = 12;
 
+// The return beside a mixed pixel on the body's side lies nearer than this share of the way from
+// the band to it: the body, or a mixed pixel nearer the body. The ground beside a return of the
+// ground, where it meets a wall, lies about as far as the return.
+constexpr double kNearerShare = 0.85;
+
 // What a part does to a return, in rising order: of several parts, the highest says.
 enum class Shadow
 {
@@ -93,12 +103,21 @@ enum class Shadow
   Body,  // the body's: about its surface, or behind where the beam's half maximum meets its model
 };
 
-// Whether p is shadowed by the part as the ray test says (o and p in the part's frame).
-Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
+// Whether p is shadowed by the part as the ray test says (o and p in the part's frame); `entry`, when
+// given, is set to where the ray meets the part as it tests it (m from o) if it does.
+Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
+                double* entry = nullptr);
 inline bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
   return shadowOf(part, o, p, options) != Shadow::None;
 }
+
+// How far past a return meetsBeyond looks for a part when ~max_shadow_distance is 0 (unlimited), m.
+constexpr double kBeyondReach = 10.0;
+
+// Whether the ray from o through p, past p, meets the part (o and p in the part's frame): a return in
+// front of an exact shape, behind another part's band, is a mixed pixel of the two.
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
 
 // A chunk's place in an organized cloud (or a scan: one row), for the returns beside each point.
 struct RowView
@@ -114,8 +133,8 @@ struct RowView
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 
 // A box's parts as the ray test sees them (the box itself, the robot's AABB, when it has none), each
-// without its padding, grown by kRaySlack and rayPadding(options.padding, its distance from `origin`,
-// in the box's frame); the part frames are relative to the box.
+// without its padding, grown by kRaySlack and options.padding (`origin` in the box's frame); the part
+// frames are relative to the box.
 std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options);
 
 
@@ -173,15 +192,17 @@ private:
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
   std::optional<When> whenOf(const uint8_t* point) const;  // none: test every box
   Shadow shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
-                 double towards_next) const;
+                 double towards_next, double* entry) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
-  template <typename Scalar>
+  bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next) const;
+  template <typename Scalar, typename MeetsBeyond>
   bool isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-              const std::optional<RowView>& row, double range) const;
+              const std::optional<RowView>& row, double range, double band_entry,
+              const MeetsBeyond& meets_beyond) const;
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
-                      double range) const;
+                      double range, double band_entry) const;
   template <typename Scalar>
   void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                   const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const;

@@ -8,14 +8,13 @@
 
 namespace aabb_body_filter
 {
-Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+namespace
 {
-  const double range = (p - o).norm(), noise = std::max(options.range_tolerance, kRaySlack);
-  const double entry = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
-  if (entry < 0)
-    return Shadow::None;
-  const double behind = range - entry;
-  if (behind <= noise)
+// What the part does to a return `behind` m past where its ray meets it.
+Shadow shadowBehind(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
+                    double behind)
+{
+  if (behind <= std::max(options.range_tolerance, kRaySlack))
     return Shadow::Body;  // noise about its surface
   if (options.max_shadow > 0 && behind > options.max_shadow)
     return Shadow::None;
@@ -30,6 +29,38 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
   }
   const double core_spread = options.spread * kHalfMaximumShare;
   return rayEntry(part.inner, o, p, options.range_tolerance, core_spread) >= 0 ? Shadow::Body : Shadow::Band;
+}
+}  // namespace
+
+Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
+                double* entry_out)
+{
+  const double range = (p - o).norm();
+  double entry = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
+  if (entry >= 0 && part.near)
+  {
+    const double within_angle =
+        rayEntry(part.model, o, p, options.range_tolerance, options.spread + std::tan(kMaxPaddingAngle));
+    entry = within_angle < 0 ? within_angle : std::max(entry, within_angle);
+  }
+  if (entry < 0)
+    return Shadow::None;
+  const Shadow shadow = shadowBehind(part, o, p, options, range - entry);
+  if (entry_out && shadow != Shadow::None)
+    *entry_out = entry;
+  return shadow;
+}
+
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+{
+  if (part.part.fill != PartFill::Body)
+    return false;  // a box is mostly air: what lies in front of it may be anything
+  const double range = (p - o).norm();
+  if (!(range > 0))
+    return false;
+  const double reach = options.max_shadow > 0 ? options.max_shadow : kBeyondReach;
+  const double entry = rayEntry(part.part, o, o + (p - o) * ((range + reach) / range), 0, options.spread);
+  return entry > range;
 }
 
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
@@ -50,8 +81,11 @@ std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
     const BoxPart model = grownBy(part, -part.padding);
     const double distance = distanceTo(model, part.part_from_box * origin);
     const double growth = kRaySlack + rayPadding(options.padding, distance);
+    // nearer than this, the padding at the nearest point on the ray's way past the part could pass the angle
+    const bool near = (distance - options.padding) * std::tan(kMaxPaddingAngle) < options.padding;
     // the model is as uncertain inside its surface as outside: what lies behind its rim only is a Band
-    RayPart ray{grownBy(model, growth), grownBy(model, 2 * kRaySlack - growth), std::nullopt};
+    RayPart ray{grownBy(model, kRaySlack + options.padding), grownBy(model, kRaySlack), near,
+                grownBy(model, 2 * kRaySlack - growth), std::nullopt};
     // the core: what the box's own padding (the publisher's margin for the link's motion and
     // shapes), that growth and the footprint there leave of it
     const BoxPart core = grownBy(model, -(part.padding + growth + options.spread * distance));
@@ -101,7 +135,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       moving_.push_back(Moving{BoxMotion(box), rayParts(box, box.box_from_cloud * options.origin, options)});
       for (const RayPart& ray : moving_.back().parts)  // at either end of the sweep
         for (const Eigen::Isometry3d& pose : {box.box_from_cloud, *box.box_from_cloud_end})
-          if (containsPoint(ray.part, ray.part.part_from_box * pose * options.origin))
+          if (containsPoint(ray.model, ray.part.part_from_box * pose * options.origin))
             leaveOut(ray.part.name);
     }
   const std::vector<Box> boxes = stillBoxes(all_boxes);
@@ -121,7 +155,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       p.part = ray;
       p.part_from_cloud = part.part_from_box * box.box_from_cloud;
       p.origin = p.part_from_cloud * options.origin;
-      if (containsPoint(part, p.origin))
+      if (containsPoint(ray.model, p.origin))
       {
         leaveOut(part.name);
         p.tested = false;  // kept in its place: box k's part i is parts_[first_of_box_[k] + i]
@@ -216,7 +250,7 @@ std::optional<RayTest::When> RayTest::whenOf(const uint8_t* point) const
 // boxes are milliseconds apart: a linear blend of the point and the origin in the part's frame),
 // shadows p (d = p - origin, in the cloud's frame).
 Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
-                        double towards_next) const
+                        double towards_next, double* entry) const
 {
   if (!part.tested)
     return Shadow::None;
@@ -229,7 +263,28 @@ Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen:
     q += towards_next * (next->part_from_cloud * p - q);
     o += towards_next * (next->origin - o);
   }
-  return shadowOf(part.part, o, q, options_);
+  return shadowOf(part.part, o, q, options_, entry);
+}
+
+// Whether the ray through p (d = p - origin, cloud frame), past p, meets the part posed as shadows()
+// poses it.
+bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                          double towards_next) const
+{
+  if (!part.tested)
+    return false;
+  const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
+  const Sphere& s = next ? part.swept : part.sphere;
+  const double along = d.dot(s.v);
+  if (!s.around_origin && !(along > 0 && along * along >= d.squaredNorm() * s.cone2))
+    return false;  // its cone misses the ray
+  Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
+  if (next)
+  {
+    q += towards_next * (next->part_from_cloud * p - q);
+    o += towards_next * (next->origin - o);
+  }
+  return aabb_body_filter::meetsBeyond(part.part, o, q, options_);
 }
 
 namespace
@@ -247,15 +302,17 @@ Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
 }  // namespace
 
 // Whether point i of the chunk lies in front of the scene beside it: in one of the four directions
-// of the grid, something nearer lies on one side (the body, or another mixed pixel), and on the
+// of the grid, something nearer lies on one side (the body, or another mixed pixel: nearer than
+// kNearerShare of the way from where the ray meets the band, band_entry, to this return), and on the
 // other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
-// grid's step), the first two returns that are one surface (as near as jump = range_tolerance *
-// kJumpShare, or in a line with the next), carried back to it, lie farther by more than jump. A
-// mixed pixel between the body and what lies behind it does; a return of a surface seen past the
-// body (the ground, even at a grazing angle) lies on that surface and does not.
+// grid's step), the first returns that are one surface (two as near as jump = range_tolerance *
+// kJumpShare, or three in a line), carried back, lie farther by more than jump than this return
+// and than the nearer one. A mixed pixel between the body and what lies behind it does; a return of a
+// surface seen past the body (the ground, even at a grazing angle, or where it meets a wall) lies on
+// that surface, as does the return beside it, and does not.
 template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-                             const RowView& row, double range) const
+                             const RowView& row, double range, double band_entry) const
 {
   const uint8_t* point = chunk + std::size_t(i) * step;
   const int64_t column = int64_t(row.first) + i;
@@ -267,20 +324,23 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
     return (q - options_.origin).norm();  // NaN for a missing return
   };
   const double jump = options_.range_tolerance * kJumpShare;
+  const double body_side = std::max(band_entry + jump, band_entry + kNearerShare * (range - band_entry));
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
-    if (!(rangeAt(-dc, -dr) < range - jump))
-      continue;  // nothing nearer on the other side: no body beside it (NaN compares false)
+    const double nearer = rangeAt(-dc, -dr);
+    if (!(nearer < range - jump) || !(nearer < body_side))
+      continue;  // no body beside it: nothing nearer, or only what lies about as far as the return (NaN: false)
     // the returns beyond, read as the climb needs them: most climbs stop at the first step
     double r[kRampSteps + 2] = {range, rangeAt(dc, dr), rangeAt(2 * dc, 2 * dr)};
     for (int k = 1; k <= kRampSteps - 1 && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
     {
       r[k + 2] = rangeAt((k + 2) * dc, (k + 2) * dr);
       const double a = r[k], b = r[k + 1], c = r[k + 2];
-      const bool one_surface = std::abs(b - a) <= jump || std::abs(c - 2 * b + a) <= jump;
-      if (one_surface)
+      const bool in_line = std::abs(c - 2 * b + a) <= jump;
+      if (in_line || std::abs(b - a) <= jump)
       {
-        if (a - k * (b - a) - range > jump)
+        const double slope = in_line ? (c - a) / 2 : b - a;  // over two steps when it can: half the noise
+        if (a - k * slope - range > jump && a - (k + 1) * slope - nearer > jump)
           return true;
         break;  // the nearest surface beyond lies where this one is
       }
@@ -290,14 +350,16 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
 }
 
 // Whether a return the parts cast `shadow` on is the body's: behind the band only when it lies in
-// front of the scene beside it, which a cloud without its grid cannot tell (then it is).
-template <typename Scalar>
+// front of the scene beside it, which a cloud without its grid cannot tell (then it is), or in front
+// of another part (meets_beyond(): a mixed pixel of two parts).
+template <typename Scalar, typename MeetsBeyond>
 bool RayTest::isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-                     const std::optional<RowView>& row, double range) const
+                     const std::optional<RowView>& row, double range, double band_entry,
+                     const MeetsBeyond& meets_beyond) const
 {
   if (shadow != Shadow::Band)
     return shadow == Shadow::Body;
-  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range);
+  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range, band_entry) || meets_beyond();
 }
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
@@ -312,6 +374,7 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
     if (inside[i] || !p.allFinite())
       continue;
     const double f = poses ? 0 : clock_->fraction(point);
+    double entry = 0;  // the farthest band's
     const auto shadow = [&] {
       Shadow most = Shadow::None;
       for (std::size_t k = 0; k < moving_.size(); ++k)
@@ -321,15 +384,30 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
         for (const RayPart& ray : moving_[k].parts)
         {
           const Eigen::Vector3d o = ray.part.part_from_box * o_box;
-          const Shadow s = containsPoint(ray.part, o) ? Shadow::None : shadowOf(ray, o, ray.part.part_from_box * p_box, options_);
+          double e = 0;
+          const Shadow s = containsPoint(ray.model, o) ? Shadow::None
+                                                       : shadowOf(ray, o, ray.part.part_from_box * p_box, options_, &e);
           if (s == Shadow::Body)
             return s;
           most = std::max(most, s);
+          entry = std::max(entry, e);
         }
       }
       return most;
     };
-    inside[i] = isBody<Scalar>(shadow(), chunk, i, step, xyz, row, (p - options_.origin).norm());
+    const Shadow most = shadow();
+    const auto meets_beyond = [&] {
+      for (std::size_t k = 0; k < moving_.size(); ++k)
+      {
+        const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
+        const Eigen::Vector3d p_box = box_from_cloud * p, o_box = box_from_cloud * options_.origin;
+        for (const RayPart& ray : moving_[k].parts)
+          if (aabb_body_filter::meetsBeyond(ray, ray.part.part_from_box * o_box, ray.part.part_from_box * p_box, options_))
+            return true;
+      }
+      return false;
+    };
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, (p - options_.origin).norm(), entry, meets_beyond);
   }
 }
 
@@ -363,9 +441,20 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     const std::size_t begin = when ? first_of_box_[when->box] : 0;
     const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
     Shadow most = Shadow::None;
+    double entry = 0;  // the farthest band's
     for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
-      most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0));
-    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2));
+    {
+      double e = 0;
+      most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0, &e));
+      entry = std::max(entry, e);
+    }
+    const auto meets_beyond = [&] {
+      for (std::size_t j = begin; j < end; ++j)
+        if (meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
+          return true;
+      return false;
+    };
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2), entry, meets_beyond);
   }
 }
 

@@ -122,22 +122,38 @@ TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
   EXPECT_DOUBLE_EQ(rayPadding(0.01, 2.0), 0.01);
   EXPECT_NEAR(rayPadding(0.01, 0.08), 0.08 * std::tan(kMaxPaddingAngle), 1e-12) << "8 cm away: 1.4 mm";
   EXPECT_EQ(rayPadding(0.01, -1.0), 0.0);
-  // a 0.5 m cube 2 m away grows by 1 cm; a 5 cm cube 5 cm from the sensor by 0.9 mm
+  // a 0.5 m cube 2 m away grows by 1 cm; so does a 5 cm cube 5 cm from the sensor, but a ray must
+  // also pass within 3 degrees of it
   Box far;
   far.min = Eigen::Vector3d::Constant(-0.5);
   far.max = Eigen::Vector3d::Constant(0.5);
   far.parts = {cube(0.5)};
   RayOptions padded = options(0.05, 2.0, {-2.5, 0, 0});
   padded.padding = 0.01;
-  EXPECT_NEAR(rayParts(far, {-2.5, 0, 0}, padded)[0].part.max.y(), 0.51, 1e-5);
-  Box near = far;
-  near.parts = {cube(0.05)};
-  EXPECT_NEAR(rayParts(near, {-0.1, 0, 0}, padded)[0].part.max.y(), 0.05 + 0.05 * std::tan(kMaxPaddingAngle), 1e-5);
+  const RayPart far_part = rayParts(far, {-2.5, 0, 0}, padded)[0];
+  EXPECT_NEAR(far_part.part.max.y(), 0.51, 1e-5);
+  EXPECT_FALSE(far_part.near);
   // a return whose ray passes 5 mm beside the far cube is the body's with the padding, not without it
   const Eigen::Vector3d beside(1.0, 0.505 * 3.5 / 2, 0);  // y = 0.505 at the near face, x = -0.5
   EXPECT_TRUE(RayTestProbe::shadowed(far, padded, beside));
   padded.padding = 0;
   EXPECT_FALSE(RayTestProbe::shadowed(far, padded, beside));
+  padded.padding = 0.01;
+  Box near = far;
+  near.parts = {cube(0.05)};
+  const Eigen::Vector3d o(-0.1, 0, 0);
+  const RayPart near_part = rayParts(near, o, padded)[0];
+  EXPECT_NEAR(near_part.part.max.y(), 0.06, 1e-5);
+  EXPECT_TRUE(near_part.near);
+  // rays past the near face's rim, 7 cm away (3 degrees there: 3.7 mm): 2 mm beside it, then 8 mm
+  const auto past_rim = [&](double beside_rim) {
+    return Eigen::Vector3d(1.0, (0.05 + beside_rim) / 0.05 * 1.1, 0);  // through (-0.05, 0.05 + beside_rim)
+  };
+  EXPECT_NE(shadowOf(near_part, o, past_rim(0.002), padded), Shadow::None);
+  EXPECT_EQ(shadowOf(near_part, o, past_rim(0.008), padded), Shadow::None) << "within 1 cm, but past 3 degrees";
+  EXPECT_NE(shadowOf(rayParts(far, {-2.5, 0, 0}, padded)[0], {-2.5, 0, 0}, {1.0, 0.508 * 3.5 / 2, 0}, padded),
+            Shadow::None)
+      << "8 mm beside the far cube: within its 1 cm";
 }
 
 namespace
@@ -188,6 +204,31 @@ TEST(RayTest, BehindThePaddingBandOnlyWhatLiesInFrontOfTheSceneBesideIt)
   const std::vector<bool> ground = removedInRow({{0.05, 0.9}, {0.08, 0.9}, {0.1, 2.0}, {0.115, 2.2}, {0.13, 2.4},
                                                  {0.145, 2.6}, {0.16, 2.8}});
   EXPECT_FALSE(ground[2]) << "on a surface that goes on beyond it";
+  // the same ray at 2 m, on the ground where it meets a wall: the return beside it lies as far
+  const std::vector<bool> corner = removedInRow({{0.05, 0.9}, {0.08, 1.9}, {0.1, 2.0}, {0.115, 3.0}, {0.13, 3.0},
+                                                 {0.145, 3.0}, {0.16, 3.0}});
+  EXPECT_FALSE(corner[2]) << "nothing near the body beside it";
+}
+
+TEST(RayTest, AReturnBetweenTwoPartsAlongItsRayIsTheirMixedPixel)
+{
+  // a cube 0.2 m half size 1 m in front of the sensor at the origin, and a return 0.5 m in front of it
+  Box box;
+  box.parts = {cube(0.2)};
+  box.parts[0].part_from_box.translation() = Eigen::Vector3d(-1, 0, 0);
+  box.min = Eigen::Vector3d(0.8, -0.2, -0.2);
+  box.max = Eigen::Vector3d(1.2, 0.2, 0.2);
+  const RayOptions o = options(0.05, 2.0, Eigen::Vector3d::Zero());
+  const RayPart part = rayParts(box, Eigen::Vector3d::Zero(), o)[0];
+  const Eigen::Vector3d origin = part.part.part_from_box * Eigen::Vector3d::Zero();
+  const auto at = [&](double x, double y) { return part.part.part_from_box * Eigen::Vector3d(x, y, 0); };
+  EXPECT_TRUE(meetsBeyond(part, origin, at(0.3, 0.0), o));
+  EXPECT_FALSE(meetsBeyond(part, origin, at(0.3, 0.1), o)) << "its ray passes beside the cube";
+  EXPECT_FALSE(meetsBeyond(part, origin, at(1.5, 0.0), o)) << "behind it: its shadow, not in front";
+  Box link = box;
+  link.parts[0].fill = PartFill::LinkBox;
+  EXPECT_FALSE(meetsBeyond(rayParts(link, Eigen::Vector3d::Zero(), o)[0], origin, at(0.3, 0.0), o))
+      << "a link's box is mostly air";
 }
 
 TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
