@@ -112,12 +112,13 @@ inline bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eige
   return shadowOf(part, o, p, options) != Shadow::None;
 }
 
-// How far past a return meetsBeyond looks for a part when ~max_shadow_distance is 0 (unlimited), m.
+// How far past a return a moving part is looked for when ~max_shadow_distance is 0 (unlimited), m.
 constexpr double kBeyondReach = 10.0;
 
-// Whether the ray from o through p, past p, meets the part (o and p in the part's frame): a return in
-// front of an exact shape, behind another part's band, is a mixed pixel of the two.
-bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options);
+// Whether the ray from o through p, up to `reach` m past p, meets the part (o and p in the part's
+// frame): a return in front of an exact shape, behind another part's band, is a mixed pixel of the two.
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
+                 double reach);
 
 // A chunk's place in an organized cloud (or a scan: one row), for the returns beside each point.
 struct RowView
@@ -223,6 +224,7 @@ private:
   std::vector<std::size_t> first_of_box_;  // parts_[first_of_box_[k], first_of_box_[k + 1]) are box k's
   bool any_tested_ = false;
   Sphere all_;  // around every part tested
+  double all_far2_ = 0;  // the squared range of its far side
   std::vector<std::string> left_out_;
 };
 

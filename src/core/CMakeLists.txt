@@ -26,3 +26,5 @@ set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE
 target_include_directories(aabb_body_filter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include ${EIGEN3_INCLUDE_DIR})
 target_include_directories(aabb_body_filter_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(aabb_body_filter_core PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
+# calls between the core's own functions need not go through the PLT: none is meant to be interposed
+target_compile_options(aabb_body_filter_core PRIVATE -fno-semantic-interposition)

@@ -36,30 +36,34 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
                 double* entry_out)
 {
   const double range = (p - o).norm();
-  double entry = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
-  if (entry >= 0 && part.near)
-  {
-    const double within_angle =
-        rayEntry(part.model, o, p, options.range_tolerance, options.spread + std::tan(kMaxPaddingAngle));
-    entry = within_angle < 0 ? within_angle : std::max(entry, within_angle);
-  }
-  if (entry < 0)
+  const double within_padding = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
+  if (within_padding < 0)
     return Shadow::None;
+  double entry = within_padding;
+  // past padding / tan(kMaxPaddingAngle) from the origin the angle bounds the padding no more
+  if (part.near && within_padding * std::tan(kMaxPaddingAngle) < options.padding)
+  {
+    entry = rayEntry(part.model, o, p, options.range_tolerance, options.spread + std::tan(kMaxPaddingAngle));
+    if (entry < 0)
+      return Shadow::None;
+    entry = std::max(entry, within_padding);
+  }
   const Shadow shadow = shadowBehind(part, o, p, options, range - entry);
   if (entry_out && shadow != Shadow::None)
     *entry_out = entry;
   return shadow;
 }
 
-bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
+                 double reach)
 {
   if (part.part.fill != PartFill::Body)
     return false;  // a box is mostly air: what lies in front of it may be anything
   const double range = (p - o).norm();
-  if (!(range > 0))
+  if (!(range > 0) || !(reach > 0))
     return false;
-  const double reach = options.max_shadow > 0 ? options.max_shadow : kBeyondReach;
-  const double entry = rayEntry(part.part, o, o + (p - o) * ((range + reach) / range), 0, options.spread);
+  // the centre ray alone (no footprint search): the part must lie across it
+  const double entry = rayEntry(part.part, o, o + (p - o) * ((range + reach) / range), 0, 0);
   return entry > range;
 }
 
@@ -177,7 +181,10 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     first_of_box_.push_back(parts_.size());
   }
   if (lo.allFinite())
+  {
     all_ = sphereOf((lo + hi) / 2, (hi - lo).norm() / 2);
+    all_far2_ = std::pow(all_.v.norm() + (hi - lo).norm() / 2, 2);
+  }
   any_tested_ = lo.allFinite();
   linkToNextBox(parts_of_box);
 }
@@ -271,20 +278,24 @@ Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen:
 bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
                           double towards_next) const
 {
-  if (!part.tested)
+  if (!part.tested || part.part.part.fill != PartFill::Body)
     return false;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
   const Sphere& s = next ? part.swept : part.sphere;
-  const double along = d.dot(s.v);
-  if (!s.around_origin && !(along > 0 && along * along >= d.squaredNorm() * s.cone2))
+  const double along = d.dot(s.v), range2 = d.squaredNorm();
+  if (!s.around_origin && !(along > 0 && along * along >= range2 * s.cone2))
     return false;  // its cone misses the ray
+  const double reach = s.v.norm() + (next ? (next->centre - part.centre).norm() / 2 + std::max(part.radius, next->radius)
+                                          : part.radius) - std::sqrt(range2);
+  if (!(reach > 0))
+    return false;  // wholly nearer than the return: most returns behind the body
   Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
   if (next)
   {
     q += towards_next * (next->part_from_cloud * p - q);
     o += towards_next * (next->origin - o);
   }
-  return aabb_body_filter::meetsBeyond(part.part, o, q, options_);
+  return aabb_body_filter::meetsBeyond(part.part, o, q, options_, reach);
 }
 
 namespace
@@ -402,7 +413,8 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
         const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
         const Eigen::Vector3d p_box = box_from_cloud * p, o_box = box_from_cloud * options_.origin;
         for (const RayPart& ray : moving_[k].parts)
-          if (aabb_body_filter::meetsBeyond(ray, ray.part.part_from_box * o_box, ray.part.part_from_box * p_box, options_))
+          if (aabb_body_filter::meetsBeyond(ray, ray.part.part_from_box * o_box, ray.part.part_from_box * p_box, options_,
+                                            options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach))
             return true;
       }
       return false;
@@ -449,6 +461,8 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
       entry = std::max(entry, e);
     }
     const auto meets_beyond = [&] {
+      if (range2 > all_far2_)
+        return false;  // beyond every part: most returns behind the body
       for (std::size_t j = begin; j < end; ++j)
         if (meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
           return true;
