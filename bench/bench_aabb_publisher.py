@@ -52,7 +52,9 @@ def main():
 
         rospy.set_param("/robot_description", open(sys.argv[1]).read())
         procs.start("rosrun", "aabb_body_filter", "hexapod_gait", "__name:=gait", "_rate:=100.0")
-        procs.start("rosrun", "robot_state_publisher", "robot_state_publisher", "__name:=rsp", "_publish_frequency:=100.0")
+        # robot_state_publisher drops a joint state that comes sooner than 1 / publish_frequency after
+        # the last it published: at 100 Hz, with jitter, a third of them
+        procs.start("rosrun", "robot_state_publisher", "robot_state_publisher", "__name:=rsp", "_publish_frequency:=200.0")
         procs.start("rosrun", "aabb_body_filter", "aabb_publisher", "__name:=aabb_bench", "_rate:=100.0",
                     "_ignore_links:=[lidar_link]", "_publish_marker:=false")
         rate, share, per_box = measure("aabb_bench", 100)
