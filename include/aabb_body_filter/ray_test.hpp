@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -171,6 +172,20 @@ private:
     bool around_origin = false;       // the origin is inside the sphere: every direction
   };
   static constexpr std::size_t kNone = std::size_t(-1);
+  static constexpr double kConeAngleSlack = 1e-6;  // rad: float rounding of a float32 point's direction
+
+  // Directions from the origin within a half angle of an axis (a part's, or a group of returns').
+  struct Cone
+  {
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+    double cos_half = -1, sin_half = 0;
+    bool everywhere = true;
+    static Cone of(const Sphere& s);
+    bool meets(const Eigen::Vector3d& other, double cos_other, double sin_other) const;
+  };
+  // Returns tested together against each part's cone first: a run along a row looks at few parts.
+  static constexpr uint32_t kGroup = 32;
+  static constexpr double kConeSlack = 1e-9;  // float rounding of the directions
   struct Part
   {
     RayPart part;
@@ -182,6 +197,8 @@ private:
     std::size_t next = kNone;  // the same part in the next box (in parts_), when it has it
     Sphere swept;              // around it and its next pose: all the poses in between
     bool tested = true;          // false: it contains the origin
+    Cone cone;                   // of sphere, or of swept when it has a next
+    Cone within;                 // its corners' at its own pose (cornerCone): every ray that meets it
   };
   // Where a point's time falls: after box `box`, a fraction `towards_next` of the way to the next.
   struct When
@@ -190,6 +207,8 @@ private:
     double towards_next = 0;
   };
   Sphere sphereOf(const Eigen::Vector3d& centre, double radius) const;
+  static Cone cornerCone(const BoxPart& part, const Eigen::Isometry3d& cloud_from_part, const Eigen::Vector3d& o,
+                         double spread);
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
   std::optional<When> whenOf(const uint8_t* point) const;  // none: test every box
   Shadow shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,

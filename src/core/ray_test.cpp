@@ -127,6 +127,36 @@ std::string leftOutLine(const std::vector<std::string>& parts)
          "): every return would lie behind them; they still remove what lies inside them";
 }
 
+// A part's bounds seen from o (in the part's frame): the cone from o around the direction to their
+// nearest point that holds their eight corners, widened by the footprint's spread (cloud frame). For
+// a part beside the sensor its bounding sphere holds the origin and says nothing; this cone still
+// leaves out most directions. None (every direction) when a corner lies at 90 degrees or more.
+RayTest::Cone RayTest::cornerCone(const BoxPart& part, const Eigen::Isometry3d& cloud_from_part,
+                                  const Eigen::Vector3d& o, double spread)
+{
+  Cone cone;
+  const Eigen::Vector3d nearest = o.cwiseMax(part.min).cwiseMin(part.max);
+  const double gap = (nearest - o).norm();
+  if (!(gap > 0))
+    return cone;
+  const Eigen::Vector3d axis = (nearest - o) / gap;
+  double widest = 0;  // rad
+  for (int k = 0; k < 8; ++k)
+  {
+    const Eigen::Vector3d corner((k & 1) ? part.max.x() : part.min.x(), (k & 2) ? part.max.y() : part.min.y(),
+                                 (k & 4) ? part.max.z() : part.min.z());
+    const Eigen::Vector3d v = corner - o;
+    widest = std::max(widest, std::atan2(axis.cross(v).norm(), axis.dot(v)));
+  }
+  const double half = widest + std::atan(spread) + kConeAngleSlack;
+  if (half >= M_PI / 2)
+    return cone;
+  cone.everywhere = false;
+  cone.axis = cloud_from_part.linear() * axis;
+  cone.cos_half = std::cos(half);
+  cone.sin_half = std::sin(half);
+  return cone;
+}
 RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, const std::optional<SweepClock>& clock)
   : options_(options), clock_(clock)
 {
@@ -174,6 +204,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       p.centre = centre;
       p.radius = radius;
       p.sphere = sphereOf(centre, radius);
+      p.within = cornerCone(part, cloud_from_part, p.origin, options.spread);
       lo = lo.cwiseMin(centre - Eigen::Vector3d::Constant(radius));
       hi = hi.cwiseMax(centre + Eigen::Vector3d::Constant(radius));
       parts_.push_back(std::move(p));
@@ -187,6 +218,33 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   }
   any_tested_ = lo.allFinite();
   linkToNextBox(parts_of_box);
+  for (Part& part : parts_)
+    part.cone = Cone::of(part.next != kNone ? part.swept : part.sphere);
+}
+
+RayTest::Cone RayTest::Cone::of(const Sphere& s)
+{
+  Cone c;
+  const double distance = s.v.norm();
+  c.everywhere = s.around_origin || !(distance > 0);
+  if (!c.everywhere)
+  {
+    c.axis = s.v / distance;
+    c.cos_half = std::sqrt(std::max(s.cone2, 0.0)) / distance;
+    c.sin_half = std::sqrt(std::max(0.0, 1 - c.cos_half * c.cos_half));
+  }
+  return c;
+}
+
+// Whether a direction within the cone of `axis` and that half angle can lie within this cone: the
+// angle between the axes at most the sum of the half angles.
+bool RayTest::Cone::meets(const Eigen::Vector3d& other, double cos_other, double sin_other) const
+{
+  if (everywhere)
+    return true;
+  const double cos_sum = cos_half * cos_other - sin_half * sin_other;  // cos(a + b)
+  const double sin_sum = sin_half * cos_other + cos_half * sin_other;
+  return sin_sum < 0 || axis.dot(other) >= cos_sum - kConeSlack;  // a + b past pi: every direction
 }
 
 // A box's part i is the next box's part i when both boxes hold the same parts (the same robot
@@ -262,6 +320,12 @@ Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen:
   if (!part.tested)
     return Shadow::None;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
+  if (!next && !part.within.everywhere)
+  {
+    const double along = d.dot(part.within.axis);
+    if (along < 0 || along * along < range2 * part.within.cos_half * part.within.cos_half)
+      return Shadow::None;  // outside the cone its corners span (less than 90 degrees wide)
+  }
   if (!inSphere(next ? part.swept : part.sphere, d, range2))
     return Shadow::None;
   Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
@@ -281,6 +345,8 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   if (!part.tested || part.part.part.fill != PartFill::Body)
     return false;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
+  if (!next && d.dot(part.within.axis) < d.norm() * part.within.cos_half)
+    return false;  // outside the cone its corners span
   const Sphere& s = next ? part.swept : part.sphere;
   const double along = d.dot(s.v), range2 = d.squaredNorm();
   if (!s.around_origin && !(along > 0 && along * along >= range2 * s.cone2))
@@ -432,43 +498,74 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   if (!any_tested_ && options_.min_range <= 0)
     return;  // every box moves (a scan's): nothing left to test here
   const double min_range2 = options_.min_range * options_.min_range;
-  for (uint32_t i = 0; i < n; ++i)
+  std::vector<uint8_t> candidate(parts_.size());
+  struct Ray
   {
-    if (inside[i])
-      continue;
-    const uint8_t* point = chunk + i * step;
-    const Eigen::Vector3d p = pointAt<Scalar>(point, xyz);
-    if (!p.allFinite())
-      continue;
-    const Eigen::Vector3d d = p - options_.origin;
-    const double range2 = d.squaredNorm();
-    if (range2 < min_range2)
+    uint32_t i;
+    Eigen::Vector3d p, d;
+    double range2;
+  };
+  Ray rays[kGroup];
+  for (uint32_t first = 0; first < n; first += kGroup)
+  {
+    // the group's returns that look at the robot, and the cone around their directions
+    uint32_t count = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (uint32_t i = first; i < std::min(n, first + kGroup); ++i)
     {
-      inside[i] = 1;
+      if (inside[i])
+        continue;
+      const Eigen::Vector3d p = pointAt<Scalar>(chunk + i * step, xyz);
+      if (!p.allFinite())
+        continue;
+      const Eigen::Vector3d d = p - options_.origin;
+      const double range2 = d.squaredNorm();
+      if (range2 < min_range2)
+      {
+        inside[i] = 1;
+        continue;
+      }
+      if (!any_tested_ || !inSphere(all_, d, range2))
+        continue;  // most returns: not looking at the robot
+      rays[count++] = Ray{i, p, d, range2};
+      sum += d / std::sqrt(range2);
+    }
+    if (count == 0)
       continue;
-    }
-    if (!any_tested_ || !inSphere(all_, d, range2))
-      continue;  // most returns: not looking at the robot
-    const std::optional<When> when = whenOf(point);
-    const std::size_t begin = when ? first_of_box_[when->box] : 0;
-    const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
-    Shadow most = Shadow::None;
-    double entry = 0;  // the farthest band's
-    for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
+    const Eigen::Vector3d axis = sum.normalized();
+    double cos_spread = 1;
+    for (uint32_t k = 0; k < count; ++k)
+      cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / std::sqrt(rays[k].range2));
+    const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
+    for (std::size_t j = 0; j < parts_.size(); ++j)
+      candidate[j] = parts_[j].cone.meets(axis, cos_spread, sin_spread) &&
+                     (parts_[j].next != kNone || parts_[j].within.meets(axis, cos_spread, sin_spread));
+    for (uint32_t k = 0; k < count; ++k)
     {
-      double e = 0;
-      most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0, &e));
-      entry = std::max(entry, e);
+      const auto& [i, p, d, range2] = rays[k];
+      const std::optional<When> when = whenOf(chunk + i * step);
+      const std::size_t begin = when ? first_of_box_[when->box] : 0;
+      const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
+      Shadow most = Shadow::None;
+      double entry = 0;  // the farthest band's
+      for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
+      {
+        if (!candidate[j])
+          continue;
+        double e = 0;
+        most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0, &e));
+        entry = std::max(entry, e);
+      }
+      const auto meets_beyond = [&] {
+        if (range2 > all_far2_)
+          return false;  // beyond every part: most returns behind the body
+        for (std::size_t j = begin; j < end; ++j)
+          if (candidate[j] && meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
+            return true;
+        return false;
+      };
+      inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2), entry, meets_beyond);
     }
-    const auto meets_beyond = [&] {
-      if (range2 > all_far2_)
-        return false;  // beyond every part: most returns behind the body
-      for (std::size_t j = begin; j < end; ++j)
-        if (meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
-          return true;
-      return false;
-    };
-    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2), entry, meets_beyond);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <random>
 
 #include "aabb_body_filter/aabb_check.hpp"
 #include "aabb_body_filter/crop.hpp"
@@ -354,4 +355,63 @@ TEST(RayTest, EachReturnMeetsTheBodyOfItsOwnTime)
   EXPECT_EQ(cropAt(0.0f), 0u);
   EXPECT_EQ(cropAt(0.1f), 0u);
   EXPECT_EQ(cropAt(-1.0f), 0u) << "before the first box: its pose";
+}
+
+TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
+{
+  // parts around and beside the sensor (a box 2 cm under it: its sphere holds the origin), runs of
+  // returns in every direction: the test of a run against each part's cone first leaves each
+  // return's verdict as its own test against every part gives it
+  Box body;
+  body.parts = {cube(0.05, "head"), cube(0.1, "trunk"), round(PartShape::Cylinder, 0.03, 0.2),
+                round(PartShape::Sphere, 0.02, 0.02)};  // and a ball 1.5 m away, a narrow cone
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(0, 0, 0.07);  // at z = -0.07: 2 cm under the sensor
+  body.parts[1].part_from_box.translation() = Eigen::Vector3d(0.3, 0, 0.2);
+  body.parts[2].part_from_box.translation() = Eigen::Vector3d(-0.2, 0.3, 0.3);
+  body.parts[3].part_from_box.translation() = Eigen::Vector3d(0, 1.5, 0);  // part_from_box: at y = -1.5
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions o = options(0.05, 2.0, Eigen::Vector3d::Zero());
+  o.spread = footprintSpread(0.005);
+  o.padding = 0.01;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), range(0.02, 3.0);
+  std::vector<float> xyz;
+  std::vector<Eigen::Vector3d> points;
+  for (int run = 0; run < 200; ++run)
+  {
+    // every fourth run sweeps across the ball
+    const double azimuth = run % 4 ? angle(rng) : -M_PI / 2 - 0.03 * (run % 32);
+    const double elevation = run % 4 ? angle(rng) / 2 : 0.0;
+    for (int k = 0; k < 32; ++k)  // a run along a row, 1.7 degrees a step, any range
+    {
+      const double a = azimuth + 0.03 * k;
+      const Eigen::Vector3d p = range(rng) * Eigen::Vector3d(std::cos(elevation) * std::cos(a),
+                                                             std::cos(elevation) * std::sin(a), std::sin(elevation));
+      points.push_back(p);
+      xyz.insert(xyz.end(), {float(p.x()), float(p.y()), float(p.z())});
+    }
+  }
+  std::vector<uint8_t> inside(points.size(), 0);
+  RayTest({body}, o).mark<float>(reinterpret_cast<const uint8_t*>(xyz.data()), uint32_t(points.size()), 12,
+                                 XyzAccess{0, 4, 8}, inside.data());
+  const std::vector<RayPart> parts = rayParts(body, Eigen::Vector3d::Zero(), o);
+  std::size_t shadowed = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Vector3d p(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    bool expected = false;
+    for (const RayPart& part : parts)
+    {
+      const Eigen::Vector3d origin = part.part.part_from_box * Eigen::Vector3d::Zero();
+      expected |= !containsPoint(part.model, origin) &&
+                  shadowOf(part, origin, part.part.part_from_box * p, o) != Shadow::None;
+    }
+    shadowed += expected;
+    EXPECT_EQ(bool(inside[i]), expected) << "return " << i;
+  }
+  EXPECT_GT(shadowed, 100u) << "the runs look at the parts";
+  std::size_t behind_ball = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    behind_ball += (i / 32) % 4 == 0 && inside[i] && points[i].y() < -1.4;
+  EXPECT_GT(behind_ball, 5u) << "the runs across the ball meet it";
 }
