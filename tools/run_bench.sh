@@ -9,6 +9,8 @@ out=build/bench/results
 mkdir -p "$out"
 echo "=== core (C++): cropCloud vs memcpy vs pcl::CropBox<PCLPointCloud2> ==="
 build/bench/bench_core "$out"
+echo "=== the ray test on the demo's hexapod (2048x128, the robot off its model) ==="
+/usr/bin/python3 bench/bench_ray_test.py
 echo "=== core through Python (pybind11) ==="
 /usr/bin/python3 bench/bench_binding.py "$out"
 echo "=== aabb_publisher at 100 Hz (real roscore, robot_state_publisher) ==="
