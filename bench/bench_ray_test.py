@@ -10,9 +10,8 @@ import time
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
-from body_scene import S, Scene, package_text  # noqa: E402
+from body_scene import Scene, package_text  # noqa: E402
 
-from aabb_body_filter import _core  # noqa: E402
 from aabb_body_filter.demo.gait import joint_positions  # noqa: E402
 
 RUNS = 15
@@ -21,16 +20,11 @@ RUNS = 15
 def filter_time(scene, publisher, **params):
     """The fastest of RUNS filter_cloud calls (s) of the scene's cloud."""
     session = scene.session(publisher, **params)
-    h, w = scene.labels.shape
-    layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=w, height=h,
-                               point_step=12, row_step=12 * w)
-    data = scene.xyz.tobytes()
-    plan = session.plan_cloud(S, "sensor", layout, data)
-    found = [scene._transform(q.target_frame, q.source_frame) for q in plan.queries]
+    planned = scene.planned_cloud(session)
     times = []
     for _ in range(RUNS):
         started = time.perf_counter()
-        session.filter_cloud(plan, found, layout, data)
+        session.filter_cloud(*planned)
         times.append(time.perf_counter() - started)
     return min(times)
 

@@ -84,17 +84,22 @@ class Scene:
         assert outcome.verdict == _core.Verdict.OK, outcome.warning
         return (np.isnan(out) & np.isfinite(ranges))[None, :]
 
-    def removed(self, publisher=None, **filter_params):
-        """Which returns FilterSession removes, (height, width), with the boxes of session()."""
-        session = self.session(publisher, **filter_params)
+    def planned_cloud(self, session):
+        """The scene's cloud planned by the session: (plan, the transforms it asks for, layout, data),
+        what session.filter_cloud takes."""
         h, w = self.labels.shape
         layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=w, height=h,
                                    point_step=12, row_step=12 * w)
         data = self.xyz.tobytes()
         plan = session.plan_cloud(S, "sensor", layout, data)
         assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
-        found = [self._transform(q.target_frame, q.source_frame) for q in plan.queries]
-        outcome, r = session.filter_cloud(plan, found, layout, data)
+        return plan, [self._transform(q.target_frame, q.source_frame) for q in plan.queries], layout, data
+
+    def removed(self, publisher=None, **filter_params):
+        """Which returns FilterSession removes, (height, width), with the boxes of session()."""
+        h, w = self.labels.shape
+        session = self.session(publisher, **filter_params)
+        outcome, r = session.filter_cloud(*self.planned_cloud(session))
         assert outcome.verdict == _core.Verdict.OK, outcome.warning
         return np.isnan(np.frombuffer(r["data"], np.float32).reshape(h, w, 3)[..., 0])
 

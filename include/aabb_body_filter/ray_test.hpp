@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -170,6 +170,7 @@ private:
     double near2 = 0, far2 = 0;       // the returns' squared ranges that can meet it: [near2, far2]
     double cone2 = 0;                 // (D^2 - R^2): inside the cone when (d . v)^2 >= |d|^2 cone2, d . v > 0
     bool around_origin = false;       // the origin is inside the sphere: every direction
+    double far_side = 0;              // how far from the origin its far side lies
   };
   static constexpr std::size_t kNone = std::size_t(-1);
   static constexpr double kConeAngleSlack = 1e-6;  // rad: float rounding of a float32 point's direction
@@ -182,6 +183,12 @@ private:
     bool everywhere = true;
     static Cone of(const Sphere& s);
     bool meets(const Eigen::Vector3d& other, double cos_other, double sin_other) const;
+    // whether direction d (|d|^2 = range2) lies in it
+    bool holds(const Eigen::Vector3d& d, double range2) const
+    {
+      const double along = d.dot(axis);
+      return everywhere || (along >= 0 && along * along >= range2 * cos_half * cos_half);  // under 90 degrees wide
+    }
   };
   // Returns tested together against each part's cone first: a run along a row looks at few parts.
   static constexpr uint32_t kGroup = 32;
@@ -216,6 +223,10 @@ private:
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
   bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next) const;
+  // The part posed a fraction towards_next of the way to its next pose, when it has one: (origin,
+  // p) in its frame.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> posed(const Part& part, const Part* next, const Eigen::Vector3d& p,
+                                                    double towards_next) const;
   template <typename Scalar, typename MeetsBeyond>
   bool isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
               const std::optional<RowView>& row, double range, double band_entry,
@@ -243,7 +254,6 @@ private:
   std::vector<std::size_t> first_of_box_;  // parts_[first_of_box_[k], first_of_box_[k + 1]) are box k's
   bool any_tested_ = false;
   Sphere all_;  // around every part tested
-  double all_far2_ = 0;  // the squared range of its far side
   std::vector<std::string> left_out_;
 };
 

@@ -212,10 +212,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     first_of_box_.push_back(parts_.size());
   }
   if (lo.allFinite())
-  {
     all_ = sphereOf((lo + hi) / 2, (hi - lo).norm() / 2);
-    all_far2_ = std::pow(all_.v.norm() + (hi - lo).norm() / 2, 2);
-  }
   any_tested_ = lo.allFinite();
   linkToNextBox(parts_of_box);
   for (Part& part : parts_)
@@ -275,6 +272,7 @@ RayTest::Sphere RayTest::sphereOf(const Eigen::Vector3d& centre, double radius) 
   s.v = centre - options_.origin;
   const double distance = s.v.norm();
   s.around_origin = distance <= radius;
+  s.far_side = distance + radius;
   s.cone2 = distance * distance - radius * radius;
   const double near = std::max(0.0, distance - radius - options_.range_tolerance);
   s.near2 = near * near;
@@ -320,21 +318,24 @@ Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen:
   if (!part.tested)
     return Shadow::None;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
-  if (!next && !part.within.everywhere)
-  {
-    const double along = d.dot(part.within.axis);
-    if (along < 0 || along * along < range2 * part.within.cos_half * part.within.cos_half)
-      return Shadow::None;  // outside the cone its corners span (less than 90 degrees wide)
-  }
+  if (!next && !part.within.holds(d, range2))
+    return Shadow::None;  // outside the cone its corners span
   if (!inSphere(next ? part.swept : part.sphere, d, range2))
     return Shadow::None;
+  const auto [o, q] = posed(part, next, p, towards_next);
+  return shadowOf(part.part, o, q, options_, entry);
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> RayTest::posed(const Part& part, const Part* next, const Eigen::Vector3d& p,
+                                                           double towards_next) const
+{
   Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
   if (next)
   {
     q += towards_next * (next->part_from_cloud * p - q);
     o += towards_next * (next->origin - o);
   }
-  return shadowOf(part.part, o, q, options_, entry);
+  return {o, q};
 }
 
 // Whether the ray through p (d = p - origin, cloud frame), past p, meets the part posed as shadows()
@@ -345,22 +346,17 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   if (!part.tested || part.part.part.fill != PartFill::Body)
     return false;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
-  if (!next && d.dot(part.within.axis) < d.norm() * part.within.cos_half)
+  const double range2 = d.squaredNorm();
+  if (!next && !part.within.holds(d, range2))
     return false;  // outside the cone its corners span
   const Sphere& s = next ? part.swept : part.sphere;
-  const double along = d.dot(s.v), range2 = d.squaredNorm();
+  const double along = d.dot(s.v);
   if (!s.around_origin && !(along > 0 && along * along >= range2 * s.cone2))
     return false;  // its cone misses the ray
-  const double reach = s.v.norm() + (next ? (next->centre - part.centre).norm() / 2 + std::max(part.radius, next->radius)
-                                          : part.radius) - std::sqrt(range2);
+  const double reach = s.far_side - std::sqrt(range2);
   if (!(reach > 0))
     return false;  // wholly nearer than the return: most returns behind the body
-  Eigen::Vector3d q = part.part_from_cloud * p, o = part.origin;
-  if (next)
-  {
-    q += towards_next * (next->part_from_cloud * p - q);
-    o += towards_next * (next->origin - o);
-  }
+  const auto [o, q] = posed(part, next, p, towards_next);
   return aabb_body_filter::meetsBeyond(part.part, o, q, options_, reach);
 }
 
@@ -444,6 +440,7 @@ template <typename Scalar>
 void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                          const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const
 {
+  std::vector<Eigen::Isometry3d> box_from_cloud(moving_.size());  // each box at the point's time
   for (uint32_t i = 0; i < n; ++i)
   {
     const uint8_t* point = chunk + i * step;
@@ -451,39 +448,33 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
     if (inside[i] || !p.allFinite())
       continue;
     const double f = poses ? 0 : clock_->fraction(point);
+    for (std::size_t k = 0; k < moving_.size(); ++k)
+      box_from_cloud[k] = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
     double entry = 0;  // the farthest band's
-    const auto shadow = [&] {
-      Shadow most = Shadow::None;
+    // each part of each box with the origin and p in the part's frame
+    const auto each_part = [&](const auto& visit) {
       for (std::size_t k = 0; k < moving_.size(); ++k)
       {
-        const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
-        const Eigen::Vector3d p_box = box_from_cloud * p, o_box = box_from_cloud * options_.origin;
+        const Eigen::Vector3d p_box = box_from_cloud[k] * p, o_box = box_from_cloud[k] * options_.origin;
         for (const RayPart& ray : moving_[k].parts)
-        {
-          const Eigen::Vector3d o = ray.part.part_from_box * o_box;
-          double e = 0;
-          const Shadow s = containsPoint(ray.model, o) ? Shadow::None
-                                                       : shadowOf(ray, o, ray.part.part_from_box * p_box, options_, &e);
-          if (s == Shadow::Body)
-            return s;
-          most = std::max(most, s);
-          entry = std::max(entry, e);
-        }
-      }
-      return most;
-    };
-    const Shadow most = shadow();
-    const auto meets_beyond = [&] {
-      for (std::size_t k = 0; k < moving_.size(); ++k)
-      {
-        const Eigen::Isometry3d box_from_cloud = poses ? poses[i * moving_.size() + k] : moving_[k].motion.at(f);
-        const Eigen::Vector3d p_box = box_from_cloud * p, o_box = box_from_cloud * options_.origin;
-        for (const RayPart& ray : moving_[k].parts)
-          if (aabb_body_filter::meetsBeyond(ray, ray.part.part_from_box * o_box, ray.part.part_from_box * p_box, options_,
-                                            options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach))
+          if (visit(ray, ray.part.part_from_box * o_box, ray.part.part_from_box * p_box))
             return true;
       }
       return false;
+    };
+    Shadow most = Shadow::None;
+    each_part([&](const RayPart& ray, const Eigen::Vector3d& o, const Eigen::Vector3d& q) {
+      double e = 0;
+      const Shadow s = containsPoint(ray.model, o) ? Shadow::None : shadowOf(ray, o, q, options_, &e);
+      most = std::max(most, s);
+      entry = std::max(entry, e);
+      return s == Shadow::Body;
+    });
+    const auto meets_beyond = [&] {
+      return each_part([&](const RayPart& ray, const Eigen::Vector3d& o, const Eigen::Vector3d& q) {
+        return aabb_body_filter::meetsBeyond(ray, o, q, options_,
+                                             options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach);
+      });
     };
     inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, (p - options_.origin).norm(), entry, meets_beyond);
   }
@@ -557,7 +548,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
         entry = std::max(entry, e);
       }
       const auto meets_beyond = [&] {
-        if (range2 > all_far2_)
+        if (range2 > all_.far_side * all_.far_side)
           return false;  // beyond every part: most returns behind the body
         for (std::size_t j = begin; j < end; ++j)
           if (candidate[j] && meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
