@@ -234,6 +234,16 @@ private:
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
+  struct GroupRay
+  {
+    uint32_t i;
+    Eigen::Vector3d p, d;  // the point and its direction from the origin, cloud frame
+    double range2;
+  };
+  template <typename Scalar>
+  void markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
+                 std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
+                 std::vector<uint8_t>& candidate) const;
   template <typename Scalar>
   void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                   const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const;

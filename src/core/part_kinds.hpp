@@ -184,13 +184,27 @@ struct HullKind
       d = std::max(d, p.head<3>().dot(q) - p[3]);
     return d;
   }
+  // clipLinear over every plane without a branch or a division (a hull of tens of planes is the
+  // costliest part to clip): the nearest bound so far kept as a fraction, a plane's compared to it
+  // across, and the one division done at the end. An interval only shrinks, so the planes that
+  // clipLinear would have stopped at leave it empty here too.
   static Clip clip(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
                    double& t1)
   {
+    double near = t0, near_over = 1, far = t1, far_over = 1;  // t0 = near / near_over, t1 = far / far_over
+    bool outside = false;
     for (const Eigen::Vector4d& plane : part.planes)
-      if (!clipLinear(plane.head<3>().dot(u) - spread, plane[3] - plane.head<3>().dot(o), t0, t1))
-        return Clip::Missed;
-    return Clip::Final;  // beside an edge: as wide as its planes moved out
+    {
+      const double slope = plane[0] * u.x() + plane[1] * u.y() + plane[2] * u.z() - spread;
+      const double room = plane[3] - (plane[0] * o.x() + plane[1] * o.y() + plane[2] * o.z());
+      const bool leaving = slope >= kParallel && room * far_over < far * slope;     // room / slope < t1
+      const bool entering = slope <= -kParallel && room * near_over < near * slope;  // room / slope > t0
+      far = leaving ? room : far, far_over = leaving ? slope : far_over;
+      near = entering ? -room : near, near_over = entering ? -slope : near_over;
+      outside |= std::abs(slope) < kParallel && room < 0;
+    }
+    t0 = near / near_over, t1 = far / far_over;
+    return outside || !(t0 <= t1) ? Clip::Missed : Clip::Final;  // beside an edge: as wide as its planes moved out
   }
   static void grow(BoxPart& part, double delta)
   {

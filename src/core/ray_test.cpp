@@ -480,6 +480,88 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
   }
 }
 
+namespace
+{
+// The bounds a return's squared range and direction must meet for the exact tests, widened for
+// float rounding: every return the exact tests could take passes, a few more do.
+template <typename Scalar>
+struct LookTest
+{
+  Scalar o[3], v[3];
+  Scalar near2, far2, cone2, min2;
+  bool around;
+};
+
+// Sets looks[i] for the returns of a chunk that the ray test or ~min_range may remove: most returns
+// do not look at the robot. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU
+// has it); a NaN coordinate fails every comparison.
+template <typename Scalar>
+__attribute__((target_clones("avx2", "default"))) void markLooking(const uint8_t* chunk, uint32_t n, std::size_t step,
+                                                                    const XyzAccess xyz, const LookTest<Scalar> t,
+                                                                    const uint8_t* __restrict__ inside,
+                                                                    uint8_t* __restrict__ looks)
+{
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    const uint8_t* p = chunk + i * step;
+    Scalar x, y, z;
+    std::memcpy(&x, p + xyz.x, sizeof x);
+    std::memcpy(&y, p + xyz.y, sizeof y);
+    std::memcpy(&z, p + xyz.z, sizeof z);
+    const Scalar dx = x - t.o[0], dy = y - t.o[1], dz = z - t.o[2];
+    const Scalar range2 = dx * dx + dy * dy + dz * dz, along = dx * t.v[0] + dy * t.v[1] + dz * t.v[2];
+    const bool in_cone = t.around | (along * std::abs(along) >= range2 * t.cone2);
+    looks[i] = (inside[i] == 0) & ((range2 < t.min2) | ((range2 >= t.near2) & (range2 <= t.far2) & in_cone));
+  }
+}
+
+// Float rounding of a float32 point's squared range and direction, with room to spare.
+constexpr double kLookSlack = 1e-3;
+}  // namespace
+
+// The exact tests of a group of returns (rays[k]: point k, its direction d and squared range; `sum`
+// the sum of their unit directions): each part whose cone meets the group's first, then each return.
+template <typename Scalar>
+void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
+                        std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
+                        std::vector<uint8_t>& candidate) const
+{
+  const Eigen::Vector3d axis = sum.normalized();
+  double cos_spread = 1;
+  for (uint32_t k = 0; k < count; ++k)
+    cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / std::sqrt(rays[k].range2));
+  const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
+  for (std::size_t j = 0; j < parts_.size(); ++j)
+    candidate[j] = parts_[j].cone.meets(axis, cos_spread, sin_spread) &&
+                   (parts_[j].next != kNone || parts_[j].within.meets(axis, cos_spread, sin_spread));
+  for (uint32_t k = 0; k < count; ++k)
+  {
+    const auto& [i, p, d, range2] = rays[k];
+    const std::optional<When> when = whenOf(chunk + i * step);
+    const std::size_t begin = when ? first_of_box_[when->box] : 0;
+    const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
+    Shadow most = Shadow::None;
+    double entry = 0;  // the farthest band's
+    for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
+    {
+      if (!candidate[j])
+        continue;
+      double e = 0;
+      most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0, &e));
+      entry = std::max(entry, e);
+    }
+    const auto meets_beyond = [&] {
+      if (range2 > all_.far_side * all_.far_side)
+        return false;  // beyond every part: most returns behind the body
+      for (std::size_t j = begin; j < end; ++j)
+        if (candidate[j] && meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
+          return true;
+      return false;
+    };
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2), entry, meets_beyond);
+  }
+}
+
 template <typename Scalar>
 void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                    const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
@@ -489,73 +571,59 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   if (!any_tested_ && options_.min_range <= 0)
     return;  // every box moves (a scan's): nothing left to test here
   const double min_range2 = options_.min_range * options_.min_range;
+  LookTest<Scalar> look;
+  for (int k = 0; k < 3; ++k)
+  {
+    look.o[k] = Scalar(options_.origin[k]);
+    look.v[k] = Scalar(all_.v[k]);
+  }
+  const double wide = 1 + kLookSlack, narrow = 1 - kLookSlack, tiny = kLookSlack * 1e-3;
+  look.min2 = options_.min_range > 0 ? Scalar(min_range2 * wide + tiny) : Scalar(-1);
+  look.near2 = any_tested_ ? Scalar(all_.near2 * narrow - tiny) : std::numeric_limits<Scalar>::infinity();
+  look.far2 = Scalar(all_.far2 * wide + tiny);
+  look.cone2 = Scalar(all_.cone2 * narrow - tiny);
+  look.around = all_.around_origin;
+
   std::vector<uint8_t> candidate(parts_.size());
-  struct Ray
+  GroupRay rays[kGroup];
+  constexpr uint32_t kBlock = 512;
+  uint8_t looks[kBlock];
+  uint32_t index[kBlock];
+  for (uint32_t block = 0; block < n; block += kBlock)
   {
-    uint32_t i;
-    Eigen::Vector3d p, d;
-    double range2;
-  };
-  Ray rays[kGroup];
-  for (uint32_t first = 0; first < n; first += kGroup)
-  {
-    // the group's returns that look at the robot, and the cone around their directions
-    uint32_t count = 0;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (uint32_t i = first; i < std::min(n, first + kGroup); ++i)
+    const uint32_t m = std::min(kBlock, n - block);
+    markLooking<Scalar>(chunk + std::size_t(block) * step, m, step, xyz, look, inside + block, looks);
+    uint32_t looking = 0;
+    for (uint32_t i = 0; i < m; ++i)  // branch-free gather of their indices
     {
-      if (inside[i])
-        continue;
-      const Eigen::Vector3d p = pointAt<Scalar>(chunk + i * step, xyz);
-      if (!p.allFinite())
-        continue;
-      const Eigen::Vector3d d = p - options_.origin;
-      const double range2 = d.squaredNorm();
-      if (range2 < min_range2)
-      {
-        inside[i] = 1;
-        continue;
-      }
-      if (!any_tested_ || !inSphere(all_, d, range2))
-        continue;  // most returns: not looking at the robot
-      rays[count++] = Ray{i, p, d, range2};
-      sum += d / std::sqrt(range2);
+      index[looking] = block + i;
+      looking += looks[i];
     }
-    if (count == 0)
-      continue;
-    const Eigen::Vector3d axis = sum.normalized();
-    double cos_spread = 1;
-    for (uint32_t k = 0; k < count; ++k)
-      cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / std::sqrt(rays[k].range2));
-    const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
-    for (std::size_t j = 0; j < parts_.size(); ++j)
-      candidate[j] = parts_[j].cone.meets(axis, cos_spread, sin_spread) &&
-                     (parts_[j].next != kNone || parts_[j].within.meets(axis, cos_spread, sin_spread));
-    for (uint32_t k = 0; k < count; ++k)
+    for (uint32_t next = 0; next < looking;)
     {
-      const auto& [i, p, d, range2] = rays[k];
-      const std::optional<When> when = whenOf(chunk + i * step);
-      const std::size_t begin = when ? first_of_box_[when->box] : 0;
-      const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
-      Shadow most = Shadow::None;
-      double entry = 0;  // the farthest band's
-      for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
+      // a group: the returns of kGroup columns that look at the robot, and the cone around their directions
+      uint32_t count = 0;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (const uint32_t first = index[next]; next < looking && index[next] < first + kGroup; ++next)
       {
-        if (!candidate[j])
+        const uint32_t i = index[next];
+        const Eigen::Vector3d p = pointAt<Scalar>(chunk + i * step, xyz);
+        if (!p.allFinite())
           continue;
-        double e = 0;
-        most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0, &e));
-        entry = std::max(entry, e);
+        const Eigen::Vector3d d = p - options_.origin;
+        const double range2 = d.squaredNorm();
+        if (range2 < min_range2)
+        {
+          inside[i] = 1;
+          continue;
+        }
+        if (!any_tested_ || !inSphere(all_, d, range2))
+          continue;
+        rays[count++] = GroupRay{i, p, d, range2};
+        sum += d / std::sqrt(range2);
       }
-      const auto meets_beyond = [&] {
-        if (range2 > all_.far_side * all_.far_side)
-          return false;  // beyond every part: most returns behind the body
-        for (std::size_t j = begin; j < end; ++j)
-          if (candidate[j] && meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
-            return true;
-        return false;
-      };
-      inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2), entry, meets_beyond);
+      if (count > 0)
+        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, candidate);
     }
   }
 }
