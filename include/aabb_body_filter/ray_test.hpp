@@ -143,6 +143,16 @@ std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
 // What the log says of the parts the ray test leaves out ("" for a whole-robot box).
 std::string leftOutLine(const std::vector<std::string>& parts);
 
+// A part's bounds as the ray test clips them first (clipPart's slabs), for a group of rays at once:
+// the rows of part <- cloud, the room from the origin (in the part's frame) to each bound, the
+// footprint's spread and how far past a return the segment reaches.
+struct PartSlabs
+{
+  double r[3][3], below[3], above[3];
+  double spread, extend;
+  double from;  // m from the origin where the segment starts
+};
+
 // The ray test of one cloud's boxes, prepared once: parts that contain the origin left out, the
 // parts' bounding spheres as seen from the origin for the prefilter.
 class RayTest
@@ -206,7 +216,12 @@ private:
     bool tested = true;          // false: it contains the origin
     Cone cone;                   // of sphere, or of swept when it has a next
     Cone within;                 // its corners' at its own pose (cornerCone): every ray that meets it
+    PartSlabs slabs;             // its bounds at its own pose
+    PartSlabs model_slabs, far_slabs;  // a near part's: its model's within kMaxPaddingAngle, its own beyond
   };
+  PartSlabs slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const;
+  void meetPart(const Part& part, const double* dx, const double* dy, const double* dz, const double* length,
+                uint32_t count, uint8_t* meets) const;
   // Where a point's time falls: after box `box`, a fraction `towards_next` of the way to the next.
   struct When
   {
@@ -234,6 +249,12 @@ private:
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
+  // What markGroup keeps between groups: the parts a group may meet, and for each the rays that meet its bounds.
+  struct GroupScratch
+  {
+    std::vector<std::size_t> candidates;
+    std::vector<uint8_t> meets;  // meets[c * kGroup + k]: ray k, part candidates[c]
+  };
   struct GroupRay
   {
     uint32_t i;
@@ -243,7 +264,7 @@ private:
   template <typename Scalar>
   void markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                  std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
-                 std::vector<uint8_t>& candidate) const;
+                 GroupScratch& scratch) const;
   template <typename Scalar>
   void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                   const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const;

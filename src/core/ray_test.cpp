@@ -10,6 +10,11 @@ namespace aabb_body_filter
 {
 namespace
 {
+// Float rounding of a float32 point's squared range and direction, with room to spare.
+constexpr double kLookSlack = 1e-3;
+// How much wider the slabs are than clipPart's: rounding of the rays' directions taken another way.
+constexpr double kSlabSlack = 1e-6;  // m
+
 // What the part does to a return `behind` m past where its ray meets it.
 Shadow shadowBehind(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
                     double behind)
@@ -54,7 +59,7 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
   return shadow;
 }
 
-bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& /*options*/,
                  double reach)
 {
   if (part.part.fill != PartFill::Body)
@@ -216,7 +221,14 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   any_tested_ = lo.allFinite();
   linkToNextBox(parts_of_box);
   for (Part& part : parts_)
+  {
     part.cone = Cone::of(part.next != kNone ? part.swept : part.sphere);
+    // shadowOf's bounds: the padded part; near the origin, the model within kMaxPaddingAngle or the part beyond
+    const double tan_angle = std::tan(kMaxPaddingAngle);
+    part.slabs = slabsOf(part, part.part.part, options_.spread, 0);
+    part.model_slabs = slabsOf(part, part.part.model, options_.spread + tan_angle, 0);
+    part.far_slabs = slabsOf(part, part.part.part, options_.spread, options_.padding / tan_angle - kSlabSlack);
+  }
 }
 
 RayTest::Cone RayTest::Cone::of(const Sphere& s)
@@ -515,50 +527,140 @@ __attribute__((target_clones("avx2", "default"))) void markLooking(const uint8_t
   }
 }
 
-// Float rounding of a float32 point's squared range and direction, with room to spare.
-constexpr double kLookSlack = 1e-3;
 }  // namespace
 
+namespace
+{
+
+// Clips [near, far] to slope * s <= room without a branch; `outside`: no s at all (parallel, beyond).
+inline void clipSlab(double slope, double room, double& near, double& far, int& outside)
+{
+  const double s = room / slope;
+  far = slope > 0 ? std::min(far, s) : far;
+  near = slope < 0 ? std::max(near, s) : near;
+  outside |= (slope == 0) & (room < 0);
+}
+
+// Sets meets[k] for the rays (d = p - origin, cloud frame, |d| = length) whose segment, from `from`
+// m of the origin out to `extend` past p, can meet the bounds grown by spread per metre: every ray
+// clipPart's slabs let through, a few more. Along s = distance / length, so that no ray is normalized. Branch-free,
+// so that the compiler vectorizes it (AVX2 where the CPU has it).
+__attribute__((target_clones("avx2", "default"))) void meetSlabs(const double* __restrict__ dx,
+                                                                 const double* __restrict__ dy,
+                                                                 const double* __restrict__ dz,
+                                                                 const double* __restrict__ length, uint32_t n,
+                                                                 const PartSlabs t, uint8_t* __restrict__ meets)
+{
+  for (uint32_t k = 0; k < n; ++k)
+  {
+    double near = t.from / length[k], far = 1 + t.extend / length[k];
+    int outside = 0;
+    const double grow = t.spread * length[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      const double v = t.r[i][0] * dx[k] + t.r[i][1] * dy[k] + t.r[i][2] * dz[k];
+      clipSlab(-(v + grow), t.below[i], near, far, outside);  // its min
+      clipSlab(v - grow, t.above[i], near, far, outside);     // its max
+    }
+    meets[k] = (outside == 0) & (near <= far);
+  }
+}
+}  // namespace
+
+PartSlabs RayTest::slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const
+{
+  PartSlabs slabs;
+  const Eigen::Matrix3d r = part.part_from_cloud.linear();
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+      slabs.r[i][j] = r(i, j);
+    slabs.below[i] = part.origin[i] - bounds.min[i] + kSlabSlack;
+    slabs.above[i] = bounds.max[i] - part.origin[i] + kSlabSlack;
+  }
+  slabs.spread = spread;
+  slabs.extend = options_.range_tolerance;
+  slabs.from = from;
+  return slabs;
+}
+
+// Whether each ray of a group can meet the part as shadowOf tests it: its padded bounds, and for a
+// part near the origin, where the ray meets them within padding / tan(kMaxPaddingAngle), the
+// model's bounds within that angle as well.
+void RayTest::meetPart(const Part& part, const double* dx, const double* dy, const double* dz, const double* length,
+                       uint32_t count, uint8_t* meets) const
+{
+  meetSlabs(dx, dy, dz, length, count, part.slabs, meets);
+  if (!part.part.near)
+    return;
+  uint8_t model[kGroup], farther[kGroup];
+  meetSlabs(dx, dy, dz, length, count, part.model_slabs, model);
+  meetSlabs(dx, dy, dz, length, count, part.far_slabs, farther);
+  for (uint32_t k = 0; k < count; ++k)
+    meets[k] &= model[k] | farther[k];
+}
+
 // The exact tests of a group of returns (rays[k]: point k, its direction d and squared range; `sum`
-// the sum of their unit directions): each part whose cone meets the group's first, then each return.
+// the sum of their unit directions): the parts whose cone meets the group's first, the rays that
+// meet each one's bounds next, then each return against those.
 template <typename Scalar>
 void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                         std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
-                        std::vector<uint8_t>& candidate) const
+                        GroupScratch& scratch) const
 {
   const Eigen::Vector3d axis = sum.normalized();
   double cos_spread = 1;
+  double dx[kGroup], dy[kGroup], dz[kGroup], length[kGroup];
   for (uint32_t k = 0; k < count; ++k)
-    cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / std::sqrt(rays[k].range2));
+  {
+    length[k] = std::sqrt(rays[k].range2);
+    cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / length[k]);
+    dx[k] = rays[k].d.x(), dy[k] = rays[k].d.y(), dz[k] = rays[k].d.z();
+  }
   const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
+  std::vector<std::size_t>& candidates = scratch.candidates;
+  candidates.clear();
   for (std::size_t j = 0; j < parts_.size(); ++j)
-    candidate[j] = parts_[j].cone.meets(axis, cos_spread, sin_spread) &&
-                   (parts_[j].next != kNone || parts_[j].within.meets(axis, cos_spread, sin_spread));
+    if (parts_[j].tested && parts_[j].cone.meets(axis, cos_spread, sin_spread) &&
+        (parts_[j].next != kNone || parts_[j].within.meets(axis, cos_spread, sin_spread)))
+      candidates.push_back(j);
+  scratch.meets.resize(candidates.size() * kGroup);
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    uint8_t* meets = scratch.meets.data() + c * kGroup;
+    const Part& part = parts_[candidates[c]];
+    if (part.next != kNone)
+      std::fill(meets, meets + count, 1);  // posed between two boxes: its bounds at its own pose say nothing
+    else
+      meetPart(part, dx, dy, dz, length, count, meets);
+  }
   for (uint32_t k = 0; k < count; ++k)
   {
     const auto& [i, p, d, range2] = rays[k];
     const std::optional<When> when = whenOf(chunk + i * step);
     const std::size_t begin = when ? first_of_box_[when->box] : 0;
     const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
+    const double towards_next = when ? when->towards_next : 0;
     Shadow most = Shadow::None;
     double entry = 0;  // the farthest band's
-    for (std::size_t j = begin; j < end && most != Shadow::Body; ++j)
+    for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
     {
-      if (!candidate[j])
+      const std::size_t j = candidates[c];
+      if (j < begin || j >= end || !scratch.meets[c * kGroup + k])
         continue;
       double e = 0;
-      most = std::max(most, shadows(parts_[j], p, d, range2, when ? when->towards_next : 0, &e));
+      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e));
       entry = std::max(entry, e);
     }
     const auto meets_beyond = [&] {
       if (range2 > all_.far_side * all_.far_side)
         return false;  // beyond every part: most returns behind the body
-      for (std::size_t j = begin; j < end; ++j)
-        if (candidate[j] && meetsBeyond(parts_[j], p, d, when ? when->towards_next : 0))
+      for (const std::size_t j : candidates)
+        if (j >= begin && j < end && meetsBeyond(parts_[j], p, d, towards_next))
           return true;
       return false;
     };
-    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, std::sqrt(range2), entry, meets_beyond);
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, length[k], entry, meets_beyond);
   }
 }
 
@@ -584,7 +686,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   look.cone2 = Scalar(all_.cone2 * narrow - tiny);
   look.around = all_.around_origin;
 
-  std::vector<uint8_t> candidate(parts_.size());
+  GroupScratch scratch;
   GroupRay rays[kGroup];
   constexpr uint32_t kBlock = 512;
   uint8_t looks[kBlock];
@@ -623,7 +725,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
         sum += d / std::sqrt(range2);
       }
       if (count > 0)
-        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, candidate);
+        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, scratch);
     }
   }
 }
