@@ -121,6 +121,15 @@ constexpr double kBeyondReach = 10.0;
 bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
                  double reach);
 
+// A chunk's x, y, z, read once from its points into three arrays for every test of them.
+template <typename Scalar>
+struct XyzColumns
+{
+  const Scalar* x;
+  const Scalar* y;
+  const Scalar* z;
+};
+
 // A chunk's place in an organized cloud (or a scan: one row), for the returns beside each point.
 struct RowView
 {
@@ -162,13 +171,14 @@ public:
   RayTest(const std::vector<Box>& boxes, const RayOptions& options, const std::optional<SweepClock>& clock = std::nullopt);
 
   bool active() const { return options_.enabled || options_.min_range > 0; }
-  // Sets inside[i] for the points of a chunk the ray test (or ~min_range) removes. `moving_poses`:
+  // Sets inside[i] for the points of a chunk (`columns`: their x, y, z) the ray test (or ~min_range) removes. `moving_poses`:
   // the chunk's points' poses of the boxes with a pose at the sweep's end, poses[i * boxes + k], when
   // the caller has them (none: made here).
   // `row`: where the chunk lies, when the cloud is organized: a return behind a part's band is the
   // body's only when it lies in front of the scene beside it (inFrontOfScene; none: always).
   template <typename Scalar>
-  void mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
+  void mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, const XyzColumns<Scalar>& columns,
+            uint8_t* inside,
             const Eigen::Isometry3d* moving_poses = nullptr, const std::optional<RowView>& row = std::nullopt) const;
   // The names of the parts left out for containing the origin ("" for a whole-robot box).
   const std::vector<std::string>& leftOut() const { return left_out_; }

@@ -6,13 +6,15 @@
 #include <stdexcept>
 
 #include "pcl_crop_box.hpp"
+#include "xyz_columns.hpp"
 
 namespace aabb_body_filter
 {
 namespace
 {
-// Points tested before their bytes are copied: small enough that the copy reads from cache.
-constexpr uint32_t kChunkPoints = 512;
+// Points tested before their bytes are copied: few enough that the copy reads them from L1 (6 KB of
+// Ouster points), which takes about a tenth off a 512-point chunk's cost on an AMD EPYC.
+constexpr uint32_t kChunkPoints = 128;
 
 // One box as plain scalars: rows of box <- cloud, then the bounds, for a tight inner loop.
 template <typename Scalar>
@@ -65,42 +67,17 @@ std::vector<BoxTests<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
   return tests;
 }
 
+// Sets inside[i] for the points (x, y, z: a chunk's columns, or the candidates gathered from them)
+// that lie in box `b`. Branch-free so that the compiler vectorizes it (AVX2 where the CPU has it).
+// No explicit finiteness check is needed: with finite bounds, a NaN or infinite coordinate makes
+// every transformed coordinate NaN or infinite, and every comparison fails (IEEE 754; never build
+// this file with -ffast-math).
 template <typename Scalar>
-inline Scalar load(const uint8_t* p)
-{
-  Scalar v;
-  std::memcpy(&v, p, sizeof(Scalar));  // the Velodyne layout has unaligned floats
-  return v;
-}
-
-// Sets inside[i] for the points of a chunk that lie in box `b`. Branch-free so that the compiler
-// vectorizes it (AVX2 where the CPU has it). No explicit finiteness check is needed: with finite
-// bounds, a NaN or infinite coordinate makes every transformed coordinate NaN or infinite, and
-// every comparison fails (IEEE 754; never build this file with -ffast-math).
-template <typename Scalar>
-__attribute__((target_clones("avx2", "default"))) void markInside(const uint8_t* chunk, uint32_t n,
-                                                                   std::size_t step, const XyzAccess xyz,
-                                                                   const BoxTest<Scalar> b, uint8_t* inside)
-{
-  for (uint32_t i = 0; i < n; ++i)
-  {
-    const uint8_t* p = chunk + i * step;
-    const Scalar x = load<Scalar>(p + xyz.x), y = load<Scalar>(p + xyz.y), z = load<Scalar>(p + xyz.z);
-    const Scalar qx = b.r[0][0] * x + b.r[0][1] * y + b.r[0][2] * z + b.t[0];
-    const Scalar qy = b.r[1][0] * x + b.r[1][1] * y + b.r[1][2] * z + b.t[1];
-    const Scalar qz = b.r[2][0] * x + b.r[2][1] * y + b.r[2][2] * z + b.t[2];
-    inside[i] |= (qx >= b.lo[0]) & (qx <= b.hi[0]) & (qy >= b.lo[1]) & (qy <= b.hi[1]) & (qz >= b.lo[2]) &
-                 (qz <= b.hi[2]);
-  }
-}
-
-// As markInside, for points already gathered into x, y, z arrays (the candidates of a box's parts).
-template <typename Scalar>
-__attribute__((target_clones("avx2", "default"))) void markInsideGathered(const Scalar* __restrict__ x,
-                                                                          const Scalar* __restrict__ y,
-                                                                          const Scalar* __restrict__ z, uint32_t n,
-                                                                          const BoxTest<Scalar> b,
-                                                                          uint8_t* __restrict__ inside)
+__attribute__((target_clones("avx2", "default"))) void markInside(const Scalar* __restrict__ x,
+                                                                  const Scalar* __restrict__ y,
+                                                                  const Scalar* __restrict__ z, uint32_t n,
+                                                                  const BoxTest<Scalar> b,
+                                                                  uint8_t* __restrict__ inside)
 {
   for (uint32_t i = 0; i < n; ++i)
   {
@@ -112,27 +89,28 @@ __attribute__((target_clones("avx2", "default"))) void markInsideGathered(const 
   }
 }
 
-// Marks the points of a chunk inside a box with parts: the bound first, then the parts for the
-// points inside it only.
+// A chunk's columns (read once), and what markInsideParts keeps for a box with parts: the bound
+// first, then the parts for the points inside it only, gathered from the columns.
 template <typename Scalar>
-struct PartsScratch
+struct ChunkScratch
 {
+  Scalar x[kChunkPoints], y[kChunkPoints], z[kChunkPoints];
   uint8_t candidate[kChunkPoints], hit[kChunkPoints], bound[kChunkPoints];
   uint32_t index[kChunkPoints];
-  Scalar x[kChunkPoints], y[kChunkPoints], z[kChunkPoints];
+  Scalar cx[kChunkPoints], cy[kChunkPoints], cz[kChunkPoints];  // the candidates'
 };
 
 // `in_bound`: the chunk's points within the bound as pcl::CropBox found them (none: tested here).
 template <typename Scalar>
-void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
-                     const BoxTests<Scalar>& box, PartsScratch<Scalar>& s, uint8_t* inside, const uint8_t* in_bound)
+void markInsideParts(uint32_t n, const BoxTests<Scalar>& box, ChunkScratch<Scalar>& s, uint8_t* inside,
+                     const uint8_t* in_bound)
 {
   if (in_bound)
     std::memcpy(s.candidate, in_bound, n);
   else
   {
     std::memset(s.candidate, 0, n);
-    markInside<Scalar>(chunk, n, step, xyz, box.bound, s.candidate);
+    markInside<Scalar>(s.x, s.y, s.z, n, box.bound, s.candidate);
   }
   if (!std::memchr(s.candidate, 1, n))
     return;  // most chunks: nothing near the robot
@@ -144,10 +122,9 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
   }
   for (uint32_t j = 0; j < c; ++j)
   {
-    const uint8_t* p = chunk + s.index[j] * step;
-    s.x[j] = load<Scalar>(p + xyz.x);
-    s.y[j] = load<Scalar>(p + xyz.y);
-    s.z[j] = load<Scalar>(p + xyz.z);
+    s.cx[j] = s.x[s.index[j]];
+    s.cy[j] = s.y[s.index[j]];
+    s.cz[j] = s.z[s.index[j]];
   }
   std::memset(s.hit, 0, c);
   for (std::size_t k = 0; k < box.parts.size(); ++k)
@@ -155,19 +132,19 @@ void markInsideParts(const uint8_t* chunk, uint32_t n, std::size_t step, const X
     const BoxTest<Scalar>& bound = box.parts[k];
     if (box.shapes[k]->shape == PartShape::Box)
     {
-      markInsideGathered<Scalar>(s.x, s.y, s.z, c, bound, s.hit);
+      markInside<Scalar>(s.cx, s.cy, s.cz, c, bound, s.hit);
       continue;
     }
     // A round part or a hull: its bounds first (vectorized), then the shape for what lies in them.
     std::memset(s.bound, 0, c);
-    markInsideGathered<Scalar>(s.x, s.y, s.z, c, bound, s.bound);
+    markInside<Scalar>(s.cx, s.cy, s.cz, c, bound, s.bound);
     for (uint32_t j = 0; j < c; ++j)
       if (s.bound[j] && !s.hit[j])
       {
         const auto& r = bound.r;
-        const Scalar qx = r[0][0] * s.x[j] + r[0][1] * s.y[j] + r[0][2] * s.z[j] + bound.t[0];
-        const Scalar qy = r[1][0] * s.x[j] + r[1][1] * s.y[j] + r[1][2] * s.z[j] + bound.t[1];
-        const Scalar qz = r[2][0] * s.x[j] + r[2][1] * s.y[j] + r[2][2] * s.z[j] + bound.t[2];
+        const Scalar qx = r[0][0] * s.cx[j] + r[0][1] * s.cy[j] + r[0][2] * s.cz[j] + bound.t[0];
+        const Scalar qy = r[1][0] * s.cx[j] + r[1][1] * s.cy[j] + r[1][2] * s.cz[j] + bound.t[1];
+        const Scalar qz = r[2][0] * s.cx[j] + r[2][1] * s.cy[j] + r[2][2] * s.cz[j] + bound.t[2];
         s.hit[j] = insideShape(*box.shapes[k], qx, qy, qz);
       }
   }
@@ -222,6 +199,29 @@ void markInsideMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const 
   }
 }
 
+// The indices of a chunk's points to remove (inside[i], 0 or 1, flipped by invert), ascending, and
+// how many: eight at a time, for most chunks remove none.
+uint32_t removedIndices(const uint8_t* inside, uint32_t n, bool invert, uint32_t* index)
+{
+  constexpr uint64_t kOnes = 0x0101010101010101ull;  // one per byte: inside[i] is bit 8 * (i % 8)
+  uint32_t m = 0;
+  for (uint32_t i = 0; i < n; i += 8)
+  {
+    const uint32_t count = std::min(8u, n - i);
+    uint64_t word = 0;
+    if (count == 8)
+      std::memcpy(&word, inside + i, 8);  // one load
+    else
+      for (uint32_t k = 0; k < count; ++k)
+        word |= uint64_t(inside[i + k]) << (8 * k);
+    if (invert)
+      word ^= kOnes >> (8 * (8 - count));
+    for (; word; word &= word - 1)
+      index[m++] = i + uint32_t(__builtin_ctzll(word)) / 8;
+  }
+  return m;
+}
+
 template <typename Scalar>
 inline void setXyzNaN(uint8_t* point, const XyzAccess& xyz)
 {
@@ -261,7 +261,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   const bool organized = layout.height > 1 && options.keep_organized;
   uint8_t inside[kChunkPoints];
   uint32_t removed_index[kChunkPoints];  // indices within the chunk, ascending
-  PartsScratch<Scalar> scratch;
+  ChunkScratch<Scalar> scratch;
 
   uint8_t* out_cursor = out;
   uint8_t* removed_cursor = removed_out;
@@ -275,17 +275,19 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
       const uint32_t n = std::min(kChunkPoints, layout.width - first);
       const uint8_t* chunk = row_in + std::size_t(first) * step;
       std::memset(inside, 0, n);
+      if (!tests.empty() || ray.active())
+        readXyz<Scalar>(chunk, n, step, xyz, scratch.x, scratch.y, scratch.z);
       for (std::size_t k = 0; k < tests.size(); ++k)
       {
         const uint8_t* in_bound =
             in_bounds.empty() ? nullptr : in_bounds[k].data() + std::size_t(row) * layout.width + first;
         if (!tests[k].parts.empty())
-          markInsideParts<Scalar>(chunk, n, step, xyz, tests[k], scratch, inside, in_bound);
+          markInsideParts<Scalar>(n, tests[k], scratch, inside, in_bound);
         else if (in_bound)
           for (uint32_t i = 0; i < n; ++i)
             inside[i] |= in_bound[i];
         else
-          markInside<Scalar>(chunk, n, step, xyz, tests[k].bound, inside);
+          markInside<Scalar>(scratch.x, scratch.y, scratch.z, n, tests[k].bound, inside);
       }
       if (!moving.empty())
       {
@@ -293,16 +295,12 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
         markInsideMoving<Scalar>(chunk, n, step, xyz, moving, poses, inside);
       }
       if (ray.active())
-        ray.mark<Scalar>(chunk, n, step, xyz, inside, shared_poses && !moving.empty() ? poses.data() : nullptr,
+        ray.mark<Scalar>(chunk, n, step, xyz, XyzColumns<Scalar>{scratch.x, scratch.y, scratch.z}, inside,
+                         shared_poses && !moving.empty() ? poses.data() : nullptr,
                          ray_options.organized ? std::optional<RowView>(RowView{first, layout.width, row, layout.height,
                                                                                 layout.row_step})
                                                : std::nullopt);
-      uint32_t m = 0;
-      for (uint32_t i = 0; i < n; ++i)  // branch-free append
-      {
-        removed_index[m] = i;
-        m += inside[i] ^ uint8_t(options.invert);
-      }
+      const uint32_t m = removedIndices(inside, n, options.invert, removed_index);
       removed += m;
 
       if (organized)

@@ -508,19 +508,16 @@ struct LookTest
 // do not look at the robot. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU
 // has it); a NaN coordinate fails every comparison.
 template <typename Scalar>
-__attribute__((target_clones("avx2", "default"))) void markLooking(const uint8_t* chunk, uint32_t n, std::size_t step,
-                                                                    const XyzAccess xyz, const LookTest<Scalar> t,
+__attribute__((target_clones("avx2", "default"))) void markLooking(const Scalar* __restrict__ x,
+                                                                    const Scalar* __restrict__ y,
+                                                                    const Scalar* __restrict__ z, uint32_t n,
+                                                                    const LookTest<Scalar> t,
                                                                     const uint8_t* __restrict__ inside,
                                                                     uint8_t* __restrict__ looks)
 {
   for (uint32_t i = 0; i < n; ++i)
   {
-    const uint8_t* p = chunk + i * step;
-    Scalar x, y, z;
-    std::memcpy(&x, p + xyz.x, sizeof x);
-    std::memcpy(&y, p + xyz.y, sizeof y);
-    std::memcpy(&z, p + xyz.z, sizeof z);
-    const Scalar dx = x - t.o[0], dy = y - t.o[1], dz = z - t.o[2];
+    const Scalar dx = x[i] - t.o[0], dy = y[i] - t.o[1], dz = z[i] - t.o[2];
     const Scalar range2 = dx * dx + dy * dy + dz * dz, along = dx * t.v[0] + dy * t.v[1] + dz * t.v[2];
     const bool in_cone = t.around | (along * std::abs(along) >= range2 * t.cone2);
     looks[i] = (inside[i] == 0) & ((range2 < t.min2) | ((range2 >= t.near2) & (range2 <= t.far2) & in_cone));
@@ -665,7 +662,8 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
 }
 
 template <typename Scalar>
-void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
+void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                   const XyzColumns<Scalar>& columns, uint8_t* inside,
                    const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
 {
   if (!moving_.empty())
@@ -694,7 +692,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   for (uint32_t block = 0; block < n; block += kBlock)
   {
     const uint32_t m = std::min(kBlock, n - block);
-    markLooking<Scalar>(chunk + std::size_t(block) * step, m, step, xyz, look, inside + block, looks);
+    markLooking<Scalar>(columns.x + block, columns.y + block, columns.z + block, m, look, inside + block, looks);
     uint32_t looking = 0;
     for (uint32_t i = 0; i < m; ++i)  // branch-free gather of their indices
     {
@@ -709,7 +707,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
       for (const uint32_t first = index[next]; next < looking && index[next] < first + kGroup; ++next)
       {
         const uint32_t i = index[next];
-        const Eigen::Vector3d p = pointAt<Scalar>(chunk + i * step, xyz);
+        const Eigen::Vector3d p(columns.x[i], columns.y[i], columns.z[i]);
         if (!p.allFinite())
           continue;
         const Eigen::Vector3d d = p - options_.origin;
@@ -730,9 +728,11 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   }
 }
 
-template void RayTest::mark<float>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*,
+template void RayTest::mark<float>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, const XyzColumns<float>&,
+                                   uint8_t*,
                                    const Eigen::Isometry3d*, const std::optional<RowView>&) const;
-template void RayTest::mark<double>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&, uint8_t*,
+template void RayTest::mark<double>(const uint8_t*, uint32_t, std::size_t, const XyzAccess&,
+                                    const XyzColumns<double>&, uint8_t*,
                                     const Eigen::Isometry3d*, const std::optional<RowView>&) const;
 
 }  // namespace aabb_body_filter

@@ -46,7 +46,7 @@ struct RayTestProbe
     const float xyz[3] = {float(p.x()), float(p.y()), float(p.z())};
     uint8_t inside = 0;
     RayTest(std::vector<Box>{box}, ray).mark<float>(reinterpret_cast<const uint8_t*>(xyz), 1, 12, XyzAccess{0, 4, 8},
-                                                     &inside);
+                                                     XyzColumns<float>{&xyz[0], &xyz[1], &xyz[2]}, &inside);
     return inside;
   }
 };
@@ -392,8 +392,15 @@ TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
     }
   }
   std::vector<uint8_t> inside(points.size(), 0);
+  std::vector<float> x, y, z;
+  for (const Eigen::Vector3d& p : points)
+  {
+    x.push_back(float(p.x()));
+    y.push_back(float(p.y()));
+    z.push_back(float(p.z()));
+  }
   RayTest({body}, o).mark<float>(reinterpret_cast<const uint8_t*>(xyz.data()), uint32_t(points.size()), 12,
-                                 XyzAccess{0, 4, 8}, inside.data());
+                                 XyzAccess{0, 4, 8}, XyzColumns<float>{x.data(), y.data(), z.data()}, inside.data());
   const std::vector<RayPart> parts = rayParts(body, Eigen::Vector3d::Zero(), o);
   std::size_t shadowed = 0;
   for (std::size_t i = 0; i < points.size(); ++i)
