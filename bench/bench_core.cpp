@@ -16,24 +16,49 @@
 
 namespace
 {
-double medianSeconds(int repetitions, const std::function<void()>& work)
+double median(std::vector<double> v)
 {
-  work();  // warm-up: page faults, caches
-  std::vector<double> times;
-  for (int i = 0; i < repetitions; ++i)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-  return times[times.size() / 2];
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
+// Runs each of `works` in turn, `repetitions` rounds: for each, the median time (s) and the median
+// of its time over the first one's in the same round. The machine's speed swings from second to
+// second (a shared VM's memory most); the works of one round share its swing.
+struct InTurn
+{
+  std::vector<double> seconds, ratio;
+};
+InTurn timeInTurn(int repetitions, const std::vector<std::function<void()>>& works)
+{
+  for (const auto& work : works)
+    work();  // warm-up: page faults, caches
+  std::vector<std::vector<double>> times(works.size()), ratios(works.size());
+  for (int i = 0; i < repetitions; ++i)
+    for (std::size_t k = 0; k < works.size(); ++k)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      works[k]();
+      times[k].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      ratios[k].push_back(times[k].back() / times[0].back());
+    }
+  InTurn out;
+  for (std::size_t k = 0; k < works.size(); ++k)
+  {
+    out.seconds.push_back(median(times[k]));
+    out.ratio.push_back(median(ratios[k]));
+  }
+  return out;
+}
+}  // namespace
+
+namespace
+{
 struct Figures
 {
   std::string name;
   double memcpy_s, core_s, pcl_s;
+  double core_ratio, pcl_ratio;  // core / memcpy, pcl / core, of the same rounds
   std::size_t core_removed, pcl_kept_points, points;
   std::string layout_json;
 };
@@ -70,45 +95,58 @@ Figures run(const std::string& name, const bench::LidarCloud& cloud, int repetit
   std::vector<uint8_t> out(cloud.data.size()), copy(cloud.data.size());
   const bool organized = cloud.layout.height > 1;
 
-  Figures f{name, 0, 0, 0, 0, 0, cloud.layout.pointCount(), layoutJson(cloud.layout)};
-  f.memcpy_s = medianSeconds(repetitions, [&] { std::memcpy(copy.data(), cloud.data.data(), cloud.data.size()); });
+  Figures f{name, 0, 0, 0, 0, 0, 0, 0, cloud.layout.pointCount(), layoutJson(cloud.layout)};
   CropResult result;
-  f.core_s = medianSeconds(repetitions, [&] {
-    result = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, boxes, CropOptions{}, out.data());
-  });
-  f.core_removed = result.removed_points;
-
   const auto pcl_in = toPclCloud(cloud.data.data(), cloud.data.size(), cloud.layout);
   pcl::PCLPointCloud2 pcl_out;
-  f.pcl_s = medianSeconds(repetitions, [&] { pclCropBox(pcl_in, boxes[0], true, organized, pcl_out); });
+  const InTurn t = timeInTurn(
+      repetitions,
+      {[&] { std::memcpy(copy.data(), cloud.data.data(), cloud.data.size()); },
+       [&] { result = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, boxes, CropOptions{}, out.data()); },
+       [&] { pclCropBox(pcl_in, boxes[0], true, organized, pcl_out); }});
+  f.memcpy_s = t.seconds[0];
+  f.core_s = t.seconds[1];
+  f.pcl_s = t.seconds[2];
+  f.core_ratio = t.ratio[1];
+  f.pcl_ratio = t.ratio[2] / t.ratio[1];
+  f.core_removed = result.removed_points;
   f.pcl_kept_points = std::size_t(pcl_out.width) * pcl_out.height;
   return f;
 }
-// The same cloud against the body box and against a box of parts (30 link boxes, or 30 exact
-// shapes), as a ratio.
-struct LinkFigures
+// The same cloud cropped two ways (a body and its options each), in turn: the second over the first.
+struct Crop
 {
-  double one_box_s, links_s;
-  std::size_t one_box_removed, links_removed, points;
+  std::vector<aabb_body_filter::Box> boxes;
+  aabb_body_filter::CropOptions options;
+};
+struct PairFigures
+{
+  double first_s, second_s, ratio;  // ratio: second / first, of the same rounds
+  std::size_t first_removed, second_removed, points;
 };
 
-LinkFigures runLinkBoxes(const bench::LidarCloud& cloud, int repetitions, const aabb_body_filter::Box& parts,
-                         const aabb_body_filter::CropOptions& options = {})
+PairFigures runPair(const bench::LidarCloud& cloud, int repetitions, const Crop& first, const Crop& second)
 {
   using namespace aabb_body_filter;
-  const std::vector<Box> one{bench::bodyBox()}, links{parts};
   std::vector<uint8_t> out(cloud.data.size());
-  LinkFigures f{0, 0, 0, 0, cloud.layout.pointCount()};
-  CropResult r;
-  f.one_box_s = medianSeconds(repetitions, [&] {
-    r = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, one, CropOptions{}, out.data());
-  });
-  f.one_box_removed = r.removed_points;
-  f.links_s = medianSeconds(repetitions, [&] {
-    r = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, links, options, out.data());
-  });
-  f.links_removed = r.removed_points;
-  return f;
+  CropResult first_result, second_result;
+  const auto crop = [&](const Crop& c, CropResult& r) {
+    r = cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, c.boxes, c.options, out.data());
+  };
+  const InTurn t = timeInTurn(repetitions, {[&] { crop(first, first_result); }, [&] { crop(second, second_result); }});
+  return PairFigures{t.seconds[0],
+                     t.seconds[1],
+                     t.ratio[1],
+                     first_result.removed_points,
+                     second_result.removed_points,
+                     cloud.layout.pointCount()};
+}
+
+void printPair(const char* what, const char* first, const PairFigures& f)
+{
+  std::printf("ouster 2048x128 against %s: %.3f ms vs %s %.3f ms: %.2fx (removed %.2f%% vs %.2f%%)\n", what,
+              f.second_s * 1e3, first, f.first_s * 1e3, f.ratio, 100.0 * f.second_removed / f.points,
+              100.0 * f.first_removed / f.points);
 }
 }  // namespace
 
@@ -124,7 +162,7 @@ int main(int argc, char** argv)
   for (const Figures& f : all)
   {
     std::printf("%-36s %7.3fms %7.3fms %7.3fms %10.2fx %9.1fx %8.1f%%\n", f.name.c_str(), f.memcpy_s * 1e3,
-                f.core_s * 1e3, f.pcl_s * 1e3, f.core_s / f.memcpy_s, f.pcl_s / f.core_s,
+                f.core_s * 1e3, f.pcl_s * 1e3, f.core_ratio, f.pcl_ratio,
                 100.0 * f.core_removed / f.points);
     json += ", \"" + f.name + "\": {\"layout\": " + f.layout_json + ", \"memcpy_s\": " + std::to_string(f.memcpy_s) +
             ", \"core_s\": " + std::to_string(f.core_s) + ", \"pcl_s\": " + std::to_string(f.pcl_s) + "}";
@@ -132,32 +170,18 @@ int main(int argc, char** argv)
   std::printf("(pcl::CropBox kept %zu of %zu points in the organized cloud, %zu of %zu in the packed one)\n",
               all[0].pcl_kept_points, all[0].points, all[1].pcl_kept_points, all[1].points);
   const bench::LidarCloud ouster = bench::makeCloud(true, 2048, 128);
-  for (const auto& [what, parts] : {std::make_pair("30 link boxes", bench::bodyLinkBoxes()),
-                                    std::make_pair("30 exact shapes", bench::bodyShapes())})
-  {
-    const LinkFigures links = runLinkBoxes(ouster, 40, parts);
-    std::printf("ouster 2048x128 against %s: %.3f ms vs one box %.3f ms: %.2fx (removed %.2f%% vs %.2f%%)\n", what,
-                links.links_s * 1e3, links.one_box_s * 1e3, links.links_s / links.one_box_s,
-                100.0 * links.links_removed / links.points, 100.0 * links.one_box_removed / links.points);
-  }
+  using aabb_body_filter::CropOptions;
+  const Crop one_box{{bench::bodyBox()}, CropOptions{}}, shapes{{bench::bodyShapes()}, CropOptions{}};
+  printPair("30 link boxes", "one box", runPair(ouster, 40, one_box, Crop{{bench::bodyLinkBoxes()}, CropOptions{}}));
+  printPair("30 exact shapes", "one box", runPair(ouster, 40, one_box, shapes));
   // the ray test from the sensor's origin (the cloud's), as body_filter's defaults set it
-  const aabb_body_filter::FilterConfig defaults;
-  aabb_body_filter::CropOptions ray;
-  ray.ray = defaults.rayOptions(Eigen::Vector3d::Zero());
-  const LinkFigures off = runLinkBoxes(ouster, 40, bench::bodyShapes());
-  const LinkFigures on = runLinkBoxes(ouster, 40, bench::bodyShapes(), ray);
-  std::printf("ouster 2048x128 against 30 exact shapes with the ray test: %.3f ms vs without %.3f ms: %.2fx (removed "
-              "%.2f%% vs %.2f%%)\n",
-              on.links_s * 1e3, off.links_s * 1e3, on.links_s / off.links_s, 100.0 * on.links_removed / on.points,
-              100.0 * off.links_removed / off.points);
+  Crop ray = shapes;
+  ray.options.ray = aabb_body_filter::FilterConfig().rayOptions(Eigen::Vector3d::Zero());
+  printPair("30 exact shapes with the ray test", "without", runPair(ouster, 40, shapes, ray));
   // ~crop_engine pcl: pcl::CropBox for the box stage of the same body, the same output
-  aabb_body_filter::CropOptions pcl_engine = ray;
-  pcl_engine.engine = aabb_body_filter::CropEngine::Pcl;
-  const LinkFigures pcl = runLinkBoxes(ouster, 40, bench::bodyShapes(), pcl_engine);
-  std::printf("ouster 2048x128 against 30 exact shapes with the ray test, ~crop_engine pcl: %.3f ms vs native %.3f ms: "
-              "%.2fx (removed %.2f%% vs %.2f%%)\n",
-              pcl.links_s * 1e3, on.links_s * 1e3, pcl.links_s / on.links_s, 100.0 * pcl.links_removed / pcl.points,
-              100.0 * on.links_removed / on.points);
+  Crop pcl_engine = ray;
+  pcl_engine.options.engine = aabb_body_filter::CropEngine::Pcl;
+  printPair("30 exact shapes with the ray test, ~crop_engine pcl", "native", runPair(ouster, 40, ray, pcl_engine));
   if (argc > 1)
     std::ofstream(std::string(argv[1]) + "/core.json") << json << "}\n";
   return 0;

@@ -5,6 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "pcl_crop_box.hpp"
 #include "xyz_columns.hpp"
 
@@ -199,6 +203,29 @@ void markInsideMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const 
   }
 }
 
+// memcpy for a chunk's bytes. glibc copies a few kilobytes with `rep movsb`, which on AMD's CPUs
+// runs four times slower when the destination lies 16 bytes past the source modulo 4096 (4K
+// aliasing): two buffers of one size from malloc often do. A loop of 16-byte loads and stores
+// does not care.
+inline void copyBytes(uint8_t* out, const uint8_t* in, std::size_t bytes)
+{
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 64 <= bytes; i += 64)
+  {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i + 16));
+    const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i + 32));
+    const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i + 48));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), a);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i + 16), b);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i + 32), c);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i + 48), d);
+  }
+#endif
+  std::memcpy(out + i, in + i, bytes - i);
+}
+
 // The indices of a chunk's points to remove (inside[i], 0 or 1, flipped by invert), ascending, and
 // how many: eight at a time, for most chunks remove none.
 uint32_t removedIndices(const uint8_t* inside, uint32_t n, bool invert, uint32_t* index)
@@ -275,8 +302,14 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
       const uint32_t n = std::min(kChunkPoints, layout.width - first);
       const uint8_t* chunk = row_in + std::size_t(first) * step;
       std::memset(inside, 0, n);
+      // An organized chunk is copied first and its x, y, z read from the copy, in L1 by then: one pass
+      // over the cloud's memory, not a read and then a copy (a sixth off the one-box crop on an EPYC).
+      uint8_t* const chunk_out =
+          organized ? out + std::size_t(row) * layout.row_step + std::size_t(first) * step : nullptr;
+      if (organized)
+        copyBytes(chunk_out, chunk, n * step);
       if (!tests.empty() || ray.active())
-        readXyz<Scalar>(chunk, n, step, xyz, scratch.x, scratch.y, scratch.z);
+        readXyz<Scalar>(organized ? chunk_out : chunk, n, step, xyz, scratch.x, scratch.y, scratch.z);
       for (std::size_t k = 0; k < tests.size(); ++k)
       {
         const uint8_t* in_bound =
@@ -305,8 +338,6 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
 
       if (organized)
       {
-        uint8_t* chunk_out = out + std::size_t(row) * layout.row_step + std::size_t(first) * step;
-        std::memcpy(chunk_out, chunk, n * step);
         for (uint32_t k = 0; k < m; ++k)
           setXyzNaN<Scalar>(chunk_out + removed_index[k] * step, xyz);
       }
@@ -318,7 +349,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
         {
           const uint32_t run_end = k < m ? removed_index[k] : n;
           const std::size_t run_bytes = std::size_t(run_end - run_start) * step;
-          std::memcpy(out_cursor, chunk + run_start * step, run_bytes);
+          copyBytes(out_cursor, chunk + run_start * step, run_bytes);
           out_cursor += run_bytes;
           run_start = run_end + 1;
         }
