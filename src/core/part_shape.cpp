@@ -22,9 +22,16 @@ double exactEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Ve
   if (gap(t0) <= kTolerance)
     return t0;  // entered through a face: the cube and the footprint agree there
   const double golden = (std::sqrt(5.0) - 1) / 2;
+  // gap changes by at most this per metre along the ray: a distance by 1 (a hull's planes' normals
+  // are unit to kUnitTolerance), the footprint by spread
+  const double steepest = 1 + 10 * kUnitTolerance + spread;
   double a = t0, b = t1, c = b - golden * (b - a), d = a + golden * (b - a), gc = gap(c), gd = gap(d);
   while (b - a > kPrecision && std::min(gc, gd) > kTolerance)
   {
+    // the least gap lies in [a, b], within b - a of c and d: when even that cannot reach kTolerance,
+    // the ray misses (most rays the slabs let through pass a few millimetres off a round part)
+    if (std::min(gc, gd) - steepest * (b - a) > kTolerance)
+      return -1;
     if (gc < gd)
     {
       b = d, d = c, gd = gc;
