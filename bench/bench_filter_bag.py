@@ -94,8 +94,13 @@ def main(folder):
     print("  plain copy (rosbag raw read + raw write): %.2f s" % copy_s)
     print("  filter_bag                              : %.2f s = %.2fx the copy, %.1fx faster than real time"
           % (filter_s, filter_s / copy_s, recording / filter_s))
-    print("  clouds in %s, out %s; points in %s, out %s" % (report["messages in"], report["messages out"],
-                                                           report["points or beams in"], report["points or beams out"]))
+    dropped = ", ".join("%s %s" % (k[len("dropped: "):], v) for k, v in report.items()
+                        if k.startswith("dropped: ") and v != "0")
+    print("  clouds in %s, out %s (dropped: %s); points in %s, out %s"
+          % (report["messages in"], report["messages out"], dropped or "none", report["points or beams in"],
+             report["points or beams out"]))
+    if dropped == "no_aabb 1":
+        print("  (the first cloud, 5 ms into the bag, comes before aabb_publisher's first box, as it would live)")
     for name in ("in.bag", "copy.bag", "filtered.bag"):
         os.unlink(paths[name])
 

@@ -6,6 +6,7 @@ and scans go through one FilterSession per topic, each message handled as body_f
 arrival: boxes chosen from those published before it, transforms waited for up to ~tf_timeout of bag
 time. Every other message is copied as it was read, raw."""
 import collections
+from concurrent.futures import Future, ThreadPoolExecutor
 
 from aabb_body_filter import _core, _tf
 
@@ -30,6 +31,50 @@ class Pending:
         self.connection, self.record_time, self.deadline_ns = connection, record_time, deadline_ns
 
 
+class InOrder:
+    """Writes messages in the order they are handed over, the filtered ones from a worker thread:
+    the core lets go of the GIL while it filters, so the next cloud is filtered on the second core
+    while this thread reads and writes the bag. A message waits behind the filtering before it; at
+    most `depth` filterings wait at once (each holds a cloud in and out)."""
+
+    def __init__(self, write, log, depth=2):
+        self.write, self.log, self.depth = write, log, depth
+        self.queue = collections.deque()  # (topic, raw, t, connection) or a Future of (outcome, that or None)
+        self.filterings = 0
+        self.worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="filter_bag")
+
+    def put(self, topic, raw, t, connection):
+        self.queue.append((topic, raw, t, connection))
+        self._flush(wait=False)
+
+    def filter_later(self, job):
+        """job() -> (outcome, (topic, raw, t, connection) or None), run on the worker thread."""
+        self.queue.append(self.worker.submit(job))
+        self.filterings += 1
+        self._flush(wait=False)
+
+    def flush(self):
+        self._flush(wait=True)
+
+    def shutdown(self):
+        self.worker.shutdown()
+
+    def _flush(self, wait):
+        while self.queue:
+            head = self.queue[0]
+            if isinstance(head, Future):
+                if not (head.done() or wait or self.filterings > self.depth):
+                    return
+                outcome, message = head.result()
+                self.filterings -= 1
+                self.log(outcome)
+            else:
+                message = head
+            self.queue.popleft()
+            if message is not None:
+                self.write(*message)
+
+
 class BagFilter:
     """filtered: {topic: message type} to filter; suffix: '' replaces them, else the filtered messages
     go to topic + suffix beside the originals. model None: boxes from the bag's box topics."""
@@ -52,24 +97,34 @@ class BagFilter:
     def run(self, messages, write):
         """messages: (topic, (datatype, data, md5sum, position, pytype), record time, connection
         header) in record-time order, as rosbag's read_messages(raw=True, return_connection_header=True)
-        gives them; write(topic, raw, record time, connection header) is called for every output message."""
+        gives them; write(topic, raw, record time, connection header) is called for every output message,
+        in order."""
+        out = InOrder(write, self._log)
+        try:
+            self._run(messages, out)
+            out.flush()
+        finally:
+            out.shutdown()
+
+    def _run(self, messages, out):
+        write = out.put
         for topic, raw, t, connection in messages:
             raw = RawMessage(*raw)
             now = t.to_nsec()
             self._turn_until(now)
-            self._settle(now, write, tf_changed=False)  # the waits that ended before this message
+            self._settle(now, out, tf_changed=False)  # the waits that ended before this message
             if topic in TF_TOPICS:
                 self._add_tf(raw, connection, TF_TOPICS[topic], now)
-                self._settle(now, write)
+                self._settle(now, out)
             elif self.maker is None and raw.datatype in (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE):
                 self._add_recorded_boxes(raw, connection, now)
             if topic in self.filtered:
                 if self.suffix:
                     write(topic, raw, t, connection)
-                self._arrive(topic, raw, t, connection, now, write)
+                self._arrive(topic, raw, t, connection, now, out)
             else:
                 write(topic, raw, t, connection)
-        self._settle(None, write)
+        self._settle(None, out)
 
     def reports(self):
         """{topic: (level, summary, [(key, value)])} as each topic's diagnostics would say."""
@@ -111,7 +166,7 @@ class BagFilter:
             self._log(add_body_message(session, raw.datatype, data, now_ns, connection.get("callerid", "")))
 
     # body_filter's callback, split where the live node waits for tf.
-    def _arrive(self, topic, raw, t, connection, now_ns, write):
+    def _arrive(self, topic, raw, t, connection, now_ns, out):
         session = self.sessions[topic]
         callerid = connection.get("callerid", "")
         if raw.datatype == CLOUD:
@@ -126,13 +181,13 @@ class BagFilter:
             plan = session.plan_scan(info, arrival=_core.Arrival(now_ns=now_ns, publisher=callerid, seq=msg.header.seq))
         self._log(plan.outcome)
         if plan.outcome.verdict == _core.Verdict.PASS:
-            write(topic + self.suffix, raw, t, connection)
+            out.put(topic + self.suffix, raw, t, connection)
         elif plan.outcome.verdict == _core.Verdict.OK:
             deadline = now_ns + self.filter_config.tf_timeout_ns
             self.pending.append(Pending(topic, raw, msg, info, plan, connection, t, deadline))
-            self._settle(now_ns, write)
+            self._settle(now_ns, out)
 
-    def _settle(self, now_ns, write, tf_changed=True):
+    def _settle(self, now_ns, out, tf_changed=True):
         """Filters the pending messages whose transforms are all there, or whose wait is over (now_ns
         None: the bag ended), in arrival order, as the node's single callback thread does. Without
         tf_changed, the first message is only looked at again when its wait is over."""
@@ -148,21 +203,21 @@ class BagFilter:
                 return
             self.pending.popleft()
             tf_changed = True  # the next one was not looked at with this buffer yet
-            self._filter(item, found, write)
+            out.filter_later(lambda item=item, found=found: self._filter(item, found))
 
-    def _filter(self, item, found, write):
+    def _filter(self, item, found):
+        """On InOrder's worker thread: (outcome, the message to write or None)."""
         session = self.sessions[item.topic]
         msg = item.msg
         if item.raw.datatype == CLOUD:
-            outcome, r = session.filter_cloud(item.plan, found, item.info, msg.data)
-            out = None if r is None else item.raw._replace(
-                data=msg.with_points(r["data"], r["width"], r["height"], r["row_step"], r["is_dense"]), position=None)
+            outcome, data = session.filter_serialized_cloud(item.plan, found, item.info, msg.raw, msg.shape_at,
+                                                            msg.steps_at)
+            filtered = None if data is None else item.raw._replace(data=data, position=None)
         else:
             outcome, ranges, _ = session.filter_scan(item.plan, found, item.info, msg.ranges)
-            out = None if ranges is None else scan_like(msg, ranges.tolist())
-        self._log(outcome)
-        if out is not None:
-            write(item.topic + self.suffix, out, item.record_time, item.connection)
+            filtered = None if ranges is None else scan_like(msg, ranges.tolist())
+        return outcome, None if filtered is None else (item.topic + self.suffix, filtered, item.record_time,
+                                                       item.connection)
 
     def _log(self, outcome):
         self._log_line(outcome.warning)

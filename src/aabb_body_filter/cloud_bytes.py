@@ -1,6 +1,7 @@
-"""A serialized sensor_msgs/PointCloud2 read and rewritten without copying its data through genpy:
-the offline tool filters gigabytes of clouds, and genpy's (de)serialization copies each one twice.
-ROS-free: the ROS 1 wire format (little-endian, uint32 lengths before strings and arrays)."""
+"""A serialized sensor_msgs/PointCloud2 read without copying its data through genpy: the offline
+tool filters gigabytes of clouds, and genpy's (de)serialization copies each one twice (the
+binding's filter_serialized_cloud writes the filtered one). ROS-free: the ROS 1 wire format
+(little-endian, uint32 lengths before strings and arrays)."""
 import struct
 from dataclasses import dataclass
 
@@ -25,12 +26,6 @@ class CloudBytes:
     @property
     def data(self):
         return memoryview(self.raw)[self.data_at:self.data_at + self.data_size]
-
-    def with_points(self, data, width, height, row_step, is_dense):
-        """The serialized cloud with another data, shape and is_dense; everything else as it was."""
-        r = self.raw
-        return b"".join([r[:self.shape_at], struct.pack("<II", height, width), r[self.shape_at + 8:self.steps_at + 5],
-                         struct.pack("<II", row_step, len(data)), data, b"\x01" if is_dense else b"\x00"])
 
 
 def parse_cloud(raw):

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -98,6 +99,55 @@ public:
 
 private:
   py::object out_, removed_;
+};
+
+// A serialized sensor_msgs/PointCloud2 (ROS 1 wire format: little-endian, uint32 lengths) written
+// again with the filtered points: the core writes them where the input's lay, every other byte is
+// copied as it was, and the shape, the data's length and is_dense are set from the crop. filter_bag
+// writes gigabytes of clouds; joined in Python, each would be copied once more. shape_at: where
+// height, width start; steps_at: where is_bigendian, point_step, row_step start (the data's length
+// and bytes follow, then is_dense).
+class SerializedCloud
+{
+public:
+  SerializedCloud(const ByteView& in, std::size_t shape_at, std::size_t steps_at)
+    : in_(in), shape_at_(shape_at), data_at_(steps_at + 13)
+  {
+    if (shape_at + 8 > steps_at || data_at_ + 1 > in.size())
+      throw py::value_error("the offsets do not fit the serialized cloud");
+    if (readU32(in.data() + steps_at + 9) != dataSize())
+      throw py::value_error("the serialized cloud's data length does not match its size");
+    out_ = newBytes(in.size());
+  }
+  const uint8_t* inData() const { return in_.data() + data_at_; }
+  std::size_t dataSize() const { return in_.size() - data_at_ - 1; }
+  uint8_t* outData() const { return bytesData(out_) + data_at_; }
+
+  py::bytes finish(const CropResult& r)
+  {
+    uint8_t* out = bytesData(out_);
+    std::memcpy(out, in_.data(), data_at_);
+    writeU32(out + shape_at_, r.height);
+    writeU32(out + shape_at_ + 4, r.width);
+    writeU32(out + data_at_ - 8, r.row_step);
+    writeU32(out + data_at_ - 4, uint32_t(r.data_size));
+    out[data_at_ + r.data_size] = r.is_dense ? 1 : 0;
+    return shrinkBytes(std::move(out_), data_at_ + r.data_size + 1);
+  }
+
+private:
+  static uint32_t readU32(const uint8_t* p)
+  {
+    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+  }
+  static void writeU32(uint8_t* p, uint32_t v)
+  {
+    for (int k = 0; k < 4; ++k)
+      p[k] = uint8_t(v >> (8 * k));
+  }
+  const ByteView& in_;
+  std::size_t shape_at_, data_at_;
+  py::object out_;
 };
 
 }  // namespace python

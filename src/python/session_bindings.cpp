@@ -273,6 +273,26 @@ void bindSession(py::module& m)
           py::arg("plan"), py::arg("found"), py::arg("layout"), py::arg("data"), py::arg("return_removed") = false,
           "found: one item per plan.queries, in order: (tx, ty, tz, qx, qy, qz, qw) or an error str (the\n"
           "list may end at the first error). Returns (Outcome, crop result dict as crop() or None).")
+      .def(
+          "filter_serialized_cloud",
+          [](FilterSession& s, const Plan& plan, const py::sequence& found, const CloudLayout& layout,
+             const py::object& raw, std::size_t shape_at, std::size_t steps_at) {
+            const std::vector<FoundTransform> transforms = toFound(found);
+            const ByteView in(raw);
+            SerializedCloud cloud(in, shape_at, steps_at);
+            CloudResult r;
+            {
+              py::gil_scoped_release release;
+              r = s.filterCloud(plan, transforms, layout, cloud.inData(), cloud.dataSize(), cloud.outData(), nullptr);
+            }
+            return py::make_tuple(r.outcome, r.outcome.verdict == Verdict::Ok ? py::object(cloud.finish(r.crop))
+                                                                                : py::none());
+          },
+          py::arg("plan"), py::arg("found"), py::arg("layout"), py::arg("raw"), py::arg("shape_at"),
+          py::arg("steps_at"),
+          "As filter_cloud, of a whole serialized sensor_msgs/PointCloud2 (raw: its bytes; shape_at: where\n"
+          "height, width start; steps_at: where is_bigendian, point_step, row_step start). Returns\n"
+          "(Outcome, the filtered cloud serialized the same way, every other byte as it was, or None).")
       .def("plan_scan", &FilterSession::planScan, py::arg("scan"), py::arg("arrival") = py::none())
       .def(
           "filter_scan",
