@@ -47,12 +47,17 @@ class ShapeSet:
 
     def bounds(self, base_from_links, padding_scale=1.0):
         """(min, max) corners in the base frame; base_from_links: (len(self.links), 4, 4) in self.links order."""
-        lo, hi = self._shape_bounds(base_from_links, padding_scale)
+        return self.bounds_of_poses(self.shape_poses(base_from_links), padding_scale)
+
+    def bounds_of_poses(self, poses, padding_scale=1.0):
+        """bounds() of the shapes posed as shape_poses() gives them."""
+        lo, hi = self._posed_bounds(poses, padding_scale)
         return lo.min(axis=0), hi.max(axis=0)
 
     def link_bounds(self, padding_scale=1.0):
         """(min, max), each (len(self.links), 3): every link's shapes bounded in the link's own frame."""
-        lo, hi = self._shape_bounds(np.broadcast_to(np.eye(4), (len(self.links), 4, 4)), padding_scale)
+        own_frames = np.broadcast_to(np.eye(4), (len(self.links), 4, 4))
+        lo, hi = self._posed_bounds(self.shape_poses(own_frames), padding_scale)
         link_lo = np.full((len(self.links), 3), np.inf)
         link_hi = np.full((len(self.links), 3), -np.inf)
         np.minimum.at(link_lo, self.link_index, lo)
@@ -69,15 +74,14 @@ class ShapeSet:
         """Every shape's frame in the base frame (len(self), 4, 4); base_from_links in self.links order."""
         return np.asarray(base_from_links)[self.link_index] @ self.link_from_shape
 
-    def _shape_bounds(self, base_from_links, padding_scale):
-        """Per shape (min, max) in the base frame, each (len(self), 3)."""
+    def _posed_bounds(self, poses, padding_scale):
+        """Per shape (min, max) in the base frame, each (len(self), 3); poses as shape_poses() gives them."""
         if len(self) == 0:
             raise ValueError("no collision shapes to bound")
-        poses = self.shape_poses(base_from_links)
         rot = poses[:, :3, :3]
         centre = poses[:, :3, 3]
         half = np.einsum("nij,nj->ni", np.abs(rot), self.half)
-        half += self.disc[:, None] * np.sqrt(np.clip(1.0 - rot[:, :, 2] ** 2, 0.0, 1.0))
+        half += self.disc[:, None] * np.sqrt(np.maximum(1.0 - rot[:, :, 2] ** 2, 0.0))  # never above 1
         half += (self.ball + padding_scale * self.pad)[:, None]
         return centre - half, centre + half
 

@@ -35,10 +35,13 @@ class BodyModel:
         self.frames = self.shapes.links
         self.boxed = boxed_shapes(self.shapes) if hull_planes is not None else []  # lines for the log
 
-    def bounds(self, base_from_frames, padding_scale):
+    def bounds(self, base_from_frames, padding_scale, shape_poses=None):
+        """(min, max) in the base frame; shape_poses: self.shapes.shape_poses(base_from_frames), when known."""
         if self.shapes is None:
             return points_bounds(base_from_frames[:, :3, 3])
-        return self.shapes.bounds(base_from_frames, padding_scale)
+        if shape_poses is None:
+            shape_poses = self.shapes.shape_poses(base_from_frames)
+        return self.shapes.bounds_of_poses(shape_poses, padding_scale)
 
 
 @dataclass
@@ -83,7 +86,8 @@ class BoxMaker:
         if stamp_ns == self.last_stamp_ns:
             return None, {}
         self.last_stamp_ns = stamp_ns
-        lo, hi = self.model.bounds(matrices, config.padding_scale)
+        poses = self.model.shapes.shape_poses(matrices) if self.model.shapes is not None else None
+        lo, hi = self.model.bounds(matrices, config.padding_scale, poses)
         boxes = RobotBoxes(stamp_ns, *apply_tolerance(lo, hi, config.tolerance))
         if self.model.shapes is None:
             return boxes, {}
@@ -93,7 +97,6 @@ class BoxMaker:
             boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])
         elif config.boxes == _core.Boxes.SHAPES:
             boxes.shapes = self._padded_shapes(config)
-            poses = self.model.shapes.shape_poses(matrices)
             boxes.shape_positions = poses[:, :3, 3]
             boxes.shape_orientations = _core.rotation_quaternions(poses[:, :3, :3])
         return boxes, {}

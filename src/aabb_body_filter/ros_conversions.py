@@ -83,9 +83,11 @@ def make_body_shapes(shapes_cls, frame_id, stamp, shapes, positions, orientation
     msg = shapes_cls(shapes=shapes)
     msg.header.frame_id = frame_id
     msg.header.stamp = stamp
+    positions, orientations = (np.asarray(v, dtype=float).tolist() for v in (positions, orientations))
     for s, p, q in zip(shapes, positions, orientations):
-        s.pose.position.x, s.pose.position.y, s.pose.position.z = (float(v) for v in p)
-        s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w = (float(v) for v in q)
+        position, orientation = s.pose.position, s.pose.orientation
+        position.x, position.y, position.z = p
+        orientation.x, orientation.y, orientation.z, orientation.w = q
     return msg
 
 
