@@ -59,6 +59,9 @@ struct Figures
   std::string name;
   double memcpy_s, core_s, pcl_s;
   double core_ratio, pcl_ratio;  // core / memcpy, pcl / core, of the same rounds
+  // memcpy and the core each repeated back to back: the cloud and the output stay in cache (the
+  // VM's 32 MB L3 holds both), so this ratio is the core's own work over a copy's
+  double warm_memcpy_s, warm_core_s;
   std::size_t core_removed, pcl_kept_points, points;
   std::string layout_json;
 };
@@ -95,7 +98,7 @@ Figures run(const std::string& name, const bench::LidarCloud& cloud, int repetit
   std::vector<uint8_t> out(cloud.data.size()), copy(cloud.data.size());
   const bool organized = cloud.layout.height > 1;
 
-  Figures f{name, 0, 0, 0, 0, 0, 0, 0, cloud.layout.pointCount(), layoutJson(cloud.layout)};
+  Figures f{name, 0, 0, 0, 0, 0, 0, 0, 0, 0, cloud.layout.pointCount(), layoutJson(cloud.layout)};
   CropResult result;
   const auto pcl_in = toPclCloud(cloud.data.data(), cloud.data.size(), cloud.layout);
   pcl::PCLPointCloud2 pcl_out;
@@ -109,6 +112,11 @@ Figures run(const std::string& name, const bench::LidarCloud& cloud, int repetit
   f.pcl_s = t.seconds[2];
   f.core_ratio = t.ratio[1];
   f.pcl_ratio = t.ratio[2] / t.ratio[1];
+  f.warm_memcpy_s =
+      timeInTurn(repetitions, {[&] { std::memcpy(copy.data(), cloud.data.data(), cloud.data.size()); }}).seconds[0];
+  f.warm_core_s = timeInTurn(repetitions, {[&] {
+                    cropCloud(cloud.data.data(), cloud.data.size(), cloud.layout, boxes, CropOptions{}, out.data());
+                  }}).seconds[0];
   f.core_removed = result.removed_points;
   f.pcl_kept_points = std::size_t(pcl_out.width) * pcl_out.height;
   return f;
@@ -164,9 +172,14 @@ int main(int argc, char** argv)
     std::printf("%-36s %7.3fms %7.3fms %7.3fms %10.2fx %9.1fx %8.1f%%\n", f.name.c_str(), f.memcpy_s * 1e3,
                 f.core_s * 1e3, f.pcl_s * 1e3, f.core_ratio, f.pcl_ratio,
                 100.0 * f.core_removed / f.points);
-    json += ", \"" + f.name + "\": {\"layout\": " + f.layout_json + ", \"memcpy_s\": " + std::to_string(f.memcpy_s) +
-            ", \"core_s\": " + std::to_string(f.core_s) + ", \"pcl_s\": " + std::to_string(f.pcl_s) + "}";
+    // bench_binding times the binding back to back: these are its measure
+    json += ", \"" + f.name + "\": {\"layout\": " + f.layout_json + ", \"memcpy_s\": " +
+            std::to_string(f.warm_memcpy_s) + ", \"core_s\": " + std::to_string(f.warm_core_s) + "}";
   }
+  std::printf("(each round: memcpy, core, pcl in turn, so that each starts where the others left the caches)\n");
+  for (const Figures& f : all)
+    std::printf("%-36s memcpy %.3f ms, core %.3f ms, each back to back (caches warm): core/memcpy %.2fx\n",
+                f.name.c_str(), f.warm_memcpy_s * 1e3, f.warm_core_s * 1e3, f.warm_core_s / f.warm_memcpy_s);
   std::printf("(pcl::CropBox kept %zu of %zu points in the organized cloud, %zu of %zu in the packed one)\n",
               all[0].pcl_kept_points, all[0].points, all[1].pcl_kept_points, all[1].points);
   const bench::LidarCloud ouster = bench::makeCloud(true, 2048, 128);
