@@ -1,17 +1,20 @@
 """aabb_publisher: the robot's AABB from its URDF and tf2, published at a fixed rate."""
 import sys
+import threading
 import time
 
 import rospkg
 import rospy
 from geometry_msgs.msg import Point
 from shape_msgs.msg import MeshTriangle, SolidPrimitive
+from std_srvs.srv import Trigger, TriggerResponse
 from visualization_msgs.msg import Marker
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 
+from .model_reload import ModelReloader
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
 from .ros_conversions import body_shape_messages, make_aabb, make_body_shapes, make_link_boxes, rospy_time
@@ -33,9 +36,16 @@ class AabbPublisher:
         self.shape_messages = (None, None)  # (PaddedShapes, their BodyShape messages)
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
-        self.maker = BoxMaker(model)
+        self.maker = BoxMaker(model)  # swapped whole by use_model: a turn reads it once
         feed.on_jump(self.forget)
         feed.on_ahead(self.transforms_ahead)
+
+    def use_model(self, model):
+        """From the next turn on, boxes of this model (ModelReloader's, on its thread)."""
+        for line in model.boxed:
+            rospy.logwarn("aabb_publisher: %s" % line)
+        self.model = model
+        self.maker = BoxMaker(model)
 
     def forget(self, _seconds_back):
         self.maker.forget()
@@ -52,7 +62,8 @@ class AabbPublisher:
         cpu = time.thread_time()
         config = self.tuning.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
         now = rospy.get_rostime()
-        boxes, missing = self.maker.make(config, self.feed.buffer, now.to_nsec())
+        maker = self.maker
+        boxes, missing = maker.make(config, self.feed.buffer, now.to_nsec())
         if missing:
             self.counters.missing(sorted(missing))
             rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB that "
@@ -69,7 +80,7 @@ class AabbPublisher:
                 self.shapes_pub.publish(make_body_shapes(BodyShapes, config.base_frame, stamp, self.messages_of(boxes.shapes),
                                                          boxes.shape_positions, boxes.shape_orientations))
             if self.links_pub is not None:
-                self.links_pub.publish(make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, self.model.frames,
+                self.links_pub.publish(make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, maker.model.frames,
                                                        boxes.link_mins, boxes.link_sizes, boxes.link_positions,
                                                        boxes.link_orientations, boxes.link_paddings))
             self.pub.publish(msg)
@@ -108,6 +119,30 @@ class AabbPublisher:
                 return
 
 
+def serve_model_reload(node, text, build):
+    """~reload_model (std_srvs/Trigger) and a watch of robot_description, about once a second: the
+    node's model read again when either asks. Returns the service."""
+    reloader = ModelReloader(text, build, node.use_model)
+
+    def log(result):
+        if result is not None:
+            (rospy.loginfo if result[0] else rospy.logwarn)("aabb_publisher: %s" % result[1])
+        return result
+
+    def watch():
+        while not rospy.is_shutdown():
+            time.sleep(1.0)  # wall time: the parameter server does not follow ROS time
+            try:
+                log(reloader.changed(rospy.get_param("robot_description", None)))
+            except (ConnectionError, OSError) as exc:  # the master gone: shutting down
+                if not rospy.is_shutdown():
+                    rospy.logwarn_throttle(10.0, "aabb_publisher: cannot read robot_description: %s" % exc)
+
+    threading.Thread(target=watch, name="robot_description watch", daemon=True).start()
+    return rospy.Service("~reload_model", Trigger,
+                         lambda _req: TriggerResponse(*log(reloader.reload(rospy.get_param("robot_description", None)))))
+
+
 def box_marker(aabb):
     m = Marker()
     m.header = aabb.header
@@ -124,10 +159,16 @@ def box_marker(aabb):
 def main():
     rospy.init_node("aabb_publisher")
     config = load_config(_core.PublisherConfig, "aabb_publisher")
+    package_path = rospkg.RosPack().get_path
+
+    def build(text):
+        return BodyModel(config, text, package_path)
+
     try:
         if not rospy.has_param("robot_description"):
             raise UrdfError("no robot_description parameter (the robot's URDF) is set")
-        model = BodyModel(config, rospy.get_param("robot_description"), rospkg.RosPack().get_path)
+        text = rospy.get_param("robot_description")
+        model = build(text)
     except UrdfError as exc:
         rospy.logfatal("aabb_publisher: %s" % exc)
         sys.exit(1)
@@ -140,4 +181,5 @@ def main():
     node = AabbPublisher(config, model, TfFeed("aabb_publisher", config.max_clock_skew_ns))
     start_diagnostics("aabb_publisher", node.counters.report)
     node.reconfigure = serve_reconfigure(AabbPublisherConfig, "aabb_publisher", node.tuning.reconfigure)
+    node.reload_service = serve_model_reload(node, text, build)
     node.run()
