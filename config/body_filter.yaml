@@ -3,6 +3,7 @@ scan_duration: 0.1       # s, the sweep's length
 sweep_stamp: start       # start (ouster-ros) or end (velodyne_pointcloud) of the sweep
 time_field: ""           # per-point time field for the span instead (ouster-ros: t, velodyne: time, Hesai/Livox: timestamp)
 tf_timeout: 0.1          # s
+stamp_offset: 0.0        # s added to each stamp before its boxes and transforms are looked up (a driver's known delay)
 max_aabb_age: 1.0        # s
 aabb_history: 5.0        # s
 max_clock_skew: 2.0      # s, boxes stamped later than this after ROS time now are dropped

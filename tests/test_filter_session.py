@@ -52,6 +52,23 @@ def test_boxes_of_a_moving_sweep_are_posed_at_their_own_times():
     assert [q.stamp_ns for q in plan.queries] == [10 * S, int(10.02 * S), int(10.06 * S)]
 
 
+def test_a_delayed_driver_s_stamp_is_moved_by_stamp_offset_before_boxes_and_transforms_are_found():
+    """The cloud says 10.5 s; its sweep began at 10.0 s, when the only box (max_aabb_age 0.1) was made."""
+    _, layout, data = cloud()
+    for offset, verdict, stamps in ((0.0, _core.Verdict.DROP, []), (-0.5, _core.Verdict.OK, [10 * S])):
+        s = session(scan_duration=0.0, max_aabb_age=0.1, stamp_offset=offset)
+        s.add_aabb(10 * S, "base_link", BOX_MIN, BOX_SIZE)
+        plan = s.plan_cloud(int(10.5 * S), "lidar", layout, data)
+        assert plan.outcome.verdict == verdict
+        assert [q.stamp_ns for q in plan.queries] == stamps
+    scan = _core.ScanInfo(stamp_ns=int(10.5 * S), frame_id="laser", ranges=3, intensities=0, angle_min=0.0,
+                          angle_increment=0.01, time_increment=0.0, range_min=0.1, range_max=10.0)
+    s = session(scan_duration=0.0, max_aabb_age=0.1, stamp_offset=-0.5)
+    s.add_aabb(10 * S, "base_link", BOX_MIN, BOX_SIZE)
+    plan = s.plan_scan(scan)
+    assert plan.outcome.verdict == _core.Verdict.OK and {q.stamp_ns for q in plan.queries} == {10 * S}
+
+
 def test_no_box_stale_box_and_pass_through():
     _, layout, data = cloud()
     s = session()

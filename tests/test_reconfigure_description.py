@@ -89,4 +89,5 @@ def test_the_readme_documents_every_parameter_with_its_type_default_unit_and_ran
             assert ", %s" % row["unit"] in text, (name, text)
         if row["kind"] in (_core.ParamKind.DOUBLE, _core.ParamKind.INT, _core.ParamKind.DOUBLES,
                            _core.ParamKind.NUMBER_MAP):
-            assert "%g-%g" % (row["lo"], row["hi"]) in text, (name, text)
+            span = ("%g to %g" if row["lo"] < 0 else "%g-%g") % (row["lo"], row["hi"])  # "-1-1" would misread
+            assert span in text, (name, text)

@@ -1,6 +1,7 @@
 // body_filter's parameters: declared once, in FilterConfig::table() (filter_config.cpp).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -56,6 +57,7 @@ struct FilterConfig : Configuration<FilterConfig>
   Sweep sweep_stamp = Sweep::Start;
   std::string time_field;
   double tf_timeout = 0.1;      // s
+  double stamp_offset = 0.0;    // s
   double max_aabb_age = 1.0;    // s
   double aabb_history = 5.0;    // s
   double max_clock_skew = 2.0;  // s
@@ -77,6 +79,7 @@ struct FilterConfig : Configuration<FilterConfig>
   static const ParamTable<FilterConfig>& table();
 
   int64_t scanDurationNs() const { return int64_t(scan_duration * 1e9); }
+  int64_t stampOffsetNs() const { return std::llround(stamp_offset * 1e9); }
   int64_t maxAabbAgeNs() const { return int64_t(max_aabb_age * 1e9); }
   int64_t aabbHistoryNs() const { return int64_t(aabb_history * 1e9); }
   int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }

@@ -15,6 +15,7 @@ constexpr double kMaxTolerance = 1.0;   // m: a lidar noisier than that sees no 
 constexpr double kMaxMinRange = 10.0;   // m
 constexpr double kMaxDivergence = 0.1;  // rad: about 6 degrees
 constexpr double kMaxRayPadding = 0.1;  // m: a model further off than that needs fixing
+constexpr double kMaxStampOffset = 1.0;  // s: a driver further off than that needs fixing
 }  // namespace
 
 const ParamTable<FilterConfig>& FilterConfig::table()
@@ -30,6 +31,9 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                 "timestamp); empty: ~scan_duration."),
       numberParam("tf_timeout", &C::tf_timeout, 0, kMaxTfTimeout, "s", Tunable::No,
                   "How long to wait for a transform at the cloud's stamp."),
+      numberParam("stamp_offset", &C::stamp_offset, -kMaxStampOffset, kMaxStampOffset, "s", Tunable::Yes,
+                  "Added to each cloud's and scan's stamp before its boxes and transforms are looked up: a driver's "
+                  "known delay (negative: the data is older than its stamp says). The output keeps the stamp."),
       numberParam("max_aabb_age", &C::max_aabb_age, 0, kMaxBoxTime, "s", Tunable::Yes,
                   "How far from the sweep a box may be."),
       numberParam("aabb_history", &C::aabb_history, 0, kMaxBoxTime, "s", Tunable::No,
@@ -64,7 +68,7 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                   "along each ray by its radius."),
       numberParam("ray_padding", &C::ray_padding, 0, kMaxRayPadding, "m", Tunable::Yes,
                   "How far the robot may stand off its model: the ray test grows each part by this, by at most "
-                  "1 degree as seen from the sensor."),
+                  "3 degrees as seen from the sensor."),
       choiceParam("crop_engine", &C::crop_engine, Tunable::No,
                   "What tests the boxes' bounds: the native single pass, or pcl::CropBox (the same output, slower)."),
   };

@@ -101,17 +101,27 @@ std::string FilterSession::forgetTheFuture(const Guard&, int64_t back_ns, int64_
          "); forgetting " + std::to_string(boxes) + " stored AABB(s) and starting afresh";
 }
 
+namespace
+{
+// A message's stamp moved by ~stamp_offset, clamped at 0 (ROS time starts there).
+int64_t shiftedStamp(int64_t stamp_ns, const FilterConfig& config)
+{
+  return std::max<int64_t>(stamp_ns + config.stampOffsetNs(), 0);
+}
+}  // namespace
+
 Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, const CloudLayout& layout,
                               const uint8_t* data, std::size_t size, const std::optional<Arrival>& arrival)
 {
   const Clock::time_point started = Clock::now();
   const std::shared_ptr<const FilterConfig> config = tuning_.current();
+  const int64_t stamp = shiftedStamp(stamp_ns, *config);
   SweepSpan span;
   std::string malformed;
   try
   {
     validateLayout(layout, size);  // before anyone waits for a transform
-    span = sweepSpan(*config, stamp_ns, layout, data, size);
+    span = sweepSpan(*config, stamp, layout, data, size);
   }
   catch (const std::invalid_argument& e)
   {
@@ -136,7 +146,7 @@ Plan FilterSession::planCloud(int64_t stamp_ns, const std::string& frame_id, con
     {
       planCloudPoses(plan, std::move(selection), span, frame_id);
       if (config->shadow_test)
-        planRayTest(plan, span, stamp_ns, frame_id, config->sensor_frame);
+        planRayTest(plan, span, stamp, frame_id, config->sensor_frame);
     }
   }
   plan.started = started;
@@ -157,7 +167,8 @@ Plan FilterSession::planScan(const ScanInfo& scan, const std::optional<Arrival>&
   else
   {
     // Clamped at 0: ROS time starts there.
-    const int64_t first = scan.stamp_ns, last = std::max<int64_t>(first + std::llround(scanDuration(scan) * 1e9), 0);
+    const int64_t first = shiftedStamp(scan.stamp_ns, *config);
+    const int64_t last = std::max<int64_t>(first + std::llround(scanDuration(scan) * 1e9), 0);
     BoxSelection selection;
     plan.outcome = select(guard, *config, std::min(first, last), std::max(first, last), MessageKind::Scan, selection);
     if (plan.outcome.verdict == Verdict::Ok)

@@ -101,7 +101,7 @@ TEST(ParamTable, OnlyTunablesChangeWhileRunning)
   const FilterConfig c;
   EXPECT_EQ(c.retuned({{"invert", ParamValue::of(true)}}).invert, true);
   EXPECT_EQ(errorOf([&] { c.retuned({{"queue_size", ParamValue::of(int64_t(2))}}); }),
-            "~queue_size: got 2 (an integer); expected no change while the node runs (tunable: max_aabb_age, "
+            "~queue_size: got 2 (an integer); expected no change while the node runs (tunable: stamp_offset, max_aabb_age, "
             "on_missing_aabb, invert, shadow_test, max_shadow_distance, range_tolerance, min_range, beam_divergence, ray_padding)");
 }
 
