@@ -57,10 +57,10 @@ TEST(ParamTable, EveryRowIsReadAndNamedOnce)
   const std::vector<std::string> names = FilterConfig::parameterNames();
   for (const std::string& name : names)
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
-  EXPECT_EQ(FilterConfig::tunableNames(), (std::vector<std::string>{"max_aabb_age", "on_missing_aabb", "invert",
-                                                                     "shadow_test", "max_shadow_distance",
-                                                                     "range_tolerance", "min_range", "beam_divergence",
-                                                                     "ray_padding"}));
+  EXPECT_EQ(FilterConfig::tunableNames(),
+            (std::vector<std::string>{"stamp_offset", "max_aabb_age", "on_missing_aabb", "invert", "shadow_test",
+                                      "max_shadow_distance", "range_tolerance", "min_range", "beam_divergence",
+                                      "ray_padding"}));
   EXPECT_EQ(PublisherConfig::tunableNames(), (std::vector<std::string>{"tolerance", "padding_scale", "shape_padding"}));
 }
 
