@@ -14,6 +14,7 @@ from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 
+from .attached_shapes import Attached, AttachError, attached_extents
 from .model_reload import ModelReloader
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
@@ -36,12 +37,48 @@ class AabbPublisher:
         self.shape_messages = (None, None)  # (PaddedShapes, their BodyShape messages)
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
-        self.maker = BoxMaker(model)  # swapped whole by use_model: a turn reads it once
+        self.maker = BoxMaker(model)  # swapped whole by use_model and attach: a turn reads it once
+        self.base_model, self.attached = model, []  # the URDF's model, and the attached_shapes on it
+        self.model_lock = threading.Lock()  # a reload and an attachment may come at once
         feed.on_jump(self.forget)
         feed.on_ahead(self.transforms_ahead)
+        rospy.Subscriber("attached_shapes", BodyShapes, self.attach, queue_size=10)
 
     def use_model(self, model):
-        """From the next turn on, boxes of this model (ModelReloader's, on its thread)."""
+        """From the next turn on, boxes of this model (ModelReloader's, on its thread), with what is
+        attached to links it still has."""
+        with self.model_lock:
+            kept = [s for s in self.attached if s.link in model.known_links]
+            if len(kept) < len(self.attached):
+                rospy.logwarn("aabb_publisher: the new model has no link %s: detached what was attached there"
+                              % ", ".join(sorted({s.link for s in self.attached} - model.known_links)))
+            self.base_model, self.attached = model, kept
+            self._rebuild()
+
+    def attach(self, msg):
+        """attached_shapes: the set of shapes attached to links, each posed in its link's frame; it
+        replaces the last set (an empty one detaches everything). A set that cannot be used is
+        refused whole, with one line why."""
+        if self.base_model.shapes is None:
+            rospy.logwarn_throttle(10.0, "aabb_publisher: ~mode points has no shapes; attached_shapes ignored")
+            return
+        given = [Attached(s.link, s.primitive.type, list(s.primitive.dimensions),
+                          (s.pose.position.x, s.pose.position.y, s.pose.position.z),
+                          (s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w),
+                          [(v.x, v.y, v.z) for v in s.hull.vertices], s.padding) for s in msg.shapes]
+        with self.model_lock:
+            try:
+                extents = attached_extents(given, self.base_model.known_links, self.base_model.hull_planes)
+            except AttachError as exc:
+                rospy.logwarn("aabb_publisher: attached_shapes refused, what was attached stays: %s" % exc)
+                return
+            self.attached = extents
+            self._rebuild()
+        rospy.loginfo("aabb_publisher: %d attached shape(s)%s" % (
+            len(extents), "" if not extents else " on " + ", ".join(sorted({s.link for s in extents}))))
+
+    def _rebuild(self):
+        model = self.base_model.with_attached(self.attached)
         for line in model.boxed:
             rospy.logwarn("aabb_publisher: %s" % line)
         self.model = model

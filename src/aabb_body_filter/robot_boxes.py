@@ -2,6 +2,7 @@
 tool make the same boxes: the AABB of the counted links (or frames) and, with ~boxes links, one box
 per link in its own frame with the link's pose, or with ~boxes shapes every collision shape padded
 and posed."""
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,22 +19,37 @@ class BodyModel:
 
     def __init__(self, config, urdf_xml, package_path):
         root = parse_urdf(urdf_xml)
+        self.known_links = set(link_names(root))
+        self.attached = []  # ShapeExtents on top of the URDF's (with_attached)
         if config.mode == _core.Source.POINTS:
-            self.shapes = None
+            self.shapes, self.boxed = None, []
             self.frames = list(config.frames)
             return
-        known = set(link_names(root))
+        known = self.known_links
         unknown = [l for l in list(config.links) + list(config.ignore_links) + list(config.padding) if l not in known]
         if unknown:
             raise UrdfError("~links/~ignore_links/~padding name links not in the URDF: %s" % ", ".join(unknown))
         links = config.links or links_with_collision(root)
         links = [l for l in links if l not in set(config.ignore_links)]
-        hull_planes = config.max_hull_planes if config.boxes == _core.Boxes.SHAPES else None
-        self.shapes = ShapeSet(collision_shapes(root, links, package_path, config.padding, hull_planes))
-        if len(self.shapes) == 0:
+        self.hull_planes = config.max_hull_planes if config.boxes == _core.Boxes.SHAPES else None
+        self.urdf_shapes = collision_shapes(root, links, package_path, config.padding, self.hull_planes)
+        if len(self.urdf_shapes) == 0:
             raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
+        self._use_shapes(self.urdf_shapes)
+
+    def _use_shapes(self, shapes):
+        self.shapes = ShapeSet(shapes)
         self.frames = self.shapes.links
-        self.boxed = boxed_shapes(self.shapes) if hull_planes is not None else []  # lines for the log
+        self.boxed = boxed_shapes(self.shapes) if self.hull_planes is not None else []  # lines for the log
+
+    def with_attached(self, extents):
+        """This model with `extents` (attached_shapes' ShapeExtents) instead of any attached before:
+        a new model, this one unchanged (a BoxMaker may be using it)."""
+        model = copy.copy(self)
+        model.attached = list(extents)
+        if self.shapes is not None:
+            model._use_shapes(self.urdf_shapes + model.attached)
+        return model
 
     def bounds(self, base_from_frames, padding_scale, shape_poses=None):
         """(min, max) in the base frame; shape_poses: self.shapes.shape_poses(base_from_frames), when known."""
