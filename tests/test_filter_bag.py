@@ -218,3 +218,25 @@ def test_an_output_that_is_the_input_is_refused_before_anything_is_written(tmp_p
     assert "is the input" in capsys.readouterr().err
     assert open(bag, "rb").read() == before
     assert sorted(os.listdir(tmp_path)) == sorted({"in.bag", os.path.basename(out)})
+
+
+def test_recorded_attached_shapes_join_the_urdf_s_body(tmp_path):
+    import rospy
+    from aabb_body_filter.msg import BodyShape, BodyShapes
+
+    def attached(link, t):
+        shape = BodyShape(link=link)
+        shape.pose.orientation.w = 1.0
+        shape.primitive.type, shape.primitive.dimensions = 2, [10.0]  # a sphere holding everything recorded
+        return "/robot/attached_shapes", BodyShapes(shapes=[shape]), rospy.Time.from_sec(START + t)
+
+    bag, out, report = (str(tmp_path / name) for name in ("in.bag", "out.bag", "report.json"))
+    write_robot_bag(bag, seconds=2.0, scans=False, extra=[attached("nowhere", 0.2), attached("foot", 1.0)])
+    assert main([bag, out, "--urdf", URDF, "--report", report, "--quiet"]) == 0
+    clouds = [(t, msg) for topic, msg, t in messages(out, raw=False) if topic == "/points"]
+    before = [msg.width for t, msg in clouds if t < (START + 1.0) * 1e9]
+    after = [msg.width for t, msg in clouds if t > (START + 1.2) * 1e9]
+    assert before and min(before) > 0  # the far point at least: the refused set attached nothing
+    assert after and max(after) == 0
+    warnings = json.loads(open(report).read())["warnings"]
+    assert any("attached_shapes refused" in w and "no link 'nowhere'" in w for w in warnings)

@@ -14,11 +14,12 @@ from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 
-from .attached_shapes import Attached, AttachError, attached_extents
+from .attached_shapes import AttachError, attached_extents
 from .model_reload import ModelReloader
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
-from .ros_conversions import body_shape_messages, make_aabb, make_body_shapes, make_link_boxes, rospy_time
+from .ros_conversions import (attached_of_message, body_shape_messages, make_aabb, make_body_shapes, make_link_boxes,
+                               rospy_time)
 from .tf_feed import TfFeed
 from .urdf_model import UrdfError
 
@@ -62,10 +63,7 @@ class AabbPublisher:
         if self.base_model.shapes is None:
             rospy.logwarn_throttle(10.0, "aabb_publisher: ~mode points has no shapes; attached_shapes ignored")
             return
-        given = [Attached(s.link, s.primitive.type, list(s.primitive.dimensions),
-                          (s.pose.position.x, s.pose.position.y, s.pose.position.z),
-                          (s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w),
-                          [(v.x, v.y, v.z) for v in s.hull.vertices], s.padding) for s in msg.shapes]
+        given = attached_of_message(msg)
         with self.model_lock:
             try:
                 extents = attached_extents(given, self.base_model.known_links, self.base_model.hull_planes)

@@ -9,13 +9,16 @@ import collections
 from concurrent.futures import Future, ThreadPoolExecutor
 
 from aabb_body_filter import _core, _tf
+from aabb_body_filter.msg import BodyShapes
 
+from .attached_shapes import AttachError, attached_extents
 from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker, add_robot_boxes
-from .ros_conversions import (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, current_definition, scan_info,
-                              scan_like)
+from .ros_conversions import (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, attached_of_message,
+                              current_definition, scan_info, scan_like)
 
 TF_TOPICS = {"/tf": False, "/tf_static": True}
+ATTACHED = "attached_shapes"  # what aabb_publisher subscribes: a topic of that name, in any namespace
 CLOUD, SCAN = "sensor_msgs/PointCloud2", "sensor_msgs/LaserScan"
 PUBLISHER = "/aabb_publisher"  # the publisher the session sees for computed boxes
 # A message as rosbag's read_messages(raw=True) gives it (and Bag.write(raw=True) takes it).
@@ -86,6 +89,7 @@ class BagFilter:
         self.suffix = suffix
         self.sessions = {topic: _core.FilterSession(filter_config) for topic in self.filtered}
         self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS, publisher_config.max_clock_skew_ns)
+        self.model = model  # the URDF's, without what is attached
         self.maker = BoxMaker(model) if model is not None else None
         self.period_ns = int(round(1e9 / publisher_config.rate))
         self.next_turn_ns = None
@@ -118,6 +122,8 @@ class BagFilter:
                 self._settle(now, out)
             elif self.maker is None and raw.datatype in (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE):
                 self._add_recorded_boxes(raw, connection, now)
+            elif self.maker is not None and raw.datatype == SHAPES_TYPE and topic.rsplit("/", 1)[-1] == ATTACHED:
+                self._attach(raw)
             if topic in self.filtered:
                 if self.suffix:
                     write(topic, raw, t, connection)
@@ -159,6 +165,17 @@ class BagFilter:
         if ahead:
             self._log_line(_core.transforms_ahead_warning("aabb_publisher", ahead,
                                                           self.publisher_config.max_clock_skew))
+
+    def _attach(self, raw):
+        """As aabb_publisher's attached_shapes: the recorded set replaces the last on the URDF's model."""
+        msg = BodyShapes()
+        msg.deserialize(current_definition(raw.datatype, raw.data, raw.md5sum, raw.pytype))
+        try:
+            extents = attached_extents(attached_of_message(msg), self.model.known_links, self.model.hull_planes)
+        except AttachError as exc:
+            self._log_line("aabb_publisher: attached_shapes refused, what was attached stays: %s" % exc)
+            return
+        self.maker = BoxMaker(self.model.with_attached(extents))
 
     def _add_recorded_boxes(self, raw, connection, now_ns):
         data = current_definition(raw.datatype, raw.data, raw.md5sum, raw.pytype)

@@ -8,6 +8,8 @@ from sensor_msgs.msg import LaserScan, PointCloud2
 
 from aabb_body_filter import _body_messages, _core
 
+from .attached_shapes import Attached
+
 
 def transform_matrices(transforms):
     """(N, 4, 4) matrices of geometry_msgs/Transforms (target <- source, as tf2 gives them), in one pass."""
@@ -89,6 +91,14 @@ def make_body_shapes(shapes_cls, frame_id, stamp, shapes, positions, orientation
         position.x, position.y, position.z = p
         orientation.x, orientation.y, orientation.z, orientation.w = q
     return msg
+
+
+def attached_of_message(msg):
+    """The Attached shapes of an attached_shapes message (BodyShapes, each shape posed in its link's frame)."""
+    return [Attached(s.link, s.primitive.type, list(s.primitive.dimensions),
+                     (s.pose.position.x, s.pose.position.y, s.pose.position.z),
+                     (s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z, s.pose.orientation.w),
+                     [(v.x, v.y, v.z) for v in s.hull.vertices], s.padding) for s in msg.shapes]
 
 
 AABB_TYPE, LINKS_TYPE, SHAPES_TYPE = "aabb_body_filter/AABB", "aabb_body_filter/AABBArray", "aabb_body_filter/BodyShapes"
