@@ -14,3 +14,4 @@ boxes: shapes                    # robot: the AABB; links: also one box per link
                                  # collision shape as itself on body_shapes (geometry mode)
 shape_padding: 0.025             # m, ~boxes shapes: added on every side of every shape, besides ~padding
 max_hull_planes: 64              # ~boxes shapes: the most planes of a mesh's convex hull
+extra_shapes: []                 # fixed parts the URDF lacks: [{link, type: box|sphere|cylinder, dimensions, xyz, rpy, padding}]

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest node: a box attached to the swinging arm's hand (attached_shapes) is removed by both
 filters wherever the hand takes it; detached, the same space is kept; a shape on a link the model
-lacks is refused and changes nothing. The truth is the box written here and tf's hand pose."""
+lacks is refused and changes nothing; ~extra_shapes' part is there from the start. The truth is the box written here and tf's hand pose."""
 import unittest
 
 import numpy as np
@@ -57,7 +57,10 @@ class AttachedShapesTest(unittest.TestCase):
 
     def test_a_held_box_goes_with_the_hand_until_detached(self):
         rng = np.random.default_rng(5)
-        urdf_shapes = len(self.wait_for_shapes(4).shapes)
+        base = self.wait_for_shapes(5)  # the URDF's 4 and ~extra_shapes' sphere under the base
+        self.assertEqual(sorted((s.link, s.primitive.type) for s in base.shapes if s.pose.position.z < -0.4),
+                         [("base_link", 2)])
+        urdf_shapes = len(base.shapes)
         self.attach.publish(held_box())
         msg = self.wait_for_shapes(urdf_shapes + 1)
         self.assertIn("hand", [s.link for s in msg.shapes])

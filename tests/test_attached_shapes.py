@@ -59,3 +59,29 @@ def test_a_model_with_attached_shapes_counts_their_links_and_leaves_itself_uncha
     assert (model.frames, held.frames) == (["base_link"], ["base_link", "hand"])
     assert len(held.shapes) == 2 and len(model.shapes) == 1
     assert len(held.with_attached([]).shapes) == 1  # detached
+
+
+def test_extra_shapes_are_fixed_parts_the_urdf_lacks():
+    from aabb_body_filter.attached_shapes import extra_shapes_of
+    (housing, loom) = extra_shapes_of([
+        {"link": "base_link", "type": "cylinder", "dimensions": [0.1, 0.05], "xyz": [0, 0, 0.3]},
+        {"link": "hand", "type": "box", "dimensions": [0.1, 0.2, 0.3], "rpy": [0, 0, np.pi / 2], "padding": 0.01}])
+    assert (housing.type, housing.position, housing.orientation) == (3, (0.0, 0.0, 0.3), (0.0, 0.0, 0.0, 1.0))
+    np.testing.assert_allclose(loom.orientation, [0, 0, np.sin(np.pi / 4), np.cos(np.pi / 4)], atol=1e-12)
+    (extent,) = attached_extents([loom], LINKS)
+    np.testing.assert_allclose(ShapeSet([extent]).bounds([np.eye(4)])[1], [0.11, 0.06, 0.16], atol=1e-12)
+
+
+@pytest.mark.parametrize("value, why", [
+    ({"link": "hand"}, "(a dict)"),
+    ([{"link": "hand", "type": "cone", "dimensions": [0.1, 0.1]}], "(item 0 is not such a shape)"),
+    ([{"link": "hand", "type": "box", "dimensions": [0.1, "a", 0.1]}], "(item 0 is not such a shape)"),
+    ([{"link": "hand", "type": "box", "dimensions": [0.1, 0.1, 0.1], "colour": "red"}], "(item 0 is not such a shape)"),
+    ([{"link": "hand", "type": "box", "dimensions": [0.1, 0.1, 0.1], "xyz": [0, 0]}], "(item 0 is not such a shape)"),
+])
+def test_a_bad_extra_shapes_parameter_is_one_line_naming_it(value, why):
+    from aabb_body_filter.attached_shapes import extra_shapes_of
+    with pytest.raises(AttachError) as error:
+        extra_shapes_of(value)
+    assert str(error.value).startswith("~extra_shapes: got ") and why in str(error.value)
+    assert "expected a list of shapes" in str(error.value)

@@ -240,3 +240,14 @@ def test_recorded_attached_shapes_join_the_urdf_s_body(tmp_path):
     assert after and max(after) == 0
     warnings = json.loads(open(report).read())["warnings"]
     assert any("attached_shapes refused" in w and "no link 'nowhere'" in w for w in warnings)
+
+
+def test_extra_shapes_from_the_parameters_join_the_body(tmp_path):
+    bag, out, params = (str(tmp_path / name) for name in ("in.bag", "out.bag", "params.yaml"))
+    write_robot_bag(bag, seconds=1.0, scans=False)
+    yaml.safe_dump({"extra_shapes": [{"link": "foot", "type": "sphere", "dimensions": [10.0]}]}, open(params, "w"))
+    assert main([bag, out, "--urdf", URDF, "--params", params, "--quiet"]) == 0
+    clouds = [msg for topic, msg, _ in messages(out, raw=False) if topic == "/points"]
+    assert clouds and all(c.width == 0 for c in clouds)
+    yaml.safe_dump({"extra_shapes": [{"link": "nowhere", "type": "sphere", "dimensions": [1.0]}]}, open(params, "w"))
+    assert main([bag, str(tmp_path / "out2.bag"), "--urdf", URDF, "--params", params, "--quiet"]) != 0

@@ -58,6 +58,8 @@ def test_dynamic_reconfigure_offers_the_tunables_with_the_core_defaults_and_rang
 @pytest.mark.parametrize("config_class, node, module", NODES)
 def test_the_shipped_config_files_name_every_parameter_with_its_default(config_class, node, module):
     given = yaml.safe_load((ROOT / "config" / (node + ".yaml")).read_text())
+    if node == "aabb_publisher":  # read in Python (attached_shapes.extra_shapes_of), not from the core's table
+        assert given.pop("extra_shapes") == []
     assert given == config_class.from_params({}).values()
 
 

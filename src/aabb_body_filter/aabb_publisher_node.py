@@ -14,7 +14,7 @@ from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 
-from .attached_shapes import AttachError, attached_extents
+from .attached_shapes import AttachError, attached_extents, extra_shapes_of
 from .model_reload import ModelReloader
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
@@ -195,9 +195,14 @@ def main():
     rospy.init_node("aabb_publisher")
     config = load_config(_core.PublisherConfig, "aabb_publisher")
     package_path = rospkg.RosPack().get_path
+    try:
+        extra_shapes = extra_shapes_of(rospy.get_param("~extra_shapes", []))
+    except AttachError as exc:
+        rospy.logfatal("aabb_publisher: %s" % exc)
+        sys.exit(1)
 
     def build(text):
-        return BodyModel(config, text, package_path)
+        return BodyModel(config, text, package_path, extra_shapes)
 
     try:
         if not rospy.has_param("robot_description"):

@@ -10,10 +10,14 @@ import numpy as np
 from . import _core
 from .aabb_geometry import ShapeExtent
 from .mesh_bounds import hull_planes
-from .transforms import homogeneous
+from .transforms import homogeneous, rpy_matrix
 
 BOX, SPHERE, CYLINDER = 1, 2, 3  # shape_msgs/SolidPrimitive
 DIMENSIONS = {BOX: 3, SPHERE: 1, CYLINDER: 2}
+TYPE_NAMES = {"box": BOX, "sphere": SPHERE, "cylinder": CYLINDER}
+EXTRA_EXPECTED = ("a list of shapes, each {link: name, type: box, sphere or cylinder, dimensions: [numbers] "
+                  "(box x y z, sphere radius, cylinder height radius, m), xyz: [3 numbers] and rpy: [3 numbers] "
+                  "(its pose in the link's frame, m and rad, default 0), padding: m (default 0)}")
 
 
 class AttachError(ValueError):
@@ -31,12 +35,12 @@ class Attached:
     padding: float = 0.0
 
 
-def attached_extents(shapes, known_links, max_hull_planes=None):
+def attached_extents(shapes, known_links, max_hull_planes=None, label="attached shape"):
     """ShapeExtents of Attached shapes; AttachError naming the first that cannot be used (a link not
     in the model, a type or dimensions it does not take): then none of them is."""
     extents = []
     for k, s in enumerate(shapes):
-        what = "attached shape %d (link '%s')" % (k, s.link)
+        what = "%s %d (link '%s')" % (label, k, s.link)
         if s.link not in known_links:
             raise AttachError("%s: no link '%s' in the robot model" % (what, s.link))
         position, orientation = np.asarray(s.position, dtype=float), np.asarray(s.orientation, dtype=float)
@@ -74,3 +78,35 @@ def _extent(s, pose, what, max_hull_planes):
         return ShapeExtent(s.link, pose, np.zeros(3), ball=dims[0], pad=float(s.padding), kind=_core.PartShape.SPHERE)
     return ShapeExtent(s.link, pose, np.array([0.0, 0.0, dims[0] / 2.0]), disc=dims[1], pad=float(s.padding),
                        kind=_core.PartShape.CYLINDER)
+
+
+def extra_shapes_of(value):
+    """~extra_shapes (a parameter: fixed parts the URDF lacks) as Attached shapes; AttachError with
+    the one line that stops the node when it is not a list of shapes."""
+    def refuse(why):
+        return AttachError("~extra_shapes: got %r (%s); expected %s" % (value, why, EXTRA_EXPECTED))
+
+    if not isinstance(value, list):
+        raise refuse("a %s" % type(value).__name__)
+    shapes = []
+    for k, item in enumerate(value):
+        if not isinstance(item, dict) or not set(item) <= {"link", "type", "dimensions", "xyz", "rpy", "padding"}:
+            raise refuse("item %d is not such a shape" % k)
+        try:
+            link, kind = item["link"], TYPE_NAMES[item["type"]]
+            dims = [_number(v) for v in item["dimensions"]]
+            xyz, rpy = ([_number(v) for v in item.get(key, [0.0, 0.0, 0.0])] for key in ("xyz", "rpy"))
+            padding = _number(item.get("padding", 0.0))
+        except (KeyError, TypeError, ValueError):
+            raise refuse("item %d is not such a shape" % k) from None
+        if not isinstance(link, str) or len(xyz) != 3 or len(rpy) != 3:
+            raise refuse("item %d is not such a shape" % k)
+        quaternion = _core.rotation_quaternions(np.array([rpy_matrix(*rpy)]))[0]
+        shapes.append(Attached(link, kind, dims, tuple(xyz), tuple(quaternion), padding=padding))
+    return shapes
+
+
+def _number(v):
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise TypeError(v)
+    return float(v)

@@ -14,6 +14,7 @@ import yaml
 
 from aabb_body_filter import _core
 
+from .attached_shapes import AttachError, extra_shapes_of
 from .bag_filter import CLOUD, SCAN, TF_TOPICS, BagFilter
 from .ros_conversions import AABB_TYPE, LINKS_TYPE, SHAPES_TYPE
 from .malloc_tuning import keep_freed_memory
@@ -51,7 +52,8 @@ def parse_args(argv):
 
 
 def load_params(paths):
-    """(PublisherConfig, FilterConfig) from YAML files of the nodes' private parameters."""
+    """(PublisherConfig, FilterConfig, ~extra_shapes' Attached shapes) from YAML files of the nodes'
+    private parameters."""
     given = {}
     for path in paths:
         try:
@@ -62,6 +64,10 @@ def load_params(paths):
         if not isinstance(values, dict):
             raise FilterBagError("parameters %s: not a mapping of names to values" % path)
         given.update(values)
+    try:
+        extra_shapes = extra_shapes_of(given.pop("extra_shapes", []))  # aabb_publisher's, read in Python
+    except AttachError as exc:
+        raise FilterBagError(str(exc)) from None
     publisher_names = set(_core.PublisherConfig.parameter_names())
     filter_names = set(_core.FilterConfig.parameter_names())
     unknown = sorted(set(given) - publisher_names - filter_names)
@@ -69,7 +75,7 @@ def load_params(paths):
         raise FilterBagError("unknown parameters (neither aabb_publisher's nor body_filter's): %s" % ", ".join(unknown))
     try:
         return (_core.PublisherConfig.from_params({k: v for k, v in given.items() if k in publisher_names}),
-                _core.FilterConfig.from_params({k: v for k, v in given.items() if k in filter_names}))
+                _core.FilterConfig.from_params({k: v for k, v in given.items() if k in filter_names}), extra_shapes)
     except ValueError as exc:
         raise FilterBagError(str(exc)) from None
 
@@ -126,7 +132,7 @@ def frames_in_tf(bag):
     return frames
 
 
-def check_sources(bag, args, publisher_config):
+def check_sources(bag, args, publisher_config, extra_shapes):
     """The box source: a BodyModel, or None with --use-recorded-boxes; any fault before output."""
     types = {info.msg_type for info in bag.get_type_and_topic_info().topics.values()}
     if args.use_recorded_boxes:
@@ -134,7 +140,7 @@ def check_sources(bag, args, publisher_config):
             raise FilterBagError("--use-recorded-boxes: the bag has no %s, %s or %s messages" % (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE))
         return None
     try:
-        model = BodyModel(publisher_config, robot_description(args.urdf), rospkg.RosPack().get_path)
+        model = BodyModel(publisher_config, robot_description(args.urdf), rospkg.RosPack().get_path, extra_shapes)
     except UrdfError as exc:
         raise FilterBagError(str(exc)) from None
     missing = sorted(set([publisher_config.base_frame] + list(model.frames)) - frames_in_tf(bag))
@@ -169,9 +175,9 @@ class Progress:
 def filter_bag(args):
     bag = open_bag(args.input)
     with bag:
-        publisher_config, filter_config = load_params(args.params)
+        publisher_config, filter_config, extra_shapes = load_params(args.params)
         filtered = topics_to_filter(bag, args.topics, args.suffix)
-        model = check_sources(bag, args, publisher_config)
+        model = check_sources(bag, args, publisher_config, extra_shapes)
         pipeline = BagFilter(publisher_config, filter_config, model, filtered, args.suffix)
         partial = partial_name(args.output)
         progress = Progress(bag.get_message_count(), not args.quiet)

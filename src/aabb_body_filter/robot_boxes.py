@@ -10,6 +10,7 @@ import numpy as np
 from aabb_body_filter import _core
 
 from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds, tolerance_margin
+from .attached_shapes import AttachError, attached_extents
 from .body_shapes import PaddedShapes, boxed_shapes
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
 
@@ -17,7 +18,8 @@ from .urdf_model import UrdfError, collision_shapes, link_names, links_with_coll
 class BodyModel:
     """What the box encloses: collision shapes of links (geometry) or frame origins (points)."""
 
-    def __init__(self, config, urdf_xml, package_path):
+    def __init__(self, config, urdf_xml, package_path, extra_shapes=()):
+        """extra_shapes: ~extra_shapes' Attached shapes, fixed parts the URDF lacks (geometry mode)."""
         root = parse_urdf(urdf_xml)
         self.known_links = set(link_names(root))
         self.attached = []  # ShapeExtents on top of the URDF's (with_attached)
@@ -33,6 +35,10 @@ class BodyModel:
         links = [l for l in links if l not in set(config.ignore_links)]
         self.hull_planes = config.max_hull_planes if config.boxes == _core.Boxes.SHAPES else None
         self.urdf_shapes = collision_shapes(root, links, package_path, config.padding, self.hull_planes)
+        try:
+            self.urdf_shapes += attached_extents(extra_shapes, known, self.hull_planes, label="~extra_shapes item")
+        except AttachError as exc:
+            raise UrdfError(str(exc)) from None
         if len(self.urdf_shapes) == 0:
             raise UrdfError("no collision geometry in the links counted: %s" % (", ".join(links) or "none"))
         self._use_shapes(self.urdf_shapes)
