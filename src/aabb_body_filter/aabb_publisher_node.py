@@ -168,7 +168,9 @@ def serve_model_reload(node, text, build):
         while not rospy.is_shutdown():
             time.sleep(1.0)  # wall time: the parameter server does not follow ROS time
             try:
-                log(reloader.changed(rospy.get_param("robot_description", None)))
+                # cached: the master tells of a change (subscribeParam); a URDF of 500 links, fetched
+                # every second, would cost more than the boxes
+                log(reloader.changed(rospy.get_param_cached("robot_description", None)))
             except (ConnectionError, OSError) as exc:  # the master gone: shutting down
                 if not rospy.is_shutdown():
                     rospy.logwarn_throttle(10.0, "aabb_publisher: cannot read robot_description: %s" % exc)
