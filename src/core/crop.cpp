@@ -16,9 +16,12 @@ namespace aabb_body_filter
 {
 namespace
 {
-// Points tested before their bytes are copied: few enough that the copy reads them from L1 (6 KB of
-// Ouster points), which takes about a tenth off a 512-point chunk's cost on an AMD EPYC.
-constexpr uint32_t kChunkPoints = 128;
+// Points tested before their bytes are copied. An organized chunk is copied first: few enough
+// points that the copy is still in L1 when they are read from it (6 KB of Ouster points), which
+// takes about a tenth off 512-point chunks on an AMD EPYC. A packed cloud is copied in runs after
+// its points are tested: there more points a chunk cost less.
+constexpr uint32_t kChunkPoints = 512;
+constexpr uint32_t kOrganizedChunkPoints = 128;
 
 // One box as plain scalars: rows of box <- cloud, then the bounds, for a tight inner loop.
 template <typename Scalar>
@@ -286,6 +289,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, ray_options, options.clock);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
+  const uint32_t chunk_points = organized ? kOrganizedChunkPoints : kChunkPoints;
   uint8_t inside[kChunkPoints];
   uint32_t removed_index[kChunkPoints];  // indices within the chunk, ascending
   ChunkScratch<Scalar> scratch;
@@ -297,9 +301,9 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   for (uint32_t row = 0; row < layout.height; ++row)
   {
     const uint8_t* row_in = data + std::size_t(row) * layout.row_step;
-    for (uint32_t first = 0; first < layout.width; first += kChunkPoints)
+    for (uint32_t first = 0; first < layout.width; first += chunk_points)
     {
-      const uint32_t n = std::min(kChunkPoints, layout.width - first);
+      const uint32_t n = std::min(chunk_points, layout.width - first);
       const uint8_t* chunk = row_in + std::size_t(first) * step;
       std::memset(inside, 0, n);
       // An organized chunk is copied first and its x, y, z read from the copy, in L1 by then: one pass
