@@ -54,6 +54,8 @@ class AabbPublisher:
                 rospy.logwarn("aabb_publisher: the new model has no link %s: detached what was attached there"
                               % ", ".join(sorted({s.link for s in self.attached} - model.known_links)))
             self.base_model, self.attached = model, kept
+            for line in model.boxed:
+                rospy.logwarn("aabb_publisher: %s" % line)
             self._rebuild()
 
     def attach(self, msg):
@@ -77,7 +79,7 @@ class AabbPublisher:
 
     def _rebuild(self):
         model = self.base_model.with_attached(self.attached)
-        for line in model.boxed:
+        for line in model.boxed[len(self.base_model.boxed):]:  # the attached shapes' (the model's were logged)
             rospy.logwarn("aabb_publisher: %s" % line)
         self.model = model
         self.maker = BoxMaker(model)
