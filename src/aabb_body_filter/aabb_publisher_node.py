@@ -14,7 +14,7 @@ from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
 
-from .attached_shapes import AttachError, attached_extents, extra_shapes_of
+from .attached_shapes import AttachError, extra_shapes_of
 from .model_reload import ModelReloader
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
@@ -62,15 +62,12 @@ class AabbPublisher:
         """attached_shapes: the set of shapes attached to links, each posed in its link's frame; it
         replaces the last set (an empty one detaches everything). A set that cannot be used is
         refused whole, with one line why."""
-        if self.base_model.shapes is None:
-            rospy.logwarn_throttle(10.0, "aabb_publisher: ~mode points has no shapes; attached_shapes ignored")
-            return
         given = attached_of_message(msg)
         with self.model_lock:
             try:
-                extents = attached_extents(given, self.base_model.known_links, self.base_model.hull_planes)
+                extents = self.base_model.attachment(given)
             except AttachError as exc:
-                rospy.logwarn("aabb_publisher: attached_shapes refused, what was attached stays: %s" % exc)
+                rospy.logwarn(str(exc))
                 return
             self.attached = extents
             self._rebuild()

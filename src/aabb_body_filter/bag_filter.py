@@ -11,7 +11,7 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from aabb_body_filter import _core, _tf
 from aabb_body_filter.msg import BodyShapes
 
-from .attached_shapes import AttachError, attached_extents
+from .attached_shapes import AttachError
 from .cloud_bytes import parse_cloud
 from .robot_boxes import BoxMaker, add_robot_boxes
 from .ros_conversions import (AABB_TYPE, LINKS_TYPE, SHAPES_TYPE, add_body_message, attached_of_message,
@@ -171,9 +171,9 @@ class BagFilter:
         msg = BodyShapes()
         msg.deserialize(current_definition(raw.datatype, raw.data, raw.md5sum, raw.pytype))
         try:
-            extents = attached_extents(attached_of_message(msg), self.model.known_links, self.model.hull_planes)
+            extents = self.model.attachment(attached_of_message(msg))
         except AttachError as exc:
-            self._log_line("aabb_publisher: attached_shapes refused, what was attached stays: %s" % exc)
+            self._log_line(str(exc))
             return
         self.maker = BoxMaker(self.model.with_attached(extents))
 

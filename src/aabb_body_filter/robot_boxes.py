@@ -48,6 +48,16 @@ class BodyModel:
         self.frames = self.shapes.links
         self.boxed = boxed_shapes(self.shapes) if self.hull_planes is not None else []  # lines for the log
 
+    def attachment(self, given):
+        """The ShapeExtents of attached_shapes' Attached shapes on this model; AttachError with the
+        line to log (aabb_publisher's and filter_bag's alike) when the set is refused."""
+        if self.shapes is None:
+            raise AttachError("aabb_publisher: ~mode points has no shapes; attached_shapes ignored")
+        try:
+            return attached_extents(given, self.known_links, self.hull_planes)
+        except AttachError as exc:
+            raise AttachError("aabb_publisher: attached_shapes refused, what was attached stays: %s" % exc) from None
+
     def with_attached(self, extents):
         """This model with `extents` (attached_shapes' ShapeExtents) instead of any attached before:
         a new model, this one unchanged (a BoxMaker may be using it)."""
