@@ -85,3 +85,16 @@ def test_a_bad_extra_shapes_parameter_is_one_line_naming_it(value, why):
         extra_shapes_of(value)
     assert str(error.value).startswith("~extra_shapes: got ") and why in str(error.value)
     assert "expected a list of shapes" in str(error.value)
+
+
+def test_a_set_refused_by_the_model_says_so_in_the_line_both_adapters_log():
+    from aabb_body_filter.robot_boxes import BodyModel
+    urdf = "<robot name='r'><link name='base_link'><collision><geometry><box size='1 1 1'/></geometry></collision></link></robot>"
+    shapes = BodyModel(_core.PublisherConfig.from_params({}), urdf, None)
+    points = BodyModel(_core.PublisherConfig.from_params({"mode": "points", "frames": ["base_link"]}), urdf, None)
+    box = Attached("base_link", 1, [0.1, 0.1, 0.1], (0, 0, 0), NO_TURN)
+    assert len(shapes.attachment([box])) == 1
+    with pytest.raises(AttachError, match="^aabb_publisher: attached_shapes refused, what was attached stays: "):
+        shapes.attachment([Attached("hand", 1, [0.1, 0.1, 0.1], (0, 0, 0), NO_TURN)])
+    with pytest.raises(AttachError, match="~mode points has no shapes"):
+        points.attachment([box])
