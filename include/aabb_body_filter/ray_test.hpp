@@ -118,8 +118,7 @@ constexpr double kBeyondReach = 10.0;
 
 // Whether the ray from o through p, up to `reach` m past p, meets the part (o and p in the part's
 // frame): a return in front of an exact shape, behind another part's band, is a mixed pixel of the two.
-bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
-                 double reach);
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double reach);
 
 // A chunk's x, y, z, read once from its points into three arrays for every test of them.
 template <typename Scalar>

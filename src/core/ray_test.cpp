@@ -59,8 +59,7 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
   return shadow;
 }
 
-bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& /*options*/,
-                 double reach)
+bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double reach)
 {
   if (part.part.fill != PartFill::Body)
     return false;  // a box is mostly air: what lies in front of it may be anything
@@ -369,7 +368,7 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   if (!(reach > 0))
     return false;  // wholly nearer than the return: most returns behind the body
   const auto [o, q] = posed(part, next, p, towards_next);
-  return aabb_body_filter::meetsBeyond(part.part, o, q, options_, reach);
+  return aabb_body_filter::meetsBeyond(part.part, o, q, reach);
 }
 
 namespace
@@ -484,8 +483,7 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
     });
     const auto meets_beyond = [&] {
       return each_part([&](const RayPart& ray, const Eigen::Vector3d& o, const Eigen::Vector3d& q) {
-        return aabb_body_filter::meetsBeyond(ray, o, q, options_,
-                                             options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach);
+        return aabb_body_filter::meetsBeyond(ray, o, q, options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach);
       });
     };
     inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, (p - options_.origin).norm(), entry, meets_beyond);
@@ -540,8 +538,8 @@ inline void clipSlab(double slope, double room, double& near, double& far, int& 
 
 // Sets meets[k] for the rays (d = p - origin, cloud frame, |d| = length) whose segment, from `from`
 // m of the origin out to `extend` past p, can meet the bounds grown by spread per metre: every ray
-// clipPart's slabs let through, a few more. Along s = distance / length, so that no ray is normalized. Branch-free,
-// so that the compiler vectorizes it (AVX2 where the CPU has it).
+// clipPart's slabs let through, a few more. Along s = distance / length, so that no ray is
+// normalized. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU has it).
 __attribute__((target_clones("avx2", "default"))) void meetSlabs(const double* __restrict__ dx,
                                                                  const double* __restrict__ dy,
                                                                  const double* __restrict__ dz,

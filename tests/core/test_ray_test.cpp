@@ -223,13 +223,13 @@ TEST(RayTest, AReturnBetweenTwoPartsAlongItsRayIsTheirMixedPixel)
   const RayPart part = rayParts(box, Eigen::Vector3d::Zero(), o)[0];
   const Eigen::Vector3d origin = part.part.part_from_box * Eigen::Vector3d::Zero();
   const auto at = [&](double x, double y) { return part.part.part_from_box * Eigen::Vector3d(x, y, 0); };
-  EXPECT_TRUE(meetsBeyond(part, origin, at(0.3, 0.0), o, 2.0));
-  EXPECT_FALSE(meetsBeyond(part, origin, at(0.3, 0.1), o, 2.0)) << "its ray passes beside the cube";
-  EXPECT_FALSE(meetsBeyond(part, origin, at(1.5, 0.0), o, 2.0)) << "behind it: its shadow, not in front";
-  EXPECT_FALSE(meetsBeyond(part, origin, at(0.3, 0.0), o, 0.4)) << "not that far past the return";
+  EXPECT_TRUE(meetsBeyond(part, origin, at(0.3, 0.0), 2.0));
+  EXPECT_FALSE(meetsBeyond(part, origin, at(0.3, 0.1), 2.0)) << "its ray passes beside the cube";
+  EXPECT_FALSE(meetsBeyond(part, origin, at(1.5, 0.0), 2.0)) << "behind it: its shadow, not in front";
+  EXPECT_FALSE(meetsBeyond(part, origin, at(0.3, 0.0), 0.4)) << "not that far past the return";
   Box link = box;
   link.parts[0].fill = PartFill::LinkBox;
-  EXPECT_FALSE(meetsBeyond(rayParts(link, Eigen::Vector3d::Zero(), o)[0], origin, at(0.3, 0.0), o, 2.0))
+  EXPECT_FALSE(meetsBeyond(rayParts(link, Eigen::Vector3d::Zero(), o)[0], origin, at(0.3, 0.0), 2.0))
       << "a link's box is mostly air";
 }
 
