@@ -4,6 +4,7 @@ sweep_stamp: start       # start (ouster-ros) or end (velodyne_pointcloud) of th
 time_field: ""           # per-point time field for the span instead (ouster-ros: t, velodyne: time, Hesai/Livox: timestamp)
 tf_timeout: 0.1          # s
 stamp_offset: 0.0        # s added to each stamp before its boxes and transforms are looked up (a driver's known delay)
+motion_tolerance: 0.01   # s the joint states may be late: the body over this much more time each side of the sweep
 max_aabb_age: 1.0        # s
 aabb_history: 5.0        # s
 max_clock_skew: 2.0      # s, boxes stamped later than this after ROS time now are dropped

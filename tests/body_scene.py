@@ -27,7 +27,20 @@ class Poses:
         return np.array([self.poses[f] for f in frames]), self.stamp_ns, {}
 
 
-class Scene:
+class ScoredScene:
+    """A cast scene's truth (labels: lidar_sim ENVIRONMENT, ROBOT, VEIL) and returns (xyz, NaN: none),
+    (height, width) each, scored against what a filter removed."""
+
+    def score(self, removed):
+        """{robot left, veil left (%), environment removed (%), robot, veil, environment}: the counts."""
+        hit = np.isfinite(self.xyz[..., 0])
+        robot, veil, env = (self.labels == ROBOT) & hit, (self.labels == VEIL) & hit, (self.labels == ENVIRONMENT) & hit
+        return {"robot": int(robot.sum()), "robot left": int((robot & ~removed).sum()),
+                "veil": int(veil.sum()), "veil left (%)": 100.0 * (veil & ~removed).sum() / max(veil.sum(), 1),
+                "environment": int(env.sum()), "environment removed (%)": 100.0 * (env & removed).sum() / max(env.sum(), 1)}
+
+
+class Scene(ScoredScene):
     """The robot of `urdf` at joint positions {name: rad}, its lidar in `lidar_frame`, in `scene` items
     (lidar_sim.scene_from_config), with `error` (sim_robot.ModelError, latency aside: it stands still).
     `pitch` (rad) tilts the sensor's frame, "sensor", about the lidar's y axis (a scan plane looking down)."""
@@ -107,14 +120,6 @@ class Scene:
         """target <- source as measured (the URDF at the joint states): (x, y, z, qx, qy, qz, qw)."""
         m = np.linalg.inv(self.measured[target]) @ self.measured[source]
         return tuple(m[:3, 3]) + tuple(_core.rotation_quaternions(m[None, :3, :3])[0])
-
-    def score(self, removed):
-        """{robot left, veil left (%), environment removed (%), robot, veil, environment}: the counts."""
-        hit = np.isfinite(self.xyz[..., 0])
-        robot, veil, env = (self.labels == ROBOT) & hit, (self.labels == VEIL) & hit, (self.labels == ENVIRONMENT) & hit
-        return {"robot": int(robot.sum()), "robot left": int((robot & ~removed).sum()),
-                "veil": int(veil.sum()), "veil left (%)": 100.0 * (veil & ~removed).sum() / max(veil.sum(), 1),
-                "environment": int(env.sum()), "environment removed (%)": 100.0 * (env & removed).sum() / max(env.sum(), 1)}
 
 
 def package_text(path):

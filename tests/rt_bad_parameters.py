@@ -105,7 +105,7 @@ class BadParameterTest(unittest.TestCase):
             loader.wait(10)
 
     def test_the_extremes_validation_accepts_work(self):
-        extremes = {"scan_duration": 60.0, "tf_timeout": 10.0, "max_aabb_age": 3600.0, "aabb_history": 3600.0,
+        extremes = {"scan_duration": 60.0, "tf_timeout": 10.0, "motion_tolerance": 0.5, "max_aabb_age": 3600.0, "aabb_history": 3600.0,
                     "max_clock_skew": 3600.0, "queue_size": 100}
         for adapter in ("py", "cpp"):
             node = "/%s_extremes" % adapter

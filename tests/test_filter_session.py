@@ -130,14 +130,14 @@ def test_a_malformed_cloud_is_dropped_before_any_transform_is_asked_for():
 
 def test_the_time_field_gives_the_sweep():
     s = session(time_field="t")
-    for dt in (0.0, 0.05, 0.3):
+    for dt in (0.0, 0.06, 0.3):
         s.add_aabb(int((10 + dt) * S), "base_link", BOX_MIN, BOX_SIZE)
     c = Cloud("ouster", 3, 1, np.random.default_rng(0), xyz=POINTS)
     c.set_field("t", [0, 20_000_000, 40_000_000])  # 0..40 ms
     layout = _core.CloudLayout(fields=c.fields, width=3, height=1, point_step=48, row_step=144)
     data = c.buffer.tobytes()
     plan = s.plan_cloud(10 * S, "lidar", layout, data)
-    assert [q.stamp_ns for q in plan.queries] == [10 * S]  # 10.05 is after the 40 ms sweep
+    assert [q.stamp_ns for q in plan.queries] == [10 * S]  # 10.06 is after the 40 ms sweep and its 10 ms ~motion_tolerance
     plan = session(time_field="nope").plan_cloud(10 * S, "lidar", layout, data)
     assert "has no 'nope' field; using ~scan_duration" in plan.outcome.warning
     assert "no AABB received yet" in plan.outcome.warning, "the drop is logged too"

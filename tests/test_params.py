@@ -40,7 +40,7 @@ def test_filter_defaults_and_accepted_values():
     c = _core.FilterConfig.from_params({"max_aabb_age": 2, "invert": True, "queue_size": 3, "sweep_stamp": "end"})
     assert (c.max_aabb_age, c.invert, c.queue_size, c.sweep_stamp) == (2.0, True, 3, _core.Sweep.END)
     assert set(_core.FilterConfig.parameter_names()) == {
-        "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "stamp_offset", "max_aabb_age", "aabb_history",
+        "scan_duration", "sweep_stamp", "time_field", "tf_timeout", "stamp_offset", "motion_tolerance", "max_aabb_age", "aabb_history",
         "max_clock_skew", "on_missing_aabb", "invert", "keep_organized", "publish_removed", "queue_size", "scan_removed_value",
         "shadow_test", "max_shadow_distance", "range_tolerance", "sensor_frame", "min_range", "beam_divergence",
         "ray_padding", "crop_engine"}
@@ -103,7 +103,7 @@ def test_retuned_changes_only_what_is_tunable_with_the_start_up_checks():
                           ({"max_aabb_age": -0.5}, "~max_aabb_age: got -0.5 (a double); expected a number in "
                                                    "[0.0, 3600.0] s"),
                           ({"queue_size": 2}, "~queue_size: got 2 (an integer); expected no change while the node "
-                                              "runs (tunable: stamp_offset, max_aabb_age, on_missing_aabb, invert, shadow_test, "
+                                              "runs (tunable: stamp_offset, motion_tolerance, max_aabb_age, on_missing_aabb, invert, shadow_test, "
                                               "max_shadow_distance, range_tolerance, min_range, beam_divergence, ray_padding)")]:
         with pytest.raises(ValueError) as err:
             config.retuned(changes)

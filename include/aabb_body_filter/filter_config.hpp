@@ -58,6 +58,7 @@ struct FilterConfig : Configuration<FilterConfig>
   std::string time_field;
   double tf_timeout = 0.1;      // s
   double stamp_offset = 0.0;    // s
+  double motion_tolerance = 0.01;  // s
   double max_aabb_age = 1.0;    // s
   double aabb_history = 5.0;    // s
   double max_clock_skew = 2.0;  // s
@@ -80,6 +81,7 @@ struct FilterConfig : Configuration<FilterConfig>
 
   int64_t scanDurationNs() const { return int64_t(scan_duration * 1e9); }
   int64_t stampOffsetNs() const { return std::llround(stamp_offset * 1e9); }
+  int64_t motionToleranceNs() const { return std::llround(motion_tolerance * 1e9); }
   int64_t maxAabbAgeNs() const { return int64_t(max_aabb_age * 1e9); }
   int64_t aabbHistoryNs() const { return int64_t(aabb_history * 1e9); }
   int64_t maxClockSkewNs() const { return int64_t(max_clock_skew * 1e9); }

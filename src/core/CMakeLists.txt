@@ -2,6 +2,7 @@
 add_library(aabb_body_filter_core
   aabb_check.cpp
   box.cpp
+  body_motion.cpp
   body_store.cpp
   box_history.cpp
   cloud_layout.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "aabb_body_filter/body_motion.hpp"
+
 namespace aabb_body_filter
 {
 namespace
@@ -46,6 +48,17 @@ BoxSelection BoxHistory::select(int64_t start_ns, int64_t end_ns, int64_t max_ag
   else
     selection.problem = SelectionProblem::StaleBox;
   return selection;
+}
+
+std::optional<StampedBox> BoxHistory::carriedOn(int64_t at_ns, int64_t horizon_ns) const
+{
+  if (boxes_.size() < 2 || horizon_ns <= 0)
+    return std::nullopt;
+  const StampedBox& last = boxes_.back();
+  // a step at least as long as the horizon: a prediction no longer than what it is drawn from
+  auto before = std::upper_bound(boxes_.begin(), boxes_.end(), last.stamp_ns - horizon_ns, lessStamp);
+  before = before == boxes_.begin() ? before : std::prev(before);
+  return movedOn(*before, last, std::min(at_ns, last.stamp_ns + horizon_ns));
 }
 
 }  // namespace aabb_body_filter

@@ -16,6 +16,7 @@ constexpr double kMaxMinRange = 10.0;   // m
 constexpr double kMaxDivergence = 0.1;  // rad: about 6 degrees
 constexpr double kMaxRayPadding = 0.1;  // m: a model further off than that needs fixing
 constexpr double kMaxStampOffset = 1.0;  // s: a driver further off than that needs fixing
+constexpr double kMaxMotionTolerance = 0.5;  // s: joint states later than that need fixing
 }  // namespace
 
 const ParamTable<FilterConfig>& FilterConfig::table()
@@ -34,6 +35,9 @@ const ParamTable<FilterConfig>& FilterConfig::table()
       numberParam("stamp_offset", &C::stamp_offset, -kMaxStampOffset, kMaxStampOffset, "s", Tunable::Yes,
                   "Added to each cloud's and scan's stamp before its boxes and transforms are looked up: a driver's "
                   "known delay (negative: the data is older than its stamp says). The output keeps the stamp."),
+      numberParam("motion_tolerance", &C::motion_tolerance, 0, kMaxMotionTolerance, "s", Tunable::Yes,
+                  "How late the joint states may be: each sweep is tested against the body over this much more "
+                  "time on either side, the newest body carried on at its own speed where none is newer yet."),
       numberParam("max_aabb_age", &C::max_aabb_age, 0, kMaxBoxTime, "s", Tunable::Yes,
                   "How far from the sweep a box may be."),
       numberParam("aabb_history", &C::aabb_history, 0, kMaxBoxTime, "s", Tunable::No,

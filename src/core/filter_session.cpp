@@ -182,9 +182,17 @@ Plan FilterSession::planScan(const ScanInfo& scan, const std::optional<Arrival>&
 Outcome FilterSession::select(const Guard& guard, const FilterConfig& config, int64_t start, int64_t end,
                               MessageKind kind, BoxSelection& selection)
 {
-  selection = store_.select(start, end, config.maxAabbAgeNs());
+  // ~motion_tolerance: the body of a little before and after the sweep too, for joint states that
+  // come late (or early); past the newest body, that body carried on at its own speed.
+  const int64_t slack = config.motionToleranceNs();
+  selection = store_.select(start - slack, end + slack, config.maxAabbAgeNs());
   if (selection.problem == SelectionProblem::None)
+  {
+    if (!selection.after)
+      if (std::optional<StampedBox> ahead = store_.carriedOn(end + slack, slack))
+        selection.boxes.push_back(std::move(*ahead));
     return {};
+  }
   const bool none = selection.problem == SelectionProblem::NoBox;
   const Reason reason = none ? Reason::NoAabb : Reason::StaleAabb;
   const std::string why = none ? "no AABB received yet" : "no AABB within " + fixed(config.max_aabb_age) + " s of the sweep";
@@ -289,7 +297,7 @@ DiagnosticReport FilterSession::report()
   return counters_.report(Clock::now());
 }
 
-Outcome FilterSession::drop(const Guard& guard, Reason reason, const std::string& why, MessageKind kind)
+Outcome FilterSession::drop(const Guard&, Reason reason, const std::string& why, MessageKind kind)
 {
   counters_.dropped(reason);
   const std::string name = nameOf(reason);

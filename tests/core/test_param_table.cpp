@@ -58,7 +58,7 @@ TEST(ParamTable, EveryRowIsReadAndNamedOnce)
   for (const std::string& name : names)
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1) << name;
   EXPECT_EQ(FilterConfig::tunableNames(),
-            (std::vector<std::string>{"stamp_offset", "max_aabb_age", "on_missing_aabb", "invert", "shadow_test",
+            (std::vector<std::string>{"stamp_offset", "motion_tolerance", "max_aabb_age", "on_missing_aabb", "invert", "shadow_test",
                                       "max_shadow_distance", "range_tolerance", "min_range", "beam_divergence",
                                       "ray_padding"}));
   EXPECT_EQ(PublisherConfig::tunableNames(), (std::vector<std::string>{"tolerance", "padding_scale", "shape_padding"}));
@@ -101,7 +101,7 @@ TEST(ParamTable, OnlyTunablesChangeWhileRunning)
   const FilterConfig c;
   EXPECT_EQ(c.retuned({{"invert", ParamValue::of(true)}}).invert, true);
   EXPECT_EQ(errorOf([&] { c.retuned({{"queue_size", ParamValue::of(int64_t(2))}}); }),
-            "~queue_size: got 2 (an integer); expected no change while the node runs (tunable: stamp_offset, max_aabb_age, "
+            "~queue_size: got 2 (an integer); expected no change while the node runs (tunable: stamp_offset, motion_tolerance, max_aabb_age, "
             "on_missing_aabb, invert, shadow_test, max_shadow_distance, range_tolerance, min_range, beam_divergence, ray_padding)");
 }
 
