@@ -1,5 +1,6 @@
 <!-- The demo: a walking hexapod with a head-mounted simulated lidar, filtered end to end.
-     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] [boxes:=links|robot] -->
+     roslaunch aabb_body_filter demo.launch [duration:=20] [output_dir:=/tmp/demo] [rviz:=true] [boxes:=links|robot]
+     [joint_latency:=0.03] -->
 <launch>
   <arg name="duration" default="20" doc="seconds of filtered clouds before the report"/>
   <arg name="output_dir" default="/tmp/aabb_body_filter_demo" doc="where report.txt, report.json and demo.png go"/>
@@ -7,6 +8,7 @@
   <arg name="boxes" default="shapes" doc="shapes: every collision shape as itself; links: one box per link; robot: one AABB"/>
   <arg name="width" default="1024"/>
   <arg name="height" default="64"/>
+  <arg name="joint_latency" default="0.005" doc="s the simulated robot's joint states (and so its tf) lag it"/>
   <arg name="report_required" default="true" doc="end the launch when the report is written"/>
   <arg name="filter_config" default="$(find aabb_body_filter)/config/body_filter.yaml" doc="body_filter's parameters"/>
 
@@ -22,6 +24,7 @@
     <rosparam command="load" file="$(find aabb_body_filter)/config/demo_scene.yaml"/>
     <param name="width" value="$(arg width)"/>
     <param name="height" value="$(arg height)"/>
+    <param name="joint_latency" value="$(arg joint_latency)"/>
     <remap from="points" to="lidar/points"/>
   </node>
 

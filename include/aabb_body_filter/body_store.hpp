@@ -58,9 +58,9 @@ public:
   {
     return history_.select(start_ns, end_ns, max_age_ns);
   }
-  std::optional<StampedBox> carriedOn(int64_t at_ns, int64_t horizon_ns) const
+  std::optional<StampedBox> carriedOn(int64_t at_ns, int64_t horizon_ns, int64_t max_age_ns) const
   {
-    return history_.carriedOn(at_ns, horizon_ns);
+    return history_.carriedOn(at_ns, horizon_ns, max_age_ns);
   }
   // ROS time jumped back: every box is from a future that will not come. Returns how many went.
   std::size_t forget();

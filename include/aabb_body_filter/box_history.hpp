@@ -50,8 +50,9 @@ public:
   void add(const StampedBox& box);
   BoxSelection select(int64_t start_ns, int64_t end_ns, int64_t max_age_ns) const;
   // The newest box carried on to `at_ns`, at most `horizon_ns` past its stamp, as it moved since the
-  // last box at least `horizon_ns` before it (movedOn); none when there is nothing to carry on.
-  std::optional<StampedBox> carriedOn(int64_t at_ns, int64_t horizon_ns) const;
+  // last box at least `horizon_ns` before it (movedOn); none when there is nothing to carry on or
+  // that box is more than `max_age_ns` older.
+  std::optional<StampedBox> carriedOn(int64_t at_ns, int64_t horizon_ns, int64_t max_age_ns) const;
   std::size_t size() const { return boxes_.size(); }
 
 private:

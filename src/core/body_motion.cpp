@@ -29,7 +29,7 @@ double reach(const BoxPart& part)
 
 // part <- box `s` steps past b, a being one step before it; `travel` grows to the farthest any of
 // its points went (m).
-Eigen::Isometry3d carriedOn(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s, double part_reach,
+Eigen::Isometry3d poseCarriedOn(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s, double part_reach,
                             double& travel)
 {
   const Eigen::Isometry3d from = a.inverse(), to = b.inverse();  // box <- part
@@ -62,7 +62,7 @@ std::optional<StampedBox> movedOn(const StampedBox& before, const StampedBox& la
   {
     for (std::size_t i = 0; i < last.parts.size(); ++i)
       moved.parts[i].part_from_box =
-          carriedOn(before.parts[i].part_from_box, last.parts[i].part_from_box, s, reach(last.parts[i]), travel);
+          poseCarriedOn(before.parts[i].part_from_box, last.parts[i].part_from_box, s, reach(last.parts[i]), travel);
     std::tie(moved.min, moved.max) = boundsOfParts(moved.parts);
   }
   if (travel < kStill)

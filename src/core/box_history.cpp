@@ -50,7 +50,7 @@ BoxSelection BoxHistory::select(int64_t start_ns, int64_t end_ns, int64_t max_ag
   return selection;
 }
 
-std::optional<StampedBox> BoxHistory::carriedOn(int64_t at_ns, int64_t horizon_ns) const
+std::optional<StampedBox> BoxHistory::carriedOn(int64_t at_ns, int64_t horizon_ns, int64_t max_age_ns) const
 {
   if (boxes_.size() < 2 || horizon_ns <= 0)
     return std::nullopt;
@@ -58,6 +58,8 @@ std::optional<StampedBox> BoxHistory::carriedOn(int64_t at_ns, int64_t horizon_n
   // a step at least as long as the horizon: a prediction no longer than what it is drawn from
   auto before = std::upper_bound(boxes_.begin(), boxes_.end(), last.stamp_ns - horizon_ns, lessStamp);
   before = before == boxes_.begin() ? before : std::prev(before);
+  if (last.stamp_ns - before->stamp_ns > max_age_ns)
+    return std::nullopt;
   return movedOn(*before, last, std::min(at_ns, last.stamp_ns + horizon_ns));
 }
 

@@ -189,7 +189,7 @@ Outcome FilterSession::select(const Guard& guard, const FilterConfig& config, in
   if (selection.problem == SelectionProblem::None)
   {
     if (!selection.after)
-      if (std::optional<StampedBox> ahead = store_.carriedOn(end + slack, slack))
+      if (std::optional<StampedBox> ahead = store_.carriedOn(end + slack, slack, config.maxAabbAgeNs()))
         selection.boxes.push_back(std::move(*ahead));
     return {};
   }

@@ -78,15 +78,16 @@ TEST(BodyMotion, TheHistoryCarriesItsNewestOnByAtMostTheHorizonFromAStepAsLong)
   BoxHistory h(10'000 * MS);
   for (int64_t t = 0; t <= 20; t += 5)
     h.add(aabb(t, Eigen::Vector3d(0.001 * t * t, 0, 0), Eigen::Vector3d(1 + 0.001 * t * t, 1, 1)));
-  const std::optional<StampedBox> ahead = h.carriedOn(100 * MS, 10 * MS);
+  const std::optional<StampedBox> ahead = h.carriedOn(100 * MS, 10 * MS, 500 * MS);
   ASSERT_TRUE(ahead);
   EXPECT_EQ(ahead->stamp_ns, 30 * MS) << "no further than the horizon past the newest";
   // from the box at 10 ms (x 0.1) to the one at 20 ms (x 0.4): 0.3 more by 30 ms
   EXPECT_NEAR(ahead->min.x(), 0.7, 1e-12);
-  EXPECT_FALSE(BoxHistory(10'000 * MS).carriedOn(100 * MS, 10 * MS)) << "nothing stored";
-  EXPECT_FALSE(h.carriedOn(100 * MS, 0)) << "no tolerance";
+  EXPECT_FALSE(BoxHistory(10'000 * MS).carriedOn(100 * MS, 10 * MS, 500 * MS)) << "nothing stored";
+  EXPECT_FALSE(h.carriedOn(100 * MS, 0, 500 * MS)) << "no tolerance";
   BoxHistory young(10'000 * MS);
   young.add(aabb(0, {0, 0, 0}, {1, 1, 1}));
   young.add(aabb(4, {0.004, 0, 0}, {1.004, 1, 1}));
-  EXPECT_NEAR(young.carriedOn(100 * MS, 10 * MS)->min.x(), 0.014, 1e-12) << "the oldest when none is a horizon back";
+  EXPECT_FALSE(h.carriedOn(100 * MS, 10 * MS, 5 * MS)) << "a step longer than ~max_aabb_age";
+  EXPECT_NEAR(young.carriedOn(100 * MS, 10 * MS, 500 * MS)->min.x(), 0.014, 1e-12) << "the oldest when none is a horizon back";
 }
