@@ -2,14 +2,11 @@
 
 Every URDF shape reduces to a `ShapeExtent`: a centre frame in its link, half-extents of a box
 in that frame, a disc radius in its x-y plane (a cylinder's round part), a ball radius (a
-sphere) and the link's padding. Posed by R, t in the base frame, its exact AABB half-size on base
-axis i is
-
-    sum_j |R_ij| * half_j  +  disc * sqrt(1 - R_i2^2)  +  ball  +  padding * padding_scale
-
-which is exact for a box (its corners), a cylinder (two discs and a segment) and a sphere.
+sphere) and the link's padding; _core.ShapePoser poses and bounds them (exact for a box, a
+cylinder and a sphere: include/aabb_body_filter/shape_poser.hpp).
 """
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -28,8 +25,19 @@ class ShapeExtent:
     hull: np.ndarray = None  # a mesh's convex hull in the shape's frame, planes (M, 4); None: not made or flat
 
 
+class PosedShapes(NamedTuple):
+    """ShapeSet.posed: per shape its pose in the base frame, positions (N, 3) and quaternions x y z w
+    (N, 4), and its bounds there, lo and hi (N, 3); min and max (3,) of them all."""
+    positions: np.ndarray
+    orientations: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    min: np.ndarray
+    max: np.ndarray
+
+
 class ShapeSet:
-    """Shapes stacked into arrays so the bounds of all of them take a few numpy calls."""
+    """Shapes stacked into arrays, posed and bounded all at once by _core.ShapePoser."""
 
     def __init__(self, shapes):
         self.shapes = list(shapes)
@@ -41,27 +49,30 @@ class ShapeSet:
         self.disc = np.array([s.disc for s in shapes], dtype=float)
         self.ball = np.array([s.ball for s in shapes], dtype=float)
         self.pad = np.array([s.pad for s in shapes], dtype=float)
+        self._poser = _core.ShapePoser(self.link_index, self.link_from_shape, self.half, self.disc, self.ball,
+                                       self.pad) if self.shapes else None
 
     def __len__(self):
         return len(self.link_index)
 
+    def posed(self, base_from_links, padding_scale=1.0):
+        """PosedShapes of the shapes, base_from_links (len(self.links), 4, 4) in self.links order."""
+        if self._poser is None:
+            raise ValueError("no collision shapes to bound")
+        return PosedShapes(*self._poser.pose(np.asarray(base_from_links, dtype=float), padding_scale))
+
     def bounds(self, base_from_links, padding_scale=1.0):
         """(min, max) corners in the base frame; base_from_links: (len(self.links), 4, 4) in self.links order."""
-        return self.bounds_of_poses(self.shape_poses(base_from_links), padding_scale)
-
-    def bounds_of_poses(self, poses, padding_scale=1.0):
-        """bounds() of the shapes posed as shape_poses() gives them."""
-        lo, hi = self._posed_bounds(poses, padding_scale)
-        return lo.min(axis=0), hi.max(axis=0)
+        posed = self.posed(base_from_links, padding_scale)
+        return posed.min, posed.max
 
     def link_bounds(self, padding_scale=1.0):
         """(min, max), each (len(self.links), 3): every link's shapes bounded in the link's own frame."""
-        own_frames = np.broadcast_to(np.eye(4), (len(self.links), 4, 4))
-        lo, hi = self._posed_bounds(self.shape_poses(own_frames), padding_scale)
+        posed = self.posed(np.broadcast_to(np.eye(4), (len(self.links), 4, 4)), padding_scale)
         link_lo = np.full((len(self.links), 3), np.inf)
         link_hi = np.full((len(self.links), 3), -np.inf)
-        np.minimum.at(link_lo, self.link_index, lo)
-        np.maximum.at(link_hi, self.link_index, hi)
+        np.minimum.at(link_lo, self.link_index, posed.lo)
+        np.maximum.at(link_hi, self.link_index, posed.hi)
         return link_lo, link_hi
 
     def link_paddings(self, padding_scale=1.0):
@@ -69,21 +80,6 @@ class ShapeSet:
         pads = np.full(len(self.links), np.inf)
         np.minimum.at(pads, self.link_index, padding_scale * self.pad)
         return pads
-
-    def shape_poses(self, base_from_links):
-        """Every shape's frame in the base frame (len(self), 4, 4); base_from_links in self.links order."""
-        return np.asarray(base_from_links)[self.link_index] @ self.link_from_shape
-
-    def _posed_bounds(self, poses, padding_scale):
-        """Per shape (min, max) in the base frame, each (len(self), 3); poses as shape_poses() gives them."""
-        if len(self) == 0:
-            raise ValueError("no collision shapes to bound")
-        rot = poses[:, :3, :3]
-        centre = poses[:, :3, 3]
-        half = np.einsum("nij,nj->ni", np.abs(rot), self.half)
-        half += self.disc[:, None] * np.sqrt(np.maximum(1.0 - rot[:, :, 2] ** 2, 0.0))  # never above 1
-        half += (self.ball + padding_scale * self.pad)[:, None]
-        return centre - half, centre + half
 
 
 def points_bounds(points):

@@ -67,13 +67,11 @@ class BodyModel:
             model._use_shapes(self.urdf_shapes + model.attached)
         return model
 
-    def bounds(self, base_from_frames, padding_scale, shape_poses=None):
-        """(min, max) in the base frame; shape_poses: self.shapes.shape_poses(base_from_frames), when known."""
+    def bounds(self, base_from_frames, padding_scale):
+        """(min, max) in the base frame."""
         if self.shapes is None:
             return points_bounds(base_from_frames[:, :3, 3])
-        if shape_poses is None:
-            shape_poses = self.shapes.shape_poses(base_from_frames)
-        return self.shapes.bounds_of_poses(shape_poses, padding_scale)
+        return self.shapes.bounds(base_from_frames, padding_scale)
 
 
 @dataclass
@@ -118,19 +116,17 @@ class BoxMaker:
         if stamp_ns == self.last_stamp_ns:
             return None, {}
         self.last_stamp_ns = stamp_ns
-        poses = self.model.shapes.shape_poses(matrices) if self.model.shapes is not None else None
-        lo, hi = self.model.bounds(matrices, config.padding_scale, poses)
-        boxes = RobotBoxes(stamp_ns, *apply_tolerance(lo, hi, config.tolerance))
         if self.model.shapes is None:
-            return boxes, {}
+            return RobotBoxes(stamp_ns, *apply_tolerance(*self.model.bounds(matrices, 1.0), config.tolerance)), {}
+        posed = self.model.shapes.posed(matrices, config.padding_scale)
+        boxes = RobotBoxes(stamp_ns, *apply_tolerance(posed.min, posed.max, config.tolerance))
         if config.boxes == _core.Boxes.LINKS:
             boxes.link_mins, boxes.link_sizes, boxes.link_paddings = self._link_boxes_in_own_frames(config)
             boxes.link_positions = matrices[:, :3, 3]
             boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])
         elif config.boxes == _core.Boxes.SHAPES:
             boxes.shapes = self._padded_shapes(config)
-            boxes.shape_positions = poses[:, :3, 3]
-            boxes.shape_orientations = _core.rotation_quaternions(poses[:, :3, :3])
+            boxes.shape_positions, boxes.shape_orientations = posed.positions, posed.orientations
         return boxes, {}
 
     def _padded_shapes(self, config):

@@ -15,6 +15,7 @@ add_library(aabb_body_filter_core
   params.cpp
   part_shape.cpp
   shape_description.cpp
+  shape_poser.cpp
   pcl_crop_box.cpp
   publisher_config.cpp
   publisher_counters.cpp

@@ -23,6 +23,7 @@ namespace aabb_body_filter::python
 void bindModes(py::module& m);        // node_bindings.cpp
 void bindNodeSupport(py::module& m);  // node_bindings.cpp
 void bindSession(py::module& m);      // session_bindings.cpp
+void bindShapePoser(py::module& m);   // shape_bindings.cpp
 }
 
 namespace
@@ -196,4 +197,5 @@ PYBIND11_MODULE(_core, m)
 
   bindNodeSupport(m);
   bindSession(m);
+  bindShapePoser(m);
 }

@@ -1,0 +1,94 @@
+// _core.ShapePoser: aabb_publisher's posing and bounding of every shape, once per robot state.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+
+#include "aabb_body_filter/shape_poser.hpp"
+
+namespace py = pybind11;
+
+namespace aabb_body_filter::python
+{
+namespace
+{
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+void expectShape(const Array& a, std::initializer_list<py::ssize_t> shape, const char* what)
+{
+  bool same = a.ndim() == py::ssize_t(shape.size());
+  for (std::size_t i = 0; same && i < shape.size(); ++i)
+    same = shape.begin()[i] < 0 || a.shape(i) == shape.begin()[i];
+  if (!same)
+    throw py::value_error(std::string(what) + " has the wrong shape");
+}
+
+Eigen::Isometry3d isometryAt(const Array& m, py::ssize_t i)
+{
+  Eigen::Isometry3d pose;
+  pose.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m.data(i));
+  return pose;
+}
+
+template <int N>
+py::array_t<double> rows(const std::vector<Eigen::Matrix<double, N, 1>>& v)
+{
+  py::array_t<double> out({py::ssize_t(v.size()), py::ssize_t(N)});
+  for (std::size_t i = 0; i < v.size(); ++i)
+    Eigen::Map<Eigen::Matrix<double, N, 1>>(out.mutable_data(i)) = v[i];
+  return out;
+}
+
+ShapePoser makePoser(const py::array_t<int64_t, py::array::c_style | py::array::forcecast>& link_index,
+                     const Array& link_from_shape, const Array& half, const Array& disc, const Array& ball,
+                     const Array& pad)
+{
+  const py::ssize_t n = link_index.ndim() == 1 ? link_index.shape(0) : -1;
+  expectShape(link_from_shape, {n, 4, 4}, "link_from_shape");
+  expectShape(half, {n, 3}, "half");
+  for (const Array* a : {&disc, &ball, &pad})
+    expectShape(*a, {n}, "disc, ball or pad");
+  std::vector<ShapeExtent> shapes(std::max<py::ssize_t>(n, 0));
+  for (py::ssize_t i = 0; i < n; ++i)
+  {
+    if (link_index.data()[i] < 0)
+      throw py::value_error("a link index is negative");
+    shapes[i] = ShapeExtent{std::size_t(link_index.data()[i]), isometryAt(link_from_shape, i),
+                            Eigen::Map<const Eigen::Vector3d>(half.data(i)), disc.data()[i], ball.data()[i],
+                            pad.data()[i]};
+  }
+  return ShapePoser(std::move(shapes));
+}
+
+py::tuple pose(const ShapePoser& poser, const Array& base_from_links, double padding_scale)
+{
+  expectShape(base_from_links, {-1, 4, 4}, "base_from_links");
+  std::vector<Eigen::Isometry3d> links(base_from_links.shape(0));
+  for (std::size_t i = 0; i < links.size(); ++i)
+    links[i] = isometryAt(base_from_links, py::ssize_t(i));
+  PosedShapes out;
+  poser.pose(links, padding_scale, out);
+  return py::make_tuple(rows(out.positions), rows(out.orientations), rows(out.lo), rows(out.hi),
+                        Eigen::Vector3d(out.min), Eigen::Vector3d(out.max));
+}
+}  // namespace
+
+void bindShapePoser(py::module& m)
+{
+  py::class_<ShapePoser>(m, "ShapePoser",
+                         "Every collision shape posed in the base frame and bounded there (aabb_geometry.ShapeSet's\n"
+                         "work per robot state).")
+      .def(py::init(&makePoser), py::arg("link_index"), py::arg("link_from_shape"), py::arg("half"), py::arg("disc"),
+           py::arg("ball"), py::arg("pad"),
+           "Shapes (N of each): the index of each one's link, its centre frame there (N, 4, 4), box half-extents\n"
+           "(N, 3), disc and ball radii and its link's padding (m). ValueError for none or for arrays that do\n"
+           "not agree.")
+      .def("pose", &pose, py::arg("base_from_links"), py::arg("padding_scale"),
+           "(positions (N, 3), orientations (N, 4) x y z w, lo (N, 3), hi (N, 3), min (3,), max (3,)): each\n"
+           "shape's pose and bounds in the base frame, and all of theirs together, its links posed by\n"
+           "base_from_links (L, 4, 4) and paddings scaled by padding_scale.")
+      .def("__len__", &ShapePoser::size);
+}
+
+}  // namespace aabb_body_filter::python
