@@ -42,7 +42,7 @@ set_target_properties(_tf PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # Body messages from their serialized bytes into a session (ROS glue): aabb_body_filter._body_messages.
-pybind11_add_module(_body_messages src/ros_glue/body_messages_module.cpp)
+pybind11_add_module(_body_messages src/ros_glue/body_messages_module.cpp src/ros_glue/message_writers.cpp)
 target_include_directories(_body_messages SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_include_directories(_body_messages PRIVATE include src)
 target_link_libraries(_body_messages PRIVATE aabb_body_filter_core ${roscpp_serialization_LIBRARIES} ${rostime_LIBRARIES})

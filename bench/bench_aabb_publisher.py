@@ -19,6 +19,8 @@ SECONDS = 10.0
 def measure(name, expected_rate):
     count = [0]
     sub = rospy.Subscriber("aabb", AABB, lambda _m: count.__setitem__(0, count[0] + 1))
+    # as a filter listens (the exact shapes are the default body): the publisher serializes and sends them
+    shapes = rospy.Subscriber("body_shapes", rospy.AnyMsg, lambda _m: None)
     pid = node_pid(name)
     end = time.monotonic() + 60
     while count[0] < 2 * expected_rate and time.monotonic() < end:
@@ -27,6 +29,7 @@ def measure(name, expected_rate):
     time.sleep(SECONDS)
     cpu1, n1, t1 = cpu_seconds(pid), count[0], time.monotonic()
     sub.unregister()
+    shapes.unregister()
     return (n1 - n0) / (t1 - t0), (cpu1 - cpu0) / (t1 - t0), (cpu1 - cpu0) / max(n1 - n0, 1)
 
 

@@ -17,14 +17,13 @@ import numpy as np
 import rospy
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Point, TransformStamped
+from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2, PointField
-from shape_msgs.msg import MeshTriangle, SolidPrimitive
 
 from aabb_body_filter import _core, _mesh
-from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
+from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 from aabb_body_filter.node_support import CLOUD_BUFF_SIZE
-from aabb_body_filter.ros_conversions import body_shape_messages, make_body_shapes, make_link_boxes
+from aabb_body_filter.ros_conversions import body_shapes_writer, link_boxes_writer
 from ros_processes import Processes, cpu_seconds, node_pid, resident_mb
 
 CLOUDS = 100
@@ -100,10 +99,7 @@ def body_shapes(box):
         shapes.dimensions.append(dimensions)
         shapes.vertices.append(v)
         shapes.triangles.append(t)
-    msg = make_body_shapes(BodyShapes, "base_link", rospy.Time(),
-                           body_shape_messages(BodyShape, SolidPrimitive, Point, MeshTriangle, shapes),
-                           positions, quaternions)
-    return msg
+    return BodyShapes().deserialize(body_shapes_writer(shapes).serialize("base_link", 0, 0, positions, quaternions))
 
 
 class Probe:
@@ -168,8 +164,9 @@ def main():
         aabb.header.frame_id = "base_link"
         aabb.aabb_min.x, aabb.aabb_min.y, aabb.aabb_min.z = box["min"]
         aabb.aabb_size.x, aabb.aabb_size.y, aabb.aabb_size.z = np.subtract(box["max"], box["min"])
-        links = make_link_boxes(AABBArray, LinkAABB, "base_link", rospy.Time(), ["link%d" % i for i in range(30)],
-                                *body_link_boxes(box))
+        mins, sizes, positions, quaternions, paddings = body_link_boxes(box)
+        links = AABBArray().deserialize(link_boxes_writer(["link%d" % i for i in range(30)], mins, sizes, paddings)
+                                        .serialize("base_link", 0, 0, positions, quaternions))
         # One node at a time, so that none takes another's core.
         results = {name: run_phase(topic, pids[name], probe, inputs[name], *box_input)
                    for name, topic, box_input in (("relay", "/bench/relayed", (boxes, aabb, cloud)),

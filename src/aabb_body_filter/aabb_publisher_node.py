@@ -3,22 +3,21 @@ import sys
 import threading
 import time
 
+import numpy as np
 import rospkg
 import rospy
-from geometry_msgs.msg import Point
-from shape_msgs.msg import MeshTriangle, SolidPrimitive
 from std_srvs.srv import Trigger, TriggerResponse
 from visualization_msgs.msg import Marker
 
 from aabb_body_filter import _core
 from aabb_body_filter.cfg import AabbPublisherConfig
-from aabb_body_filter.msg import AABB, AABBArray, BodyShape, BodyShapes, LinkAABB
+from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
 from .attached_shapes import AttachError, extra_shapes_of
 from .model_reload import ModelReloader
 from .node_support import load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
-from .ros_conversions import (attached_of_message, body_shape_messages, make_aabb, make_body_shapes, make_link_boxes,
+from .ros_conversions import (Serialized, aabb_bytes, attached_of_message, body_shapes_writer, link_boxes_writer,
                                rospy_time)
 from .tf_feed import TfFeed
 from .urdf_model import UrdfError
@@ -35,7 +34,8 @@ class AabbPublisher:
             if geometry and config.boxes == _core.Boxes.LINKS else None
         self.shapes_pub = rospy.Publisher("body_shapes", BodyShapes, queue_size=10) \
             if geometry and config.boxes == _core.Boxes.SHAPES else None
-        self.shape_messages = (None, None)  # (PaddedShapes, their BodyShape messages)
+        self.shapes_writer = self.links_writer = (None, None)  # (what each was made of, the writer)
+        self.seqs = {}  # topic: the last header.seq published
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)  # swapped whole by use_model and attach: a turn reads it once
@@ -106,30 +106,48 @@ class AabbPublisher:
             return
         if boxes is None:
             return  # no new robot state since the last box
-        stamp = rospy_time(boxes.stamp_ns)
-        msg = make_aabb(AABB, config.base_frame, stamp, boxes.aabb_min, boxes.aabb_size)
+        frame, stamp_ns = config.base_frame, boxes.stamp_ns
         try:
             # the tighter model first: a filter taking both then never mixes in the looser one
-            if self.shapes_pub is not None:
-                self.shapes_pub.publish(make_body_shapes(BodyShapes, config.base_frame, stamp, self.messages_of(boxes.shapes),
-                                                         boxes.shape_positions, boxes.shape_orientations))
-            if self.links_pub is not None:
-                self.links_pub.publish(make_link_boxes(AABBArray, LinkAABB, config.base_frame, stamp, maker.model.frames,
-                                                       boxes.link_mins, boxes.link_sizes, boxes.link_positions,
-                                                       boxes.link_orientations, boxes.link_paddings))
-            self.pub.publish(msg)
+            if self.shapes_pub is not None and self.shapes_pub.get_num_connections() > 0:
+                writer = self._shapes_writer(boxes.shapes)
+                self._publish(self.shapes_pub, BodyShapes, writer.serialize(
+                    frame, stamp_ns, self._seq(self.shapes_pub), boxes.shape_positions, boxes.shape_orientations))
+            if self.links_pub is not None and self.links_pub.get_num_connections() > 0:
+                writer = self._links_writer(boxes, maker.model.frames)
+                self._publish(self.links_pub, AABBArray, writer.serialize(
+                    frame, stamp_ns, self._seq(self.links_pub), boxes.link_positions, boxes.link_orientations))
+            self._publish(self.pub, AABB, aabb_bytes(frame, stamp_ns, self._seq(self.pub), boxes.aabb_min,
+                                                     boxes.aabb_size))
             if self.marker_pub is not None and self.marker_pub.get_num_connections() > 0:
-                self.marker_pub.publish(box_marker(msg))
+                self.marker_pub.publish(box_marker(frame, rospy_time(stamp_ns), boxes.aabb_min, boxes.aabb_size))
         except rospy.ROSException as exc:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
-        self.counters.published(time.thread_time() - cpu, (now - stamp).to_sec())
+        self.counters.published(time.thread_time() - cpu, (now.to_nsec() - stamp_ns) * 1e-9)
 
-    def messages_of(self, padded):
-        """The BodyShape messages of a PaddedShapes, made once for each (they change with the padding only)."""
-        if self.shape_messages[0] is not padded:
-            self.shape_messages = (padded, body_shape_messages(BodyShape, SolidPrimitive, Point, MeshTriangle, padded))
-        return self.shape_messages[1]
+    def _shapes_writer(self, padded):
+        """The BodyShapes writer of a PaddedShapes, made once for each (they change with the padding only)."""
+        if self.shapes_writer[0] is not padded:
+            self.shapes_writer = (padded, body_shapes_writer(padded))
+        return self.shapes_writer[1]
+
+    def _links_writer(self, boxes, frames):
+        """The AABBArray writer of the link boxes in their own frames, made once for each set (BoxMaker
+        keeps one until the padding or the tolerance changes)."""
+        if self.links_writer[0] is not boxes.link_mins:
+            self.links_writer = (boxes.link_mins, link_boxes_writer(frames, boxes.link_mins, boxes.link_sizes,
+                                                                    boxes.link_paddings))
+        return self.links_writer[1]
+
+    def _seq(self, pub):
+        """The next header.seq of pub's messages, counted per topic as rospy does."""
+        self.seqs[pub.name] = self.seqs.get(pub.name, 0) + 1
+        return self.seqs[pub.name]
+
+    @staticmethod
+    def _publish(pub, msg_cls, data):
+        pub.publish(Serialized(msg_cls, data))
 
     def run(self):
         """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this
@@ -179,15 +197,14 @@ def serve_model_reload(node, text, build):
                          lambda _req: TriggerResponse(*log(reloader.reload(rospy.get_param("robot_description", None)))))
 
 
-def box_marker(aabb):
+def box_marker(frame_id, stamp, aabb_min, aabb_size):
     m = Marker()
-    m.header = aabb.header
+    m.header.frame_id, m.header.stamp = frame_id, stamp
     m.ns, m.id, m.type, m.action = "aabb", 0, Marker.CUBE, Marker.ADD
-    m.pose.position.x = aabb.aabb_min.x + aabb.aabb_size.x / 2
-    m.pose.position.y = aabb.aabb_min.y + aabb.aabb_size.y / 2
-    m.pose.position.z = aabb.aabb_min.z + aabb.aabb_size.z / 2
+    centre = np.asarray(aabb_min, dtype=float) + np.asarray(aabb_size, dtype=float) / 2
+    m.pose.position.x, m.pose.position.y, m.pose.position.z = (float(v) for v in centre)
     m.pose.orientation.w = 1.0
-    m.scale = aabb.aabb_size
+    m.scale.x, m.scale.y, m.scale.z = (float(v) for v in aabb_size)
     m.color.r, m.color.g, m.color.b, m.color.a = _core.AABB_COLOR
     return m
 

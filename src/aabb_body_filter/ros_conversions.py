@@ -34,13 +34,23 @@ def arrival(msg):
                          seq=msg.header.seq)
 
 
-def make_aabb(aabb_cls, frame_id, stamp, aabb_min, aabb_size):
-    msg = aabb_cls()
-    msg.header.frame_id = frame_id
-    msg.header.stamp = stamp
-    msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z = (float(v) for v in aabb_min)
-    msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z = (float(v) for v in aabb_size)
-    return msg
+class Serialized:
+    """A message already serialized (_body_messages' writers), for a rospy.Publisher of its type: rospy
+    writes the bytes as they are, header.seq included (the caller counts its own)."""
+    __slots__ = ("_type", "_md5sum", "data")
+    _has_header = False  # or rospy would set header.seq on this object, which has none
+
+    def __init__(self, msg_cls, data):
+        self._type, self._md5sum, self.data = msg_cls._type, msg_cls._md5sum, data
+
+    def serialize(self, buff):
+        buff.write(self.data)
+
+
+def aabb_bytes(frame_id, stamp_ns, seq, aabb_min, aabb_size):
+    """A serialized AABB."""
+    return _body_messages.aabb_bytes(frame_id, stamp_ns, seq, [float(v) for v in aabb_min],
+                                     [float(v) for v in aabb_size])
 
 
 def aabb_min_size(msg):
@@ -49,48 +59,17 @@ def aabb_min_size(msg):
             np.array([msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z]))
 
 
-def make_link_boxes(array_cls, box_cls, frame_id, stamp, links, mins, sizes, positions, orientations, paddings):
-    """An AABBArray: per link its box (corner, size in its frame), its pose in frame_id (position,
-    quaternion x y z w) and its padding."""
-    msg = array_cls()
-    msg.header.frame_id = frame_id
-    msg.header.stamp = stamp
-    for name, lo, size, p, q, pad in zip(links, mins, sizes, positions, orientations, paddings):
-        b = box_cls(link=name, padding=float(pad))
-        b.aabb_min.x, b.aabb_min.y, b.aabb_min.z = (float(v) for v in lo)
-        b.aabb_size.x, b.aabb_size.y, b.aabb_size.z = (float(v) for v in size)
-        b.pose.position.x, b.pose.position.y, b.pose.position.z = (float(v) for v in p)
-        b.pose.orientation.x, b.pose.orientation.y, b.pose.orientation.z, b.pose.orientation.w = (float(v) for v in q)
-        msg.boxes.append(b)
-    return msg
+def link_boxes_writer(links, mins, sizes, paddings):
+    """A _body_messages.LinkBoxesWriter: AABBArrays of these boxes (per link its box in its own frame,
+    corner and size (L, 3), and padding), each serialized with the links posed."""
+    return _body_messages.link_boxes_writer(list(links), mins, sizes, [float(p) for p in paddings])
 
 
-def body_shape_messages(shape_cls, primitive_cls, point_cls, triangle_cls, padded):
-    """One BodyShape message per shape of a PaddedShapes, posed at the identity: what stays the same
-    from one robot state to the next (make_body_shapes poses them)."""
-    shapes = []
-    for link, kind, dimensions, vertices, triangles, padding in zip(padded.links, padded.kinds, padded.dimensions,
-                                                                   padded.vertices, padded.triangles, padded.paddings):
-        s = shape_cls(link=link, padding=float(padding))
-        s.pose.orientation.w = 1.0
-        s.primitive = primitive_cls(type=kind.primitive, dimensions=list(dimensions))
-        s.hull.vertices = [point_cls(*map(float, v)) for v in vertices]
-        s.hull.triangles = [triangle_cls(vertex_indices=[int(i) for i in t]) for t in triangles]
-        shapes.append(s)
-    return shapes
-
-
-def make_body_shapes(shapes_cls, frame_id, stamp, shapes, positions, orientations):
-    """A BodyShapes of body_shape_messages' shapes, each posed in frame_id (position, quaternion x y z w)."""
-    msg = shapes_cls(shapes=shapes)
-    msg.header.frame_id = frame_id
-    msg.header.stamp = stamp
-    positions, orientations = (np.asarray(v, dtype=float).tolist() for v in (positions, orientations))
-    for s, p, q in zip(shapes, positions, orientations):
-        position, orientation = s.pose.position, s.pose.orientation
-        position.x, position.y, position.z = p
-        orientation.x, orientation.y, orientation.z, orientation.w = q
-    return msg
+def body_shapes_writer(padded):
+    """A _body_messages.BodyShapesWriter: BodyShapes of a PaddedShapes, each serialized with the shapes posed."""
+    return _body_messages.body_shapes_writer(padded.links, [kind.primitive for kind in padded.kinds],
+                                             [[float(d) for d in dims] for dims in padded.dimensions],
+                                             padded.vertices, padded.triangles, [float(p) for p in padded.paddings])
 
 
 def attached_of_message(msg):

@@ -1,6 +1,7 @@
 // aabb_body_filter._body_messages: the body messages (AABB, AABBArray, BodyShapes) from their
 // serialized bytes, as a rospy AnyMsg subscriber or a bag gives them, into a FilterSession through
-// the conversions the nodelet and the rviz displays use: one conversion layer for every adapter.
+// the conversions the nodelet and the rviz displays use: one conversion layer for every adapter; and
+// aabb_publisher's own messages serialized (message_writers.cpp).
 #include <string>
 
 #include <pybind11/pybind11.h>
@@ -14,6 +15,8 @@ namespace py = pybind11;
 
 namespace aabb_body_filter
 {
+void bindMessageWriters(py::module& m);  // message_writers.cpp
+
 namespace
 {
 template <typename Message>
@@ -71,13 +74,15 @@ PYBIND11_MODULE(_body_messages, m)
 {
   using namespace aabb_body_filter;
   py::module::import("aabb_body_filter._core");  // FilterSession, Outcome
-  m.doc() = "Body messages from their serialized bytes into a FilterSession, as the nodelet converts them.";
+  m.doc() = "Body messages from their serialized bytes into a FilterSession, as the nodelet converts them, and\n"
+            "aabb_publisher's serialized once per robot state.";
   m.def("add", &add, py::arg("session"), py::arg("datatype"), py::arg("raw"), py::arg("now_ns") = 0,
         py::arg("publisher") = "",
         "Hands a serialized body message of datatype ('aabb_body_filter/AABB', '.../AABBArray' or\n"
         "'.../BodyShapes', of this package's definitions) to the session, as arrived at ROS time now_ns (0: not\n"
         "known, not checked) from publisher (its caller id; '': no loss count). Returns its Outcome. ValueError\n"
         "for another datatype or bytes that are no such message.");
+  bindMessageWriters(m);
   m.attr("MD5SUMS") = py::dict(py::cast(std::map<std::string, std::string>{md5Of<AABB>(), md5Of<AABBArray>(),
                                                                             md5Of<BodyShapes>()}));
 }
