@@ -2,7 +2,9 @@
 """BodyFilterNodelet against a pcl_ros-style CropBox nodelet and the rospy body_filter, in one run:
 the 2048x128 Ouster cloud (12.6 MB) at 10 Hz, published by pointer inside one nodelet manager, one
 filter at a time. Reports each filter's latency (stamp to arrival at a sink nodelet in the same
-manager) and CPU share of one core (the manager's CPU over that of a phase with no filter)."""
+manager) and CPU share of one core (the manager's CPU over that of a phase with no filter). The two
+body filters get the package's default body: the 30 exact shapes of bench_body_filter on body_shapes
+at 20 Hz (and the ray test, on by default); the pcl_ros-style one crops their bounding box."""
 import re
 import sys
 import threading
@@ -12,13 +14,24 @@ from pathlib import Path
 import rospy
 import tf2_ros
 
-from bench_body_filter import load_cloud, static_transform
+from aabb_body_filter.msg import BodyShapes
+from bench_body_filter import body_shapes, load_cloud, static_transform
 from ros_processes import Processes, cpu_seconds, node_pid
 
 SECONDS = 8.0
 PHASES = {"idle": "/bench/in_idle", "nodelet": "/bench/in_nodelet", "pcl_ros-style": "/bench/in_pcl",
           "rospy node": "/bench/in_rospy"}
 OUTPUTS = {"nodelet": "/bench/out_nodelet", "pcl_ros-style": "/bench/out_pcl", "rospy node": "/bench/out_rospy"}
+
+
+def publish_body(box, stop):
+    """The default body (exact shapes) at 20 Hz, stamped now, as aabb_publisher would."""
+    pub = rospy.Publisher("/body_shapes", BodyShapes, queue_size=1)
+    msg = body_shapes(box)
+    while not stop.is_set():
+        msg.header.stamp = rospy.Time.now()
+        pub.publish(msg)
+        time.sleep(0.05)
 
 
 class CpuSampler(threading.Thread):
@@ -39,6 +52,7 @@ class CpuSampler(threading.Thread):
 def main(results, log):
     _, box = load_cloud(Path(results))
     procs = Processes()
+    stop = threading.Event()
     try:
         procs.start("roscore", "-p", "11311")
         time.sleep(3.0)
@@ -57,6 +71,7 @@ def main(results, log):
         procs.start(*load, "aabb_body_filter/bench/PclCropBox", "bench_manager", "__name:=pcl_crop",
                     "cloud_in:=/bench/in_pcl", "cloud_out:=/bench/out_pcl")
         procs.start(*load, "aabb_body_filter/bench/LatencySink", "bench_manager", "__name:=sink")
+        threading.Thread(target=publish_body, args=(box, stop), daemon=True).start()
         time.sleep(2.0)
         procs.start(*load, "aabb_body_filter/bench/CloudSource", "bench_manager", "__name:=source")
         pids = {"manager": node_pid("bench_manager"), "rospy": node_pid("rospy_filter")}
@@ -65,6 +80,7 @@ def main(results, log):
         time.sleep(3.0 + SECONDS * len(PHASES) + 4.0)  # the sink reports a phase 2 s after its last cloud
         sampler.running = False
     finally:
+        stop.set()
         procs.stop()
     text = Path(log).read_text()  # complete once the manager has exited
     spans = {}
@@ -78,7 +94,8 @@ def main(results, log):
         return sampler.share(proc, span["start"], span["end"])
 
     idle = cpu("idle")
-    print("cloud 2048x128 Ouster (12.6 MB) at 10 Hz inside one nodelet manager, %.0f s per filter" % SECONDS)
+    print("cloud 2048x128 Ouster (12.6 MB) at 10 Hz inside one nodelet manager, %.0f s per filter; the body filters "
+          "with 30 exact shapes and the ray test, pcl_ros-style with their bounding box" % SECONDS)
     figures = {}
     for name, topic in OUTPUTS.items():
         n, med, p95 = latency.get(topic, (0, float("nan"), float("nan")))
