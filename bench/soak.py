@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Soak: the 2048x128 Ouster cloud at 10 Hz with a moving box at 20 Hz through the rospy node and the
-nodelet for SOAK_SECONDS (default 1800). Reports, per filter, clouds sent, in, out and dropped by
+"""Soak: the 2048x128 Ouster cloud at 10 Hz with the package's default body, moving, at 20 Hz (30 exact
+shapes on body_shapes as aabb_publisher publishes them, its AABB after; the ray test on) through the
+rospy node and the nodelet for SOAK_SECONDS (default 1800). Reports, per filter, clouds sent, in, out and dropped by
 reason (in must equal out + drops), clouds received downstream, and resident memory at 1 min and at
 the end."""
 import os
@@ -15,8 +16,8 @@ import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import PointCloud2
 
-from aabb_body_filter.msg import AABB
-from bench_body_filter import load_cloud, static_transform
+from aabb_body_filter.msg import AABB, BodyShapes
+from bench_body_filter import body_shapes, load_cloud, static_transform
 from ros_processes import Processes, node_pid, resident_mb
 
 SECONDS = float(os.environ.get("SOAK_SECONDS", "1800"))
@@ -46,16 +47,20 @@ def main():
         procs.start("roscore", "-p", "11311")
         time.sleep(3.0)
         procs.start("rosrun", "aabb_body_filter", "body_filter", "__name:=body_filter", "__ns:=py",
-                    "cloud_in:=/cloud_in", "aabb:=/aabb")
+                    "cloud_in:=/cloud_in", "aabb:=/aabb", "body_shapes:=/body_shapes")
         procs.start("rosrun", "nodelet", "nodelet", "manager", "__name:=manager", "__ns:=cpp")
         procs.start("rosrun", "nodelet", "nodelet", "load", "aabb_body_filter/BodyFilterNodelet", "/cpp/manager",
-                    "__name:=body_filter", "__ns:=cpp", "cloud_in:=/cloud_in", "aabb:=/aabb")
+                    "__name:=body_filter", "__ns:=cpp", "cloud_in:=/cloud_in", "aabb:=/aabb",
+                    "body_shapes:=/body_shapes")
         rospy.init_node("soak", disable_signals=True)
         tf = tf2_ros.StaticTransformBroadcaster()
         tf.sendTransform(static_transform(box))
         counts = {name: Counts(ns) for name, ns in FILTERS.items()}
         clouds = rospy.Publisher("/cloud_in", PointCloud2, queue_size=2)
         boxes = rospy.Publisher("/aabb", AABB, queue_size=10)
+        shapes_pub = rospy.Publisher("/body_shapes", BodyShapes, queue_size=10)
+        body = body_shapes(box)
+        still = [(s.pose.position.x, s.pose.position.y) for s in body.shapes]
         pids = {"rospy node": node_pid("body_filter"), "nodelet": node_pid("manager")}
         time.sleep(3.0)
 
@@ -66,7 +71,11 @@ def main():
             while not stop.is_set():
                 msg = AABB()
                 msg.header.frame_id, msg.header.stamp = "base_link", rospy.Time.now()
-                shift = 0.2 * np.sin(k / 40.0)  # the box breathes: the robot moves
+                shift = 0.2 * np.sin(k / 40.0)  # the body breathes: the robot moves
+                body.header.stamp = msg.header.stamp
+                for shape, (x, y) in zip(body.shapes, still):
+                    shape.pose.position.x, shape.pose.position.y = x * (1 + shift), y * (1 + shift)
+                shapes_pub.publish(body)
                 msg.aabb_min.x, msg.aabb_min.y, msg.aabb_min.z = (np.array(box["min"]) - shift).tolist()
                 msg.aabb_size.x, msg.aabb_size.y, msg.aabb_size.z = (np.subtract(box["max"], box["min"]) + 2 * shift).tolist()
                 boxes.publish(msg)
