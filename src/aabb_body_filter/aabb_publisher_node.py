@@ -15,7 +15,7 @@ from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
 from .attached_shapes import AttachError, extra_shapes_of
 from .model_reload import ModelReloader
-from .node_support import load_config, serve_reconfigure, start_diagnostics
+from .node_support import exit_on_help, load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
 from .ros_conversions import (Serialized, aabb_bytes, attached_of_message, body_shapes_writer, link_boxes_writer,
                                rospy_time)
@@ -209,7 +209,18 @@ def box_marker(frame_id, stamp, aabb_min, aabb_size):
     return m
 
 
+HELP_TOPICS = [
+    "in:  /tf, /tf_static; attached_shapes (aabb_body_filter/BodyShapes: what the robot holds); robot_description (param)",
+    "out: body_shapes (~boxes shapes), aabb_links (~boxes links), aabb (always); ~marker (~publish_marker)",
+    "service: ~reload_model (std_srvs/Trigger)",
+]
+
+
 def main():
+    exit_on_help("aabb_publisher", "Publishes the robot's body from its URDF and tf2 at ~rate: its AABB, and its links' "
+                 "boxes or every\ncollision shape as itself.", HELP_TOPICS, _core.PublisherConfig,
+                 ["~extra_shapes (list, []): fixed parts the URDF lacks: [{link, type: box|sphere|cylinder, "
+                  "dimensions, xyz, rpy, padding}]"])
     rospy.init_node("aabb_publisher")
     config = load_config(_core.PublisherConfig, "aabb_publisher")
     package_path = rospkg.RosPack().get_path

@@ -7,7 +7,7 @@ from aabb_body_filter import _core
 from aabb_body_filter.cfg import BodyFilterConfig
 
 from .malloc_tuning import keep_freed_memory
-from .node_support import CLOUD_BUFF_SIZE, load_config, serve_reconfigure, start_diagnostics
+from .node_support import CLOUD_BUFF_SIZE, exit_on_help, load_config, serve_reconfigure, start_diagnostics
 from .ros_conversions import add_body_message, arrival, cloud_layout, cloud_like, scan_info, scan_like
 from .tf_feed import TfFeed
 
@@ -88,7 +88,18 @@ def proceed(outcome, pass_through=None):
     return outcome.verdict == _core.Verdict.OK
 
 
+HELP_TOPICS = [
+    "in:  cloud_in (sensor_msgs/PointCloud2), scan_in (sensor_msgs/LaserScan)",
+    "in:  body_shapes (aabb_body_filter/BodyShapes), aabb_links (AABBArray), aabb (AABB): the tightest received wins",
+    "in:  /tf, /tf_static",
+    "out: cloud_out, scan_out; with ~publish_removed, cloud_removed and scan_removed",
+]
+
+
 def main():
+    exit_on_help("body_filter", "Removes the robot's body from cloud_in (and scan_in) into cloud_out (and scan_out): "
+                 "the points inside the\nbody aabb_publisher publishes, and with the ray test those whose ray meets it.",
+                 HELP_TOPICS, _core.FilterConfig)
     rospy.init_node("body_filter")
     config = load_config(_core.FilterConfig, "body_filter")
     rospy.loginfo("body_filter: %s" % config.describe())

@@ -12,6 +12,45 @@ from aabb_body_filter import _core
 CLOUD_BUFF_SIZE = 2 ** 26  # bytes: above the largest cloud, or rospy cannot drop old clouds (queue_size) in time
 
 
+KIND_NAMES = {_core.ParamKind.DOUBLE: "double", _core.ParamKind.INT: "int", _core.ParamKind.BOOL: "bool",
+              _core.ParamKind.STRING: "string", _core.ParamKind.CHOICE: "string", _core.ParamKind.DOUBLES: "double[3]",
+              _core.ParamKind.STRINGS: "string list", _core.ParamKind.NUMBER_MAP: "dict link: double"}
+
+
+def exit_on_help(node, summary, topics, config_class, extra=()):
+    """With -h or --help among the arguments: prints what the node does, its topics and its parameters
+    (the core's table: type, default, unit, range, doc; `extra` lines after them) and exits 0, before
+    any master is asked for anything."""
+    if not {"-h", "--help"} & set(sys.argv[1:]):
+        return
+    print("usage: rosrun aabb_body_filter %s [__name:=NAME] [_PARAM:=VALUE ...] [TOPIC:=REMAPPED ...]\n" % node)
+    print(summary + "\n\ntopics:")
+    for line in topics:
+        print("  " + line)
+    print("\nparameters (private; tunable: changed while it runs by dynamic_reconfigure):")
+    for row in config_class.table():
+        print("  " + parameter_line(row))
+    for line in extra:
+        print("  " + line)
+    sys.exit(0)
+
+
+def parameter_line(row):
+    """One parameter of a core table as --help prints it: ~name (type, default, unit, range) doc."""
+    kind = _core.ParamKind(row["kind"])
+    facts = [KIND_NAMES[kind], repr(row["default"]) if kind in (_core.ParamKind.STRING, _core.ParamKind.CHOICE)
+             else str(row["default"]).lower() if kind == _core.ParamKind.BOOL else str(row["default"])]
+    if row["unit"]:
+        facts.append(row["unit"])
+    if kind in (_core.ParamKind.DOUBLE, _core.ParamKind.INT, _core.ParamKind.DOUBLES):
+        facts.append("%g to %g" % (row["lo"], row["hi"]))
+    if row["choices"]:
+        facts.append(" | ".join(row["choices"]))
+    if row["tunable"]:
+        facts.append("tunable")
+    return "~%s (%s): %s" % (row["name"], ", ".join(facts), row["doc"])
+
+
 def load_config(config_class, node):
     """The node's checked parameters; a bad one stops the node with one line naming it."""
     try:
