@@ -14,11 +14,15 @@
   <arg name="aabb" default="aabb" doc="AABB topic"/>
   <arg name="aabb_links" default="aabb_links" doc="per-link boxes topic (AABBArray); they win over aabb"/>
   <arg name="body_shapes" default="body_shapes" doc="exact body topic (BodyShapes); it wins over aabb_links and aabb"/>
-  <arg name="boxes" default="shapes" doc="aabb_publisher's body model: shapes (every collision shape as itself), links (one box per link) or robot (one AABB)"/>
-  <arg name="base_frame" default="base_link" doc="frame the AABB is computed and published in"/>
+  <!-- "(yaml)": the setting stays as the YAML file (aabb_config, filter_config) has it -->
+  <arg name="boxes" default="(yaml)" doc="aabb_publisher's body model: shapes (every collision shape as itself), links (one box per link) or robot (one AABB)"/>
+  <arg name="base_frame" default="(yaml)" doc="frame the AABB is computed and published in"/>
+  <arg name="ignore_links" default="(yaml)" doc="links aabb_publisher leaves out, as a YAML list: [os_sensor]"/>
   <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
-  <arg name="time_field" default="" doc="per-point time field (t, time, timestamp); empty: ~scan_duration"/>
-  <arg name="sweep_stamp" default="start" doc="the stamp is the sweep's start (ouster-ros) or end (velodyne)"/>
+  <arg name="time_field" default="(yaml)" doc="per-point time field (t, time, timestamp)"/>
+  <arg name="sweep_stamp" default="(yaml)" doc="the stamp is the sweep's start (ouster-ros) or end (velodyne)"/>
+  <arg name="sensor_frame" default="(yaml)" doc="the frame of the sensor's origin (ouster-ros: os_sensor)"/>
+  <arg name="min_range" default="(yaml)" doc="m: returns nearer the sensor are removed (its housing)"/>
   <arg name="start_aabb_publisher" default="true" doc="start aabb_publisher here"/>
   <arg name="aabb_config" default="$(find aabb_body_filter)/config/aabb_publisher.yaml"/>
   <arg name="filter_config" default="$(find aabb_body_filter)/config/body_filter.yaml"/>
@@ -29,13 +33,16 @@
     <arg name="body_shapes" value="$(arg body_shapes)"/>
     <arg name="boxes" value="$(arg boxes)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="ignore_links" value="$(arg ignore_links)"/>
     <arg name="robot_description" value="$(arg robot_description)"/>
     <arg name="config" value="$(arg aabb_config)"/>
   </include>
   <node pkg="aabb_body_filter" type="body_filter" name="body_filter" output="screen">
     <rosparam command="load" file="$(arg filter_config)"/>
-    <param name="time_field" value="$(arg time_field)"/>
-    <param name="sweep_stamp" value="$(arg sweep_stamp)"/>
+    <param if="$(eval arg('time_field') != '(yaml)')" name="time_field" value="$(arg time_field)"/>
+    <param if="$(eval arg('sweep_stamp') != '(yaml)')" name="sweep_stamp" value="$(arg sweep_stamp)"/>
+    <param if="$(eval arg('sensor_frame') != '(yaml)')" name="sensor_frame" value="$(arg sensor_frame)"/>
+    <param if="$(eval arg('min_range') != '(yaml)')" name="min_range" type="double" value="$(arg min_range)"/>
     <remap from="aabb" to="$(arg aabb)"/>
     <remap from="aabb_links" to="$(arg aabb_links)"/>
     <remap from="body_shapes" to="$(arg body_shapes)"/>

@@ -76,6 +76,31 @@ class BadParameterTest(unittest.TestCase):
             self.assertIsNone(self.manager.poll(), "the nodelet manager died")
         self.assert_manager_still_filters()
 
+    def test_a_mistyped_name_is_warned_of_with_the_name_meant(self):
+        line = "body_filter: unknown parameters, ignored: ~max_aabb_ag (did you mean ~max_aabb_age?), ~zzz"
+        for adapter in ("py", "cpp"):
+            node = "/%s_typo" % adapter
+            self.set_params(node, "max_aabb_ag", 2.0)
+            rospy.set_param(node + "/zzz", 1)
+            args = ["rosrun", "aabb_body_filter", "body_filter"] if adapter == "py" else \
+                ["rosrun", "nodelet", "nodelet", "load", "aabb_body_filter/BodyFilterNodelet", "/manager"]
+            log = tempfile.NamedTemporaryFile("w+", suffix=".log")
+            proc = subprocess.Popen(args + ["__name:=%s_typo" % adapter], stdout=log, stderr=subprocess.STDOUT)
+            try:
+                deadline = rospy.Time.now() + rospy.Duration(20.0)
+                while rospy.Time.now() < deadline and not self.logged(log if adapter == "py" else self.manager_log, line):
+                    rospy.sleep(0.2)
+                self.assertTrue(self.logged(log if adapter == "py" else self.manager_log, line), adapter)
+                self.assertIsNone(proc.poll(), "%s stopped for an unknown name" % adapter)
+            finally:
+                proc.terminate()
+                proc.wait(10)
+
+    @staticmethod
+    def logged(log, line):
+        log.seek(0)
+        return line in log.read()
+
     def assert_filters(self, prefix, why, clouds=1):
         """A box, then a cloud with a point inside it and one outside: only the outside one comes out,
         for each of `clouds` clouds."""

@@ -141,7 +141,7 @@ def test_the_tightest_model_wins_and_says_so_once():
     shapes = dict(links=["ball"], types=[_core.PartShape.SPHERE.primitive], dimensions=[[0.1]], positions=[[0, 0, 0]],
                   orientations=[[0, 0, 0, 1]], vertices=[empty], triangles=[empty.astype(np.uint32)])
     first = s.add_body_shapes(2000, "base_link", **shapes)
-    assert first.verdict == _core.Verdict.OK and "body shapes arrive (1 shapes)" in first.warning
+    assert first.verdict == _core.Verdict.OK and "body shapes arrive (1 shapes)" in first.note and not first.warning
     assert s.add_body_shapes(3000, "base_link", **shapes).warning == ""
     later = s.add_link_boxes(3000, "base_link", ["ball"], [[-1, -1, -1]], [[2, 2, 2]], [[0, 0, 0]], [[0, 0, 0, 1]])
     assert (later.verdict, later.reason) == (_core.Verdict.IGNORE, _core.Reason.SUPERSEDED)

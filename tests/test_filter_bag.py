@@ -8,7 +8,7 @@ import pytest
 import rosbag
 import yaml
 
-from aabb_body_filter.filter_bag_cli import main
+from aabb_body_filter.filter_bag_cli import load_params, main
 from robot_bags import START, write_robot_bag
 
 URDF = os.path.join(os.path.dirname(__file__), "urdf", "one_leg.urdf")
@@ -139,10 +139,12 @@ def test_recorded_body_shapes_win_over_recorded_boxes(tmp_path):
     (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--topics", "/joint_states"], "not PointCloud2 or LaserScan"),
     (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--params", d["bad_params"]],
      "~tf_timeout: got 'soon' (a string); expected a number in [0.0, 10.0] s"),
-    (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--params", d["unknown_params"]], "unknown parameters"),
+    (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--params", d["unknown_params"]],
+     "unknown.yaml: unknown parameters (neither aabb_publisher's nor body_filter's): ~tf_timout (did you mean "
+     "~tf_timeout?)"),
     (lambda d: [d["bag"], d["out"], "--urdf", d["other_robot"]], "never name"),
     (lambda d: [d["bag"], d["out"], "--use-recorded-boxes"], "no aabb_body_filter/AABB"),
-    (lambda d: [d["bag"], d["out"], "--urdf", d["mesh_robot"]], "link 'base_link': mesh file:///nowhere/gone.stl"),
+    (lambda d: [d["bag"], d["out"], "--urdf", d["mesh_robot"]], "mesh.urdf: link 'base_link': mesh file:///nowhere/gone.stl"),
     (lambda d: [d["bag"], d["out"], "--urdf", URDF, "--suffix", " filtered"], "not a legal topic name"),
 ])
 def test_errors_come_before_any_output(tmp_path, capsys, make_args, message):
@@ -165,12 +167,35 @@ def test_errors_come_before_any_output(tmp_path, capsys, make_args, message):
                                                    "mesh.urdf"])
 
 
+@pytest.mark.parametrize("where, message", [
+    (lambda d: [d["bag"], d["nowhere"] + "/out.bag"], "output %(nowhere)s/out.bag: no folder %(nowhere)s"),
+    (lambda d: [d["bag"], d["out"], "--report", d["nowhere"] + "/r.json"], "--report %(nowhere)s/r.json: no folder"),
+    (lambda d: [d["bag"], d["out"], "--report", d["folder"]], "--report %(folder)s is a folder, not a file"),
+])
+def test_a_path_that_cannot_be_written_stops_it_with_one_line_before_anything_is_read(tmp_path, capsys, where, message):
+    d = {"bag": str(tmp_path / "in.bag"), "out": str(tmp_path / "out.bag"), "nowhere": str(tmp_path / "nowhere"),
+         "folder": str(tmp_path)}
+    write_robot_bag(d["bag"], seconds=0.5)
+    assert main(where(d) + ["--urdf", URDF, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("filter_bag: error: " + message % d) and len(err.splitlines()) == 1, err
+    assert sorted(os.listdir(tmp_path)) == ["in.bag"]
+
+
+def test_parameters_keyed_by_node_as_robots_keep_them(tmp_path):
+    path = tmp_path / "robot.yaml"
+    yaml.safe_dump({"body_filter": {"invert": True, "min_range": 0.2}, "/aabb_publisher": {"shape_padding": 0.01},
+                    "tf_timeout": 0.3}, open(path, "w"))
+    publisher, filtering, _ = load_params([str(path)])
+    assert (filtering.invert, filtering.min_range, filtering.tf_timeout, publisher.shape_padding) == (True, 0.2, 0.3, 0.01)
+
+
 def run_cli(args, stderr_tty):
     """filter_bag in a child process, its stderr a terminal or a pipe; returns (exit code, stderr)."""
     import pty
     import subprocess
     import sys
-    command = [sys.executable, "-c", "import sys; from aabb_body_filter.filter_bag_cli import main; sys.exit(main())"]
+    command = [sys.executable, "-c", "import sys; from aabb_body_filter.filter_bag_cli import load_params, main; sys.exit(main())"]
     if not stderr_tty:
         p = subprocess.run(command + args, capture_output=True, timeout=60)
         return p.returncode, p.stderr

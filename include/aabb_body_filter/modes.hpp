@@ -112,6 +112,7 @@ struct Outcome
   Verdict verdict = Verdict::Ok;
   Reason reason = Reason::None;
   std::string warning;
+  std::string note;  // an expected event (a tighter body model from now on), to log as INFO
 };
 
 // The reasons a message or a box is dropped, in the order the diagnostics list them.

@@ -229,6 +229,21 @@ struct Configuration
     return names;
   }
 
+  // Every name a node of this configuration may find among its private parameters: the table's,
+  // and dynamic_reconfigure's axes of a list of three (name_x, name_y, name_z), which it writes back.
+  static std::vector<std::string> knownNames()
+  {
+    std::vector<std::string> names;
+    for (const auto& spec : Config::table())
+    {
+      names.push_back(spec.name);
+      if (spec.tunable && spec.kind == ParamKind::Doubles && spec.count == 3)
+        for (const char* axis : kReconfigureAxes)
+          names.push_back(spec.name + axis);
+    }
+    return names;
+  }
+
   static std::vector<std::string> tunableNames()
   {
     std::vector<std::string> names;

@@ -23,6 +23,9 @@ from .tf_feed import TfFeed
 from .urdf_model import UrdfError
 
 
+STARTUP_WAIT = 5.0  # s of wall time robot_state_publisher may take to come up before a missing link is a WARN
+
+
 class AabbPublisher:
     def __init__(self, config, model, feed):
         self.tuning = _core.PublisherTuning(config)
@@ -36,6 +39,7 @@ class AabbPublisher:
             if geometry and config.boxes == _core.Boxes.SHAPES else None
         self.shapes_writer = self.links_writer = (None, None)  # (what each was made of, the writer)
         self.seqs = {}  # topic: the last header.seq published
+        self.boxes_out, self.waiting_since = False, None  # a box published yet; when the first turn missed links
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
         self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)  # swapped whole by use_model and attach: a turn reads it once
@@ -100,9 +104,7 @@ class AabbPublisher:
         boxes, missing = maker.make(config, self.feed.buffer, now.to_nsec())
         if missing:
             self.counters.missing(sorted(missing))
-            rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB that "
-                                   "would leave them out (%s)" % (config.base_frame, ", ".join(sorted(missing)),
-                                                                  next(iter(missing.values()))))
+            self._tell_missing(config, missing)
             return
         if boxes is None:
             return  # no new robot state since the last box
@@ -125,6 +127,21 @@ class AabbPublisher:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
         self.counters.published(time.thread_time() - cpu, (now.to_nsec() - stamp_ns) * 1e-9)
+        self.boxes_out = True
+
+    def _tell_missing(self, config, missing):
+        """Links without a transform: at start-up, robot_state_publisher not up yet, one INFO line and
+        a WARN only after STARTUP_WAIT s; once boxes went out, a WARN (every 5 s)."""
+        if not self.boxes_out:
+            if self.waiting_since is None:
+                self.waiting_since = time.monotonic()
+                rospy.loginfo("aabb_publisher: waiting for the transforms of %d frame(s) to %s (robot_state_publisher)"
+                              % (len(missing), config.base_frame))
+            if time.monotonic() - self.waiting_since < STARTUP_WAIT:
+                return
+        rospy.logwarn_throttle(5.0, "aabb_publisher: no transform %s <- %s yet; not publishing an AABB that "
+                               "would leave them out (%s)" % (config.base_frame, ", ".join(sorted(missing)),
+                                                              next(iter(missing.values()))))
 
     def _shapes_writer(self, padded):
         """The BodyShapes writer of a PaddedShapes, made once for each (they change with the padding only)."""
@@ -222,7 +239,7 @@ def main():
                  ["~extra_shapes (list, []): fixed parts the URDF lacks: [{link, type: box|sphere|cylinder, "
                   "dimensions, xyz, rpy, padding}]"])
     rospy.init_node("aabb_publisher")
-    config = load_config(_core.PublisherConfig, "aabb_publisher")
+    config = load_config(_core.PublisherConfig, "aabb_publisher", extra=["extra_shapes"])
     package_path = rospkg.RosPack().get_path
     try:
         extra_shapes = extra_shapes_of(rospy.get_param("~extra_shapes", []))

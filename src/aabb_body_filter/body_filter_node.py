@@ -81,7 +81,9 @@ def log(warning):
 
 
 def proceed(outcome, pass_through=None):
-    """Logs the outcome's warning, publishes the input unfiltered when it says 'pass'; True to go on."""
+    """Logs the outcome's note and warning, publishes the input unfiltered when it says 'pass'; True to go on."""
+    if outcome.note:
+        rospy.loginfo(outcome.note)
     log(outcome.warning)
     if outcome.verdict == _core.Verdict.PASS and pass_through is not None:
         pass_through()

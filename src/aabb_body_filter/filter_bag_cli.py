@@ -27,7 +27,7 @@ class FilterBagError(Exception):
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="filter_bag", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(prog="filter_bag", description=" ".join(__doc__.split("\n\n")[0].split()))
     p.add_argument("input", help="the recorded bag")
     p.add_argument("output", help="the bag to write (written under a temporary name, renamed at the end)")
     p.add_argument("--topics", nargs="+", metavar="TOPIC",
@@ -51,10 +51,28 @@ def parse_args(argv):
     return args
 
 
+NODES = ("aabb_publisher", "body_filter")  # the names a node-keyed YAML file files parameters under
+
+
+def path_problem(args):
+    """Why an output path cannot be written (one line), before anything is read or written; None if none."""
+    for what, path in (("output", args.output), ("--report", args.report)):
+        if path is None:
+            continue
+        folder = os.path.dirname(os.path.abspath(path))
+        if os.path.isdir(path):
+            return "%s %s is a folder, not a file" % (what, path)
+        if not os.path.isdir(folder):
+            return "%s %s: no folder %s" % (what, path, folder)
+        if not os.access(folder, os.W_OK):
+            return "%s %s: the folder %s is not writable" % (what, path, folder)
+    return None
+
+
 def load_params(paths):
     """(PublisherConfig, FilterConfig, ~extra_shapes' Attached shapes) from YAML files of the nodes'
-    private parameters."""
-    given = {}
+    private parameters, each either flat or keyed by node (aabb_publisher: {...}, body_filter: {...})."""
+    given, source = {}, {}
     for path in paths:
         try:
             with open(path) as f:
@@ -63,16 +81,23 @@ def load_params(paths):
             raise FilterBagError("cannot read parameters %s: %s" % (path, exc)) from None
         if not isinstance(values, dict):
             raise FilterBagError("parameters %s: not a mapping of names to values" % path)
+        for key in list(values):
+            if str(key).strip("/") in NODES and isinstance(values[key], dict):
+                values.update(values.pop(key))
         given.update(values)
+        source.update({name: path for name in values})
     try:
         extra_shapes = extra_shapes_of(given.pop("extra_shapes", []))  # aabb_publisher's, read in Python
     except AttachError as exc:
         raise FilterBagError(str(exc)) from None
     publisher_names = set(_core.PublisherConfig.parameter_names())
     filter_names = set(_core.FilterConfig.parameter_names())
-    unknown = sorted(set(given) - publisher_names - filter_names)
+    names = sorted(given)
+    unknown = _core.unknown_parameters(sorted(publisher_names | filter_names), names)
     if unknown:
-        raise FilterBagError("unknown parameters (neither aabb_publisher's nor body_filter's): %s" % ", ".join(unknown))
+        files = sorted({source[n] for n in names if n not in publisher_names | filter_names})
+        raise FilterBagError("%s: unknown parameters (neither aabb_publisher's nor body_filter's): %s"
+                             % (", ".join(files), ", ".join(unknown)))
     try:
         return (_core.PublisherConfig.from_params({k: v for k, v in given.items() if k in publisher_names}),
                 _core.FilterConfig.from_params({k: v for k, v in given.items() if k in filter_names}), extra_shapes)
@@ -142,7 +167,7 @@ def check_sources(bag, args, publisher_config, extra_shapes):
     try:
         model = BodyModel(publisher_config, robot_description(args.urdf), rospkg.RosPack().get_path, extra_shapes)
     except UrdfError as exc:
-        raise FilterBagError(str(exc)) from None
+        raise FilterBagError("%s%s" % ("the URDF %s: " % args.urdf if args.urdf else "", exc)) from None
     missing = sorted(set([publisher_config.base_frame] + list(model.frames)) - frames_in_tf(bag))
     if missing:
         raise FilterBagError("the bag's /tf and /tf_static never name %s: no box could be made (frames the "
@@ -255,6 +280,10 @@ def print_summary(report, out):
 
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    problem = path_problem(args)
+    if problem:
+        print("filter_bag: error: %s" % problem, file=sys.stderr)
+        return 2
     keep_freed_memory()
     try:
         report = filter_bag(args)

@@ -51,10 +51,15 @@ def parameter_line(row):
     return "~%s (%s): %s" % (row["name"], ", ".join(facts), row["doc"])
 
 
-def load_config(config_class, node):
-    """The node's checked parameters; a bad one stops the node with one line naming it."""
+def load_config(config_class, node, extra=()):
+    """The node's checked parameters; a bad one stops the node with one line naming it. Private
+    parameters neither its table nor `extra` names are warned of, with the name meant if it was mistyped."""
+    given = rospy.get_param("~", {})
+    unknown = _core.unknown_parameters(config_class.known_names() + list(extra), sorted(given))
+    if unknown:
+        rospy.logwarn("%s: %s" % (node, _core.unknown_parameters_line(unknown)))
     try:
-        return config_class.from_params(rospy.get_param("~", {}))
+        return config_class.from_params(given)
     except ValueError as exc:
         rospy.logfatal("%s: %s" % (node, exc))
         sys.exit(1)

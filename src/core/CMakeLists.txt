@@ -23,7 +23,8 @@ add_library(aabb_body_filter_core
   rotation.cpp
   scan_filter.cpp
   sweep_span.cpp
-  time_jump.cpp)
+  time_jump.cpp
+  unknown_params.cpp)
 set_target_properties(aabb_body_filter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(aabb_body_filter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include ${EIGEN3_INCLUDE_DIR})
 target_include_directories(aabb_body_filter_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -40,11 +40,11 @@ Outcome FilterSession::intake(const std::optional<Arrival>& arrival, Add&& add)
   Guard guard(mutex_);
   const std::string jumped = arrive(guard, arrival, std::nullopt);
   const Intake in = add(arrival ? arrival->now_ns : 0, skew);
-  const std::string log = lines(jumped, in.news.empty() ? "" : "body_filter: " + in.news);
+  const std::string note = in.news.empty() ? "" : "body_filter: " + in.news;
   if (in.verdict != Verdict::Drop)
-    return {in.verdict, in.reason, log};
+    return {in.verdict, in.reason, jumped, note};
   counters_.dropped(in.reason);
-  return {Verdict::Drop, in.reason, lines(log, throttled_(nameOf(in.reason), "body_filter: " + in.why))};
+  return {Verdict::Drop, in.reason, lines(jumped, throttled_(nameOf(in.reason), "body_filter: " + in.why)), note};
 }
 
 Outcome FilterSession::addAabb(int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& min,

@@ -12,6 +12,7 @@
 #include "aabb_body_filter/BodyFilterConfig.h"
 #include "ros_glue/node_settings.hpp"
 #include "nodelet/cloud_pool.hpp"
+#include "aabb_body_filter/unknown_params.hpp"
 #include "ros_glue/conversions.hpp"
 #include "ros_glue/diagnostics.hpp"
 #include "ros_glue/reconfigure.hpp"
@@ -37,6 +38,10 @@ private:
       throw;  // the manager unloads this nodelet and goes on with the others
     }
     const FilterConfig config = session_->config();
+    const std::string unknown =
+        unknownParametersLine(unknownParameters(FilterConfig::knownNames(), privateParamNames(pnh)));
+    if (!unknown.empty())
+      NODELET_WARN("body_filter: %s", unknown.c_str());
     NODELET_INFO("body_filter: %s", config.describe().c_str());
     if (!config.startupNote().empty())
       NODELET_INFO("body_filter: %s", config.startupNote().c_str());
@@ -169,10 +174,12 @@ private:
     });
   }
 
-  // Logs the outcome's warning and publishes the input unfiltered when the verdict is Pass;
+  // Logs the outcome's note and warning and publishes the input unfiltered when the verdict is Pass;
   // true when the message goes on to be filtered (or was).
   bool proceed(const Outcome& outcome, const std::function<void()>& pass_through = {})
   {
+    if (!outcome.note.empty())
+      NODELET_INFO("%s", outcome.note.c_str());
     if (!outcome.warning.empty())
       NODELET_WARN("%s", outcome.warning.c_str());
     if (outcome.verdict == Verdict::Pass && pass_through)

@@ -12,6 +12,7 @@
 #include "aabb_body_filter/part_shape.hpp"
 #include "aabb_body_filter/publisher_config.hpp"
 #include "aabb_body_filter/publisher_counters.hpp"
+#include "aabb_body_filter/unknown_params.hpp"
 #include "aabb_body_filter/time_jump.hpp"
 #include "python/param_bindings.hpp"
 #include "ros_glue/node_settings.hpp"
@@ -138,6 +139,10 @@ void bindNodeSupport(py::module& m)
           [](PublisherCounters& c, std::optional<double> now_s) { return reportTuple(c.report(steadyTime(now_s))); },
           py::arg("now_s") = py::none(), "(level, summary, [(key, value)]) at a steady-clock time in s (default: now).");
 
+  m.def("unknown_parameters", &unknownParameters, py::arg("known"), py::arg("given"),
+        "Each name of given that known lacks, as '~name', with ' (did you mean ~other?)' for a typo.");
+  m.def("unknown_parameters_line", &unknownParametersLine, py::arg("unknown"),
+        "The line to log for unknown_parameters' answer ('' for none).");
   m.def("transforms_ahead_warning", &transformsAheadWarning, py::arg("node"), py::arg("count"),
         py::arg("max_clock_skew_s"), "The warning of a node whose tf left out transforms stamped beyond ~max_clock_skew.");
 

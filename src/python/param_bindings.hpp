@@ -63,6 +63,8 @@ py::class_<Config> bindConfig(py::module& m, const char* name, const char* doc)
           py::arg("changes"), "This configuration with the tunable parameters in changes set, checked as at start.")
       .def_static("parameter_names", &Config::parameterNames)
       .def_static("tunable_names", &Config::tunableNames)
+      .def_static("known_names", &Config::knownNames,
+                  "The parameter names, with dynamic_reconfigure's name_x, name_y, name_z of a list of three.")
       .def("describe", &Config::describe, "One line with every value and its unit, for the start-up log.")
       .def(
           "values", [](const Config& config) { return toPython(config.values()); },

@@ -177,7 +177,8 @@ void bindSession(py::module& m)
                                     "('' when none or throttled).")
       .def_readonly("verdict", &Outcome::verdict)
       .def_readonly("reason", &Outcome::reason)
-      .def_readonly("warning", &Outcome::warning);
+      .def_readonly("warning", &Outcome::warning)
+      .def_readonly("note", &Outcome::note, "An expected event to log as INFO ('' when none).");
 
   py::class_<Plan>(m, "Plan", "The first phase: the outcome so far and, when 'ok', the transforms to look up.")
       .def_readonly("outcome", &Plan::outcome)

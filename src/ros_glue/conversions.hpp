@@ -1,7 +1,9 @@
 // The one place where ROS C++ messages meet the core's types (nodelet and rviz display).
 #pragma once
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include <XmlRpcValue.h>
 #include <ros/message_event.h>
@@ -158,6 +160,23 @@ ParamMap givenParams(const NodeHandle& pnh, const std::vector<std::string>& name
       params[name] = paramOf(value);
   }
   return params;
+}
+
+// The names of every private parameter a node has (the first name below its namespace).
+template <typename NodeHandle>
+std::vector<std::string> privateParamNames(const NodeHandle& pnh)
+{
+  std::vector<std::string> all, names;
+  pnh.getParamNames(all);
+  const std::string prefix = pnh.getNamespace() + "/";
+  for (const std::string& key : all)
+    if (key.compare(0, prefix.size(), prefix) == 0)
+    {
+      const std::string name = key.substr(prefix.size(), key.find('/', prefix.size()) - prefix.size());
+      if (std::find(names.begin(), names.end(), name) == names.end())
+        names.push_back(name);
+    }
+  return names;
 }
 
 }  // namespace aabb_body_filter

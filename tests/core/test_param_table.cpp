@@ -6,6 +6,7 @@
 #include "aabb_body_filter/filter_config.hpp"
 #include "aabb_body_filter/publisher_config.hpp"
 #include "aabb_body_filter/tuning.hpp"
+#include "aabb_body_filter/unknown_params.hpp"
 
 using namespace aabb_body_filter;
 
@@ -145,4 +146,17 @@ TEST(Tuning, TheFirstCallOnlyReadsAndARefusedRequestChangesNothing)
   EXPECT_EQ(a.values.at("on_missing_aabb").text, "drop");
   EXPECT_EQ(a.log, "dynamic_reconfigure: ~on_missing_aabb: got 'sometimes' (a string); expected one of 'drop', 'pass'; "
                    "keeping the previous values");
+}
+
+TEST(ParamTable, AMistypedNameIsToldWithTheNameMeant)
+{
+  const std::vector<std::string> known = FilterConfig::knownNames();
+  EXPECT_EQ(unknownParameters(known, {"max_aabb_ag", "invert", "zzz", "ray_paddng"}),
+            (std::vector<std::string>{"~max_aabb_ag (did you mean ~max_aabb_age?)", "~zzz",
+                                      "~ray_paddng (did you mean ~ray_padding?)"}));
+  EXPECT_EQ(unknownParametersLine({"~a", "~b"}), "unknown parameters, ignored: ~a, ~b");
+  EXPECT_EQ(unknownParametersLine({}), "");
+  // dynamic_reconfigure writes a list of three back as three sliders
+  const std::vector<std::string> publisher = PublisherConfig::knownNames();
+  EXPECT_TRUE(unknownParameters(publisher, {"tolerance", "tolerance_x", "tolerance_z"}).empty());
 }
