@@ -96,7 +96,7 @@ def test_session_removes_points_in_any_link_box_and_keeps_those_between():
 def test_link_boxes_win_over_whole_robot_boxes():
     mins, sizes = np.array([[-0.1, -0.1, -0.1]]), np.array([[0.2, 0.2, 0.2]])
     session, first = session_with_links(mins, sizes, np.array([np.eye(4)]))
-    assert "per-link" in first.warning
+    assert "per-link" in first.note and not first.warning
     outcome = session.add_aabb(1000, "base_link", [-5, -5, -5], [10, 10, 10])
     assert (outcome.verdict, outcome.reason) == (_core.Verdict.IGNORE, _core.Reason.SUPERSEDED)
     assert filter_points(session, [[0, 0, 0], [1, 0, 0]]).tolist() == [[1, 0, 0]]
