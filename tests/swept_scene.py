@@ -7,7 +7,7 @@ model error too), so the truth is what it hit; the bodies come from joint states
 import numpy as np
 
 from aabb_body_filter import _core
-from aabb_body_filter.demo.lidar_sim import Beam, beam_directions, cast_beams, ouster_points, scene_from_config
+from aabb_body_filter.demo.lidar_sim import beam_directions, cast_beams, ouster_points, scene_from_config
 from aabb_body_filter.demo.sim_robot import REAL_ROBOT, JointChain, rendered_shapes, solids_of_rendered
 from aabb_body_filter.lidar_layouts import LAYOUTS
 from aabb_body_filter.robot_boxes import BodyModel, BoxMaker, add_robot_boxes
