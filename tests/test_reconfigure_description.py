@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from aabb_body_filter import _core
+from aabb_body_filter.node_support import KIND_NAMES
 
 ROOT = pathlib.Path(__file__).parent.parent
 NODES = [  # (config class, node, reconfigure module)
@@ -17,10 +18,7 @@ NODES = [  # (config class, node, reconfigure module)
 ]
 CFG_TYPES = {_core.ParamKind.DOUBLE: "double", _core.ParamKind.DOUBLES: "double", _core.ParamKind.INT: "int",
              _core.ParamKind.BOOL: "bool", _core.ParamKind.CHOICE: "str", _core.ParamKind.STRING: "str"}
-README_TYPES = {_core.ParamKind.DOUBLE: "double", _core.ParamKind.INT: "int", _core.ParamKind.BOOL: "bool",
-                _core.ParamKind.STRING: "string", _core.ParamKind.CHOICE: "string",
-                _core.ParamKind.DOUBLES: "double[3]", _core.ParamKind.STRINGS: "string list",
-                _core.ParamKind.NUMBER_MAP: "dict link: double"}
+README_TYPES = KIND_NAMES  # the README's bullets name the types as --help does
 
 
 def reconfigure_description(module):

@@ -44,13 +44,11 @@ class ShapeSet:
         self.links = sorted({s.link for s in shapes})
         index = {name: i for i, name in enumerate(self.links)}
         self.link_index = np.array([index[s.link] for s in shapes], dtype=int)
-        self.link_from_shape = np.array([s.link_from_shape for s in shapes]).reshape(-1, 4, 4)
-        self.half = np.array([s.half for s in shapes], dtype=float).reshape(-1, 3)
-        self.disc = np.array([s.disc for s in shapes], dtype=float)
-        self.ball = np.array([s.ball for s in shapes], dtype=float)
         self.pad = np.array([s.pad for s in shapes], dtype=float)
-        self._poser = _core.ShapePoser(self.link_index, self.link_from_shape, self.half, self.disc, self.ball,
-                                       self.pad) if self.shapes else None
+        self._poser = _core.ShapePoser(
+            self.link_index, np.array([s.link_from_shape for s in shapes]).reshape(-1, 4, 4),
+            np.array([s.half for s in shapes], dtype=float).reshape(-1, 3), [s.disc for s in shapes],
+            [s.ball for s in shapes], self.pad) if self.shapes else None
 
     def __len__(self):
         return len(self.link_index)

@@ -117,7 +117,8 @@ class BoxMaker:
             return None, {}
         self.last_stamp_ns = stamp_ns
         if self.model.shapes is None:
-            return RobotBoxes(stamp_ns, *apply_tolerance(*self.model.bounds(matrices, 1.0), config.tolerance)), {}
+            return RobotBoxes(stamp_ns, *apply_tolerance(*self.model.bounds(matrices, config.padding_scale),
+                                                         config.tolerance)), {}
         posed = self.model.shapes.posed(matrices, config.padding_scale)
         boxes = RobotBoxes(stamp_ns, *apply_tolerance(posed.min, posed.max, config.tolerance))
         if config.boxes == _core.Boxes.LINKS:
