@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest node: a parameter of the wrong type or out of range stops the rospy body_filter and
 aabb_publisher with one line naming it, and leaves the nodelet unloaded with the same line while
-its manager and the other nodelets in it go on."""
+its manager and the other nodelets in it go on; a mistyped name is warned of, with the name meant, by each."""
 import re
 import subprocess
 import tempfile
@@ -95,6 +95,25 @@ class BadParameterTest(unittest.TestCase):
             finally:
                 proc.terminate()
                 proc.wait(10)
+
+    def test_aabb_publisher_warns_of_a_mistyped_name_and_goes_on(self):
+        rospy.set_param("/robot_description", "<robot name='r'><link name='base_link'><collision><geometry>"
+                                              "<box size='1 1 1'/></geometry></collision></link></robot>")
+        rospy.set_param("/pub_typo/rat", 50.0)
+        line = "aabb_publisher: unknown parameters, ignored: ~rat (did you mean ~rate?)"
+        log = tempfile.NamedTemporaryFile("w+", suffix=".log")
+        proc = subprocess.Popen(["rosrun", "aabb_body_filter", "aabb_publisher", "__name:=pub_typo"],
+                                stdout=log, stderr=subprocess.STDOUT)
+        try:
+            deadline = rospy.Time.now() + rospy.Duration(20.0)
+            while rospy.Time.now() < deadline and not self.logged(log, line):
+                rospy.sleep(0.2)
+            self.assertTrue(self.logged(log, line))
+            rospy.sleep(1.0)
+            self.assertIsNone(proc.poll(), "aabb_publisher stopped for an unknown name")
+        finally:
+            proc.terminate()
+            proc.wait(10)
 
     @staticmethod
     def logged(log, line):

@@ -235,7 +235,7 @@ HELP_TOPICS = [
 
 def main():
     exit_on_help("aabb_publisher", "Publishes the robot's body from its URDF and tf2 at ~rate: its AABB, and its links' "
-                 "boxes or every\ncollision shape as itself.", HELP_TOPICS, _core.PublisherConfig,
+                 "boxes or every\ncollision shape as itself.", HELP_TOPICS, _core.PublisherConfig.table(),
                  ["~extra_shapes (list, []): fixed parts the URDF lacks: [{link, type: box|sphere|cylinder, "
                   "dimensions, xyz, rpy, padding}]"])
     rospy.init_node("aabb_publisher")

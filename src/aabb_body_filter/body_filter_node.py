@@ -101,7 +101,7 @@ HELP_TOPICS = [
 def main():
     exit_on_help("body_filter", "Removes the robot's body from cloud_in (and scan_in) into cloud_out (and scan_out): "
                  "the points inside the\nbody aabb_publisher publishes, and with the ray test those whose ray meets it.",
-                 HELP_TOPICS, _core.FilterConfig)
+                 HELP_TOPICS, _core.FilterConfig.table())
     rospy.init_node("body_filter")
     config = load_config(_core.FilterConfig, "body_filter")
     rospy.loginfo("body_filter: %s" % config.describe())

@@ -17,18 +17,19 @@ KIND_NAMES = {_core.ParamKind.DOUBLE: "double", _core.ParamKind.INT: "int", _cor
               _core.ParamKind.STRINGS: "string list", _core.ParamKind.NUMBER_MAP: "dict link: double"}
 
 
-def exit_on_help(node, summary, topics, config_class, extra=()):
+def exit_on_help(node, summary, topics, table, extra=()):
     """With -h or --help among the arguments: prints what the node does, its topics and its parameters
-    (the core's table: type, default, unit, range, doc; `extra` lines after them) and exits 0, before
-    any master is asked for anything."""
+    (the rows of a core table, or of `declared` ones: type, default, unit, range, doc; `extra` lines after
+    them) and exits 0, before any master is asked for anything."""
     if not {"-h", "--help"} & set(sys.argv[1:]):
         return
     print("usage: rosrun aabb_body_filter %s [__name:=NAME] [_PARAM:=VALUE ...] [TOPIC:=REMAPPED ...]\n" % node)
     print(summary + "\n\ntopics:")
     for line in topics:
         print("  " + line)
-    print("\nparameters (private; tunable: changed while it runs by dynamic_reconfigure):")
-    for row in config_class.table():
+    tunable = any(row["tunable"] for row in table)
+    print("\nparameters (private%s):" % ("; tunable: changed while it runs by dynamic_reconfigure" if tunable else ""))
+    for row in table:
         print("  " + parameter_line(row))
     for line in extra:
         print("  " + line)
@@ -42,7 +43,9 @@ def parameter_line(row):
              else str(row["default"]).lower() if kind == _core.ParamKind.BOOL else str(row["default"])]
     if row["unit"]:
         facts.append(row["unit"])
-    if kind in (_core.ParamKind.DOUBLE, _core.ParamKind.INT, _core.ParamKind.DOUBLES):
+    if kind == _core.ParamKind.INT:
+        facts.append("%d to %d" % (row["lo"], row["hi"]))
+    elif kind in (_core.ParamKind.DOUBLE, _core.ParamKind.DOUBLES):
         facts.append("%g to %g" % (row["lo"], row["hi"]))
     if row["choices"]:
         facts.append(" | ".join(row["choices"]))
@@ -68,6 +71,29 @@ def load_config(config_class, node, extra=()):
 def private_params():
     """The node's private parameters, to be read with the core's checks (_core.ParamReader)."""
     return _core.ParamReader(rospy.get_param("~", {}))
+
+
+def declared(name, kind, default, doc, lo=None, hi=None, unit=""):
+    """A parameter of a node with no core table (the demo's), as a row of the core's tables: one
+    declaration for its reading, its checks and its --help line."""
+    return {"name": name, "kind": int(kind), "default": default, "lo": lo, "hi": hi, "unit": unit, "choices": [],
+            "tunable": False, "doc": doc}
+
+
+def read_declared(node, rows, extra=()):
+    """{name: value} of the private parameters `rows` declare, each read with the core's checks (a
+    ValueError names the bad one); names neither `rows` nor `extra` has are warned of, as load_config does."""
+    given = rospy.get_param("~", {})
+    unknown = _core.unknown_parameters([r["name"] for r in rows] + list(extra), sorted(given))
+    if unknown:
+        rospy.logwarn("%s: %s" % (node, _core.unknown_parameters_line(unknown)))
+    p = _core.ParamReader(given)
+    read = {_core.ParamKind.DOUBLE: lambda r: p.number(r["name"], r["default"], r["lo"], r["hi"], r["unit"]),
+            _core.ParamKind.INT: lambda r: p.integer(r["name"], r["default"], r["lo"], r["hi"]),
+            _core.ParamKind.BOOL: lambda r: p.boolean(r["name"], r["default"]),
+            _core.ParamKind.STRING: lambda r: p.text(r["name"], r["default"], allow_empty=False),
+            _core.ParamKind.STRINGS: lambda r: p.texts(r["name"], r["default"])}
+    return {r["name"]: read[_core.ParamKind(r["kind"])](r) for r in rows}
 
 
 def start_diagnostics(task, report):

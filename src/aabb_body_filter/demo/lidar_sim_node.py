@@ -23,37 +23,61 @@ from aabb_body_filter import _core
 from .lidar_sim import Beam, beam_directions, cast_beams, interpolated_poses, ouster_points, scene_from_config
 from .sim_robot import REAL_ROBOT, JointChain, ModelError, rendered_shapes, solids_of_rendered
 from ..lidar_layouts import LAYOUTS
-from ..node_support import private_params
+from ..node_support import declared, exit_on_help, read_declared
 from ..ros_conversions import transform_matrix
 from ..urdf_model import UrdfError, collision_shapes, links_with_collision, parse_urdf
 
 
+D, I, S, L = _core.ParamKind.DOUBLE, _core.ParamKind.INT, _core.ParamKind.STRING, _core.ParamKind.STRINGS
+PARAMETERS = [
+    declared("frame", S, "lidar_link", "the lidar's frame: the cloud's frame_id and where its beams start"),
+    declared("base_frame", S, "base_link", "the frame the robot is posed in"),
+    declared("width", I, 1024, "columns of the cloud", 1, 16384),
+    declared("height", I, 64, "rows (beams) of the cloud", 1, 1024),
+    declared("rate", D, 10.0, "sweeps per second", 0.1, 100.0, "Hz"),
+    declared("vertical_fov", D, 45.0, "vertical field of view, centred on the horizon", 0.0, 180.0, "deg"),
+    declared("max_range", D, 50.0, "no return beyond it", 0.1, 1000.0, "m"),
+    declared("substeps", I, 8, "slices of columns per sweep, each cast with the robot posed at its time", 1, 1024),
+    declared("lookups", I, 8, "tf lookups per sweep the slices are interpolated between", 1, 1024),
+    declared("latency", D, 0.05, "how long after a sweep ends its cloud goes out", 0.0, 10.0, "s"),
+    declared("warmup", D, 1.0, "robot tf needed before the first sweep", 0.0, 60.0, "s"),
+    # an Ouster OS1's beam: 1 cm of range noise, 0.18 degrees (0.0031 rad) at half maximum
+    declared("range_noise", D, 0.01, "range noise, 1 sigma (0: none)", 0.0, 1.0, "m"),
+    declared("beam_divergence", D, 0.0031, "the beam's Gaussian footprint, full width at half maximum (0: a ray)",
+             0.0, 0.1, "rad"),
+    declared("surface_error", D, REAL_ROBOT.surface, "each robot shape grown or shrunk by up to this", 0.0, 0.05, "m"),
+    declared("cylinder_sides", I, REAL_ROBOT.cylinder_sides, "cylinders cast as prisms of this many sides (0: round)",
+             0, 256),
+    declared("joint_offset", D, REAL_ROBOT.joint_offset, "each moving joint 0.75-1.25 times this off, either way",
+             0.0, 0.1, "rad"),
+    declared("joint_latency", D, REAL_ROBOT.joint_latency, "the robot is where its joint states say it is this much "
+             "later", 0.0, 1.0, "s"),
+    declared("ignore_links", L, [], "links not cast, beside ~frame (the lidar's own housing, never seen)"),
+    declared("seed", I, 1, "of the noise, the model error and the scene's randomness", 0, 2 ** 31 - 1),
+]
+EXTRA_HELP = ["~scene (list, required): the room, planes {type: plane, point, normal} and boxes {type: box, centre, size, "
+              "yaw}, as config/demo_scene.yaml has it"]
+HELP_TOPICS = ["in:  /tf, /tf_static; robot_description (param): the robot it casts against",
+               "out: points (sensor_msgs/PointCloud2, Ouster layout, per-point t);",
+               "     ~robot_hits (sensor_msgs/PointCloud2, one UINT8 per point: 0 environment, 1 robot, 2 veil)"]
+
+
 class SimulatedLidar:
     def __init__(self):
-        p = private_params()
-        self.frame = p.text("frame", "lidar_link", allow_empty=False)
-        self.base = p.text("base_frame", "base_link", allow_empty=False)
-        self.width = p.integer("width", 1024, 1, 16384)
-        self.height = p.integer("height", 64, 1, 1024)
-        self.rate = p.number("rate", 10.0, 0.1, 100.0, "Hz")
-        self.substeps = p.integer("substeps", 8, 1, 1024)
-        self.lookups = p.integer("lookups", 8, 1, 1024)
-        self.latency = p.number("latency", 0.05, 0.0, 10.0, "s")
-        self.warmup = p.number("warmup", 1.0, 0.0, 60.0, "s")
+        p = read_declared("simulated_lidar", PARAMETERS, extra=["scene"])
+        self.frame, self.base = p["frame"], p["base_frame"]
+        self.width, self.height, self.rate = p["width"], p["height"], p["rate"]
+        self.substeps, self.lookups = p["substeps"], p["lookups"]
+        self.latency, self.warmup, self.max_range = p["latency"], p["warmup"], p["max_range"]
         self.robot_up_since = None  # ROS time of the first sweep the robot's tf allowed
-        self.max_range = p.number("max_range", 50.0, 0.1, 1000.0, "m")
-        fov = np.radians(p.number("vertical_fov", 45.0, 0.0, 180.0, "deg"))
-        # an Ouster OS1's beam: 1 cm of range noise, 0.18 degrees (0.0031 rad) at half maximum
-        self.beam = Beam(divergence=p.number("beam_divergence", 0.0031, 0.0, 0.1, "rad"),
-                         noise=p.number("range_noise", 0.01, 0.0, 1.0, "m"))
-        error = ModelError(surface=p.number("surface_error", REAL_ROBOT.surface, 0.0, 0.05, "m"),
-                           cylinder_sides=p.integer("cylinder_sides", REAL_ROBOT.cylinder_sides, 0, 256),
-                           joint_offset=p.number("joint_offset", REAL_ROBOT.joint_offset, 0.0, 0.1, "rad"),
-                           joint_latency=p.number("joint_latency", REAL_ROBOT.joint_latency, 0.0, 1.0, "s"))
+        fov = np.radians(p["vertical_fov"])
+        self.beam = Beam(divergence=p["beam_divergence"], noise=p["range_noise"])
+        error = ModelError(surface=p["surface_error"], cylinder_sides=p["cylinder_sides"],
+                           joint_offset=p["joint_offset"], joint_latency=p["joint_latency"])
         self.joint_latency = error.joint_latency
-        self.rng = np.random.default_rng(p.integer("seed", 1, 0, 2 ** 31 - 1))
+        self.rng = np.random.default_rng(p["seed"])
         root = parse_urdf(rospy.get_param("robot_description"))
-        ignore = set(p.texts("ignore_links", [self.frame]))
+        ignore = set(p["ignore_links"]) | {self.frame}
         links = [l for l in links_with_collision(root) if l not in ignore]
         shapes = collision_shapes(root, links, rospkg.RosPack().get_path)
         self.rendered = rendered_shapes(shapes, error, self.rng)
@@ -136,6 +160,9 @@ class SimulatedLidar:
 
 
 def main():
+    exit_on_help("simulated_lidar", "The demo's lidar: casts an Ouster-layout lidar on the robot's tf against the room and "
+                 "a robot that stands\noff its URDF as a real one does, with range noise and mixed pixels; "
+                 "publishes the truth beside it.", HELP_TOPICS, PARAMETERS, EXTRA_HELP)
     rospy.init_node("simulated_lidar")
     try:
         lidar = SimulatedLidar()
