@@ -1,5 +1,5 @@
 # Every target installs what it needs (tools/setup.sh) and builds in build/ first.
-.PHONY: setup build demo test bench soak clean
+.PHONY: setup build demo test bench soak pictures clean
 
 setup:
 	@bash tools/setup.sh
@@ -17,6 +17,9 @@ bench: setup
 
 soak: setup
 	@bash tools/run_soak.sh
+
+pictures: setup
+	@bash tools/make_pictures.sh
 
 clean:
 	rm -rf build

@@ -1,4 +1,4 @@
-# aabb_publisher defaults (see README, "aabb_publisher parameters").
+# aabb_publisher defaults (see docs/parameters.md, "aabb_publisher").
 base_frame: base_link
 rate: 20.0                       # Hz
 mode: geometry                   # geometry: URDF collision shapes; points: origins of ~frames

@@ -1,4 +1,4 @@
-# body_filter defaults (see README, "body_filter parameters").
+# body_filter defaults (see docs/parameters.md, "body_filter").
 scan_duration: 0.1       # s, the sweep's length
 sweep_stamp: start       # start (ouster-ros) or end (velodyne_pointcloud) of the sweep
 time_field: ""           # per-point time field for the span instead (ouster-ros: t, velodyne: time, Hesai/Livox: timestamp)

@@ -23,6 +23,7 @@
   <arg name="sweep_stamp" default="(yaml)" doc="the stamp is the sweep's start (ouster-ros) or end (velodyne)"/>
   <arg name="sensor_frame" default="(yaml)" doc="the frame of the sensor's origin (ouster-ros: os_sensor)"/>
   <arg name="min_range" default="(yaml)" doc="m: returns nearer the sensor are removed (its housing)"/>
+  <arg name="beam_divergence" default="(yaml)" doc="rad: the beam's full angle at 1/e^2 (Velodyne: 0.003)"/>
   <arg name="start_aabb_publisher" default="true" doc="start aabb_publisher here"/>
   <arg name="aabb_config" default="$(find aabb_body_filter)/config/aabb_publisher.yaml"/>
   <arg name="filter_config" default="$(find aabb_body_filter)/config/body_filter.yaml"/>
@@ -45,6 +46,7 @@
     <param if="$(eval arg('sweep_stamp') != '(yaml)')" name="sweep_stamp" value="$(arg sweep_stamp)"/>
     <param if="$(eval arg('sensor_frame') != '(yaml)')" name="sensor_frame" value="$(arg sensor_frame)"/>
     <param if="$(eval arg('min_range') != '(yaml)')" name="min_range" type="double" value="$(arg min_range)"/>
+    <param if="$(eval arg('beam_divergence') != '(yaml)')" name="beam_divergence" type="double" value="$(arg beam_divergence)"/>
     <remap from="aabb" to="$(arg aabb)"/>
     <remap from="aabb_links" to="$(arg aabb_links)"/>
     <remap from="body_shapes" to="$(arg body_shapes)"/>

@@ -6,7 +6,8 @@ import pytest
 import yaml
 
 LAUNCHES = ["body_filter.launch", "body_filter_nodelet.launch"]
-FILTER_YAML = {"time_field": "t", "sweep_stamp": "end", "sensor_frame": "os_sensor", "min_range": 0.3}
+FILTER_YAML = {"time_field": "t", "sweep_stamp": "end", "sensor_frame": "os_sensor", "min_range": 0.3,
+               "beam_divergence": 0.004}
 PUBLISHER_YAML = {"base_frame": "odom", "boxes": "links", "ignore_links": ["os_sensor"]}
 
 
@@ -40,9 +41,9 @@ def test_the_user_s_yaml_is_what_the_nodes_get(launch, user_files):
 @pytest.mark.parametrize("launch", LAUNCHES)
 def test_an_arg_given_wins_over_the_yaml(launch, user_files):
     params = dumped(launch, *user_files, "time_field:=time", "sweep_stamp:=start", "sensor_frame:=lidar",
-                    "min_range:=1", "base_frame:=base_link", "boxes:=shapes", "ignore_links:=[a, b]")
-    assert [params["/body_filter/" + n] for n in ("time_field", "sweep_stamp", "sensor_frame", "min_range")] == \
-        ["time", "start", "lidar", 1.0]
+                    "min_range:=1", "beam_divergence:=0.003", "base_frame:=base_link", "boxes:=shapes", "ignore_links:=[a, b]")
+    assert [params["/body_filter/" + n] for n in ("time_field", "sweep_stamp", "sensor_frame", "min_range",
+                                                     "beam_divergence")] == ["time", "start", "lidar", 1.0, 0.003]
     assert [params["/aabb_publisher/" + n] for n in ("base_frame", "boxes", "ignore_links")] == \
         ["base_link", "shapes", ["a", "b"]]
 

@@ -1,5 +1,5 @@
 """What is written about the parameters outside the core's tables agrees with them: the
-dynamic_reconfigure descriptions (cfg/*.cfg), the shipped defaults (config/*.yaml) and the README."""
+dynamic_reconfigure descriptions (cfg/*.cfg), the shipped defaults (config/*.yaml) and docs/parameters.md."""
 import ast
 import importlib
 import pathlib
@@ -18,7 +18,7 @@ NODES = [  # (config class, node, reconfigure module)
 ]
 CFG_TYPES = {_core.ParamKind.DOUBLE: "double", _core.ParamKind.DOUBLES: "double", _core.ParamKind.INT: "int",
              _core.ParamKind.BOOL: "bool", _core.ParamKind.CHOICE: "str", _core.ParamKind.STRING: "str"}
-README_TYPES = KIND_NAMES  # the README's bullets name the types as --help does
+DOC_TYPES = KIND_NAMES  # the bullets in docs/parameters.md name the types as --help does
 
 
 def reconfigure_description(module):
@@ -62,8 +62,8 @@ def test_the_shipped_config_files_name_every_parameter_with_its_default(config_c
 
 
 def readme_bullets(node):
-    """{name: text in the parentheses} of the README's parameter list of `node`."""
-    text = (ROOT / "README.md").read_text()
+    """{name: text in the parentheses} of the parameter list of `node` in docs/parameters.md."""
+    text = (ROOT / "docs" / "parameters.md").read_text()
     start = text.index("Parameters (defaults in `config/%s.yaml`):" % node)
     section = text[start:].split("\n\n")[1]
     return dict(re.findall(r"^- `~(\w+)` \(([^)]*)\)", section, re.M))
@@ -83,7 +83,7 @@ def test_the_readme_documents_every_parameter_with_its_type_default_unit_and_ran
     assert set(bullets) == set(config_class.parameter_names())
     for name, row in rows(config_class).items():
         text = bullets[name]
-        assert text.startswith(README_TYPES[row["kind"]] + ","), (name, text)
+        assert text.startswith(DOC_TYPES[row["kind"]] + ","), (name, text)
         assert readme_default(row["default"]) in text, (name, text)
         if row["unit"]:
             assert ", %s" % row["unit"] in text, (name, text)

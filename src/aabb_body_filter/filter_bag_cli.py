@@ -1,5 +1,5 @@
 """filter_bag: removes the robot from the clouds and scans of a recorded bag, offline, with the live
-nodes' policy (aabb_publisher's boxes, body_filter's filtering). See README, "filter_bag"."""
+nodes' policy (aabb_publisher's boxes, body_filter's filtering). See docs/filter_bag.md."""
 import argparse
 import itertools
 import json

@@ -2,7 +2,8 @@
 
 Pairs each raw cloud (`points`), its truth (`robot_hits`) and its filtered cloud (`points_filtered`)
 by stamp; after `~duration` seconds of filtered clouds it prints the report, writes report.txt,
-report.json and demo.png into `~output_dir`, and shuts down."""
+report.json and demo.png into `~output_dir`, and shuts down. For rviz it publishes what the truth
+calls veil, in each raw cloud (`~veil`) and left in its filtered cloud (`~veil_left`)."""
 import json
 import os
 import sys
@@ -14,15 +15,17 @@ import numpy as np
 import rospy
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
+from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
 
 from aabb_body_filter import _core
-from aabb_body_filter.msg import AABB
+from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
-from .lidar_sim import ROBOT
+from .lidar_sim import VEIL
+from .picture import aabb_points, draw, link_box_points, shape_points
 from .score import Score
 from ..node_support import CLOUD_BUFF_SIZE, private_params
-from ..ros_conversions import aabb_min_size, transform_matrix
+from ..ros_conversions import transform_matrix
 
 def organized_xyz(cloud):
     """(height, width, 3) of a cloud with FLOAT32 x, y, z at offsets 0, 4, 8 (the simulator's layout)."""
@@ -43,7 +46,7 @@ class DemoReport:
         self.score = Score()
         self.lock = threading.Lock()
         self.pending = OrderedDict()  # stamp -> [raw, truth, receive time]
-        self.boxes = []
+        self.bodies = {AABB: [], AABBArray: [], BodyShapes: []}  # the last of each body message
         self.drops = {}
         self.first = None
         self.last = None
@@ -53,7 +56,10 @@ class DemoReport:
         rospy.Subscriber("points", PointCloud2, self.on_raw, queue_size=5, buff_size=CLOUD_BUFF_SIZE)
         rospy.Subscriber("robot_hits", PointCloud2, self.on_truth, queue_size=5)
         rospy.Subscriber("points_filtered", PointCloud2, self.on_filtered, queue_size=5, buff_size=CLOUD_BUFF_SIZE)
-        rospy.Subscriber("aabb", AABB, self.on_aabb, queue_size=50)
+        for topic, kind in (("aabb", AABB), ("aabb_links", AABBArray), ("body_shapes", BodyShapes)):
+            rospy.Subscriber(topic, kind, self.on_body, callback_args=kind, queue_size=50)
+        self.veil_pub = rospy.Publisher("~veil", PointCloud2, queue_size=2)
+        self.veil_left_pub = rospy.Publisher("~veil_left", PointCloud2, queue_size=2)
         rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=10)
 
     def entry(self, stamp):
@@ -71,9 +77,9 @@ class DemoReport:
         self.entry(truth.header.stamp)[1] = np.frombuffer(truth.data, dtype=np.uint8).reshape(
             truth.height, truth.width)  # 0 environment, 1 robot, 2 veil
 
-    def on_aabb(self, aabb):
+    def on_body(self, msg, kind):
         with self.lock:
-            self.boxes = (self.boxes + [aabb])[-200:]
+            self.bodies[kind] = (self.bodies[kind] + [msg])[-200:]
 
     def on_diagnostics(self, msg):
         for status in msg.status:
@@ -89,6 +95,7 @@ class DemoReport:
             return
         self.score.add(organized_xyz(raw), truth, organized_xyz(cloud))
         self.score.latencies.append(received - raw_received)
+        self.publish_veil(raw, truth, cloud)
         self.last = (raw, truth, cloud)
         self.first = self.first or received
         if received - self.first >= self.duration:
@@ -117,49 +124,33 @@ class DemoReport:
         print(text, flush=True)
         rospy.signal_shutdown("demo finished")
 
-    def draw(self, path):
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        from matplotlib.patches import Rectangle
+    def publish_veil(self, raw, truth, out):
+        veil = truth.reshape(-1) == VEIL
+        for pub, cloud in ((self.veil_pub, raw), (self.veil_left_pub, out)):
+            if pub.get_num_connections():
+                xyz = organized_xyz(cloud).reshape(-1, 3)
+                kept = veil & np.isfinite(xyz).all(axis=1)
+                pub.publish(point_cloud2.create_cloud_xyz32(cloud.header, xyz[kept]))
 
+    def body_parts(self, stamp):
+        """The body model in use at `stamp` (the last message before it of --boxes' kind), as point sets in the
+        base frame, and its name."""
+        kind, parts_of, name = {"shapes": (BodyShapes, lambda m: [shape_points(s) for s in m.shapes], "body shapes"),
+                                "links": (AABBArray, lambda m: [link_box_points(b) for b in m.boxes], "link boxes"),
+                                "robot": (AABB, lambda m: [aabb_points(m)], "AABB")}[self.boxes_mode]
+        with self.lock:
+            msgs = [m for m in self.bodies[kind] if m.header.stamp <= stamp] or self.bodies[kind][:1]
+        return (parts_of(msgs[-1]) if msgs else []), name
+
+    def draw(self, path):
         raw, truth, out = self.last
         t = transform_matrix(self.buffer.lookup_transform(self.base, raw.header.frame_id, raw.header.stamp,
                                                           rospy.Duration(1.0)).transform)
-        with self.lock:
-            boxes = [b for b in self.boxes if b.header.stamp <= raw.header.stamp] or self.boxes[:1]
-        lo, size = aabb_min_size(boxes[-1])
-        hi = lo + size
 
         def in_base(cloud):
-            xyz = organized_xyz(cloud).reshape(-1, 3)
-            return xyz @ t[:3, :3].T + t[:3, 3]
-
-        raw_b, out_b = in_base(raw), in_base(out)
-        robot = truth.reshape(-1) == ROBOT
-        fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
-        views = [((0, 1), "top view (x, y)", (-2.0, 2.0), (-2.0, 2.0)), ((0, 2), "side view (x, z)", (-2.0, 2.0), (-0.3, 1.0))]
-        for row, ((i, j), title, xlim, ylim) in enumerate(views):
-            for col, (pts, label) in enumerate([(raw_b, "raw cloud"), (out_b, "filtered cloud")]):
-                ax = axes[row, col]
-                env = ~robot if col == 0 else np.ones(len(pts), bool)
-                ax.scatter(pts[env, i], pts[env, j], s=0.3, c="0.45", label="environment")
-                if col == 0:
-                    ax.scatter(pts[robot, i], pts[robot, j], s=1.0, c="red", label="robot returns (truth)")
-                else:
-                    left = robot & np.isfinite(pts).all(axis=1)
-                    ax.scatter(pts[left, i], pts[left, j], s=4.0, c="red", label="robot returns left: %d" % left.sum())
-                ax.add_patch(Rectangle((lo[i], lo[j]), hi[i] - lo[i], hi[j] - lo[j], fill=True, alpha=0.25,
-                                       color="orange", label="AABB"))
-                ax.set_xlim(*xlim)
-                ax.set_ylim(*ylim)
-                ax.set_aspect("equal")
-                ax.set_title("%s, %s" % (label, title))
-                ax.legend(loc="upper right", fontsize=8, markerscale=6)
-        fig.suptitle("aabb_body_filter on a walking hexapod: frame %s, base_link" % raw.header.frame_id)
-        fig.tight_layout()
-        fig.savefig(path, dpi=90)
-        plt.close(fig)
+            return organized_xyz(cloud).reshape(-1, 3) @ t[:3, :3].T + t[:3, 3]
+        parts, model = self.body_parts(raw.header.stamp)
+        draw(path, in_base(raw), in_base(out), truth.reshape(-1), parts, model, raw.header.frame_id)
 
 
 def main():
