@@ -8,7 +8,7 @@
   <!-- "(yaml)": the setting stays as the YAML file (config) has it -->
   <arg name="boxes" default="(yaml)" doc="shapes: also every collision shape as itself (exact); links: also one box per link; robot: the AABB only"/>
   <arg name="base_frame" default="(yaml)" doc="frame the AABB is computed and published in"/>
-  <arg name="ignore_links" default="(yaml)" doc="links left out, as a YAML list: [os_sensor]"/>
+  <arg name="ignore_links" default="(yaml)" doc="links left out, as a YAML list: [lidar_housing]"/>
   <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
   <arg name="config" default="$(find aabb_body_filter)/config/aabb_publisher.yaml"/>
 

@@ -17,11 +17,11 @@
   <!-- "(yaml)": the setting stays as the YAML file (aabb_config, filter_config) has it -->
   <arg name="boxes" default="(yaml)" doc="aabb_publisher's body model: shapes (every collision shape as itself), links (one box per link) or robot (one AABB)"/>
   <arg name="base_frame" default="(yaml)" doc="frame the AABB is computed and published in"/>
-  <arg name="ignore_links" default="(yaml)" doc="links aabb_publisher leaves out, as a YAML list: [os_sensor]"/>
+  <arg name="ignore_links" default="(yaml)" doc="links aabb_publisher leaves out, as a YAML list: [lidar_housing]"/>
   <arg name="robot_description" default="robot_description" doc="parameter holding the URDF"/>
   <arg name="time_field" default="(yaml)" doc="per-point time field (t, time, timestamp)"/>
   <arg name="sweep_stamp" default="(yaml)" doc="the stamp is the sweep's start (ouster-ros) or end (velodyne)"/>
-  <arg name="sensor_frame" default="(yaml)" doc="the frame of the sensor's origin (ouster-ros: os_sensor)"/>
+  <arg name="sensor_frame" default="(yaml)" doc="the frame of the sensor's origin, if not the cloud's (ouster-ros: os_lidar; its clouds are in os_sensor)"/>
   <arg name="min_range" default="(yaml)" doc="m: returns nearer the sensor are removed (its housing)"/>
   <arg name="beam_divergence" default="(yaml)" doc="rad: the beam's full angle at 1/e^2 (Velodyne: 0.003)"/>
   <arg name="start_aabb_publisher" default="true" doc="start aabb_publisher here"/>
