@@ -200,8 +200,12 @@ def test_the_end_of_the_sweep_meets_the_leg_blended_towards_the_box_after_it():
     assert not (robot & ~removed).any(), "robot returns left"
     assert (veil & ~removed).sum() <= 0.01 * veil.sum(), "veil left"
     assert not (beside_the_leg(points, label, directions, start) & removed).any(), "the wall beside the leg removed"
-    # without ~ray_padding (which covers that much of the robot's error from its model)
-    blended, _ = removed_from_sweep(points, boxes, start=start, ray_padding=0.0)
+    # without ~ray_padding and ~motion_tolerance (which cover that much of the robot's error from its
+    # model and of its motion)
+    exact = dict(ray_padding=0.0, motion_tolerance=0.0)
+    blended, _ = removed_from_sweep(points, boxes, start=start, **exact)
     assert not (robot & ~blended).any(), "robot returns left without the padding"
-    in_sweep, _ = removed_from_sweep(points, boxes, lookups=4, start=start, ray_padding=0.0)
+    in_sweep, _ = removed_from_sweep(points, boxes, lookups=4, start=start, **exact)
     assert (robot & late & ~in_sweep).sum() > 0, "the returns after the last box of the sweep met the leg at 90 ms"
+    allowed, _ = removed_from_sweep(points, boxes, lookups=4, start=start, ray_padding=0.0)
+    assert not (robot & late & ~allowed).any(), "~motion_tolerance covers the leg's 10 ms of travel"

@@ -34,6 +34,9 @@ struct RayOptions
   double min_range = 0;        // m: returns nearer the origin are removed (the sensor's housing); 0: none
   double spread = 0;           // the footprint's radius per metre along the ray: footprintSpread(divergence)
   double padding = 0;          // m each part grows by for the robot's error from its model (rayPadding)
+  // s (~motion_tolerance): with box_times, each part grows by its travel over this time as well (its speed
+  // between the boxes beside it), for joint states that come late.
+  double motion_tolerance = 0;
   bool organized = false;      // the returns beside each one are known (RayTest::mark's row)
   // With per-point times and one time per box (its stamp, s after the cloud's, ascending),
   // each point is tested against the body posed at its own time, between the boxes around it: a
@@ -75,6 +78,7 @@ struct RayPart
   bool near = false;
   BoxPart inner;
   std::optional<BoxPart> core;
+  double padding = 0;  // m: the options' padding plus its motion allowance
 };
 
 // A Gaussian beam's width at half maximum over its width at 1/e^2 (~beam_divergence): 1 / 1.699.
@@ -143,9 +147,16 @@ struct RowView
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
 
 // A box's parts as the ray test sees them (the box itself, the robot's AABB, when it has none), each
-// without its padding, grown by kRaySlack and options.padding (`origin` in the box's frame); the part
-// frames are relative to the box.
-std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options);
+// without its padding, grown by kRaySlack and options.padding plus motion[i] when given (m, part i's
+// travel over the motion tolerance; `origin` in the box's frame); the part frames are relative to the box.
+std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options,
+                              const std::vector<double>& motion = {});
+
+// How far each part of each box travels (m, in the cloud's frame: its bounds' farthest corner) over
+// `tolerance` s, at its speed between its own box and the box before and after it (the fastest), when
+// they hold the same parts; 0 where no box beside it does. `times`: the boxes' (s, ascending).
+std::vector<std::vector<double>> motionAllowances(const std::vector<Box>& boxes, const std::vector<double>& times,
+                                                  double tolerance);
 
 
 // What the log says of the parts the ray test leaves out ("" for a whole-robot box).

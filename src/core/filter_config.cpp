@@ -37,7 +37,8 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                   "known delay (negative: the data is older than its stamp says). The output keeps the stamp."),
       numberParam("motion_tolerance", &C::motion_tolerance, 0, kMaxMotionTolerance, "s", Tunable::Yes,
                   "How late the joint states may be: each sweep is tested against the body over this much more "
-                  "time on either side, the newest body carried on at its own speed where none is newer yet."),
+                  "time on either side, the newest body carried on at its own speed where none is newer yet; the ray "
+                  "test grows each part by its travel in this time."),
       numberParam("max_aabb_age", &C::max_aabb_age, 0, kMaxBoxTime, "s", Tunable::Yes,
                   "How far from the sweep a box may be."),
       numberParam("aabb_history", &C::aabb_history, 0, kMaxBoxTime, "s", Tunable::No,
@@ -89,6 +90,7 @@ RayOptions FilterConfig::rayOptions(const Eigen::Vector3d& origin) const
   ray.min_range = min_range;
   ray.spread = footprintSpread(beam_divergence);
   ray.padding = ray_padding;
+  ray.motion_tolerance = motion_tolerance;
   return ray;
 }
 

@@ -46,7 +46,7 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
     return Shadow::None;
   double entry = within_padding;
   // past padding / tan(kMaxPaddingAngle) from the origin the angle bounds the padding no more
-  if (part.near && within_padding * std::tan(kMaxPaddingAngle) < options.padding)
+  if (part.near && within_padding * std::tan(kMaxPaddingAngle) < part.padding)
   {
     entry = rayEntry(part.model, o, p, options.range_tolerance, options.spread + std::tan(kMaxPaddingAngle));
     if (entry < 0)
@@ -77,29 +77,84 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
          insideShape(part, o.x(), o.y(), o.z());
 }
 
-std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options)
+namespace
 {
-  const std::vector<BoxPart> parts =
-      box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
-                                                       0, {}, "", 0, PartFill::RobotBox}}
-                        : box.parts;
+// The parts of a box (the box itself, the robot's AABB, when it has none).
+std::vector<BoxPart> partsOf(const Box& box)
+{
+  return box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
+                                                          0, {}, "", 0, PartFill::RobotBox}}
+                           : box.parts;
+}
+}  // namespace
+
+std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options,
+                              const std::vector<double>& motion)
+{
+  const std::vector<BoxPart> parts = partsOf(box);
   std::vector<RayPart> out;
-  for (const BoxPart& part : parts)
+  for (std::size_t i = 0; i < parts.size(); ++i)
   {
+    const BoxPart& part = parts[i];
+    const double padding = options.padding + (i < motion.size() ? motion[i] : 0.0);
     const BoxPart model = grownBy(part, -part.padding);
     const double distance = distanceTo(model, part.part_from_box * origin);
-    const double growth = kRaySlack + rayPadding(options.padding, distance);
+    const double growth = kRaySlack + rayPadding(padding, distance);
     // nearer than this, the padding at the nearest point on the ray's way past the part could pass the angle
-    const bool near = (distance - options.padding) * std::tan(kMaxPaddingAngle) < options.padding;
+    const bool near = (distance - padding) * std::tan(kMaxPaddingAngle) < padding;
     // the model is as uncertain inside its surface as outside: what lies behind its rim only is a Band
-    RayPart ray{grownBy(model, kRaySlack + options.padding), grownBy(model, kRaySlack), near,
-                grownBy(model, 2 * kRaySlack - growth), std::nullopt};
+    RayPart ray{grownBy(model, kRaySlack + padding), grownBy(model, kRaySlack), near,
+                grownBy(model, 2 * kRaySlack - growth), std::nullopt, padding};
     // the core: what the box's own padding (the publisher's margin for the link's motion and
     // shapes), that growth and the footprint there leave of it
     const BoxPart core = grownBy(model, -(part.padding + growth + options.spread * distance));
     if (part.fill == PartFill::LinkBox && (core.min.array() < core.max.array()).all())
       ray.core = core;
     out.push_back(std::move(ray));
+  }
+  return out;
+}
+
+namespace
+{
+// How far the part's bounds' farthest corner lies from where it lay in `other` (cloud frame).
+double travel(const BoxPart& part, const Box& box, const BoxPart& other_part, const Box& other)
+{
+  const Eigen::Isometry3d now = (part.part_from_box * box.box_from_cloud).inverse();
+  const Eigen::Isometry3d then = (other_part.part_from_box * other.box_from_cloud).inverse();
+  double farthest = 0;
+  for (int k = 0; k < 8; ++k)
+  {
+    const Eigen::Vector3d corner((k & 1) ? part.max.x() : part.min.x(), (k & 2) ? part.max.y() : part.min.y(),
+                                 (k & 4) ? part.max.z() : part.min.z());
+    farthest = std::max(farthest, (now * corner - then * corner).norm());
+  }
+  return farthest;
+}
+}  // namespace
+
+std::vector<std::vector<double>> motionAllowances(const std::vector<Box>& boxes, const std::vector<double>& times,
+                                                  double tolerance)
+{
+  std::vector<std::vector<double>> out;
+  for (const Box& box : boxes)
+    out.emplace_back(std::max<std::size_t>(box.parts.size(), 1), 0.0);
+  if (!(tolerance > 0) || times.size() != boxes.size())
+    return out;
+  for (std::size_t k = 0; k + 1 < boxes.size(); ++k)
+  {
+    const double span = times[k + 1] - times[k];
+    if (!(span > 0) || out[k].size() != out[k + 1].size())
+      continue;
+    const std::vector<BoxPart> a = partsOf(boxes[k]), b = partsOf(boxes[k + 1]);
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+      if (a[i].shape != b[i].shape || a[i].name != b[i].name)
+        continue;
+      const double moved = travel(a[i], boxes[k], b[i], boxes[k + 1]) / span * tolerance;
+      out[k][i] = std::max(out[k][i], moved);
+      out[k + 1][i] = std::max(out[k + 1][i], moved);
+    }
   }
   return out;
 }
@@ -181,10 +236,12 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   by_time_ = options.time && options.box_times.size() == boxes.size() && boxes.size() > 1;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   std::vector<std::size_t> parts_of_box;
+  const std::vector<std::vector<double>> motion =
+      motionAllowances(boxes, by_time_ ? options.box_times : std::vector<double>{}, options.motion_tolerance);
   for (std::size_t k = 0; k < boxes.size(); ++k)
   {
     const Box& box = boxes[k];
-    const std::vector<RayPart> ray_parts = rayParts(box, box.box_from_cloud * options.origin, options);
+    const std::vector<RayPart> ray_parts = rayParts(box, box.box_from_cloud * options.origin, options, motion[k]);
     parts_of_box.push_back(ray_parts.size());
     for (const RayPart& ray : ray_parts)
     {
@@ -226,7 +283,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     const double tan_angle = std::tan(kMaxPaddingAngle);
     part.slabs = slabsOf(part, part.part.part, options_.spread, 0);
     part.model_slabs = slabsOf(part, part.part.model, options_.spread + tan_angle, 0);
-    part.far_slabs = slabsOf(part, part.part.part, options_.spread, options_.padding / tan_angle - kSlabSlack);
+    part.far_slabs = slabsOf(part, part.part.part, options_.spread, part.part.padding / tan_angle - kSlabSlack);
   }
 }
 

@@ -36,7 +36,7 @@ py::dict crop(const py::object& data, const std::vector<FieldTuple>& fields, uin
 {
   const ByteView in(data);
   const RayOptions ray{bool(ray_origin), ray_origin.value_or(Eigen::Vector3d::Zero()), range_tolerance, max_shadow,
-                       min_range, footprintSpread(divergence), ray_padding, false, std::nullopt, {}};
+                       min_range, footprintSpread(divergence), ray_padding, 0.0, false, std::nullopt, {}};
   const CloudLayout layout = makeLayout(fields, width, height, point_step, row_step, is_bigendian, is_dense);
   validateLayout(layout, in.size());  // before allocating anything
 

@@ -49,6 +49,7 @@ std::unique_ptr<FilterSession> boxesAroundTheSweep(const Eigen::Vector3d& min, c
 {
   FilterConfig config;
   config.time_field = "t";
+  config.motion_tolerance = 0;  // the boxes leap 0.6 m between poses: these tests are of the poses and times alone
   auto s = std::make_unique<FilterSession>(config);
   for (int ms : {-10, 40, 120})
     EXPECT_EQ(s->addAabb(S + ms * S / 1000, "base_link", min, size).verdict, Verdict::Ok);

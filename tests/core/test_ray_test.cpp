@@ -357,6 +357,61 @@ TEST(RayTest, EachReturnMeetsTheBodyOfItsOwnTime)
   EXPECT_EQ(cropAt(-1.0f), 0u) << "before the first box: its pose";
 }
 
+// A cube of 0.1 m half size at y = 0 (box 0, t = 0) and y = 0.01 m (box 1, t = 0.01 s): 1 m/s.
+std::vector<Box> cubeAtOneMetrePerSecond()
+{
+  std::vector<Box> boxes(2);
+  for (int k = 0; k < 2; ++k)
+  {
+    boxes[k].min = Eigen::Vector3d::Constant(-0.1);
+    boxes[k].max = Eigen::Vector3d::Constant(0.1);
+    boxes[k].parts = {cube(0.1, "hand")};
+    boxes[k].box_from_cloud.translation() = Eigen::Vector3d(0, -0.01 * k, 0);
+  }
+  return boxes;
+}
+
+TEST(RayTest, EachPartsMotionAllowanceIsItsTravelOverTheTolerance)
+{
+  std::vector<Box> boxes = cubeAtOneMetrePerSecond();
+  boxes[1].box_from_cloud.linear() = Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const std::vector<std::vector<double>> turned = motionAllowances(boxes, {0, 0.01}, 0.03);
+  ASSERT_EQ(turned.size(), 2u);
+  // its farthest corner: 1 cm along y and 0.01 rad about z at 0.14 m from the axis
+  EXPECT_GT(turned[0][0], 0.03);
+  EXPECT_DOUBLE_EQ(turned[0][0], turned[1][0]) << "each box gets the fastest of its neighbours";
+  boxes = cubeAtOneMetrePerSecond();
+  EXPECT_NEAR(motionAllowances(boxes, {0, 0.01}, 0.03)[0][0], 0.03, 1e-9);
+  EXPECT_EQ(motionAllowances(boxes, {0, 0.01}, 0)[1][0], 0) << "no tolerance";
+  EXPECT_EQ(motionAllowances(boxes, {0}, 0.03)[0][0], 0) << "no times";
+  boxes[1].parts[0].name = "another";
+  EXPECT_EQ(motionAllowances(boxes, {0, 0.01}, 0.03)[0][0], 0) << "another part";
+}
+
+TEST(RayTest, AMovingPartIsTestedGrownByItsTravelOverTheMotionTolerance)
+{
+  // a noisy return 2 cm beyond the moving cube's leading side at its time (5 ms: the cube at y = 5 mm,
+  // its side at 0.105 m), on its front face: the body's only when the cube grows by more than that
+  const float x = -0.1f, y = 0.125f, z = 0, t = 0.005f;
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"t", 12, 7, 1}}, 1, 1, 16, 16, false, true};
+  std::vector<uint8_t> data(16), out(16);
+  std::memcpy(data.data(), &x, 4);
+  std::memcpy(data.data() + 4, &y, 4);
+  std::memcpy(data.data() + 8, &z, 4);
+  std::memcpy(data.data() + 12, &t, 4);
+  const auto removedWith = [&](double tolerance) {
+    RayOptions ray = options(0.05, 10.0);
+    ray.time = PointTime{12, FieldType::Float32, 1, 0};
+    ray.box_times = {0, 0.01};
+    ray.motion_tolerance = tolerance;
+    return cropCloud(data.data(), data.size(), layout, cubeAtOneMetrePerSecond(), CropOptions{false, true, ray},
+                     out.data()).removed_points;
+  };
+  EXPECT_EQ(removedWith(0), 0u);
+  EXPECT_EQ(removedWith(0.01), 0u) << "1 cm of travel";
+  EXPECT_EQ(removedWith(0.03), 1u) << "3 cm of travel";
+}
+
 TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
 {
   // parts around and beside the sensor (a box 2 cm under it: its sphere holds the origin), runs of
