@@ -89,9 +89,9 @@ def points_bounds(points):
 
 
 def apply_tolerance(lo, hi, tolerance):
-    """The seed's rule: aabb_min = min - TOLERANCE / 2, aabb_size = (max - min) + TOLERANCE."""
-    lo, hi, tol = (np.asarray(v, dtype=float) for v in (lo, hi, tolerance))
-    return lo - tol / 2.0, (hi - lo) + tol
+    """The AABB's padding rule: aabb_min = min - TOLERANCE / 2, aabb_size = (max - min) + TOLERANCE."""
+    tol = np.asarray(tolerance, dtype=float)
+    return np.subtract(lo, tol / 2.0), np.subtract(hi, lo) + tol
 
 
 def tolerance_margin(tolerance):

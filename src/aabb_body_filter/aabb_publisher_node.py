@@ -23,6 +23,7 @@ from .tf_feed import TfFeed
 from .urdf_model import UrdfError
 
 
+LATE_WARNING_PERIOD = 10.0  # s of wall time between warnings that a box took longer than 1 / ~rate
 STARTUP_WAIT = 5.0  # s of wall time robot_state_publisher may take to come up before a missing link is a WARN
 
 
@@ -172,14 +173,17 @@ class AabbPublisher:
         config = self.tuning.config
         period = 1.0 / config.rate
         rate = rospy.Rate(config.rate)
+        late_warned = -LATE_WARNING_PERIOD
         while not rospy.is_shutdown():
             started = time.monotonic()
             self.turn()
             took = time.monotonic() - started
             self.counters.turn(took)
-            if took > period:
-                rospy.logwarn_throttle(10.0, "aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: "
-                                       "cannot keep ~rate" % (1e3 * took, 1e3 * period))
+            # throttled here: rospy's throttle finds its caller's frame on every call, a cost each late turn
+            if took > period and started - late_warned >= LATE_WARNING_PERIOD:
+                late_warned = started
+                rospy.logwarn("aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: cannot keep ~rate"
+                              % (1e3 * took, 1e3 * period))
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:
