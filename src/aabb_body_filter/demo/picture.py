@@ -1,12 +1,14 @@
 """The demo's picture: the last cloud before and after filtering, seen from above and from the side, with
 the outlines of the body model the filter used and the truth's robot returns and veil."""
 import numpy as np
+from shape_msgs.msg import SolidPrimitive
 
 from aabb_body_filter import _core
 
 from .lidar_sim import ROBOT, VEIL
 
 CIRCLE = np.linspace(0.0, 2.0 * np.pi, 32, endpoint=False)
+UNIT_CUBE = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=float)
 VIEWS = [((0, 1), "top view (x, y)", (-2.0, 2.0), (-2.0, 2.0)), ((0, 2), "side view (x, z)", (-2.0, 2.0), (-0.3, 1.0))]
 
 
@@ -20,34 +22,31 @@ def shape_points(shape):
     """Points on the surface of one aabb_body_filter/BodyShape (padded, as published), in its frame's frame."""
     d = list(shape.primitive.dimensions)
     kind = shape.primitive.type
-    if kind == 0:
+    if kind == 0:  # a hull
         local = np.array([[v.x, v.y, v.z] for v in shape.hull.vertices])
-    elif kind == 1:  # BOX
-        local = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * np.array(d) / 2
-    elif kind == 2:  # SPHERE
+    elif kind == SolidPrimitive.BOX:
+        local = (UNIT_CUBE - 0.5) * np.array(d)
+    elif kind == SolidPrimitive.SPHERE:  # three great circles
         ring = np.c_[np.cos(CIRCLE), np.sin(CIRCLE), np.zeros_like(CIRCLE)]
         local = d[0] * np.vstack([ring, ring[:, [0, 2, 1]], ring[:, [2, 0, 1]]])
     else:  # CYLINDER, CONE: the rims (a cone's tip as a rim of radius 0)
         rim = np.c_[np.cos(CIRCLE), np.sin(CIRCLE)] * d[1]
-        top = rim * (0.0 if kind == 4 else 1.0)
+        top = rim * (0.0 if kind == SolidPrimitive.CONE else 1.0)
         local = np.vstack([np.c_[rim, np.full(len(rim), -d[0] / 2)], np.c_[top, np.full(len(rim), d[0] / 2)]])
     m = pose_matrix(shape.pose)
     return local @ m[:3, :3].T + m[:3, 3]
 
 
+def aabb_points(box):
+    """The 8 corners of a box given as aabb_min and aabb_size (an AABB, a LinkAABB), in its own frame."""
+    lo = np.array([box.aabb_min.x, box.aabb_min.y, box.aabb_min.z])
+    return lo + UNIT_CUBE * np.array([box.aabb_size.x, box.aabb_size.y, box.aabb_size.z])
+
+
 def link_box_points(box):
     """The 8 corners of one aabb_body_filter/LinkAABB in its message's frame."""
-    lo = np.array([box.aabb_min.x, box.aabb_min.y, box.aabb_min.z])
-    size = np.array([box.aabb_size.x, box.aabb_size.y, box.aabb_size.z])
-    corners = lo + size * np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)])
     m = pose_matrix(box.pose)
-    return corners @ m[:3, :3].T + m[:3, 3]
-
-
-def aabb_points(box):
-    lo = np.array([box.aabb_min.x, box.aabb_min.y, box.aabb_min.z])
-    size = np.array([box.aabb_size.x, box.aabb_size.y, box.aabb_size.z])
-    return lo + size * np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)])
+    return aabb_points(box) @ m[:3, :3].T + m[:3, 3]
 
 
 def outline(points):

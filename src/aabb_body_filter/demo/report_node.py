@@ -46,7 +46,7 @@ class DemoReport:
         self.score = Score()
         self.lock = threading.Lock()
         self.pending = OrderedDict()  # stamp -> [raw, truth, receive time]
-        self.bodies = {AABB: [], AABBArray: [], BodyShapes: []}  # the last of each body message
+        self.bodies = {AABB: [], AABBArray: [], BodyShapes: []}  # the last 200 messages of each body model
         self.drops = {}
         self.first = None
         self.last = None
@@ -133,8 +133,8 @@ class DemoReport:
                 pub.publish(point_cloud2.create_cloud_xyz32(cloud.header, xyz[kept]))
 
     def body_parts(self, stamp):
-        """The body model in use at `stamp` (the last message before it of --boxes' kind), as point sets in the
-        base frame, and its name."""
+        """The body model in use at `stamp` (the last message of ~boxes' kind before it), as point sets in
+        the base frame, and its name."""
         kind, parts_of, name = {"shapes": (BodyShapes, lambda m: [shape_points(s) for s in m.shapes], "body shapes"),
                                 "links": (AABBArray, lambda m: [link_box_points(b) for b in m.boxes], "link boxes"),
                                 "robot": (AABB, lambda m: [aabb_points(m)], "AABB")}[self.boxes_mode]
