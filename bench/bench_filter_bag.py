@@ -78,10 +78,12 @@ def main(folder):
         for name in ("copy.bag", "filtered.bag"):  # both write a new file, as a user's run does
             if os.path.exists(paths[name]):
                 os.unlink(paths[name])
+        # each starts with no dirty pages: else the one that runs second pays for the first's write-back
         os.sync()
         started = time.perf_counter()
         copy_bag(paths["in.bag"], paths["copy.bag"])
         times["copy"].append(time.perf_counter() - started)
+        os.sync()
         started = time.perf_counter()
         assert filter_bag(args) == 0
         times["filter_bag"].append(time.perf_counter() - started)
