@@ -14,6 +14,7 @@ PAGES = [README] + sorted((ROOT / "docs").glob("*.md")) + [ROOT / "bench" / "REA
 SECTIONS = ["Install", "Quick start", "Settings to check", "Which body model and ray test", "Does it work?",
             "Troubleshooting", "Coming from robot_body_filter", "filter_bag", "More"]
 NOT_PARAMETERS = {"reload_model"}  # aabb_publisher's service
+PYTHON_PARAMETERS = {"extra_shapes"}  # aabb_publisher's, read outside the core's table (attached_shapes.py)
 
 
 def commands(text):
@@ -56,7 +57,8 @@ def test_every_roslaunch_and_rosrun_names_what_exists(page):
 
 
 def test_every_parameter_the_readme_names_is_a_node_s():
-    known = set(_core.FilterConfig.parameter_names()) | set(_core.PublisherConfig.parameter_names())
+    known = set(_core.FilterConfig.parameter_names()) | set(_core.PublisherConfig.parameter_names()) | \
+        PYTHON_PARAMETERS
     named = set(re.findall(r"`~(\w+)", README.read_text()))
     assert named and named - NOT_PARAMETERS <= known, named - NOT_PARAMETERS - known
 
