@@ -2,8 +2,8 @@
 """Soak: the 2048x128 Ouster cloud at 10 Hz with the package's default body, moving, at 20 Hz (30 exact
 shapes on body_shapes as aabb_publisher publishes them, its AABB after; the ray test on) through the
 rospy node and the nodelet for SOAK_SECONDS (default 1800). Reports, per filter, clouds sent, in, out and dropped by
-reason (in must equal out + drops), clouds received downstream, and resident memory at 1 min and at
-the end."""
+reason (in must equal out + drops), clouds received downstream, and resident memory at 1 min, every
+5 min after and at the end (a leak rises along the run; a process's working set stops rising)."""
 import os
 import sys
 import threading
@@ -83,15 +83,16 @@ def main():
                 time.sleep(0.05)
 
         threading.Thread(target=publish_boxes, daemon=True).start()
-        start, sent, memory = time.monotonic(), 0, {}
+        start, sent, memory = time.monotonic(), 0, {}  # {minute: {filter: MB}}
+        marks = [1] + list(range(5, int(SECONDS // 60) + 1, 5))
         while time.monotonic() - start < SECONDS:
             cloud.header.stamp = rospy.Time.now() - rospy.Duration(0.02)
             clouds.publish(cloud)
             sent += 1
-            if 60.0 <= time.monotonic() - start and "1 min" not in memory:
-                memory["1 min"] = {name: resident_mb(pid) for name, pid in pids.items()}
+            if marks and time.monotonic() - start >= 60.0 * marks[0]:
+                memory[marks.pop(0)] = {name: resident_mb(pid) for name, pid in pids.items()}
             time.sleep(max(0.0, start + sent / 10.0 - time.monotonic()))
-        memory["end"] = {name: resident_mb(pid) for name, pid in pids.items()}
+        end = {name: resident_mb(pid) for name, pid in pids.items()}
         stop.set()
         time.sleep(3.0)  # the last clouds and two diagnostics periods
         print("soak: %.0f s, %d clouds sent at 10 Hz (2048x128 Ouster, 12.6 MB each)" % (SECONDS, sent))
@@ -103,7 +104,9 @@ def main():
                   "resident memory %.1f MB at 1 min, %.1f MB at the end"
                   % (name, d.get("messages in"), d.get("messages out"), cloud_drops, drops,
                      "==" if int(d.get("messages in", -1)) == int(d.get("messages out", -2)) + cloud_drops else "!=",
-                     c.received, memory.get("1 min", {}).get(name, float("nan")), memory["end"][name]))
+                     c.received, memory.get(1, {}).get(name, float("nan")), end[name]))
+            print("    resident memory (MB) by minute: " +
+                  ", ".join("%d: %.1f" % (minute, sample[name]) for minute, sample in sorted(memory.items())))
     finally:
         procs.stop()
 
