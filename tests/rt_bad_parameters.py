@@ -92,6 +92,10 @@ class BadParameterTest(unittest.TestCase):
                     rospy.sleep(0.2)
                 self.assertTrue(self.logged(log if adapter == "py" else self.manager_log, line), adapter)
                 self.assertIsNone(proc.poll(), "%s stopped for an unknown name" % adapter)
+                if adapter == "py":
+                    # up to its last step (dynamic_reconfigure) before it is stopped: rospy, stopped inside a
+                    # call to the master, calls the master again from its signal handler and never ends
+                    rospy.wait_for_service(node + "/set_parameters", timeout=20.0)
             finally:
                 proc.terminate()
                 proc.wait(10)
@@ -109,7 +113,7 @@ class BadParameterTest(unittest.TestCase):
             while rospy.Time.now() < deadline and not self.logged(log, line):
                 rospy.sleep(0.2)
             self.assertTrue(self.logged(log, line))
-            rospy.sleep(1.0)
+            rospy.wait_for_service("/pub_typo/reload_model", timeout=20.0)  # started: see the filters' case
             self.assertIsNone(proc.poll(), "aabb_publisher stopped for an unknown name")
         finally:
             proc.terminate()

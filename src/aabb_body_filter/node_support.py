@@ -57,15 +57,22 @@ def parameter_line(row):
 def load_config(config_class, node, extra=()):
     """The node's checked parameters; a bad one stops the node with one line naming it. Private
     parameters neither its table nor `extra` names are warned of, with the name meant if it was mistyped."""
-    given = rospy.get_param("~", {})
-    unknown = _core.unknown_parameters(config_class.known_names() + list(extra), sorted(given))
-    if unknown:
-        rospy.logwarn("%s: %s" % (node, _core.unknown_parameters_line(unknown)))
+    given = private_given(node, config_class.known_names() + list(extra))
     try:
         return config_class.from_params(given)
     except ValueError as exc:
         rospy.logfatal("%s: %s" % (node, exc))
         sys.exit(1)
+
+
+def private_given(node, known):
+    """The node's private parameters {name: value}, with one warning naming those `known` lacks (and the
+    name meant, when one was mistyped)."""
+    given = rospy.get_param("~", {})
+    unknown = _core.unknown_parameters(known, sorted(given))
+    if unknown:
+        rospy.logwarn("%s: %s" % (node, _core.unknown_parameters_line(unknown)))
+    return given
 
 
 def private_params():
@@ -83,11 +90,7 @@ def declared(name, kind, default, doc, lo=None, hi=None, unit=""):
 def read_declared(node, rows, extra=()):
     """{name: value} of the private parameters `rows` declare, each read with the core's checks (a
     ValueError names the bad one); names neither `rows` nor `extra` has are warned of, as load_config does."""
-    given = rospy.get_param("~", {})
-    unknown = _core.unknown_parameters([r["name"] for r in rows] + list(extra), sorted(given))
-    if unknown:
-        rospy.logwarn("%s: %s" % (node, _core.unknown_parameters_line(unknown)))
-    p = _core.ParamReader(given)
+    p = _core.ParamReader(private_given(node, [r["name"] for r in rows] + list(extra)))
     read = {_core.ParamKind.DOUBLE: lambda r: p.number(r["name"], r["default"], r["lo"], r["hi"], r["unit"]),
             _core.ParamKind.INT: lambda r: p.integer(r["name"], r["default"], r["lo"], r["hi"]),
             _core.ParamKind.BOOL: lambda r: p.boolean(r["name"], r["default"]),

@@ -79,19 +79,21 @@ bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o)
 
 namespace
 {
-// The parts of a box (the box itself, the robot's AABB, when it has none).
-std::vector<BoxPart> partsOf(const Box& box)
+// A box's parts: its own, or the box itself (the robot's AABB) in `whole` when it has none.
+const std::vector<BoxPart>& partsOf(const Box& box, std::vector<BoxPart>& whole)
 {
-  return box.parts.empty() ? std::vector<BoxPart>{BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box,
-                                                          0, {}, "", 0, PartFill::RobotBox}}
-                           : box.parts;
+  if (!box.parts.empty())
+    return box.parts;
+  whole = {BoxPart{box.min, box.max, Eigen::Isometry3d::Identity(), PartShape::Box, 0, {}, "", 0, PartFill::RobotBox}};
+  return whole;
 }
 }  // namespace
 
 std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, const RayOptions& options,
                               const std::vector<double>& motion)
 {
-  const std::vector<BoxPart> parts = partsOf(box);
+  std::vector<BoxPart> whole;
+  const std::vector<BoxPart>& parts = partsOf(box, whole);
   std::vector<RayPart> out;
   for (std::size_t i = 0; i < parts.size(); ++i)
   {
@@ -146,7 +148,9 @@ std::vector<std::vector<double>> motionAllowances(const std::vector<Box>& boxes,
     const double span = times[k + 1] - times[k];
     if (!(span > 0) || out[k].size() != out[k + 1].size())
       continue;
-    const std::vector<BoxPart> a = partsOf(boxes[k]), b = partsOf(boxes[k + 1]);
+    std::vector<BoxPart> whole_a, whole_b;  // the parts are read in place: a hull's planes are not copied per cloud
+    const std::vector<BoxPart>& a = partsOf(boxes[k], whole_a);
+    const std::vector<BoxPart>& b = partsOf(boxes[k + 1], whole_b);
     for (std::size_t i = 0; i < a.size(); ++i)
     {
       if (a[i].shape != b[i].shape || a[i].name != b[i].name)
