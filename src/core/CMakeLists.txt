@@ -2,12 +2,14 @@
 add_library(aabb_body_filter_core
   aabb_check.cpp
   box.cpp
+  box_footprint.cpp
   body_motion.cpp
   body_store.cpp
   box_history.cpp
   cloud_layout.cpp
   crop.cpp
   field_range.cpp
+  hull_clip.cpp
   filter_config.cpp
   filter_counters.cpp
   filter_plan.cpp

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "aabb_body_filter/part_shape.hpp"
+#include "box_footprint.hpp"
+#include "hull_clip.hpp"
 
 namespace aabb_body_filter
 {
@@ -95,10 +97,13 @@ struct BoxKind
   static constexpr std::size_t kDimensions = 3;  // x, y, z
   static std::string rule(const BoxPart&) { return ""; }
   static double distance(const BoxPart& part, const Eigen::Vector3d& q) { return outside(part, q).norm(); }
-  // each bound moving out is a cube beside the edges: refine there
-  static Clip clip(const BoxPart&, const Eigen::Vector3d&, const Eigen::Vector3d&, double spread, double&, double&)
+  // each bound moving out is a cube beside the edges: where the footprint itself first touches
+  static Clip clip(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
+                   double& t1)
   {
-    return spread > 0 ? Clip::Refine : Clip::Final;
+    if (!(spread > 0))
+      return Clip::Final;
+    return footprintEntry(part.min, part.max, o, u, spread, t0, t1) ? Clip::Final : Clip::Missed;
   }
   static void grow(BoxPart& part, double delta) { growBounds(part, delta); }
   static void describe(BoxPart& part, const ShapeDescription& s)
@@ -184,27 +189,11 @@ struct HullKind
       d = std::max(d, p.head<3>().dot(q) - p[3]);
     return d;
   }
-  // clipLinear over every plane without a branch or a division (a hull of tens of planes is the
-  // costliest part to clip): the nearest bound so far kept as a fraction, a plane's compared to it
-  // across, and the one division done at the end. An interval only shrinks, so the planes that
-  // clipLinear would have stopped at leave it empty here too.
+  // Every plane moved out by spread * t (hull_clip.cpp): beside an edge, as wide as its planes moved.
   static Clip clip(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
                    double& t1)
   {
-    double near = t0, near_over = 1, far = t1, far_over = 1;  // t0 = near / near_over, t1 = far / far_over
-    bool outside = false;
-    for (const Eigen::Vector4d& plane : part.planes)
-    {
-      const double slope = plane[0] * u.x() + plane[1] * u.y() + plane[2] * u.z() - spread;
-      const double room = plane[3] - (plane[0] * o.x() + plane[1] * o.y() + plane[2] * o.z());
-      const bool leaving = slope >= kParallel && room * far_over < far * slope;     // room / slope < t1
-      const bool entering = slope <= -kParallel && room * near_over < near * slope;  // room / slope > t0
-      far = leaving ? room : far, far_over = leaving ? slope : far_over;
-      near = entering ? -room : near, near_over = entering ? -slope : near_over;
-      outside |= std::abs(slope) < kParallel && room < 0;
-    }
-    t0 = near / near_over, t1 = far / far_over;
-    return outside || !(t0 <= t1) ? Clip::Missed : Clip::Final;  // beside an edge: as wide as its planes moved out
+    return clipToPlanes(part.planes, o, u, spread, t0, t1) ? Clip::Final : Clip::Missed;
   }
   static void grow(BoxPart& part, double delta)
   {

@@ -621,6 +621,27 @@ __attribute__((target_clones("avx2", "default"))) void meetSlabs(const double* _
     meets[k] = (outside == 0) & (near <= far);
   }
 }
+
+// Whether any ray of a group (unit directions within half angle g of `axis`: cos_g, sin_g; the
+// longest `length` m) can meet the slabs: meetSlabs over every direction of the group at once, each
+// bound with the direction that favours it most, so it lets through every ray meetSlabs would.
+bool groupMeetsSlabs(const PartSlabs& t, const Eigen::Vector3d& axis, double cos_g, double sin_g, double length)
+{
+  constexpr double kWider = 1e-9;  // rounding of the rays' own directions
+  double near = t.from, far = length + t.extend;
+  int outside = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    // the range of a unit direction's component along row i within the cone: cos(angle -+ g)
+    const double c = t.r[i][0] * axis.x() + t.r[i][1] * axis.y() + t.r[i][2] * axis.z();
+    const double s = std::sqrt(std::max(0.0, 1 - c * c));
+    const double hi = c >= cos_g ? 1.0 : c * cos_g + s * sin_g;
+    const double lo = c <= -cos_g ? -1.0 : c * cos_g - s * sin_g;
+    clipSlab(-(hi + kWider + t.spread), t.below[i], near, far, outside);
+    clipSlab(lo - kWider - t.spread, t.above[i], near, far, outside);
+  }
+  return outside == 0 && near <= far;
+}
 }  // namespace
 
 PartSlabs RayTest::slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const
@@ -674,12 +695,20 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     dx[k] = rays[k].d.x(), dy[k] = rays[k].d.y(), dz[k] = rays[k].d.z();
   }
   const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
+  const double longest = *std::max_element(length, length + count);
   std::vector<std::size_t>& candidates = scratch.candidates;
   candidates.clear();
   for (std::size_t j = 0; j < parts_.size(); ++j)
-    if (parts_[j].tested && parts_[j].cone.meets(axis, cos_spread, sin_spread) &&
-        (parts_[j].next != kNone || parts_[j].within.meets(axis, cos_spread, sin_spread)))
+  {
+    const Part& part = parts_[j];
+    if (!part.tested || !part.cone.meets(axis, cos_spread, sin_spread))
+      continue;
+    // a part posed between two boxes: its bounds at its own pose say nothing
+    if (part.next != kNone ||
+        (part.within.meets(axis, cos_spread, sin_spread) &&
+         groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, longest)))
       candidates.push_back(j);
+  }
   scratch.meets.resize(candidates.size() * kGroup);
   for (std::size_t c = 0; c < candidates.size(); ++c)
   {
