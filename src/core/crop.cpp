@@ -9,6 +9,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "flag_indices.hpp"
 #include "pcl_crop_box.hpp"
 #include "xyz_columns.hpp"
 
@@ -229,28 +230,6 @@ inline void copyBytes(uint8_t* out, const uint8_t* in, std::size_t bytes)
   std::memcpy(out + i, in + i, bytes - i);
 }
 
-// The indices of a chunk's points to remove (inside[i], 0 or 1, flipped by invert), ascending, and
-// how many: eight at a time, for most chunks remove none.
-uint32_t removedIndices(const uint8_t* inside, uint32_t n, bool invert, uint32_t* index)
-{
-  constexpr uint64_t kOnes = 0x0101010101010101ull;  // one per byte: inside[i] is bit 8 * (i % 8)
-  uint32_t m = 0;
-  for (uint32_t i = 0; i < n; i += 8)
-  {
-    const uint32_t count = std::min(8u, n - i);
-    uint64_t word = 0;
-    if (count == 8)
-      std::memcpy(&word, inside + i, 8);  // one load
-    else
-      for (uint32_t k = 0; k < count; ++k)
-        word |= uint64_t(inside[i + k]) << (8 * k);
-    if (invert)
-      word ^= kOnes >> (8 * (8 - count));
-    for (; word; word &= word - 1)
-      index[m++] = i + uint32_t(__builtin_ctzll(word)) / 8;
-  }
-  return m;
-}
 
 template <typename Scalar>
 inline void setXyzNaN(uint8_t* point, const XyzAccess& xyz)
@@ -337,7 +316,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
                          ray_options.organized ? std::optional<RowView>(RowView{first, layout.width, row, layout.height,
                                                                                 layout.row_step})
                                                : std::nullopt);
-      const uint32_t m = removedIndices(inside, n, options.invert, removed_index);
+      const uint32_t m = flaggedIndices(inside, n, options.invert, removed_index);
       removed += m;
 
       if (organized)

@@ -304,13 +304,26 @@ inline double distanceOf(const BoxPart& part, const Eigen::Vector3d& q)
   return withKind(part.shape, [&](auto k) { return decltype(k)::distance(part, q); });
 }
 
+// clipLinear without a branch: most rays the ray test clips pass a part's bounds unpredictably.
+inline void clipLinearAlways(double slope, double room, double& t0, double& t1, bool& outside)
+{
+  const double t = room / slope;
+  t1 = slope >= kParallel ? std::min(t1, t) : t1;
+  t0 = slope <= -kParallel ? std::max(t0, t) : t0;
+  outside |= std::abs(slope) < kParallel && room < 0;
+}
+
 inline Clip clipPart(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
                      double& t1)
 {
+  bool outside = false;
   for (int i = 0; i < 3; ++i)  // the bounds, each moving out by spread * t along the ray: its slabs
-    if (!clipLinear(-(u[i] + spread), o[i] - part.min[i], t0, t1) ||
-        !clipLinear(u[i] - spread, part.max[i] - o[i], t0, t1))
-      return Clip::Missed;
+  {
+    clipLinearAlways(-(u[i] + spread), o[i] - part.min[i], t0, t1, outside);
+    clipLinearAlways(u[i] - spread, part.max[i] - o[i], t0, t1, outside);
+  }
+  if (outside || !(t0 <= t1))
+    return Clip::Missed;
   return withKind(part.shape, [&](auto k) { return decltype(k)::clip(part, o, u, spread, t0, t1); });
 }
 

@@ -6,6 +6,8 @@
 #include <iterator>
 #include <limits>
 
+#include "flag_indices.hpp"
+
 namespace aabb_body_filter
 {
 namespace
@@ -781,12 +783,9 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   {
     const uint32_t m = std::min(kBlock, n - block);
     markLooking<Scalar>(columns.x + block, columns.y + block, columns.z + block, m, look, inside + block, looks);
-    uint32_t looking = 0;
-    for (uint32_t i = 0; i < m; ++i)  // branch-free gather of their indices
-    {
-      index[looking] = block + i;
-      looking += looks[i];
-    }
+    const uint32_t looking = flaggedIndices(looks, m, false, index);
+    for (uint32_t k = 0; k < looking; ++k)
+      index[k] += block;
     for (uint32_t next = 0; next < looking;)
     {
       // a group: the returns of kGroup columns that look at the robot, and the cone around their directions
