@@ -305,6 +305,8 @@ private:
   std::vector<std::size_t> first_of_box_;  // parts_[first_of_box_[k], first_of_box_[k + 1]) are box k's
   bool any_tested_ = false;
   Sphere all_;  // around every part tested
+  Cone looking_;  // around every part tested's cone (lookingCone): its half angle may pass 90 degrees
+  Cone lookingCone() const;
   std::vector<std::string> left_out_;
 };
 

@@ -291,6 +291,45 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     part.model_slabs = slabsOf(part, part.part.model, options_.spread + tan_angle, 0);
     part.far_slabs = slabsOf(part, part.part.part, options_.spread, part.part.padding / tan_angle - kSlabSlack);
   }
+  looking_ = lookingCone();
+}
+
+// The directions every ray that can meet a part lies in: a cone around all the parts' own (the
+// narrower of each one's two when it has no next pose), as wide as 180 degrees. A body below its
+// lidar leaves out every ray above the horizontal, which the bounding sphere around it, holding
+// the origin, cannot.
+RayTest::Cone RayTest::lookingCone() const
+{
+  constexpr double kWider = 1e-3;  // rad: float rounding of markLooking's directions, with room to spare
+  std::vector<const Cone*> cones;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Part& part : parts_)
+  {
+    if (!part.tested)
+      continue;
+    const bool within = part.next == kNone && !part.within.everywhere &&
+                        (part.cone.everywhere || part.within.cos_half > part.cone.cos_half);
+    const Cone& c = within ? part.within : part.cone;
+    if (c.everywhere)
+      return Cone{};
+    cones.push_back(&c);
+    sum += c.axis;
+  }
+  Cone out;
+  if (cones.empty() || !(sum.norm() > 1e-6))
+    return out;
+  out.axis = sum.normalized();
+  double half = 0;
+  for (const Cone* c : cones)
+    half = std::max(half, std::acos(std::clamp(out.axis.dot(c->axis), -1.0, 1.0)) +
+                              std::acos(std::clamp(c->cos_half, -1.0, 1.0)));
+  half += kWider;
+  if (half >= M_PI)
+    return out;
+  out.everywhere = false;
+  out.cos_half = std::cos(half);
+  out.sin_half = std::sin(half);
+  return out;
 }
 
 RayTest::Cone RayTest::Cone::of(const Sphere& s)
@@ -563,6 +602,8 @@ struct LookTest
   Scalar o[3], v[3];
   Scalar near2, far2, cone2, min2;
   bool around;
+  Scalar axis[3], cos2;  // the looking cone: its unit axis, cos |cos| of its half angle (up to 180 degrees)
+  bool everywhere;
 };
 
 // Sets looks[i] for the returns of a chunk that the ray test or ~min_range may remove: most returns
@@ -580,7 +621,9 @@ __attribute__((target_clones("avx2", "default"))) void markLooking(const Scalar*
   {
     const Scalar dx = x[i] - t.o[0], dy = y[i] - t.o[1], dz = z[i] - t.o[2];
     const Scalar range2 = dx * dx + dy * dy + dz * dz, along = dx * t.v[0] + dy * t.v[1] + dz * t.v[2];
-    const bool in_cone = t.around | (along * std::abs(along) >= range2 * t.cone2);
+    const Scalar toward = dx * t.axis[0] + dy * t.axis[1] + dz * t.axis[2];
+    const bool in_cone = (t.around | (along * std::abs(along) >= range2 * t.cone2)) &
+                         (t.everywhere | (toward * std::abs(toward) >= range2 * t.cos2));
     looks[i] = (inside[i] == 0) & ((range2 < t.min2) | ((range2 >= t.near2) & (range2 <= t.far2) & in_cone));
   }
 }
@@ -670,7 +713,7 @@ void RayTest::meetPart(const Part& part, const double* dx, const double* dy, con
                        uint32_t count, uint8_t* meets) const
 {
   meetSlabs(dx, dy, dz, length, count, part.slabs, meets);
-  if (!part.part.near)
+  if (!part.part.near || std::find(meets, meets + count, 1) == meets + count)
     return;
   uint8_t model[kGroup], farther[kGroup];
   meetSlabs(dx, dy, dz, length, count, part.model_slabs, model);
@@ -711,6 +754,8 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
          groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, longest)))
       candidates.push_back(j);
   }
+  if (candidates.empty())
+    return;  // most groups: their returns look past every part
   scratch.meets.resize(candidates.size() * kGroup);
   for (std::size_t c = 0; c < candidates.size(); ++c)
   {
@@ -723,6 +768,11 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   }
   for (uint32_t k = 0; k < count; ++k)
   {
+    bool meets_any = false;
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      meets_any |= scratch.meets[c * kGroup + k] != 0;
+    if (!meets_any)
+      continue;  // no part's bounds in its way: neither shadowed nor in front of one
     const auto& [i, p, d, range2] = rays[k];
     const std::optional<When> when = whenOf(chunk + i * step);
     const std::size_t begin = when ? first_of_box_[when->box] : 0;
@@ -773,6 +823,10 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   look.far2 = Scalar(all_.far2 * wide + tiny);
   look.cone2 = Scalar(all_.cone2 * narrow - tiny);
   look.around = all_.around_origin;
+  for (int k = 0; k < 3; ++k)
+    look.axis[k] = Scalar(looking_.axis[k]);
+  look.cos2 = Scalar(looking_.cos_half * std::abs(looking_.cos_half));
+  look.everywhere = looking_.everywhere;
 
   GroupScratch scratch;
   GroupRay rays[kGroup];
