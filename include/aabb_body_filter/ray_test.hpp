@@ -165,12 +165,19 @@ std::string leftOutLine(const std::vector<std::string>& parts);
 // A part's bounds as the ray test clips them first (clipPart's slabs), for a group of rays at once:
 // the rows of part <- cloud, the room from the origin (in the part's frame) to each bound, the
 // footprint's spread and how far past a return the segment reaches.
-struct PartSlabs
+template <typename Scalar>
+struct Slabs
 {
-  double r[3][3], below[3], above[3];
-  double spread, extend;
-  double from;  // m from the origin where the segment starts
+  Scalar r[3][3], below[3], above[3];
+  Scalar spread, extend;
+  Scalar from;  // m from the origin where the segment starts
 };
+using PartSlabs = Slabs<double>;
+
+// The slabs in float for the vectorized pass over a group's rays (eight at a time with AVX2), widened
+// for float's rounding of the rays' directions and the rooms, so that they let through every ray
+// the double slabs do.
+Slabs<float> narrowed(const PartSlabs& slabs);
 
 // The ray test of one cloud's boxes, prepared once: parts that contain the origin left out, the
 // parts' bounding spheres as seen from the origin for the prefilter.
@@ -237,10 +244,11 @@ private:
     Cone cone;                   // of sphere, or of swept when it has a next
     Cone within;                 // its corners' at its own pose (cornerCone): every ray that meets it
     PartSlabs slabs;             // its bounds at its own pose
-    PartSlabs model_slabs, far_slabs;  // a near part's: its model's within kMaxPaddingAngle, its own beyond
+    Slabs<float> fast, model_fast, far_fast;  // its slabs, and a near part's: its model's within
+                                              // kMaxPaddingAngle, its own beyond (narrowed)
   };
   PartSlabs slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const;
-  void meetPart(const Part& part, const double* dx, const double* dy, const double* dz, const double* length,
+  void meetPart(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,
                 uint32_t count, uint8_t* meets) const;
   // Where a point's time falls: after box `box`, a fraction `towards_next` of the way to the next.
   struct When

@@ -288,8 +288,9 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     // shadowOf's bounds: the padded part; near the origin, the model within kMaxPaddingAngle or the part beyond
     const double tan_angle = std::tan(kMaxPaddingAngle);
     part.slabs = slabsOf(part, part.part.part, options_.spread, 0);
-    part.model_slabs = slabsOf(part, part.part.model, options_.spread + tan_angle, 0);
-    part.far_slabs = slabsOf(part, part.part.part, options_.spread, part.part.padding / tan_angle - kSlabSlack);
+    part.fast = narrowed(part.slabs);
+    part.model_fast = narrowed(slabsOf(part, part.part.model, options_.spread + tan_angle, 0));
+    part.far_fast = narrowed(slabsOf(part, part.part.part, options_.spread, part.part.padding / tan_angle - kSlabSlack));
   }
   looking_ = lookingCone();
 }
@@ -634,9 +635,10 @@ namespace
 {
 
 // Clips [near, far] to slope * s <= room without a branch; `outside`: no s at all (parallel, beyond).
-inline void clipSlab(double slope, double room, double& near, double& far, int& outside)
+template <typename Scalar>
+inline void clipSlab(Scalar slope, Scalar room, Scalar& near, Scalar& far, int& outside)
 {
-  const double s = room / slope;
+  const Scalar s = room / slope;
   far = slope > 0 ? std::min(far, s) : far;
   near = slope < 0 ? std::max(near, s) : near;
   outside |= (slope == 0) & (room < 0);
@@ -646,20 +648,20 @@ inline void clipSlab(double slope, double room, double& near, double& far, int& 
 // m of the origin out to `extend` past p, can meet the bounds grown by spread per metre: every ray
 // clipPart's slabs let through, a few more. Along s = distance / length, so that no ray is
 // normalized. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU has it).
-__attribute__((target_clones("avx2", "default"))) void meetSlabs(const double* __restrict__ dx,
-                                                                 const double* __restrict__ dy,
-                                                                 const double* __restrict__ dz,
-                                                                 const double* __restrict__ length, uint32_t n,
-                                                                 const PartSlabs t, uint8_t* __restrict__ meets)
+__attribute__((target_clones("avx2", "default"))) void meetSlabs(const float* __restrict__ dx,
+                                                                 const float* __restrict__ dy,
+                                                                 const float* __restrict__ dz,
+                                                                 const float* __restrict__ length, uint32_t n,
+                                                                 const Slabs<float> t, uint8_t* __restrict__ meets)
 {
   for (uint32_t k = 0; k < n; ++k)
   {
-    double near = t.from / length[k], far = 1 + t.extend / length[k];
+    float near = t.from / length[k], far = 1 + t.extend / length[k];
     int outside = 0;
-    const double grow = t.spread * length[k];
+    const float grow = t.spread * length[k];
     for (int i = 0; i < 3; ++i)
     {
-      const double v = t.r[i][0] * dx[k] + t.r[i][1] * dy[k] + t.r[i][2] * dz[k];
+      const float v = t.r[i][0] * dx[k] + t.r[i][1] * dy[k] + t.r[i][2] * dz[k];
       clipSlab(-(v + grow), t.below[i], near, far, outside);  // its min
       clipSlab(v - grow, t.above[i], near, far, outside);     // its max
     }
@@ -689,6 +691,25 @@ bool groupMeetsSlabs(const PartSlabs& t, const Eigen::Vector3d& axis, double cos
 }
 }  // namespace
 
+Slabs<float> narrowed(const PartSlabs& slabs)
+{
+  // float's rounding: of a direction's component, a few parts in 1e7 of the ray's length (covered by
+  // the spread's growth per metre); of a room, a few parts in 1e7 of a few metres
+  constexpr double kRoom = 1e-5, kSpread = 1e-6;  // m, m per m
+  Slabs<float> out;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+      out.r[i][j] = float(slabs.r[i][j]);
+    out.below[i] = float(slabs.below[i] + kRoom);
+    out.above[i] = float(slabs.above[i] + kRoom);
+  }
+  out.spread = float(slabs.spread + kSpread);
+  out.extend = float(slabs.extend + kRoom);
+  out.from = float(std::max(0.0, slabs.from - kRoom));
+  return out;
+}
+
 PartSlabs RayTest::slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const
 {
   PartSlabs slabs;
@@ -709,15 +730,15 @@ PartSlabs RayTest::slabsOf(const Part& part, const BoxPart& bounds, double sprea
 // Whether each ray of a group can meet the part as shadowOf tests it: its padded bounds, and for a
 // part near the origin, where the ray meets them within padding / tan(kMaxPaddingAngle), the
 // model's bounds within that angle as well.
-void RayTest::meetPart(const Part& part, const double* dx, const double* dy, const double* dz, const double* length,
+void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,
                        uint32_t count, uint8_t* meets) const
 {
-  meetSlabs(dx, dy, dz, length, count, part.slabs, meets);
+  meetSlabs(dx, dy, dz, length, count, part.fast, meets);
   if (!part.part.near || std::find(meets, meets + count, 1) == meets + count)
     return;
   uint8_t model[kGroup], farther[kGroup];
-  meetSlabs(dx, dy, dz, length, count, part.model_slabs, model);
-  meetSlabs(dx, dy, dz, length, count, part.far_slabs, farther);
+  meetSlabs(dx, dy, dz, length, count, part.model_fast, model);
+  meetSlabs(dx, dy, dz, length, count, part.far_fast, farther);
   for (uint32_t k = 0; k < count; ++k)
     meets[k] &= model[k] | farther[k];
 }
@@ -732,12 +753,14 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
 {
   const Eigen::Vector3d axis = sum.normalized();
   double cos_spread = 1;
-  double dx[kGroup], dy[kGroup], dz[kGroup], length[kGroup];
+  double length[kGroup];
+  float fx[kGroup], fy[kGroup], fz[kGroup], flength[kGroup];  // for the slabs
   for (uint32_t k = 0; k < count; ++k)
   {
     length[k] = std::sqrt(rays[k].range2);
     cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / length[k]);
-    dx[k] = rays[k].d.x(), dy[k] = rays[k].d.y(), dz[k] = rays[k].d.z();
+    fx[k] = float(rays[k].d.x()), fy[k] = float(rays[k].d.y()), fz[k] = float(rays[k].d.z());
+    flength[k] = float(length[k]);
   }
   const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
   const double longest = *std::max_element(length, length + count);
@@ -764,7 +787,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     if (part.next != kNone)
       std::fill(meets, meets + count, 1);  // posed between two boxes: its bounds at its own pose say nothing
     else
-      meetPart(part, dx, dy, dz, length, count, meets);
+      meetPart(part, fx, fy, fz, flength, count, meets);
   }
   for (uint32_t k = 0; k < count; ++k)
   {

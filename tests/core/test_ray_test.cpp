@@ -412,6 +412,43 @@ TEST(RayTest, AMovingPartIsTestedGrownByItsTravelOverTheMotionTolerance)
   EXPECT_EQ(removedWith(0.03), 1u) << "3 cm of travel";
 }
 
+namespace
+{
+// What the ray test marks among these returns (unorganized: a band is the body's), against what each
+// part's own test says of each one; returns how many are shadowed.
+std::vector<uint8_t> markedAsEachPartSays(const Box& body, const RayOptions& o, const std::vector<Eigen::Vector3d>& points,
+                                          std::size_t& shadowed)
+{
+  std::vector<float> xyz, x, y, z;
+  for (const Eigen::Vector3d& p : points)
+  {
+    xyz.insert(xyz.end(), {float(p.x()), float(p.y()), float(p.z())});
+    x.push_back(float(p.x()));
+    y.push_back(float(p.y()));
+    z.push_back(float(p.z()));
+  }
+  std::vector<uint8_t> inside(points.size(), 0);
+  RayTest({body}, o).mark<float>(reinterpret_cast<const uint8_t*>(xyz.data()), uint32_t(points.size()), 12,
+                                 XyzAccess{0, 4, 8}, XyzColumns<float>{x.data(), y.data(), z.data()}, inside.data());
+  const std::vector<RayPart> parts = rayParts(body, o.origin, o);
+  shadowed = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Vector3d p(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    bool expected = false;
+    for (const RayPart& part : parts)
+    {
+      const Eigen::Vector3d origin = part.part.part_from_box * o.origin;
+      expected |= !containsPoint(part.model, origin) &&
+                  shadowOf(part, origin, part.part.part_from_box * p, o) != Shadow::None;
+    }
+    shadowed += expected;
+    EXPECT_EQ(bool(inside[i]), expected) << "return " << i << " at " << p.transpose();
+  }
+  return inside;
+}
+}  // namespace
+
 TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
 {
   // parts around and beside the sensor (a box 2 cm under it: its sphere holds the origin), runs of
@@ -430,7 +467,6 @@ TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
   o.padding = 0.01;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), range(0.02, 3.0);
-  std::vector<float> xyz;
   std::vector<Eigen::Vector3d> points;
   for (int run = 0; run < 200; ++run)
   {
@@ -443,37 +479,58 @@ TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
       const Eigen::Vector3d p = range(rng) * Eigen::Vector3d(std::cos(elevation) * std::cos(a),
                                                              std::cos(elevation) * std::sin(a), std::sin(elevation));
       points.push_back(p);
-      xyz.insert(xyz.end(), {float(p.x()), float(p.y()), float(p.z())});
     }
   }
-  std::vector<uint8_t> inside(points.size(), 0);
-  std::vector<float> x, y, z;
-  for (const Eigen::Vector3d& p : points)
-  {
-    x.push_back(float(p.x()));
-    y.push_back(float(p.y()));
-    z.push_back(float(p.z()));
-  }
-  RayTest({body}, o).mark<float>(reinterpret_cast<const uint8_t*>(xyz.data()), uint32_t(points.size()), 12,
-                                 XyzAccess{0, 4, 8}, XyzColumns<float>{x.data(), y.data(), z.data()}, inside.data());
-  const std::vector<RayPart> parts = rayParts(body, Eigen::Vector3d::Zero(), o);
   std::size_t shadowed = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    const Eigen::Vector3d p(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    bool expected = false;
-    for (const RayPart& part : parts)
-    {
-      const Eigen::Vector3d origin = part.part.part_from_box * Eigen::Vector3d::Zero();
-      expected |= !containsPoint(part.model, origin) &&
-                  shadowOf(part, origin, part.part.part_from_box * p, o) != Shadow::None;
-    }
-    shadowed += expected;
-    EXPECT_EQ(bool(inside[i]), expected) << "return " << i;
-  }
+  const std::vector<uint8_t> inside = markedAsEachPartSays(body, o, points, shadowed);
   EXPECT_GT(shadowed, 100u) << "the runs look at the parts";
   std::size_t behind_ball = 0;
   for (std::size_t i = 0; i < points.size(); ++i)
     behind_ball += (i / 32) % 4 == 0 && inside[i] && points[i].y() < -1.4;
   EXPECT_GT(behind_ball, 5u) << "the runs across the ball meet it";
+}
+
+TEST(RayTest, TheSkipsKeepEveryReturnWhoseRayGrazesAPartsBounds)
+{
+  // rays through the corners and edges of each part's bounds as the ray test grows them, a hair
+  // either side, from centimetres to 100 m: the tests that skip a part for a run of returns (its
+  // cone, its slabs in float) leave every verdict as the part's own test gives it
+  Box body;
+  body.parts = {cube(0.05, "head"), round(PartShape::Cylinder, 0.04, 0.1), cube(0.2, "trunk")};
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(0, 0, 0.08);
+  body.parts[1].part_from_box = Eigen::Translation3d(-0.6, 0.2, 0.1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  body.parts[2].part_from_box = Eigen::Translation3d(0.1, -1.5, 0.3) * Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitZ());
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions o = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  o.spread = footprintSpread(0.0052);
+  o.padding = 0.01;
+  const std::vector<RayPart> parts = rayParts(body, o.origin, o);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (const RayPart& part : parts)
+  {
+    const Eigen::Isometry3d box_from_part = part.part.part_from_box.inverse();
+    for (int n = 0; n < 600; ++n)
+    {
+      // a point of an edge of the grown bounds (part frame), pushed out by the footprint there
+      Eigen::Vector3d q;
+      for (int i = 0; i < 3; ++i)
+        q[i] = unit(rng) < 0.5 ? part.part.min[i] : part.part.max[i];
+      const int along = n % 3;
+      q[along] = part.part.min[along] + unit(rng) * (part.part.max[along] - part.part.min[along]);
+      const Eigen::Vector3d edge = box_from_part * q;
+      const Eigen::Vector3d out = (q - (part.part.min + part.part.max) / 2).normalized();
+      const double hair = std::pow(10.0, -7 + 4 * unit(rng)) * (n % 2 ? 1 : -1);  // 0.1 um to 1 mm
+      const Eigen::Vector3d through = edge + box_from_part.linear() * out * (o.spread * edge.norm() + hair);
+      const Eigen::Vector3d u = through.normalized();
+      for (const double range : {0.3 * through.norm(), through.norm() * (1 + 0.01 * unit(rng)),
+                                 through.norm() + 0.05 + unit(rng), 3 + 97 * unit(rng)})
+        points.push_back(range * u);
+    }
+  }
+  std::size_t shadowed = 0;
+  markedAsEachPartSays(body, o, points, shadowed);
+  EXPECT_GT(shadowed, 500u) << "the rays meet the parts";
+  EXPECT_LT(shadowed, points.size() - 500) << "and pass beside them";
 }
