@@ -287,7 +287,7 @@ private:
   {
     uint32_t i;
     Eigen::Vector3d p, d;  // the point and its direction from the origin, cloud frame
-    double range2;
+    double range2, range;
   };
   template <typename Scalar>
   void markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,

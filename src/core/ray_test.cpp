@@ -757,7 +757,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   float fx[kGroup], fy[kGroup], fz[kGroup], flength[kGroup];  // for the slabs
   for (uint32_t k = 0; k < count; ++k)
   {
-    length[k] = std::sqrt(rays[k].range2);
+    length[k] = rays[k].range;
     cos_spread = std::min(cos_spread, axis.dot(rays[k].d) / length[k]);
     fx[k] = float(rays[k].d.x()), fy[k] = float(rays[k].d.y()), fz[k] = float(rays[k].d.z());
     flength[k] = float(length[k]);
@@ -796,7 +796,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       meets_any |= scratch.meets[c * kGroup + k] != 0;
     if (!meets_any)
       continue;  // no part's bounds in its way: neither shadowed nor in front of one
-    const auto& [i, p, d, range2] = rays[k];
+    const auto& [i, p, d, range2, range] = rays[k];
     const std::optional<When> when = whenOf(chunk + i * step);
     const std::size_t begin = when ? first_of_box_[when->box] : 0;
     const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
@@ -883,8 +883,9 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
         }
         if (!any_tested_ || !inSphere(all_, d, range2))
           continue;
-        rays[count++] = GroupRay{i, p, d, range2};
-        sum += d / std::sqrt(range2);
+        const double range = std::sqrt(range2);
+        rays[count++] = GroupRay{i, p, d, range2, range};
+        sum += d * (1 / range);
       }
       if (count > 0)
         markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, scratch);

@@ -534,3 +534,33 @@ TEST(RayTest, TheSkipsKeepEveryReturnWhoseRayGrazesAPartsBounds)
   EXPECT_GT(shadowed, 500u) << "the rays meet the parts";
   EXPECT_LT(shadowed, points.size() - 500) << "and pass beside them";
 }
+
+TEST(RayTest, ABodyBelowItsLidarIsLookedForBelowOnly)
+{
+  // a trunk 2 cm under the sensor and legs below it: the cone the returns must lie in to look at the
+  // body is wider than 90 degrees and leaves out the sky; returns in every direction keep their verdicts
+  Box body;
+  body.parts = {cube(0.15, "trunk"), round(PartShape::Cylinder, 0.03, 0.2), round(PartShape::Cylinder, 0.03, 0.2)};
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(0, 0, 0.17);  // its top 2 cm under the sensor
+  body.parts[1].part_from_box.translation() = Eigen::Vector3d(-0.25, 0, 0.3);
+  body.parts[2].part_from_box.translation() = Eigen::Vector3d(0.1, 0.25, 0.3);
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions o = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  o.spread = footprintSpread(0.0052);
+  o.padding = 0.01;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> range(0.05, 4.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int n = 0; n < 6000; ++n)
+  {
+    Eigen::Vector3d u(normal(rng), normal(rng), normal(rng));
+    u.z() = n % 2 ? u.z() : 0.05 * u.z() - 0.02;  // half of them about the horizontal, over the trunk's edge
+    points.push_back(range(rng) * u.normalized());
+  }
+  std::size_t shadowed = 0;
+  const std::vector<uint8_t> inside = markedAsEachPartSays(body, o, points, shadowed);
+  EXPECT_GT(shadowed, 500u);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    EXPECT_FALSE(inside[i] && points[i].z() > 0.01) << "nothing above the sensor is the body's: " << i;
+}
