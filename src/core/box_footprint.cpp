@@ -48,7 +48,7 @@ bool footprintEntry(const Eigen::Vector3d& min, const Eigen::Vector3d& max, cons
     if (u[i] != 0)
       for (const double bound : {min[i], max[i]})
       {
-        const double t = (bound - o[i]) / u[i];
+        const double t = (bound - o[i]) * (1 / u[i]);  // one division an axis
         if (t > t0 && t < t1)
           cuts[n++] = t;
       }

@@ -62,7 +62,7 @@ double rayEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vect
   const double length = d.norm();
   if (!(length > 0))
     return -1;
-  const Eigen::Vector3d u = d / length;
+  const Eigen::Vector3d u = d * (1 / length);  // one division
   double t0 = 0, t1 = length + extend;
   switch (clipPart(part, o, u, spread, t0, t1))
   {
