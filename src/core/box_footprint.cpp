@@ -9,7 +9,7 @@ namespace
 {
 constexpr double kTouch = 1e-12;  // m: as near as touching (exactEntry's tolerance)
 
-// The first t in [a, b] where a t^2 + 2 h t + c <= 0, given that it is > 0 at a; none: -1.
+// The first t in [lo, hi] where a t^2 + 2 h t + c <= 0, given that it is > 0 at lo; none: -1.
 double firstRoot(double a, double h, double c, double lo, double hi)
 {
   const double disc = h * h - a * c;
@@ -37,8 +37,8 @@ double firstRoot(double a, double h, double c, double lo, double hi)
 bool footprintEntry(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Vector3d& o,
                     const Eigen::Vector3d& u, double spread, double& t0, double t1)
 {
-  const Eigen::Vector3d q = o + t0 * u;
-  if (((min - q).cwiseMax(0.0) + (q - max).cwiseMax(0.0)).norm() - spread * t0 <= kTouch)
+  const Eigen::Vector3d start = o + t0 * u;
+  if (((min - start).cwiseMax(0.0) + (start - max).cwiseMax(0.0)).norm() - spread * t0 <= kTouch)
     return true;  // entered through a face: the cube and the footprint agree there (most rays)
   // where o + t u crosses the faces' planes: the distance's pieces between them
   double cuts[8];

@@ -16,13 +16,14 @@ namespace
 {
 using part_kinds::kParallel;
 
-// One plane: its slope along the ray (moved out by spread per metre) and its room from o.
+// What the planes clipped so far have left of the ray, and whether one parallel to it leaves it outside.
 struct PlaneClip
 {
-  double near, far;  // the interval so far
+  double near, far;
   bool outside;
 };
 
+// One plane: its slope along the ray (moved out by spread per metre) and its room from o.
 inline void clipOne(const Eigen::Vector4d& p, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread,
                     PlaneClip& c)
 {
