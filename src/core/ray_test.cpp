@@ -881,7 +881,9 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
           inside[i] = 1;
           continue;
         }
-        if (!any_tested_ || !inSphere(all_, d, range2))
+        // a return at the origin (some drivers' "no return") has no direction: it would make the
+        // group's none, and the group would skip every part
+        if (!any_tested_ || !(range2 > 0) || !inSphere(all_, d, range2))
           continue;
         const double range = std::sqrt(range2);
         rays[count++] = GroupRay{i, p, d, range2, range};

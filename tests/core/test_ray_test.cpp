@@ -535,6 +535,24 @@ TEST(RayTest, TheSkipsKeepEveryReturnWhoseRayGrazesAPartsBounds)
   EXPECT_LT(shadowed, points.size() - 500) << "and pass beside them";
 }
 
+TEST(RayTest, AReturnAtTheOriginLeavesTheReturnsBesideItTheirVerdicts)
+{
+  // a driver's "no return" at (0, 0, 0), among returns behind a box beside the sensor (its sphere
+  // holds the origin): the run they share still meets the box
+  Box body;
+  body.parts = {cube(0.1, "trunk")};
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(-0.12, 0, 0.05);  // centre (0.12, 0, -0.05)
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions o = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
+  for (int k = 0; k < 20; ++k)
+    points.push_back(Eigen::Vector3d(1.0, -0.1 + 0.01 * k, -0.15));
+  std::size_t shadowed = 0;
+  const std::vector<uint8_t> inside = markedAsEachPartSays(body, o, points, shadowed);
+  EXPECT_FALSE(inside[0]);
+  EXPECT_GT(shadowed, 15u) << "the returns behind the box";
+}
+
 TEST(RayTest, ABodyBelowItsLidarIsLookedForBelowOnly)
 {
   // a trunk 2 cm under the sensor and legs below it: the cone the returns must lie in to look at the
