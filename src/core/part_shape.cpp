@@ -10,10 +10,11 @@ using namespace part_kinds;
 
 namespace
 {
-// Each bound moving out by spread * t grows a box as a cube around it: beside an edge, a corner or
-// a cylinder's rim that reaches up to sqrt(3) times the footprint's radius. The footprint touches
-// the part where distance(o + t u) <= spread * t; the difference is convex in t (a convex part), so
-// a golden-section search on [t0, t1] finds whether it does, and a bisection where it first does.
+// Each bound moving out by spread * t grows a part as a cube around it: beside a cylinder's rim or a
+// cone's tip it reaches up to sqrt(3) times the footprint's radius (a box's own edges are solved
+// exactly: box_footprint.cpp). The footprint touches the part where distance(o + t u) <= spread * t;
+// the difference is convex in t (a convex part), so a golden-section search on [t0, t1] finds
+// whether it does, and a bisection where it first does.
 double exactEntry(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double t0,
                   double t1)
 {
