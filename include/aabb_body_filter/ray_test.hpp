@@ -174,11 +174,6 @@ struct Slabs
 };
 using PartSlabs = Slabs<double>;
 
-// The slabs in float for the vectorized pass over a group's rays (eight at a time with AVX2), widened
-// for float's rounding of the rays' directions and the rooms, so that they let through every ray
-// the double slabs do.
-Slabs<float> narrowed(const PartSlabs& slabs);
-
 // The ray test of one cloud's boxes, prepared once: parts that contain the origin left out, the
 // parts' bounding spheres as seen from the origin for the prefilter.
 class RayTest

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "part_kinds.hpp"
+
 namespace aabb_body_filter
 {
 namespace
@@ -34,11 +36,11 @@ double firstRoot(double a, double h, double c, double lo, double hi)
 }
 }  // namespace
 
-bool footprintEntry(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Vector3d& o,
-                    const Eigen::Vector3d& u, double spread, double& t0, double t1)
+bool footprintEntry(const BoxPart& box, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
+                    double t1)
 {
-  const Eigen::Vector3d start = o + t0 * u;
-  if (((min - start).cwiseMax(0.0) + (start - max).cwiseMax(0.0)).norm() - spread * t0 <= kTouch)
+  const Eigen::Vector3d &min = box.min, &max = box.max;
+  if (part_kinds::outside(box, o + t0 * u).norm() - spread * t0 <= kTouch)
     return true;  // entered through a face: the cube and the footprint agree there (most rays)
   // where o + t u crosses the faces' planes: the distance's pieces between them
   double cuts[8];

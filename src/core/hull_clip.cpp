@@ -29,10 +29,7 @@ inline void clipOne(const Eigen::Vector4d& p, const Eigen::Vector3d& o, const Ei
 {
   const double slope = (p[0] * u.x() + p[1] * u.y()) + p[2] * u.z() - spread;
   const double room = p[3] - ((p[0] * o.x() + p[1] * o.y()) + p[2] * o.z());
-  const double t = room / slope;
-  c.far = slope >= kParallel ? std::min(c.far, t) : c.far;
-  c.near = slope <= -kParallel ? std::max(c.near, t) : c.near;
-  c.outside |= std::abs(slope) < kParallel && room < 0;
+  part_kinds::clipLinearAlways(slope, room, c.near, c.far, c.outside);
 }
 
 bool clipScalar(const std::vector<Eigen::Vector4d>& planes, const Eigen::Vector3d& o, const Eigen::Vector3d& u,

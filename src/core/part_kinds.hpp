@@ -103,7 +103,7 @@ struct BoxKind
   {
     if (!(spread > 0))
       return Clip::Final;
-    return footprintEntry(part.min, part.max, o, u, spread, t0, t1) ? Clip::Final : Clip::Missed;
+    return footprintEntry(part, o, u, spread, t0, t1) ? Clip::Final : Clip::Missed;
   }
   static void grow(BoxPart& part, double delta) { growBounds(part, delta); }
   static void describe(BoxPart& part, const ShapeDescription& s)

@@ -17,6 +17,28 @@ constexpr double kLookSlack = 1e-3;
 // How much wider the slabs are than clipPart's: rounding of the rays' directions taken another way.
 constexpr double kSlabSlack = 1e-6;  // m
 
+// The slabs in float for the vectorized pass over a group's rays (eight at a time with AVX2), widened
+// for float's rounding of the rays' directions and the rooms, so that they let through every ray
+// the double slabs do.
+Slabs<float> narrowed(const PartSlabs& slabs)
+{
+  // float's rounding: of a direction's component, a few parts in 1e7 of the ray's length (covered by
+  // the spread's growth per metre); of a room, a few parts in 1e7 of a few metres
+  constexpr double kRoom = 1e-5, kSpread = 1e-6;  // m, m per m
+  Slabs<float> out;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+      out.r[i][j] = float(slabs.r[i][j]);
+    out.below[i] = float(slabs.below[i] + kRoom);
+    out.above[i] = float(slabs.above[i] + kRoom);
+  }
+  out.spread = float(slabs.spread + kSpread);
+  out.extend = float(slabs.extend + kRoom);
+  out.from = float(std::max(0.0, slabs.from - kRoom));
+  return out;
+}
+
 // What the part does to a return `behind` m past where its ray meets it.
 Shadow shadowBehind(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
                     double behind)
@@ -690,25 +712,6 @@ bool groupMeetsSlabs(const PartSlabs& t, const Eigen::Vector3d& axis, double cos
   return outside == 0 && near <= far;
 }
 }  // namespace
-
-Slabs<float> narrowed(const PartSlabs& slabs)
-{
-  // float's rounding: of a direction's component, a few parts in 1e7 of the ray's length (covered by
-  // the spread's growth per metre); of a room, a few parts in 1e7 of a few metres
-  constexpr double kRoom = 1e-5, kSpread = 1e-6;  // m, m per m
-  Slabs<float> out;
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-      out.r[i][j] = float(slabs.r[i][j]);
-    out.below[i] = float(slabs.below[i] + kRoom);
-    out.above[i] = float(slabs.above[i] + kRoom);
-  }
-  out.spread = float(slabs.spread + kSpread);
-  out.extend = float(slabs.extend + kRoom);
-  out.from = float(std::max(0.0, slabs.from - kRoom));
-  return out;
-}
 
 PartSlabs RayTest::slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const
 {
