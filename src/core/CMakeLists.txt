@@ -8,6 +8,7 @@ add_library(aabb_body_filter_core
   box_history.cpp
   cloud_layout.cpp
   crop.cpp
+  stride_boxes.cpp
   field_range.cpp
   hull_clip.cpp
   filter_config.cpp

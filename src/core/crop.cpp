@@ -9,8 +9,10 @@
 #include <emmintrin.h>
 #endif
 
+#include "box_test.hpp"
 #include "flag_indices.hpp"
 #include "pcl_crop_box.hpp"
+#include "stride_boxes.hpp"
 #include "xyz_columns.hpp"
 
 namespace aabb_body_filter
@@ -23,30 +25,6 @@ namespace
 // its points are tested: there more points a chunk cost less.
 constexpr uint32_t kChunkPoints = 512;
 constexpr uint32_t kOrganizedChunkPoints = 128;
-
-// One box as plain scalars: rows of box <- cloud, then the bounds, for a tight inner loop.
-template <typename Scalar>
-struct BoxTest
-{
-  Scalar r[3][3], t[3], lo[3], hi[3];
-};
-
-template <typename Scalar>
-BoxTest<Scalar> prepareTest(const Eigen::Isometry3d& frame_from_cloud, const Eigen::Vector3d& min,
-                            const Eigen::Vector3d& max)
-{
-  BoxTest<Scalar> test;
-  const auto& m = frame_from_cloud.matrix();
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-      test.r[i][j] = Scalar(m(i, j));
-    test.t[i] = Scalar(m(i, 3));
-    test.lo[i] = Scalar(min[i]);
-    test.hi[i] = Scalar(max[i]);
-  }
-  return test;
-}
 
 // A box and its parts, each test mapping cloud points into its own frame; `shapes` the parts
 // themselves, for those that are more than their bounds.
@@ -88,13 +66,7 @@ __attribute__((target_clones("avx2", "default"))) void markInside(const Scalar* 
                                                                   uint8_t* __restrict__ inside)
 {
   for (uint32_t i = 0; i < n; ++i)
-  {
-    const Scalar qx = b.r[0][0] * x[i] + b.r[0][1] * y[i] + b.r[0][2] * z[i] + b.t[0];
-    const Scalar qy = b.r[1][0] * x[i] + b.r[1][1] * y[i] + b.r[1][2] * z[i] + b.t[1];
-    const Scalar qz = b.r[2][0] * x[i] + b.r[2][1] * y[i] + b.r[2][2] * z[i] + b.t[2];
-    inside[i] |= (qx >= b.lo[0]) & (qx <= b.hi[0]) & (qy >= b.lo[1]) & (qy <= b.hi[1]) & (qz >= b.lo[2]) &
-                 (qz <= b.hi[2]);
-  }
+    inside[i] |= insideTest(b, x[i], y[i], z[i]);
 }
 
 // A chunk's columns (read once), and what markInsideParts keeps for a box with parts: the bound
@@ -269,7 +241,16 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
   const uint32_t chunk_points = organized ? kOrganizedChunkPoints : kChunkPoints;
+  // One AABB or a few plain boxes, and nothing else reading the chunk's columns: the boxes test
+  // the points' bytes themselves, the verdicts as bits.
+  std::vector<BoxTest<float>> plain;
+  if constexpr (std::is_same_v<Scalar, float>)
+    if (in_bounds.empty() && moving.empty() && !ray.active() && loadableXyz(xyz.x, xyz.y, xyz.z, layout.point_step) &&
+        std::all_of(tests.begin(), tests.end(), [](const BoxTests<Scalar>& t) { return t.parts.empty(); }))
+      for (const BoxTests<Scalar>& t : tests)
+        plain.push_back(t.bound);
   uint8_t inside[kChunkPoints];
+  uint64_t inside_bits[kChunkPoints / 64];
   uint32_t removed_index[kChunkPoints];  // indices within the chunk, ascending
   ChunkScratch<Scalar> scratch;
 
@@ -284,39 +265,48 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
     {
       const uint32_t n = std::min(chunk_points, layout.width - first);
       const uint8_t* chunk = row_in + std::size_t(first) * step;
-      std::memset(inside, 0, n);
       // An organized chunk is copied first and its x, y, z read from the copy, in L1 by then: one pass
       // over the cloud's memory, not a read and then a copy (a sixth off the one-box crop on an EPYC).
       uint8_t* const chunk_out =
           organized ? out + std::size_t(row) * layout.row_step + std::size_t(first) * step : nullptr;
       if (organized)
         copyBytes(chunk_out, chunk, n * step);
-      if (!tests.empty() || ray.active())
-        readXyz<Scalar>(organized ? chunk_out : chunk, n, step, xyz, scratch.x, scratch.y, scratch.z);
-      for (std::size_t k = 0; k < tests.size(); ++k)
+      uint32_t m = 0;  // the points to remove
+      if (!plain.empty())
       {
-        const uint8_t* in_bound =
-            in_bounds.empty() ? nullptr : in_bounds[k].data() + std::size_t(row) * layout.width + first;
-        if (!tests[k].parts.empty())
-          markInsideParts<Scalar>(n, tests[k], scratch, inside, in_bound);
-        else if (in_bound)
-          for (uint32_t i = 0; i < n; ++i)
-            inside[i] |= in_bound[i];
-        else
-          markInside<Scalar>(scratch.x, scratch.y, scratch.z, n, tests[k].bound, inside);
+        markInsideBits(organized ? chunk_out : chunk, n, step, xyz.x, plain, inside_bits);
+        m = flaggedBitIndices(inside_bits, n, options.invert, removed_index);
       }
-      if (!moving.empty())
+      else
       {
-        posesDuring(chunk, n, step, motions, *options.clock, poses);
-        markInsideMoving<Scalar>(chunk, n, step, xyz, moving, poses, inside);
+        std::memset(inside, 0, n);
+        if (!tests.empty() || ray.active())
+          readXyz<Scalar>(organized ? chunk_out : chunk, n, step, xyz, scratch.x, scratch.y, scratch.z);
+        for (std::size_t k = 0; k < tests.size(); ++k)
+        {
+          const uint8_t* in_bound =
+              in_bounds.empty() ? nullptr : in_bounds[k].data() + std::size_t(row) * layout.width + first;
+          if (!tests[k].parts.empty())
+            markInsideParts<Scalar>(n, tests[k], scratch, inside, in_bound);
+          else if (in_bound)
+            for (uint32_t i = 0; i < n; ++i)
+              inside[i] |= in_bound[i];
+          else
+            markInside<Scalar>(scratch.x, scratch.y, scratch.z, n, tests[k].bound, inside);
+        }
+        if (!moving.empty())
+        {
+          posesDuring(chunk, n, step, motions, *options.clock, poses);
+          markInsideMoving<Scalar>(chunk, n, step, xyz, moving, poses, inside);
+        }
+        if (ray.active())
+          ray.mark<Scalar>(chunk, n, step, xyz, XyzColumns<Scalar>{scratch.x, scratch.y, scratch.z}, inside,
+                           shared_poses && !moving.empty() ? poses.data() : nullptr,
+                           ray_options.organized ? std::optional<RowView>(RowView{first, layout.width, row, layout.height,
+                                                                                  layout.row_step})
+                                                 : std::nullopt);
+        m = flaggedIndices(inside, n, options.invert, removed_index);
       }
-      if (ray.active())
-        ray.mark<Scalar>(chunk, n, step, xyz, XyzColumns<Scalar>{scratch.x, scratch.y, scratch.z}, inside,
-                         shared_poses && !moving.empty() ? poses.data() : nullptr,
-                         ray_options.organized ? std::optional<RowView>(RowView{first, layout.width, row, layout.height,
-                                                                                layout.row_step})
-                                               : std::nullopt);
-      const uint32_t m = flaggedIndices(inside, n, options.invert, removed_index);
       removed += m;
 
       if (organized)

@@ -1,5 +1,5 @@
 // The indices of a chunk's flagged points (internal to the core): the points to remove, the returns
-// that look at the body. Eight flags a load: most chunks flag none or few.
+// that look at the body. Eight flags a load (or 64, as bits): most chunks flag none or few.
 #pragma once
 
 #include <algorithm>
@@ -26,6 +26,22 @@ inline uint32_t flaggedIndices(const uint8_t* flags, uint32_t n, bool invert, ui
       word ^= kOnes >> (8 * (8 - count));
     for (; word; word &= word - 1)
       index[m++] = i + uint32_t(__builtin_ctzll(word)) / 8;
+  }
+  return m;
+}
+
+// The same from flags as bits: point i is bit i % 64 of bits[i / 64] (the bits past n clear).
+inline uint32_t flaggedBitIndices(const uint64_t* bits, uint32_t n, bool invert, uint32_t* index)
+{
+  uint32_t m = 0;
+  for (uint32_t i = 0; i < n; i += 64)
+  {
+    const uint32_t count = std::min(64u, n - i);
+    uint64_t word = bits[i / 64];
+    if (invert)
+      word ^= ~uint64_t(0) >> (64 - count);
+    for (; word; word &= word - 1)
+      index[m++] = i + uint32_t(__builtin_ctzll(word));
   }
   return m;
 }

@@ -2,8 +2,11 @@
 // points handed out, the inclusive bounds, invert, and boxes the sensor moves against.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include "aabb_body_filter/crop.hpp"
@@ -133,4 +136,105 @@ TEST(Crop, MalformedInputWritesNothing)
   EXPECT_THROW(cropCloud(c.data.data(), c.data.size(), c.layout, {inverted}, CropOptions{}, out.data()),
                std::invalid_argument);
   EXPECT_EQ(out, std::vector<uint8_t>(c.data.size(), 0x77));
+}
+
+namespace
+{
+// x, y, z (FLOAT32) at offset `at` of points `step` bytes long, the other bytes a pattern.
+Cloud strideCloud(const std::vector<Eigen::Vector3f>& points, uint32_t step, uint32_t at, uint32_t height)
+{
+  Cloud c;
+  const uint32_t width = uint32_t(points.size()) / height;
+  c.layout = CloudLayout{{{"x", at, 7, 1}, {"y", at + 4, 7, 1}, {"z", at + 8, 7, 1}}, width, height, step,
+                         width * step, false, false};
+  c.data.resize(points.size() * step);
+  for (std::size_t i = 0; i < c.data.size(); ++i)
+    c.data[i] = uint8_t(i * 7 + 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    std::memcpy(c.data.data() + step * i + at, points[i].data(), 12);
+  return c;
+}
+
+// Whether p lies in the box, in float, with the products and sums in the core's order.
+bool insideInFloat(const Box& box, const Eigen::Vector3f& p)
+{
+  const Eigen::Matrix4d& m = box.box_from_cloud.matrix();
+  for (int i = 0; i < 3; ++i)
+  {
+    volatile float sum = float(m(i, 0)) * p.x();  // volatile: no fused multiply-add either
+    sum = sum + float(m(i, 1)) * p.y();
+    sum = sum + float(m(i, 2)) * p.z();
+    const float q = sum + float(m(i, 3));
+    if (!(q >= float(box.min[i]) && q <= float(box.max[i])))
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
+// Plain boxes test the points' bytes in place, eight at a time where they can: every layout, chunk
+// remainder, count of boxes and invert gives the verdicts of the test written out in float, on the
+// faces to the last bit too.
+TEST(Crop, PlainBoxesGiveTheSameVerdictsInEveryLayout)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> around(-0.3, 1.3);
+  std::vector<Box> boxes;
+  for (int k = 0; k < 3; ++k)
+  {
+    Eigen::Isometry3d box_from_cloud = Eigen::Isometry3d::Identity();
+    box_from_cloud.rotate(Eigen::AngleAxisd(0.3 + k, Eigen::Vector3d(1, 2, 3 - k).normalized()));
+    box_from_cloud.pretranslate(Eigen::Vector3d(0.1 * k, -0.2, 0.05));
+    boxes.push_back(makeBox({0.1 * k, 0, 0}, {0.6 + 0.1 * k, 0.5, 0.4}, box_from_cloud.matrix()));
+  }
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 1000; ++i)
+  {
+    const Box& box = boxes[i % 3];
+    Eigen::Vector3d q(around(rng), around(rng), around(rng));
+    if (i % 2)  // on a face, or a float's step either side of it
+    {
+      const int axis = i / 2 % 3;
+      q[axis] = (i / 6 % 2 ? box.max : box.min)[axis];
+    }
+    Eigen::Vector3f p = (box.box_from_cloud.inverse() * q).cast<float>();
+    if (i % 4 == 3)
+      p[i / 4 % 3] = std::nextafter(p[i / 4 % 3], i % 8 == 3 ? 1e9f : -1e9f);
+    points.push_back(p);
+  }
+  points[5] = Eigen::Vector3f(std::nanf(""), 0.3f, 0.2f);
+  points[6] = Eigen::Vector3f(0.3f, std::numeric_limits<float>::infinity(), 0.2f);
+  struct Layout
+  {
+    uint32_t step, at, width, height;
+  };
+  // Ouster's 48 bytes, Velodyne's unaligned 22, 12 bytes (no room for a 16-byte load), x not first;
+  // widths with a remainder of eight, organized and packed
+  for (const Layout& l : {Layout{48, 0, 1000, 1}, Layout{48, 16, 500, 2}, Layout{22, 0, 131, 1}, Layout{22, 4, 125, 8},
+                          Layout{12, 0, 1000, 1}, Layout{16, 0, 7, 1}, Layout{48, 0, 13, 1}})
+    for (std::size_t count : {1u, 3u})
+      for (bool invert : {false, true})
+      {
+        const std::vector<Eigen::Vector3f> cloud_points(points.begin(), points.begin() + l.width * l.height);
+        const Cloud c = strideCloud(cloud_points, l.step, l.at, l.height);
+        const std::vector<Box> used(boxes.begin(), boxes.begin() + count);
+        CropOptions options;
+        options.invert = invert;
+        std::vector<uint8_t> out(c.data.size()), removed(c.data.size());
+        const CropResult r = cropCloud(c.data.data(), c.data.size(), c.layout, used, options, out.data(), removed.data());
+        std::vector<uint8_t> expected_removed;
+        for (std::size_t i = 0; i < cloud_points.size(); ++i)
+        {
+          const Eigen::Vector3f& p = cloud_points[i];
+          const bool in = std::any_of(used.begin(), used.end(), [&](const Box& b) { return insideInFloat(b, p); });
+          if (in != invert)
+            expected_removed.insert(expected_removed.end(), c.data.begin() + i * l.step,
+                                    c.data.begin() + (i + 1) * l.step);
+        }
+        SCOPED_TRACE(testing::Message() << "step " << l.step << " x at " << l.at << " width " << l.width << " height "
+                                        << l.height << ", " << count << " boxes, invert " << invert);
+        EXPECT_EQ(r.removed_points * l.step, expected_removed.size());
+        removed.resize(r.removed_data_size);
+        EXPECT_TRUE(removed == expected_removed) << "the removed points, in order, byte for byte";
+      }
 }
