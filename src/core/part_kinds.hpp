@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "aabb_body_filter/part_shape.hpp"
 #include "box_footprint.hpp"
 #include "hull_clip.hpp"
@@ -313,16 +317,46 @@ inline void clipLinearAlways(double slope, double room, double& t0, double& t1, 
   outside |= std::abs(slope) < kParallel && room < 0;
 }
 
-inline Clip clipPart(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
-                     double& t1)
+// Clips [t0, t1] to the bounds, each moving out by spread * t along the ray: its slabs; false when
+// nothing is left. clipLinearAlways on each, the two of an axis side by side where SSE2 is (every
+// x86-64 CPU): one division for two, no branch, the same bits.
+inline bool clipBounds(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread,
+                       double& t0, double& t1)
 {
+#if defined(__SSE2__)
+  const __m128d grow = _mm_set1_pd(spread), parallel = _mm_set1_pd(kParallel);
+  const __m128d minus_parallel = _mm_set1_pd(-kParallel), sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd();
+  __m128d near = _mm_set1_pd(t0), far = _mm_set1_pd(t1), outside = zero;
+  for (int i = 0; i < 3; ++i)
+  {
+    // lane 0 the lower bound's slab, lane 1 the upper's
+    const __m128d slope = _mm_sub_pd(_mm_xor_pd(_mm_set1_pd(u[i]), _mm_set_pd(0.0, -0.0)), grow);
+    const __m128d room = _mm_sub_pd(_mm_set_pd(part.max[i], o[i]), _mm_set_pd(o[i], part.min[i]));
+    const __m128d t = _mm_div_pd(room, slope);
+    const __m128d leaving = _mm_cmpge_pd(slope, parallel), entering = _mm_cmple_pd(slope, minus_parallel);
+    far = _mm_or_pd(_mm_and_pd(leaving, _mm_min_pd(t, far)), _mm_andnot_pd(leaving, far));
+    near = _mm_or_pd(_mm_and_pd(entering, _mm_max_pd(t, near)), _mm_andnot_pd(entering, near));
+    const __m128d flat = _mm_cmplt_pd(_mm_andnot_pd(sign, slope), parallel);
+    outside = _mm_or_pd(outside, _mm_and_pd(flat, _mm_cmplt_pd(room, zero)));
+  }
+  t0 = _mm_cvtsd_f64(_mm_max_pd(_mm_unpackhi_pd(near, near), near));
+  t1 = _mm_cvtsd_f64(_mm_min_pd(_mm_unpackhi_pd(far, far), far));
+  return _mm_movemask_pd(outside) == 0 && t0 <= t1;
+#else
   bool outside = false;
-  for (int i = 0; i < 3; ++i)  // the bounds, each moving out by spread * t along the ray: its slabs
+  for (int i = 0; i < 3; ++i)
   {
     clipLinearAlways(-(u[i] + spread), o[i] - part.min[i], t0, t1, outside);
     clipLinearAlways(u[i] - spread, part.max[i] - o[i], t0, t1, outside);
   }
-  if (outside || !(t0 <= t1))
+  return !outside && t0 <= t1;
+#endif
+}
+
+inline Clip clipPart(const BoxPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& u, double spread, double& t0,
+                     double& t1)
+{
+  if (!clipBounds(part, o, u, spread, t0, t1))
     return Clip::Missed;
   return withKind(part.shape, [&](auto k) { return decltype(k)::clip(part, o, u, spread, t0, t1); });
 }
