@@ -212,47 +212,116 @@ inline void setXyzNaN(uint8_t* point, const XyzAccess& xyz)
   std::memcpy(point + xyz.z, &nan, sizeof(Scalar));
 }
 
+// What decides which points of a chunk go: the boxes (still, or moving with the sweep), the ray
+// test, and where they are read from.
+template <typename Scalar>
+class ChunkVerdicts
+{
+public:
+  ChunkVerdicts(const uint8_t* data, const CloudLayout& layout, const XyzAccess& xyz, const std::vector<Box>& boxes,
+                const CropOptions& options)
+    : layout_(layout), xyz_(xyz), options_(options), ray_options_(rayOptionsFor(options.ray, layout)),
+      ray_(options.ray_boxes.empty() ? boxes : options.ray_boxes, ray_options_, options.clock)
+  {
+    for (const Box& box : boxes)
+      if (box.box_from_cloud_end)
+      {
+        moving_.push_back(&box);
+        motions_.emplace_back(box);
+      }
+      else
+        still_.push_back(box);
+    tests_ = prepareBoxes<Scalar>(still_);
+    // ~crop_engine pcl: pcl::CropBox finds what lies in each box's bounds, over the whole cloud first
+    if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still_.empty())
+      in_bounds_ = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still_);
+    // One AABB or a few plain boxes, and nothing else reading the chunk's columns: the boxes test
+    // the points' bytes themselves, the verdicts as bits.
+    if constexpr (std::is_same_v<Scalar, float>)
+      if (in_bounds_.empty() && moving_.empty() && !ray_.active() &&
+          loadableXyz(xyz.x, xyz.y, xyz.z, layout.point_step) &&
+          std::all_of(tests_.begin(), tests_.end(), [](const BoxTests<Scalar>& t) { return t.parts.empty(); }))
+        for (const BoxTests<Scalar>& t : tests_)
+          plain_.push_back(t.bound);
+  }
+
+  const RayTest& ray() const { return ray_; }
+
+  // The indices of the points of the chunk at (row, first) to remove, ascending, into `index`; how
+  // many. x, y, z are read from `tested` (the chunk or its copy), the rest from `chunk`.
+  uint32_t removed(const uint8_t* chunk, const uint8_t* tested, uint32_t row, uint32_t first, uint32_t n,
+                   uint32_t* index)
+  {
+    const std::size_t step = layout_.point_step;
+    if (!plain_.empty())
+    {
+      markInsideBits(tested, n, step, xyz_.x, plain_, inside_bits_);
+      return flaggedBitIndices(inside_bits_, n, options_.invert, index);
+    }
+    std::memset(inside_, 0, n);
+    if (!tests_.empty() || ray_.active())
+      readXyz<Scalar>(tested, n, step, xyz_, scratch_.x, scratch_.y, scratch_.z);
+    for (std::size_t k = 0; k < tests_.size(); ++k)
+    {
+      const uint8_t* in_bound =
+          in_bounds_.empty() ? nullptr : in_bounds_[k].data() + std::size_t(row) * layout_.width + first;
+      if (!tests_[k].parts.empty())
+        markInsideParts<Scalar>(n, tests_[k], scratch_, inside_, in_bound);
+      else if (in_bound)
+        for (uint32_t i = 0; i < n; ++i)
+          inside_[i] |= in_bound[i];
+      else
+        markInside<Scalar>(scratch_.x, scratch_.y, scratch_.z, n, tests_[k].bound, inside_);
+    }
+    if (!moving_.empty())
+    {
+      posesDuring(chunk, n, step, motions_, *options_.clock, poses_);
+      markInsideMoving<Scalar>(chunk, n, step, xyz_, moving_, poses_, inside_);
+    }
+    // the ray test's moving boxes are these, in this order, unless it has a body of its own
+    const bool shared_poses = options_.ray_boxes.empty() && !moving_.empty();
+    if (ray_.active())
+      ray_.mark<Scalar>(chunk, n, step, xyz_, XyzColumns<Scalar>{scratch_.x, scratch_.y, scratch_.z}, inside_,
+                        shared_poses ? poses_.data() : nullptr,
+                        ray_options_.organized
+                            ? std::optional<RowView>(RowView{first, layout_.width, row, layout_.height, layout_.row_step})
+                            : std::nullopt);
+    return flaggedIndices(inside_, n, options_.invert, index);
+  }
+
+private:
+  static RayOptions rayOptionsFor(RayOptions ray, const CloudLayout& layout)
+  {
+    ray.organized |= layout.height > 1;  // a scan's one row is organized too
+    return ray;
+  }
+
+  const CloudLayout& layout_;
+  const XyzAccess xyz_;
+  const CropOptions& options_;
+  const RayOptions ray_options_;
+  const RayTest ray_;
+  std::vector<Box> still_;  // tests_ point into their parts
+  std::vector<const Box*> moving_;
+  std::vector<BoxMotion> motions_;
+  std::vector<Eigen::Isometry3d> poses_;  // of the moving boxes, per point of a chunk
+  std::vector<BoxTests<Scalar>> tests_;
+  std::vector<std::vector<uint8_t>> in_bounds_;
+  std::vector<BoxTest<float>> plain_;
+  uint8_t inside_[kChunkPoints];
+  uint64_t inside_bits_[kChunkPoints / 64];
+  ChunkScratch<Scalar> scratch_;
+};
+
 template <typename Scalar>
 CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAccess& xyz,
                      const std::vector<Box>& boxes, const CropOptions& options, uint8_t* out, uint8_t* removed_out)
 {
-  std::vector<Box> still;
-  std::vector<const Box*> moving;
-  std::vector<BoxMotion> motions;
-  for (const Box& box : boxes)
-    if (box.box_from_cloud_end)
-    {
-      moving.push_back(&box);
-      motions.emplace_back(box);
-    }
-    else
-      still.push_back(box);
-  std::vector<Eigen::Isometry3d> poses;  // of the moving boxes, per point of a chunk
-  // the ray test's moving boxes are these, in this order, unless it has a body of its own
-  const bool shared_poses = options.ray_boxes.empty();
-  const auto tests = prepareBoxes<Scalar>(still);
-  // ~crop_engine pcl: pcl::CropBox finds what lies in each box's bounds, over the whole cloud first
-  std::vector<std::vector<uint8_t>> in_bounds;
-  if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still.empty())
-    in_bounds = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still);
-  RayOptions ray_options = options.ray;
-  ray_options.organized |= layout.height > 1;  // a scan's one row is organized too
-  const RayTest ray(options.ray_boxes.empty() ? boxes : options.ray_boxes, ray_options, options.clock);
+  ChunkVerdicts<Scalar> verdicts(data, layout, xyz, boxes, options);
   const std::size_t step = layout.point_step;
   const bool organized = layout.height > 1 && options.keep_organized;
   const uint32_t chunk_points = organized ? kOrganizedChunkPoints : kChunkPoints;
-  // One AABB or a few plain boxes, and nothing else reading the chunk's columns: the boxes test
-  // the points' bytes themselves, the verdicts as bits.
-  std::vector<BoxTest<float>> plain;
-  if constexpr (std::is_same_v<Scalar, float>)
-    if (in_bounds.empty() && moving.empty() && !ray.active() && loadableXyz(xyz.x, xyz.y, xyz.z, layout.point_step) &&
-        std::all_of(tests.begin(), tests.end(), [](const BoxTests<Scalar>& t) { return t.parts.empty(); }))
-      for (const BoxTests<Scalar>& t : tests)
-        plain.push_back(t.bound);
-  uint8_t inside[kChunkPoints];
-  uint64_t inside_bits[kChunkPoints / 64];
   uint32_t removed_index[kChunkPoints];  // indices within the chunk, ascending
-  ChunkScratch<Scalar> scratch;
 
   uint8_t* out_cursor = out;
   uint8_t* removed_cursor = removed_out;
@@ -271,42 +340,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
           organized ? out + std::size_t(row) * layout.row_step + std::size_t(first) * step : nullptr;
       if (organized)
         copyBytes(chunk_out, chunk, n * step);
-      uint32_t m = 0;  // the points to remove
-      if (!plain.empty())
-      {
-        markInsideBits(organized ? chunk_out : chunk, n, step, xyz.x, plain, inside_bits);
-        m = flaggedBitIndices(inside_bits, n, options.invert, removed_index);
-      }
-      else
-      {
-        std::memset(inside, 0, n);
-        if (!tests.empty() || ray.active())
-          readXyz<Scalar>(organized ? chunk_out : chunk, n, step, xyz, scratch.x, scratch.y, scratch.z);
-        for (std::size_t k = 0; k < tests.size(); ++k)
-        {
-          const uint8_t* in_bound =
-              in_bounds.empty() ? nullptr : in_bounds[k].data() + std::size_t(row) * layout.width + first;
-          if (!tests[k].parts.empty())
-            markInsideParts<Scalar>(n, tests[k], scratch, inside, in_bound);
-          else if (in_bound)
-            for (uint32_t i = 0; i < n; ++i)
-              inside[i] |= in_bound[i];
-          else
-            markInside<Scalar>(scratch.x, scratch.y, scratch.z, n, tests[k].bound, inside);
-        }
-        if (!moving.empty())
-        {
-          posesDuring(chunk, n, step, motions, *options.clock, poses);
-          markInsideMoving<Scalar>(chunk, n, step, xyz, moving, poses, inside);
-        }
-        if (ray.active())
-          ray.mark<Scalar>(chunk, n, step, xyz, XyzColumns<Scalar>{scratch.x, scratch.y, scratch.z}, inside,
-                           shared_poses && !moving.empty() ? poses.data() : nullptr,
-                           ray_options.organized ? std::optional<RowView>(RowView{first, layout.width, row, layout.height,
-                                                                                  layout.row_step})
-                                                 : std::nullopt);
-        m = flaggedIndices(inside, n, options.invert, removed_index);
-      }
+      const uint32_t m = verdicts.removed(chunk, organized ? chunk_out : chunk, row, first, n, removed_index);
       removed += m;
 
       if (organized)
@@ -340,7 +374,7 @@ CropResult cropTyped(const uint8_t* data, const CloudLayout& layout, const XyzAc
   }
 
   CropResult result;
-  result.ray_left_out = ray.leftOut();
+  result.ray_left_out = verdicts.ray().leftOut();
   result.removed_points = removed;
   result.removed_data_size = removed_cursor ? std::size_t(removed_cursor - removed_out) : 0;
   if (organized)
