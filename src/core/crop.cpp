@@ -235,14 +235,17 @@ public:
     // ~crop_engine pcl: pcl::CropBox finds what lies in each box's bounds, over the whole cloud first
     if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still_.empty())
       in_bounds_ = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still_);
-    // One AABB or a few plain boxes, and nothing else reading the chunk's columns: the boxes test
-    // the points' bytes themselves, the verdicts as bits.
+    // Without the ray test or a moving box, the boxes' bounds test the points' bytes themselves
+    // first, the verdicts as bits: they decide for plain boxes (one AABB), and for every chunk with
+    // no point in a bound; the parts' tests read the columns of the others.
     if constexpr (std::is_same_v<Scalar, float>)
-      if (in_bounds_.empty() && moving_.empty() && !ray_.active() &&
-          loadableXyz(xyz.x, xyz.y, xyz.z, layout.point_step) &&
-          std::all_of(tests_.begin(), tests_.end(), [](const BoxTests<Scalar>& t) { return t.parts.empty(); }))
+      if (in_bounds_.empty() && moving_.empty() && !ray_.active() && loadableXyz(xyz.x, xyz.y, xyz.z, layout.point_step))
+      {
         for (const BoxTests<Scalar>& t : tests_)
-          plain_.push_back(t.bound);
+          bounds_.push_back(t.bound);
+        bounds_decide_ =
+            std::all_of(tests_.begin(), tests_.end(), [](const BoxTests<Scalar>& t) { return t.parts.empty(); });
+      }
   }
 
   const RayTest& ray() const { return ray_; }
@@ -253,10 +256,11 @@ public:
                    uint32_t* index)
   {
     const std::size_t step = layout_.point_step;
-    if (!plain_.empty())
+    if (!bounds_.empty())
     {
-      markInsideBits(tested, n, step, xyz_.x, plain_, inside_bits_);
-      return flaggedBitIndices(inside_bits_, n, options_.invert, index);
+      markInsideBits(tested, n, step, xyz_.x, bounds_, inside_bits_);
+      if (bounds_decide_ || std::all_of(inside_bits_, inside_bits_ + (n + 63) / 64, [](uint64_t w) { return w == 0; }))
+        return flaggedBitIndices(inside_bits_, n, options_.invert, index);
     }
     std::memset(inside_, 0, n);
     if (!tests_.empty() || ray_.active())
@@ -307,7 +311,8 @@ private:
   std::vector<Eigen::Isometry3d> poses_;  // of the moving boxes, per point of a chunk
   std::vector<BoxTests<Scalar>> tests_;
   std::vector<std::vector<uint8_t>> in_bounds_;
-  std::vector<BoxTest<float>> plain_;
+  std::vector<BoxTest<float>> bounds_;  // of every box, when they test the bytes
+  bool bounds_decide_ = false;          // every box is its bounds alone
   uint8_t inside_[kChunkPoints];
   uint64_t inside_bits_[kChunkPoints / 64];
   ChunkScratch<Scalar> scratch_;

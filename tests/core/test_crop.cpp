@@ -238,3 +238,42 @@ TEST(Crop, PlainBoxesGiveTheSameVerdictsInEveryLayout)
         EXPECT_TRUE(removed == expected_removed) << "the removed points, in order, byte for byte";
       }
 }
+
+// A box with parts: where no point of a chunk lies in its bounds the bytes decide, elsewhere the
+// parts read the columns; the points it removes are the same in a layout whose x, y, z the bytes
+// test cannot load (12-byte points).
+TEST(Crop, ABoxWithPartsRemovesTheSamePointsWhereverItsBoundsAreTested)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::Isometry3d cylinder_in_box = Eigen::Isometry3d::Identity(), sphere_in_box = Eigen::Isometry3d::Identity();
+  cylinder_in_box.translate(Eigen::Vector3d(0.4, 0.1, 0)).rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()));
+  sphere_in_box.translate(Eigen::Vector3d(0.4, -0.2, 0.1));
+  Box box = makeBox({0.1, -0.5, -0.3}, {0.7, 0.4, 0.4}, Eigen::Matrix4d::Identity());
+  BoxPart cylinder{{-0.1, -0.1, -0.2}, {0.1, 0.1, 0.2}, cylinder_in_box.inverse(), PartShape::Cylinder, 0.1, {}, "c", 0};
+  BoxPart sphere{{-0.15, -0.15, -0.15}, {0.15, 0.15, 0.15}, sphere_in_box.inverse(), PartShape::Sphere, 0.15, {}, "s", 0};
+  box.parts = {cylinder, sphere};
+  // 600 columns, 4 rows: chunks far from the box (x < 0) and chunks through it
+  std::vector<Eigen::Vector3f> points;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 600; ++c)
+      points.push_back(Eigen::Vector3d(c < 300 ? -1 + unit(rng) * 0.5 : 0.4 + unit(rng) * 0.4, unit(rng) * 0.5,
+                                       unit(rng) * 0.4)
+                           .cast<float>());
+  std::vector<std::vector<bool>> removed;
+  for (const auto& [step, height] : {std::pair<uint32_t, uint32_t>{48, 4}, {12, 4}, {48, 1}, {12, 1}})
+  {
+    const Cloud c = strideCloud(points, step, 0, height);
+    std::vector<uint8_t> out(c.data.size()), handed(c.data.size());
+    const CropResult r = cropCloud(c.data.data(), c.data.size(), c.layout, {box}, CropOptions{}, out.data(), handed.data());
+    std::vector<bool> flags(points.size(), false);  // the points handed out as removed, by their x, y, z
+    for (std::size_t k = 0; k < r.removed_data_size / step; ++k)
+      for (std::size_t i = 0; i < points.size(); ++i)
+        flags[i] = flags[i] || std::memcmp(handed.data() + k * step, points[i].data(), 12) == 0;
+    removed.push_back(flags);
+    ASSERT_GT(r.removed_points, 20u);
+    ASSERT_LT(r.removed_points, points.size() / 2);
+  }
+  for (std::size_t k = 1; k < removed.size(); ++k)
+    EXPECT_TRUE(removed[k] == removed[0]) << "layout " << k << " removes other points";
+}
