@@ -51,12 +51,33 @@ def test_the_simulated_robot_stands_off_its_model_by_millimetres():
 def test_the_defaults_remove_the_real_robot_and_its_veil_and_keep_the_scene(scenes, boxes, environment_removed):
     filtered = total(scenes, boxes)
     assert filtered["robot left"] == 0
-    assert filtered["veil left (%)"] <= 6.0
+    assert filtered["veil left (%)"] <= 4.0
     assert filtered["environment removed (%)"] <= environment_removed
     # without ~ray_padding the model alone leaves the real robot's noisy returns and its veil
     unpadded = total(scenes, boxes, ray_padding=0.0)
     assert unpadded["robot left"] > 20
     assert unpadded["veil left (%)"] > 4 * filtered["veil left (%)"]
+
+
+@pytest.fixture(scope="module")
+def head_scenes():
+    """The head under the lidar, its top 2.5 cm below it, the rendered head a few millimetres off its box:
+    tilted down 17 degrees (3.0 s), and level (0.15 s)."""
+    urdf = package_text("urdf/hexapod.urdf")
+    room = demo_config("demo_scene")["scene"]
+    return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed) for t, seed in ((3.0, 28), (0.15, 21))]
+
+
+@pytest.mark.parametrize("boxes, environment_removed", [("shapes", 0.15), ("links", 0.2)])
+def test_the_head_just_under_the_lidar_leaves_neither_its_returns_nor_its_veil(head_scenes, boxes,
+                                                                               environment_removed):
+    """A few millimetres of model error, 2.5 cm from the lidar, is more than 3 degrees: the padding's
+    bound in angle there must be wider (with 3 degrees 22 of the head's returns and 15% of the veil stay)."""
+    filtered = total(head_scenes, boxes)
+    assert filtered["robot"] > 10000 and filtered["veil"] > 500
+    assert filtered["robot left"] == 0
+    assert filtered["veil left (%)"] <= 4.0
+    assert filtered["environment removed (%)"] <= environment_removed
 
 
 def test_the_robots_aabb_hides_nothing_behind_it(scenes):

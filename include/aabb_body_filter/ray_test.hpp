@@ -50,9 +50,11 @@ struct RayOptions
 // by rayPadding, plus this (m, float rounding of a float32 point).
 constexpr double kRaySlack = 1e-6;
 
-// The angle (rad, 3 degrees) a part's padding may add to it as seen from the origin: a part a few
+// The angle (rad, 6 degrees) a part's padding may add to it as seen from the origin: a part a few
 // centimetres from the lidar, grown by a centimetre, would put a wide cone of the scene in its band.
-constexpr double kMaxPaddingAngle = 0.05236;
+// A robot's parts stand a few millimetres off their model, which at the 2.5 cm from the demo's
+// lidar to its head is more than 3 degrees.
+constexpr double kMaxPaddingAngle = 0.10472;
 
 // What a part grows by `distance` m from the origin: `padding` (m), at most distance *
 // tan(kMaxPaddingAngle).
@@ -90,6 +92,11 @@ constexpr double kHalfMaximumShare = 0.5887;
 // way (5 cm of 0.1 m: 2 sigma of a 1 cm lidar's surface carried over from two returns beyond, and
 // the return on the other side must be nearer by as much).
 constexpr double kJumpShare = 0.5;
+
+// Where a mixed pixel's footprint meets the surface behind the body, it meets it on the side away
+// from the body: the surface it is measured against is carried back to this share of a step of the
+// grid short of the return's own direction.
+constexpr double kFootprintLead = 0.25;
 
 // How many returns beside one inFrontOfScene climbs to find the scene: a beam whose footprint's
 // tails span twelve steps of the grid makes a ramp of mixed pixels that long.

@@ -515,8 +515,8 @@ Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
 // kNearerShare of the way from where the ray meets the band, band_entry, to this return), and on the
 // other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
 // grid's step), the first returns that are one surface (two as near as jump = range_tolerance *
-// kJumpShare, or three in a line), carried back, lie farther by more than jump than this return
-// and than the nearer one. A mixed pixel between the body and what lies behind it does; a return of a
+// kJumpShare, or three in a line), carried back (to kFootprintLead of a step short of this return),
+// lie farther by more than jump than this return and than the nearer one. A mixed pixel between the body and what lies behind it does; a return of a
 // surface seen past the body (the ground, even at a grazing angle, or where it meets a wall) lies on
 // that surface, as does the return beside it, and does not.
 template <typename Scalar>
@@ -549,7 +549,7 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
       if (in_line || std::abs(b - a) <= jump)
       {
         const double slope = in_line ? (c - a) / 2 : b - a;  // over two steps when it can: half the noise
-        if (a - k * slope - range > jump && a - (k + 1) * slope - nearer > jump)
+        if (a - (k - kFootprintLead) * slope - range > jump && a - (k + 1) * slope - nearer > jump)
           return true;
         break;  // the nearest surface beyond lies where this one is
       }
