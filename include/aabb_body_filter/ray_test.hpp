@@ -50,11 +50,12 @@ struct RayOptions
 // by rayPadding, plus this (m, float rounding of a float32 point).
 constexpr double kRaySlack = 1e-6;
 
-// The angle (rad, 6 degrees) a part's padding may add to it as seen from the origin: a part a few
+// The angle (rad, 4 degrees) a part's padding may add to it as seen from the origin: a part a few
 // centimetres from the lidar, grown by a centimetre, would put a wide cone of the scene in its band.
 // A robot's parts stand a few millimetres off their model, which at the 2.5 cm from the demo's
-// lidar to its head is more than 3 degrees.
-constexpr double kMaxPaddingAngle = 0.10472;
+// lidar to its head is more than 3 degrees; every degree more widens the band of the parts beside
+// the sensor (the hexapod's ray test: a tenth more work at 4 degrees, two fifths at 6).
+constexpr double kMaxPaddingAngle = 0.069813;
 
 // What a part grows by `distance` m from the origin: `padding` (m), at most distance *
 // tan(kMaxPaddingAngle).

@@ -73,7 +73,7 @@ const ParamTable<FilterConfig>& FilterConfig::table()
                   "along each ray by its radius."),
       numberParam("ray_padding", &C::ray_padding, 0, kMaxRayPadding, "m", Tunable::Yes,
                   "How far the robot may stand off its model: the ray test grows each part by this, by at most "
-                  "6 degrees as seen from the sensor."),
+                  "4 degrees as seen from the sensor."),
       choiceParam("crop_engine", &C::crop_engine, Tunable::No,
                   "What tests the boxes' bounds: the native single pass, or pcl::CropBox (the same output, slower)."),
   };

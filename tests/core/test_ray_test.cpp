@@ -121,10 +121,10 @@ TEST(RayTest, ALinkBoxHidesWhatLiesBehindItsOutlineOnly)
 TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
 {
   EXPECT_DOUBLE_EQ(rayPadding(0.01, 2.0), 0.01);
-  EXPECT_NEAR(rayPadding(0.01, 0.08), 0.08 * std::tan(kMaxPaddingAngle), 1e-12) << "8 cm away: 8.4 mm";
+  EXPECT_NEAR(rayPadding(0.01, 0.08), 0.08 * std::tan(kMaxPaddingAngle), 1e-12) << "8 cm away: 5.6 mm";
   EXPECT_EQ(rayPadding(0.01, -1.0), 0.0);
   // a 0.5 m cube 2 m away grows by 1 cm; so does a 5 cm cube 5 cm from the sensor, but a ray must
-  // also pass within 6 degrees of it
+  // also pass within 4 degrees of it
   Box far;
   far.min = Eigen::Vector3d::Constant(-0.5);
   far.max = Eigen::Vector3d::Constant(0.5);
@@ -146,13 +146,13 @@ TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
   const RayPart near_part = rayParts(near, o, padded)[0];
   EXPECT_NEAR(near_part.part.max.y(), 0.06, 1e-5);
   EXPECT_TRUE(near_part.near);
-  // rays past the near face's rim, 7 cm away (6 degrees there: 7.4 mm), 2 mm and 13 mm beside it in
-  // the face's plane (1.3 mm and 8.3 mm from the rim itself)
+  // rays past the near face's rim, 7 cm away (4 degrees there: 4.9 mm), 2 mm and 11 mm beside it in
+  // the face's plane (1.3 mm and 7 mm from the rim itself)
   const auto past_rim = [&](double beside_rim) {
     return Eigen::Vector3d(1.0, (0.05 + beside_rim) / 0.05 * 1.1, 0);  // through (-0.05, 0.05 + beside_rim)
   };
   EXPECT_NE(shadowOf(near_part, o, past_rim(0.002), padded), Shadow::None);
-  EXPECT_EQ(shadowOf(near_part, o, past_rim(0.013), padded), Shadow::None) << "within 1 cm, but past 6 degrees";
+  EXPECT_EQ(shadowOf(near_part, o, past_rim(0.011), padded), Shadow::None) << "within 1 cm, but past 4 degrees";
   EXPECT_NE(shadowOf(rayParts(far, {-2.5, 0, 0}, padded)[0], {-2.5, 0, 0}, {1.0, 0.508 * 3.5 / 2, 0}, padded),
             Shadow::None)
       << "8 mm beside the far cube: within its 1 cm";
