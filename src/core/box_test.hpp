@@ -29,14 +29,26 @@ BoxTest<Scalar> prepareTest(const Eigen::Isometry3d& frame_from_cloud, const Eig
   return test;
 }
 
-// Whether q = r p + t lies in the box; sums in this order, without fused multiply-adds, in every
-// path that tests a point, so that each gives the same verdict. A NaN coordinate fails.
+// q = r p + t, the point in the box's frame: sums in this order, without fused multiply-adds, in
+// every path that tests a point, so that each gives the same verdict.
+template <typename Scalar>
+struct InFrame
+{
+  Scalar x, y, z;
+};
+
+template <typename Scalar>
+inline InFrame<Scalar> inFrame(const BoxTest<Scalar>& b, Scalar x, Scalar y, Scalar z)
+{
+  return {b.r[0][0] * x + b.r[0][1] * y + b.r[0][2] * z + b.t[0], b.r[1][0] * x + b.r[1][1] * y + b.r[1][2] * z + b.t[1],
+          b.r[2][0] * x + b.r[2][1] * y + b.r[2][2] * z + b.t[2]};
+}
+
+// Whether the point lies in the box's bounds. A NaN coordinate fails.
 template <typename Scalar>
 inline bool insideTest(const BoxTest<Scalar>& b, Scalar x, Scalar y, Scalar z)
 {
-  const Scalar qx = b.r[0][0] * x + b.r[0][1] * y + b.r[0][2] * z + b.t[0];
-  const Scalar qy = b.r[1][0] * x + b.r[1][1] * y + b.r[1][2] * z + b.t[1];
-  const Scalar qz = b.r[2][0] * x + b.r[2][1] * y + b.r[2][2] * z + b.t[2];
-  return (qx >= b.lo[0]) & (qx <= b.hi[0]) & (qy >= b.lo[1]) & (qy <= b.hi[1]) & (qz >= b.lo[2]) & (qz <= b.hi[2]);
+  const InFrame<Scalar> q = inFrame(b, x, y, z);
+  return (q.x >= b.lo[0]) & (q.x <= b.hi[0]) & (q.y >= b.lo[1]) & (q.y <= b.hi[1]) & (q.z >= b.lo[2]) & (q.z <= b.hi[2]);
 }
 }  // namespace aabb_body_filter

@@ -121,11 +121,8 @@ void markInsideParts(uint32_t n, const BoxTests<Scalar>& box, ChunkScratch<Scala
     for (uint32_t j = 0; j < c; ++j)
       if (s.bound[j] && !s.hit[j])
       {
-        const auto& r = bound.r;
-        const Scalar qx = r[0][0] * s.cx[j] + r[0][1] * s.cy[j] + r[0][2] * s.cz[j] + bound.t[0];
-        const Scalar qy = r[1][0] * s.cx[j] + r[1][1] * s.cy[j] + r[1][2] * s.cz[j] + bound.t[1];
-        const Scalar qz = r[2][0] * s.cx[j] + r[2][1] * s.cy[j] + r[2][2] * s.cz[j] + bound.t[2];
-        s.hit[j] = insideShape(*box.shapes[k], qx, qy, qz);
+        const InFrame<Scalar> q = inFrame(bound, s.cx[j], s.cy[j], s.cz[j]);
+        s.hit[j] = insideShape(*box.shapes[k], q.x, q.y, q.z);
       }
   }
   for (uint32_t j = 0; j < c; ++j)
@@ -239,7 +236,7 @@ public:
     // first, the verdicts as bits: they decide for plain boxes (one AABB), and for every chunk with
     // no point in a bound; the parts' tests read the columns of the others.
     if constexpr (std::is_same_v<Scalar, float>)
-      if (in_bounds_.empty() && moving_.empty() && !ray_.active() && loadableXyz(xyz.x, xyz.y, xyz.z, layout.point_step))
+      if (in_bounds_.empty() && moving_.empty() && !ray_.active() && loadableXyz(xyz, layout.point_step))
       {
         for (const BoxTests<Scalar>& t : tests_)
           bounds_.push_back(t.bound);

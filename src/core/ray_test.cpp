@@ -516,9 +516,10 @@ Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
 // other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
 // grid's step), the first returns that are one surface (two as near as jump = range_tolerance *
 // kJumpShare, or three in a line), carried back (to kFootprintLead of a step short of this return),
-// lie farther by more than jump than this return and than the nearer one. A mixed pixel between the body and what lies behind it does; a return of a
-// surface seen past the body (the ground, even at a grazing angle, or where it meets a wall) lies on
-// that surface, as does the return beside it, and does not.
+// lie farther by more than jump than this return and than the nearer one. A mixed pixel between the
+// body and what lies behind it does; a return of a surface seen past the body (the ground, even at a
+// grazing angle, or where it meets a wall) lies on that surface, as does the return beside it, and
+// does not.
 template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                              const RowView& row, double range, double band_entry) const

@@ -24,6 +24,13 @@ inline Scalar load(const uint8_t* p)
   return v;
 }
 
+// Whether float x, y, z lie side by side with room for one 16-byte load in each point (Ouster's,
+// Velodyne's and most drivers' layouts): then a point's x, y, z come in one load.
+inline bool loadableXyz(const XyzAccess& xyz, std::size_t step)
+{
+  return xyz.type == FieldType::Float32 && xyz.y == xyz.x + 4 && xyz.z == xyz.x + 8 && xyz.x + 16 <= step;
+}
+
 template <typename Scalar>
 void readXyz(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, Scalar* x, Scalar* y,
              Scalar* z)
@@ -33,7 +40,7 @@ void readXyz(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess
   // float x, y, z side by side, with 4 bytes after z inside the point: one 16-byte load per point,
   // four points transposed at a time (SSE2, every x86-64 CPU has it)
   if constexpr (sizeof(Scalar) == 4)
-    if (xyz.y == xyz.x + 4 && xyz.z == xyz.x + 8 && xyz.x + 16 <= step)
+    if (loadableXyz(xyz, step))
       for (; i + 4 <= n; i += 4)
       {
         const uint8_t* p = chunk + i * step + xyz.x;
