@@ -80,6 +80,28 @@ def test_the_head_just_under_the_lidar_leaves_neither_its_returns_nor_its_veil(h
     assert filtered["environment removed (%)"] <= environment_removed
 
 
+@pytest.fixture(scope="module")
+def grazing_scenes():
+    """The lowest beams graze the trunk's top and pass the head's rim onto the trunk: returns on the
+    trunk far behind where they enter its padding, and mixed pixels of the head and the trunk."""
+    urdf = package_text("urdf/hexapod.urdf")
+    room = demo_config("demo_scene")["scene"]
+    return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed)
+            for t, seed in ((1.5, 4), (0.187, 101), (5.804, 142), (19.504, 242))]
+
+
+@pytest.mark.parametrize("boxes, environment_removed", [("shapes", 0.15), ("links", 0.15)])
+def test_the_robots_grazing_returns_and_its_parts_mixed_pixels_are_the_robots(grazing_scenes, boxes,
+                                                                             environment_removed):
+    """Noise about a surface seen at a grazing angle is measured from where the ray meets the model, not
+    its padding; a return in one part's band and in front of a link's box is their mixed pixel (before
+    either rule, 2 of the shapes' returns and 6 of the link boxes' stayed)."""
+    filtered = total(grazing_scenes, boxes)
+    assert filtered["robot"] > 10000
+    assert filtered["robot left"] == 0
+    assert filtered["environment removed (%)"] <= environment_removed
+
+
 def test_the_robots_aabb_hides_nothing_behind_it(scenes):
     with_ray = total(scenes, "robot")
     containment = total(scenes, "robot", shadow_test=False)

@@ -129,7 +129,8 @@ inline bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eige
 constexpr double kBeyondReach = 10.0;
 
 // Whether the ray from o through p, up to `reach` m past p, meets the part (o and p in the part's
-// frame): a return in front of an exact shape, behind another part's band, is a mixed pixel of the two.
+// frame): a return in front of a shape or a link's box, behind another part's band, is a mixed pixel
+// of the two (the head's rim and the trunk behind it). The robot's AABB, mostly air, never is.
 bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double reach);
 
 // A chunk's x, y, z, read once from its points into three arrays for every test of them.

@@ -77,7 +77,18 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
       return Shadow::None;
     entry = std::max(entry, within_padding);
   }
-  const Shadow shadow = shadowBehind(part, o, p, options, range - entry);
+  Shadow shadow = shadowBehind(part, o, p, options, range - entry);
+  // A ray that grazes the part enters its padding far in front of its surface: noise about the
+  // surface lies within range_tolerance of where the ray meets the model itself (the footprint's
+  // width, no padding). Such a return lies that near the model's bounds.
+  const double noise = std::max(options.range_tolerance, kRaySlack);
+  if (shadow == Shadow::Band &&
+      (p - p.cwiseMax(part.model.min).cwiseMin(part.model.max)).norm() <= noise + options.spread * (range + noise))
+  {
+    const double on_model = rayEntry(part.model, o, p, options.range_tolerance, options.spread);
+    if (on_model >= 0 && range - on_model <= noise)
+      shadow = Shadow::Body;
+  }
   if (entry_out && shadow != Shadow::None)
     *entry_out = entry;
   return shadow;
@@ -85,8 +96,8 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
 
 bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double reach)
 {
-  if (part.part.fill != PartFill::Body)
-    return false;  // a box is mostly air: what lies in front of it may be anything
+  if (part.part.fill == PartFill::RobotBox)
+    return false;  // mostly air: what lies in front of it may be anything
   const double range = (p - o).norm();
   if (!(range > 0) || !(reach > 0))
     return false;
@@ -479,7 +490,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> RayTest::posed(const Part& part, con
 bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
                           double towards_next) const
 {
-  if (!part.tested || part.part.part.fill != PartFill::Body)
+  if (!part.tested || part.part.part.fill == PartFill::RobotBox)
     return false;
   const Part* next = towards_next > 0 && part.next != kNone ? &parts_[part.next] : nullptr;
   const double range2 = d.squaredNorm();

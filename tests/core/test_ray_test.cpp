@@ -118,6 +118,26 @@ TEST(RayTest, ALinkBoxHidesWhatLiesBehindItsOutlineOnly)
   EXPECT_TRUE(shadowedBy(parts[0], o.origin, {-0.54, 0, 0}, o)) << "just in front of it";
 }
 
+TEST(RayTest, AGrazingRaysNoiseIsMeasuredFromTheModelsSurface)
+{
+  // a cube of 0.5 m half size padded by 1.5 cm, its top seen at 3.8 degrees: the ray enters the
+  // padding 22.5 cm before the top, farther than ~range_tolerance
+  Box box;
+  box.min = Eigen::Vector3d::Constant(-0.5);
+  box.max = Eigen::Vector3d::Constant(0.5);
+  box.parts = {cube(0.5)};
+  RayOptions o = options(0.05, 2.0, {-1.5, 0, 0.6});
+  o.padding = 0.015;
+  const RayPart part = rayParts(box, o.origin, o)[0];
+  const Eigen::Vector3d top(0, 0, 0.5), u = (top - o.origin).normalized();
+  EXPECT_EQ(shadowOf(part, o.origin, top + 0.03 * u, o), Shadow::Body) << "3 cm of noise behind the top";
+  EXPECT_EQ(shadowOf(part, o.origin, top - 0.03 * u, o), Shadow::Body) << "3 cm in front of it";
+  EXPECT_EQ(shadowOf(part, o.origin, top + 0.2 * u, o), Shadow::Body) << "past the noise: seen through it";
+  // a ray over the top's far edge, 1 cm above it: in the padding all along, never in the cube
+  const Eigen::Vector3d above(0.4, 0, 0.51), v = (above - o.origin).normalized();
+  EXPECT_EQ(shadowOf(part, o.origin, above + 0.1 * v, o), Shadow::Band) << "beyond its edge: its band";
+}
+
 TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
 {
   EXPECT_DOUBLE_EQ(rayPadding(0.01, 2.0), 0.01);
@@ -230,8 +250,12 @@ TEST(RayTest, AReturnBetweenTwoPartsAlongItsRayIsTheirMixedPixel)
   EXPECT_FALSE(meetsBeyond(part, origin, at(0.3, 0.0), 0.4)) << "not that far past the return";
   Box link = box;
   link.parts[0].fill = PartFill::LinkBox;
-  EXPECT_FALSE(meetsBeyond(rayParts(link, Eigen::Vector3d::Zero(), o)[0], origin, at(0.3, 0.0), 2.0))
-      << "a link's box is mostly air";
+  EXPECT_TRUE(meetsBeyond(rayParts(link, Eigen::Vector3d::Zero(), o)[0], origin, at(0.3, 0.0), 2.0))
+      << "a link reaches its box's faces: a mixed pixel of a part in front and that link";
+  Box robot = box;
+  robot.parts[0].fill = PartFill::RobotBox;
+  EXPECT_FALSE(meetsBeyond(rayParts(robot, Eigen::Vector3d::Zero(), o)[0], origin, at(0.3, 0.0), 2.0))
+      << "the robot's AABB is mostly air";
 }
 
 TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
