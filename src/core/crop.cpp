@@ -34,7 +34,31 @@ struct BoxTests
   BoxTest<Scalar> bound;
   std::vector<BoxTest<Scalar>> parts;
   std::vector<const BoxPart*> shapes;
+  std::vector<Eigen::AlignedBox3d> reach;  // each part's bounds in the cloud's frame, widened by kReachSlack
 };
+
+// The relative float rounding a point's test may have (a few parts in 1e7 of the coordinates it
+// sums), with room to spare: a part whose reach misses every candidate's, so widened, takes none.
+constexpr double kReachSlack = 1e-5;
+
+inline Eigen::AlignedBox3d widened(Eigen::AlignedBox3d box)
+{
+  const double scale = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+  const Eigen::Vector3d by = Eigen::Vector3d::Constant(kReachSlack * (1 + scale));
+  return Eigen::AlignedBox3d(box.min() - by, box.max() + by);
+}
+
+// The part's bounds [min, max] in the cloud's frame: the box around its corners.
+Eigen::AlignedBox3d reachInCloud(const BoxPart& part, const Box& box)
+{
+  const Eigen::Isometry3d cloud_from_part = (part.part_from_box * box.box_from_cloud).inverse();
+  Eigen::AlignedBox3d reach;
+  for (int k = 0; k < 8; ++k)
+    reach.extend(cloud_from_part * Eigen::Vector3d((k & 1) ? part.max.x() : part.min.x(),
+                                                   (k & 2) ? part.max.y() : part.min.y(),
+                                                   (k & 4) ? part.max.z() : part.min.z()));
+  return widened(reach);
+}
 
 template <typename Scalar>
 std::vector<BoxTests<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
@@ -48,6 +72,7 @@ std::vector<BoxTests<Scalar>> prepareBoxes(const std::vector<Box>& boxes)
     {
       tests[k].parts.push_back(prepareTest<Scalar>(part.part_from_box * box.box_from_cloud, part.min, part.max));
       tests[k].shapes.push_back(&part);
+      tests[k].reach.push_back(reachInCloud(part, box));
     }
   }
   return tests;
@@ -76,7 +101,7 @@ struct ChunkScratch
 {
   Scalar x[kChunkPoints], y[kChunkPoints], z[kChunkPoints];
   uint8_t candidate[kChunkPoints], hit[kChunkPoints], bound[kChunkPoints];
-  uint32_t index[kChunkPoints];
+  uint32_t index[kChunkPoints], in_bound[kChunkPoints];
   Scalar cx[kChunkPoints], cy[kChunkPoints], cz[kChunkPoints];  // the candidates'
 };
 
@@ -94,21 +119,25 @@ void markInsideParts(uint32_t n, const BoxTests<Scalar>& box, ChunkScratch<Scala
   }
   if (!std::memchr(s.candidate, 1, n))
     return;  // most chunks: nothing near the robot
-  uint32_t c = 0;
-  for (uint32_t i = 0; i < n; ++i)  // branch-free gather of the candidates' indices
-  {
-    s.index[c] = i;
-    c += s.candidate[i];
-  }
+  const uint32_t c = flaggedIndices(s.candidate, n, false, s.index);
+  Scalar lo[3] = {s.x[s.index[0]], s.y[s.index[0]], s.z[s.index[0]]}, hi[3] = {lo[0], lo[1], lo[2]};
   for (uint32_t j = 0; j < c; ++j)
   {
     s.cx[j] = s.x[s.index[j]];
     s.cy[j] = s.y[s.index[j]];
     s.cz[j] = s.z[s.index[j]];
+    lo[0] = std::min(lo[0], s.cx[j]), hi[0] = std::max(hi[0], s.cx[j]);
+    lo[1] = std::min(lo[1], s.cy[j]), hi[1] = std::max(hi[1], s.cy[j]);
+    lo[2] = std::min(lo[2], s.cz[j]), hi[2] = std::max(hi[2], s.cz[j]);
   }
+  // the candidates of a chunk lie near a few parts: the others' reach misses theirs
+  const Eigen::AlignedBox3d candidates = widened(Eigen::AlignedBox3d(Eigen::Vector3d(lo[0], lo[1], lo[2]),
+                                                                     Eigen::Vector3d(hi[0], hi[1], hi[2])));
   std::memset(s.hit, 0, c);
   for (std::size_t k = 0; k < box.parts.size(); ++k)
   {
+    if (!box.reach[k].intersects(candidates))
+      continue;
     const BoxTest<Scalar>& bound = box.parts[k];
     if (box.shapes[k]->shape == PartShape::Box)
     {
@@ -118,12 +147,16 @@ void markInsideParts(uint32_t n, const BoxTests<Scalar>& box, ChunkScratch<Scala
     // A round part or a hull: its bounds first (vectorized), then the shape for what lies in them.
     std::memset(s.bound, 0, c);
     markInside<Scalar>(s.cx, s.cy, s.cz, c, bound, s.bound);
-    for (uint32_t j = 0; j < c; ++j)
-      if (s.bound[j] && !s.hit[j])
+    const uint32_t m = flaggedIndices(s.bound, c, false, s.in_bound);  // few: a part's bounds hold little
+    for (uint32_t t = 0; t < m; ++t)
+    {
+      const uint32_t j = s.in_bound[t];
+      if (!s.hit[j])
       {
         const InFrame<Scalar> q = inFrame(bound, s.cx[j], s.cy[j], s.cz[j]);
         s.hit[j] = insideShape(*box.shapes[k], q.x, q.y, q.z);
       }
+    }
   }
   for (uint32_t j = 0; j < c; ++j)
     inside[s.index[j]] |= s.hit[j];

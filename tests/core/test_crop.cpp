@@ -239,6 +239,65 @@ TEST(Crop, PlainBoxesGiveTheSameVerdictsInEveryLayout)
       }
 }
 
+// A box of twelve box-shaped parts, 40 m from the sensor, half of them square to the cloud's axes:
+// each chunk tests only the parts whose reach meets its points', and the points on every face and a
+// float's step either side get the verdicts of every part written out in float.
+TEST(Crop, EachPartTakesThePointsOnItsFacesWhateverTheOtherPartsSkip)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Eigen::Vector3d far(40, -25, 3);
+  Eigen::Isometry3d box_from_cloud = Eigen::Isometry3d::Identity();
+  box_from_cloud.translate(-far);
+  Box box = makeBox({-0.1, -0.1, -0.1}, {1.3, 1.0, 0.4}, box_from_cloud.matrix());
+  std::vector<Eigen::Isometry3d> cloud_from_part;
+  for (int k = 0; k < 12; ++k)
+  {
+    Eigen::Isometry3d part_in_box = Eigen::Isometry3d::Identity();
+    part_in_box.translate(Eigen::Vector3d(0.3 * (k % 4) + 0.1, 0.3 * (k / 4) + 0.1, 0.1));
+    if (k % 2)
+      part_in_box.rotate(Eigen::AngleAxisd(0.2 * k, Eigen::Vector3d(1, k, 2).normalized()));
+    box.parts.push_back(BoxPart{{-0.1, -0.08, -0.05}, {0.1, 0.08, 0.05}, part_in_box.inverse(), PartShape::Box, 0,
+                                {}, "p" + std::to_string(k), 0});
+    cloud_from_part.push_back(box.box_from_cloud.inverse() * part_in_box);
+  }
+  // each row (a chunk) on one face of one part, on it or a float's step either side: the chunk's
+  // points span no more than that face, which the part's reach in the cloud's frame only touches
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 4096; ++i)
+  {
+    const int row = i / 128, k = row % 12, axis = row / 12 % 3;
+    const BoxPart& part = box.parts[k];
+    Eigen::Vector3d q(part.min.x() + unit(rng) * 0.2, part.min.y() + unit(rng) * 0.16, part.min.z() + unit(rng) * 0.1);
+    q[axis] = (row / 4 % 2 ? part.max : part.min)[axis];
+    Eigen::Vector3f p = (cloud_from_part[k] * q).cast<float>();
+    if (i % 3)
+      p[axis] = std::nextafter(p[axis], i % 3 == 1 ? 1e9f : -1e9f);
+    points.push_back(p);
+  }
+  const auto inside = [](const Eigen::Isometry3d& frame_from_cloud, const Eigen::Vector3d& min,
+                         const Eigen::Vector3d& max, const Eigen::Vector3f& p) {
+    Box b = makeBox(min, max, frame_from_cloud.matrix());
+    return insideInFloat(b, p);
+  };
+  std::vector<uint8_t> expected;
+  const Cloud c = strideCloud(points, 48, 0, 32);  // organized: chunks of a row
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    bool in = false;
+    for (const BoxPart& part : box.parts)
+      in = in || inside(part.part_from_box * box.box_from_cloud, part.min, part.max, points[i]);
+    if (in && inside(box.box_from_cloud, box.min, box.max, points[i]))
+      expected.insert(expected.end(), c.data.begin() + i * 48, c.data.begin() + (i + 1) * 48);
+  }
+  ASSERT_GT(expected.size() / 48, 1000u);
+  std::vector<uint8_t> out(c.data.size()), removed(c.data.size());
+  const CropResult r = cropCloud(c.data.data(), c.data.size(), c.layout, {box}, CropOptions{}, out.data(), removed.data());
+  removed.resize(r.removed_data_size);
+  EXPECT_EQ(r.removed_points, expected.size() / 48);
+  EXPECT_TRUE(removed == expected) << "the removed points, in order, byte for byte";
+}
+
 // A box with parts: where no point of a chunk lies in its bounds the bytes decide, elsewhere the
 // parts read the columns; the points it removes are the same in a layout whose x, y, z the bytes
 // test cannot load (12-byte points).
