@@ -570,23 +570,47 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
   return false;
 }
 
+// Whether point i of the chunk lies on the body's surface: the returns on both sides of it in its row
+// are inside the body and lie as far as it (within range_tolerance * kJumpShare). A noisy return of a
+// part seen at a grazing angle, just past its padding, between its neighbours that are not.
+template <typename Scalar>
+bool RayTest::onTheBodyBetween(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+                               const RowView& row, const Contained& contained, double range) const
+{
+  const uint32_t column = row.first + i;
+  if (!contained.flags || i == 0 || i + 1 >= contained.n || column == 0 || column + 1 >= row.width ||
+      !contained.flags[i - 1] || !contained.flags[i + 1])
+    return false;
+  const double jump = options_.range_tolerance * kJumpShare;
+  for (const int64_t side : {-1, 1})
+  {
+    const Eigen::Vector3d q = pointAt<Scalar>(chunk + (int64_t(i) + side) * int64_t(step), xyz);
+    if (!(std::abs((q - options_.origin).norm() - range) <= jump))
+      return false;
+  }
+  return true;
+}
+
 // Whether a return the parts cast `shadow` on is the body's: behind the band only when it lies in
-// front of the scene beside it, which a cloud without its grid cannot tell (then it is), or in front
-// of another part (meets_beyond(): a mixed pixel of two parts).
+// front of the scene beside it, which a cloud without its grid cannot tell (then it is), in front
+// of another part (meets_beyond(): a mixed pixel of two parts), or on the body between two of its
+// returns.
 template <typename Scalar, typename MeetsBeyond>
 bool RayTest::isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-                     const std::optional<RowView>& row, double range, double band_entry,
-                     const MeetsBeyond& meets_beyond) const
+                     const std::optional<RowView>& row, const Contained& contained, double range,
+                     double band_entry, const MeetsBeyond& meets_beyond) const
 {
   if (shadow != Shadow::Band)
     return shadow == Shadow::Body;
-  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range, band_entry) || meets_beyond();
+  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range, band_entry) || meets_beyond() ||
+         onTheBodyBetween<Scalar>(chunk, i, step, xyz, *row, contained, range);
 }
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
 template <typename Scalar>
 void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
-                         const Eigen::Isometry3d* poses, const std::optional<RowView>& row) const
+                         const Eigen::Isometry3d* poses, const std::optional<RowView>& row,
+                         const Contained& contained) const
 {
   std::vector<Eigen::Isometry3d> box_from_cloud(moving_.size());  // each box at the point's time
   for (uint32_t i = 0; i < n; ++i)
@@ -623,7 +647,8 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
         return aabb_body_filter::meetsBeyond(ray, o, q, options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach);
       });
     };
-    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, (p - options_.origin).norm(), entry, meets_beyond);
+    inside[i] =
+        isBody<Scalar>(most, chunk, i, step, xyz, row, contained, (p - options_.origin).norm(), entry, meets_beyond);
   }
 }
 
@@ -764,7 +789,7 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
 template <typename Scalar>
 void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                         std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
-                        GroupScratch& scratch) const
+                        const Contained& contained, GroupScratch& scratch) const
 {
   const Eigen::Vector3d axis = sum.normalized();
   double cos_spread = 1;
@@ -835,7 +860,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
           return true;
       return false;
     };
-    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, length[k], entry, meets_beyond);
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, contained, length[k], entry, meets_beyond);
   }
 }
 
@@ -844,8 +869,21 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
                    const XyzColumns<Scalar>& columns, uint8_t* inside,
                    const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
 {
+  // the containment's verdicts, before the ray test adds its own, for the returns beside each one
+  constexpr uint32_t kOnStack = 512;
+  uint8_t on_stack[kOnStack];
+  std::vector<uint8_t> on_heap;
+  Contained contained;
+  if (row)
+  {
+    if (n > kOnStack)
+      on_heap.assign(inside, inside + n);
+    else
+      std::memcpy(on_stack, inside, n);
+    contained = Contained{n > kOnStack ? on_heap.data() : on_stack, n};
+  }
   if (!moving_.empty())
-    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses, row);
+    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses, row, contained);
   if (!any_tested_ && options_.min_range <= 0)
     return;  // every box moves (a scan's): nothing left to test here
   const double min_range2 = options_.min_range * options_.min_range;
@@ -905,7 +943,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
         sum += d * (1 / range);
       }
       if (count > 0)
-        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, scratch);
+        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, contained, scratch);
     }
   }
 }

@@ -232,6 +232,18 @@ TEST(RayTest, BehindThePaddingBandOnlyWhatLiesInFrontOfTheSceneBesideIt)
   EXPECT_FALSE(corner[2]) << "nothing near the body beside it";
 }
 
+TEST(RayTest, AReturnOnTheBodyBetweenTwoOfItsReturnsIsTheBodys)
+{
+  // beside the cube's side at 1 m, past its rim: its ray passes 1 cm beside the cube, 11 cm behind where
+  // it met the padding; the returns beside it in its row lie inside the cube, as far (its surface's noise)
+  const std::vector<bool> between = removedInRow({{0.05, 0.95}, {0.09, 1.0}, {0.115, 1.0}, {0.095, 1.01}, {0.05, 0.95}});
+  EXPECT_EQ(between, (std::vector<bool>{true, true, true, true, true}));
+  const std::vector<bool> beside = removedInRow({{0.05, 0.95}, {0.13, 1.0}, {0.115, 1.0}, {0.095, 1.01}, {0.05, 0.95}});
+  EXPECT_FALSE(beside[2]) << "one of the returns beside it is not the body's";
+  const std::vector<bool> farther = removedInRow({{0.05, 0.95}, {0.09, 1.0}, {0.115, 1.1}, {0.095, 1.01}, {0.05, 0.95}});
+  EXPECT_FALSE(farther[2]) << "10 cm farther than the returns beside it: not on their surface";
+}
+
 TEST(RayTest, AReturnBetweenTwoPartsAlongItsRayIsTheirMixedPixel)
 {
   // a cube 0.2 m half size 1 m in front of the sensor at the origin, and a return 0.5 m in front of it
