@@ -274,27 +274,22 @@ private:
   // p) in its frame.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> posed(const Part& part, const Part* next, const Eigen::Vector3d& p,
                                                     double towards_next) const;
-  // A chunk's points inside the body before the ray test: flags[i], i < n (none: not known).
-  struct Contained
-  {
-    const uint8_t* flags = nullptr;
-    uint32_t n = 0;
-  };
   template <typename Scalar, typename MeetsBeyond>
   bool isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-              const std::optional<RowView>& row, const Contained& contained, double range, double band_entry,
+              const std::optional<RowView>& row, double range, double band_entry,
               const MeetsBeyond& meets_beyond) const;
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
   template <typename Scalar>
-  bool onTheBodyBetween(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
-                        const Contained& contained, double range) const;
+  void markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                       const std::vector<uint32_t>& in_band, uint8_t* inside) const;
   // What markGroup keeps between groups: the parts a group may meet, and for each the rays that meet its bounds.
   struct GroupScratch
   {
     std::vector<std::size_t> candidates;
     std::vector<uint8_t> meets;  // meets[c * kGroup + k]: ray k, part candidates[c]
+    std::vector<uint32_t> in_band;  // the chunk's returns kept in a band, for markBetweenBody
   };
   struct GroupRay
   {
@@ -305,10 +300,15 @@ private:
   template <typename Scalar>
   void markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                  std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
-                 const Contained& contained, GroupScratch& scratch) const;
+                 GroupScratch& scratch) const;
+  template <typename Scalar>
+  void markStill(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                 const XyzColumns<Scalar>& columns, uint8_t* inside, const std::optional<RowView>& row,
+                 GroupScratch& scratch) const;
   template <typename Scalar>
   void markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
-                  const Eigen::Isometry3d* poses, const std::optional<RowView>& row, const Contained& contained) const;
+                  const Eigen::Isometry3d* poses, const std::optional<RowView>& row,
+                  std::vector<uint32_t>& in_band) const;
 
   // A box the sensor moves against, and its parts as the ray test sees them.
   struct Moving

@@ -570,47 +570,48 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
   return false;
 }
 
-// Whether point i of the chunk lies on the body's surface: the returns on both sides of it in its row
-// are inside the body and lie as far as it (within range_tolerance * kJumpShare). A noisy return of a
-// part seen at a grazing angle, just past its padding, between its neighbours that are not.
-template <typename Scalar>
-bool RayTest::onTheBodyBetween(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-                               const RowView& row, const Contained& contained, double range) const
-{
-  const uint32_t column = row.first + i;
-  if (!contained.flags || i == 0 || i + 1 >= contained.n || column == 0 || column + 1 >= row.width ||
-      !contained.flags[i - 1] || !contained.flags[i + 1])
-    return false;
-  const double jump = options_.range_tolerance * kJumpShare;
-  for (const int64_t side : {-1, 1})
-  {
-    const Eigen::Vector3d q = pointAt<Scalar>(chunk + (int64_t(i) + side) * int64_t(step), xyz);
-    if (!(std::abs((q - options_.origin).norm() - range) <= jump))
-      return false;
-  }
-  return true;
-}
-
 // Whether a return the parts cast `shadow` on is the body's: behind the band only when it lies in
-// front of the scene beside it, which a cloud without its grid cannot tell (then it is), in front
-// of another part (meets_beyond(): a mixed pixel of two parts), or on the body between two of its
-// returns.
+// front of the scene beside it, which a cloud without its grid cannot tell (then it is), or in front
+// of another part (meets_beyond(): a mixed pixel of two parts).
 template <typename Scalar, typename MeetsBeyond>
 bool RayTest::isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-                     const std::optional<RowView>& row, const Contained& contained, double range,
-                     double band_entry, const MeetsBeyond& meets_beyond) const
+                     const std::optional<RowView>& row, double range, double band_entry,
+                     const MeetsBeyond& meets_beyond) const
 {
   if (shadow != Shadow::Band)
     return shadow == Shadow::Body;
-  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range, band_entry) || meets_beyond() ||
-         onTheBodyBetween<Scalar>(chunk, i, step, xyz, *row, contained, range);
+  return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range, band_entry) || meets_beyond();
+}
+
+// The returns of the chunk kept in a band (in_band) whose neighbours in the row are both
+// the body's (inside it, or by the ray test) and lie as far (within range_tolerance * kJumpShare):
+// the body's too. A part's noise seen at a grazing angle, just past its padding, between returns
+// that are not. Against the verdicts before this pass, so that none depends on another.
+template <typename Scalar>
+void RayTest::markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                              const RowView& row, const std::vector<uint32_t>& in_band, uint8_t* inside) const
+{
+  const double jump = options_.range_tolerance * kJumpShare;
+  const auto rangeAt = [&](uint32_t i) { return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm(); };
+  std::vector<uint32_t> body;
+  for (const uint32_t i : in_band)
+  {
+    const uint32_t column = row.first + i;
+    if (i == 0 || i + 1 >= n || column + 1 >= row.width || !inside[i - 1] || !inside[i + 1])
+      continue;
+    const double range = rangeAt(i);
+    if (std::abs(rangeAt(i - 1) - range) <= jump && std::abs(rangeAt(i + 1) - range) <= jump)
+      body.push_back(i);
+  }
+  for (const uint32_t i : body)
+    inside[i] = 1;
 }
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
 template <typename Scalar>
 void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, uint8_t* inside,
                          const Eigen::Isometry3d* poses, const std::optional<RowView>& row,
-                         const Contained& contained) const
+                         std::vector<uint32_t>& in_band) const
 {
   std::vector<Eigen::Isometry3d> box_from_cloud(moving_.size());  // each box at the point's time
   for (uint32_t i = 0; i < n; ++i)
@@ -647,8 +648,9 @@ void RayTest::markMoving(const uint8_t* chunk, uint32_t n, std::size_t step, con
         return aabb_body_filter::meetsBeyond(ray, o, q, options_.max_shadow > 0 ? options_.max_shadow : kBeyondReach);
       });
     };
-    inside[i] =
-        isBody<Scalar>(most, chunk, i, step, xyz, row, contained, (p - options_.origin).norm(), entry, meets_beyond);
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, (p - options_.origin).norm(), entry, meets_beyond);
+    if (most == Shadow::Band && !inside[i])
+      in_band.push_back(i);
   }
 }
 
@@ -789,7 +791,7 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
 template <typename Scalar>
 void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                         std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,
-                        const Contained& contained, GroupScratch& scratch) const
+                        GroupScratch& scratch) const
 {
   const Eigen::Vector3d axis = sum.normalized();
   double cos_spread = 1;
@@ -860,7 +862,9 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
           return true;
       return false;
     };
-    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, contained, length[k], entry, meets_beyond);
+    inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, length[k], entry, meets_beyond);
+    if (most == Shadow::Band && !inside[i])
+      scratch.in_band.push_back(i);
   }
 }
 
@@ -869,23 +873,21 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
                    const XyzColumns<Scalar>& columns, uint8_t* inside,
                    const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
 {
-  // the containment's verdicts, before the ray test adds its own, for the returns beside each one
-  constexpr uint32_t kOnStack = 512;
-  uint8_t on_stack[kOnStack];
-  std::vector<uint8_t> on_heap;
-  Contained contained;
-  if (row)
-  {
-    if (n > kOnStack)
-      on_heap.assign(inside, inside + n);
-    else
-      std::memcpy(on_stack, inside, n);
-    contained = Contained{n > kOnStack ? on_heap.data() : on_stack, n};
-  }
+  GroupScratch scratch;
   if (!moving_.empty())
-    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses, row, contained);
-  if (!any_tested_ && options_.min_range <= 0)
-    return;  // every box moves (a scan's): nothing left to test here
+    markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses, row, scratch.in_band);
+  if (any_tested_ || options_.min_range > 0)
+    markStill<Scalar>(chunk, n, step, xyz, columns, inside, row, scratch);
+  if (row && !scratch.in_band.empty())
+    markBetweenBody<Scalar>(chunk, n, step, xyz, *row, scratch.in_band, inside);
+}
+
+// mark's parts that do not move during the sweep: the returns that look at them in groups.
+template <typename Scalar>
+void RayTest::markStill(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                        const XyzColumns<Scalar>& columns, uint8_t* inside, const std::optional<RowView>& row,
+                        GroupScratch& scratch) const
+{
   const double min_range2 = options_.min_range * options_.min_range;
   LookTest<Scalar> look;
   for (int k = 0; k < 3; ++k)
@@ -904,7 +906,6 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   look.cos2 = Scalar(looking_.cos_half * std::abs(looking_.cos_half));
   look.everywhere = looking_.everywhere;
 
-  GroupScratch scratch;
   GroupRay rays[kGroup];
   constexpr uint32_t kBlock = 512;
   uint8_t looks[kBlock];
@@ -943,7 +944,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
         sum += d * (1 / range);
       }
       if (count > 0)
-        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, contained, scratch);
+        markGroup<Scalar>(rays, count, sum, chunk, step, xyz, inside, row, scratch);
     }
   }
 }
