@@ -592,7 +592,9 @@ void RayTest::markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step
                               const RowView& row, const std::vector<uint32_t>& in_band, uint8_t* inside) const
 {
   const double jump = options_.range_tolerance * kJumpShare;
-  const auto rangeAt = [&](uint32_t i) { return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm(); };
+  const auto rangeAt = [&](uint32_t i) {
+    return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm();
+  };
   std::vector<uint32_t> body;
   for (const uint32_t i : in_band)
   {
