@@ -60,6 +60,13 @@ struct BoxPart
   PartFill fill = PartFill::Body;
 };
 
+// Corner k (0-7: bit 0 x, bit 1 y, bit 2 z at max) of the part's bounds, in the part's frame.
+inline Eigen::Vector3d cornerOf(const BoxPart& part, int k)
+{
+  return {(k & 1) ? part.max.x() : part.min.x(), (k & 2) ? part.max.y() : part.min.y(),
+          (k & 4) ? part.max.z() : part.min.z()};
+}
+
 // Whether a point q of the part's frame that lies within [min, max] lies in the part's shape
 // (inclusive: the surface is inside). Inline: it runs per point.
 template <typename Scalar>

@@ -282,7 +282,7 @@ private:
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
   template <typename Scalar>
-  void markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz, const RowView& row,
+  void markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
                        const std::vector<uint32_t>& in_band, uint8_t* inside) const;
   // What markGroup keeps between groups: the parts a group may meet, and for each the rays that meet its bounds.
   struct GroupScratch

@@ -54,9 +54,7 @@ Eigen::AlignedBox3d reachInCloud(const BoxPart& part, const Box& box)
   const Eigen::Isometry3d cloud_from_part = (part.part_from_box * box.box_from_cloud).inverse();
   Eigen::AlignedBox3d reach;
   for (int k = 0; k < 8; ++k)
-    reach.extend(cloud_from_part * Eigen::Vector3d((k & 1) ? part.max.x() : part.min.x(),
-                                                   (k & 2) ? part.max.y() : part.min.y(),
-                                                   (k & 4) ? part.max.z() : part.min.z()));
+    reach.extend(cloud_from_part * cornerOf(part, k));
   return widened(reach);
 }
 

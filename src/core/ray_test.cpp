@@ -161,11 +161,7 @@ double travel(const BoxPart& part, const Box& box, const BoxPart& other_part, co
   const Eigen::Isometry3d then = (other_part.part_from_box * other.box_from_cloud).inverse();
   double farthest = 0;
   for (int k = 0; k < 8; ++k)
-  {
-    const Eigen::Vector3d corner((k & 1) ? part.max.x() : part.min.x(), (k & 2) ? part.max.y() : part.min.y(),
-                                 (k & 4) ? part.max.z() : part.min.z());
-    farthest = std::max(farthest, (now * corner - then * corner).norm());
-  }
+    farthest = std::max(farthest, (now * cornerOf(part, k) - then * cornerOf(part, k)).norm());
   return farthest;
 }
 }  // namespace
@@ -241,9 +237,7 @@ RayTest::Cone RayTest::cornerCone(const BoxPart& part, const Eigen::Isometry3d& 
   double widest = 0;  // rad
   for (int k = 0; k < 8; ++k)
   {
-    const Eigen::Vector3d corner((k & 1) ? part.max.x() : part.min.x(), (k & 2) ? part.max.y() : part.min.y(),
-                                 (k & 4) ? part.max.z() : part.min.z());
-    const Eigen::Vector3d v = corner - o;
+    const Eigen::Vector3d v = cornerOf(part, k) - o;
     widest = std::max(widest, std::atan2(axis.cross(v).norm(), axis.dot(v)));
   }
   const double half = widest + std::atan(spread) + kConeAngleSlack;
@@ -583,30 +577,26 @@ bool RayTest::isBody(Shadow shadow, const uint8_t* chunk, uint32_t i, std::size_
   return !row || inFrontOfScene<Scalar>(chunk, i, step, xyz, *row, range, band_entry) || meets_beyond();
 }
 
-// The returns of the chunk kept in a band (in_band) whose neighbours in the row are both
-// the body's (inside it, or by the ray test) and lie as far (within range_tolerance * kJumpShare):
-// the body's too. A part's noise seen at a grazing angle, just past its padding, between returns
-// that are not. Against the verdicts before this pass, so that none depends on another.
+// The returns of an organized chunk (one run of a row) kept in a band (in_band) whose neighbours in
+// the row are both the body's (inside it, or by the ray test) and lie as far (within
+// range_tolerance * kJumpShare): the body's too. A part's noise seen at a grazing angle, just past
+// its padding, between returns that are not. No verdict here depends on another: a return it takes
+// is read only by its neighbours' tests, and they are the body's already.
 template <typename Scalar>
 void RayTest::markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
-                              const RowView& row, const std::vector<uint32_t>& in_band, uint8_t* inside) const
+                              const std::vector<uint32_t>& in_band, uint8_t* inside) const
 {
   const double jump = options_.range_tolerance * kJumpShare;
   const auto rangeAt = [&](uint32_t i) {
     return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm();
   };
-  std::vector<uint32_t> body;
   for (const uint32_t i : in_band)
   {
-    const uint32_t column = row.first + i;
-    if (i == 0 || i + 1 >= n || column + 1 >= row.width || !inside[i - 1] || !inside[i + 1])
+    if (i == 0 || i + 1 >= n || !inside[i - 1] || !inside[i + 1])
       continue;
     const double range = rangeAt(i);
-    if (std::abs(rangeAt(i - 1) - range) <= jump && std::abs(rangeAt(i + 1) - range) <= jump)
-      body.push_back(i);
+    inside[i] |= std::abs(rangeAt(i - 1) - range) <= jump && std::abs(rangeAt(i + 1) - range) <= jump;
   }
-  for (const uint32_t i : body)
-    inside[i] = 1;
 }
 
 // Each box posed at the point's own time, every part tested (a scan's few beams need no prefilter).
@@ -881,7 +871,7 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
   if (any_tested_ || options_.min_range > 0)
     markStill<Scalar>(chunk, n, step, xyz, columns, inside, row, scratch);
   if (row && !scratch.in_band.empty())
-    markBetweenBody<Scalar>(chunk, n, step, xyz, *row, scratch.in_band, inside);
+    markBetweenBody<Scalar>(chunk, n, step, xyz, scratch.in_band, inside);
 }
 
 // mark's parts that do not move during the sweep: the returns that look at them in groups.

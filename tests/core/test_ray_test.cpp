@@ -31,6 +31,16 @@ BoxPart round(PartShape shape, double radius, double half_length)
   return p;
 }
 
+// A box that is one cube part of `half` m half size, centred on the box's frame.
+Box cubeBox(double half)
+{
+  Box box;
+  box.min = Eigen::Vector3d::Constant(-half);
+  box.max = Eigen::Vector3d::Constant(half);
+  box.parts = {cube(half)};
+  return box;
+}
+
 RayOptions options(double tolerance, double shadow, Eigen::Vector3d origin = Eigen::Vector3d(-2, 0, 0))
 {
   return RayOptions{true, origin, tolerance, shadow, 0};
@@ -103,10 +113,7 @@ TEST(RayTest, ALinkBoxHidesWhatLiesBehindItsOutlineOnly)
 {
   // a link's box of 0.5 m half size, 2 m from the sensor, grown by 1 cm: its core is 0.49 m and less
   // (no padding of its own here)
-  Box box;
-  box.min = Eigen::Vector3d::Constant(-0.5);
-  box.max = Eigen::Vector3d::Constant(0.5);
-  box.parts = {cube(0.5)};
+  Box box = cubeBox(0.5);
   box.parts[0].fill = PartFill::LinkBox;
   RayOptions o = options(0.05, 2.0, {-2.5, 0, 0});
   o.padding = 0.01;
@@ -122,10 +129,7 @@ TEST(RayTest, AGrazingRaysNoiseIsMeasuredFromTheModelsSurface)
 {
   // a cube of 0.5 m half size padded by 1.5 cm, its top seen at 3.8 degrees: the ray enters the
   // padding 22.5 cm before the top, farther than ~range_tolerance
-  Box box;
-  box.min = Eigen::Vector3d::Constant(-0.5);
-  box.max = Eigen::Vector3d::Constant(0.5);
-  box.parts = {cube(0.5)};
+  const Box box = cubeBox(0.5);
   RayOptions o = options(0.05, 2.0, {-1.5, 0, 0.6});
   o.padding = 0.015;
   const RayPart part = rayParts(box, o.origin, o)[0];
@@ -145,10 +149,7 @@ TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
   EXPECT_EQ(rayPadding(0.01, -1.0), 0.0);
   // a 0.5 m cube 2 m away grows by 1 cm; so does a 5 cm cube 5 cm from the sensor, but a ray must
   // also pass within 4 degrees of it
-  Box far;
-  far.min = Eigen::Vector3d::Constant(-0.5);
-  far.max = Eigen::Vector3d::Constant(0.5);
-  far.parts = {cube(0.5)};
+  const Box far = cubeBox(0.5);
   RayOptions padded = options(0.05, 2.0, {-2.5, 0, 0});
   padded.padding = 0.01;
   const RayPart far_part = rayParts(far, {-2.5, 0, 0}, padded)[0];
@@ -298,10 +299,7 @@ TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
   std::vector<uint8_t> data(layout.row_step), out(data.size()), gone(data.size());
   for (std::size_t i = 0; i < points.size(); ++i)
     std::memcpy(data.data() + 12 * i, points[i].data(), 12);
-  Box box;
-  box.min = Eigen::Vector3d::Constant(-0.5);
-  box.max = Eigen::Vector3d::Constant(0.5);
-  box.parts = {cube(0.5)};  // a shape: it shadows up to ~max_shadow_distance behind it
+  const Box box = cubeBox(0.5);  // a shape: it shadows up to ~max_shadow_distance behind it
   RayOptions ray = options(0.05, 2.0);
   ray.min_range = 0.2;  // (-1.9, 0, 0) lies 0.1 m from the sensor
   const CropResult r = cropCloud(data.data(), data.size(), layout, {box}, CropOptions{false, true, ray}, out.data(),
