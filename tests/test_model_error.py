@@ -109,6 +109,25 @@ def test_the_robots_aabb_hides_nothing_behind_it(scenes):
     assert with_ray["environment removed (%)"] <= containment["environment removed (%)"] + 0.1
 
 
+@pytest.fixture(scope="module")
+def far_face_scenes():
+    """Legs whose tips make the robot's AABB's faces: their range noise lies up to 2 cm past them."""
+    urdf = package_text("urdf/hexapod.urdf")
+    room = demo_config("demo_scene")["scene"]
+    return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed)
+            for t, seed in ((2.79, 120), (6.626, 148), (35.396, 358), (39.095, 385))]
+
+
+def test_the_robots_noise_just_past_its_aabbs_faces_is_the_robots(far_face_scenes):
+    """Within ~range_tolerance past where its ray leaves the AABB, off any surface that goes on out of it."""
+    with_ray = total(far_face_scenes, "robot")
+    containment = total(far_face_scenes, "robot", shadow_test=False)
+    assert containment["robot left"] >= 5
+    assert with_ray["robot left"] == 0
+    assert with_ray["environment removed (%)"] <= containment["environment removed (%)"] + 0.05
+    assert with_ray["veil left (%)"] < containment["veil left (%)"]
+
+
 QUADRUPED_STANDING = {leg + joint: angle for leg in ("fl", "fr", "rl", "rr")
                       for joint, angle in (("_thigh_joint", 0.6), ("_calf_joint", -1.2))}
 OPEN_GROUND = [{"type": "plane", "point": [0, 0, -0.385], "normal": [0, 0, 1]}] + [

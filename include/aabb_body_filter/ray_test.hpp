@@ -5,7 +5,8 @@
 // body, which a lidar cannot see. Boxes around the body hold air too (PartFill): a link's box hides
 // only what lies behind its outline (its core is air as much as link), the robot's AABB nothing
 // beyond `range_tolerance`. A part that contains the origin (the lidar's mount, an AABB around a
-// robot that carries its lidar) would shadow everything: it is left out of the test.
+// robot that carries its lidar) would shadow everything: it is left out of the test (the
+// whole-robot AABB's far side is tested still, as every such box's: far_side.hpp).
 #pragma once
 
 #include <algorithm>
@@ -20,7 +21,9 @@
 #include <Eigen/Geometry>
 
 #include "aabb_body_filter/box.hpp"
+#include "aabb_body_filter/chunk_view.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/far_side.hpp"
 #include "aabb_body_filter/point_time.hpp"
 
 namespace aabb_body_filter
@@ -132,25 +135,6 @@ constexpr double kBeyondReach = 10.0;
 // frame): a return in front of a shape or a link's box, behind another part's band, is a mixed pixel
 // of the two (the head's rim and the trunk behind it). The robot's AABB, mostly air, never is.
 bool meetsBeyond(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, double reach);
-
-// A chunk's x, y, z, read once from its points into three arrays for every test of them.
-template <typename Scalar>
-struct XyzColumns
-{
-  const Scalar* x;
-  const Scalar* y;
-  const Scalar* z;
-};
-
-// A chunk's place in an organized cloud (or a scan: one row), for the returns beside each point.
-struct RowView
-{
-  uint32_t first = 0;  // the chunk's first column
-  uint32_t width = 0;
-  uint32_t row = 0;
-  uint32_t height = 1;
-  std::size_t row_step = 0;
-};
 
 // Whether o (in the part's frame) lies inside the part.
 bool containsPoint(const BoxPart& part, const Eigen::Vector3d& o);
@@ -327,6 +311,7 @@ private:
   bool any_tested_ = false;
   Sphere all_;  // around every part tested
   Cone looking_;  // around every part tested's cone (lookingCone): its half angle may pass 90 degrees
+  FarSideTest far_side_;  // the whole-robot AABBs' far sides
   Cone lookingCone() const;
   std::vector<std::string> left_out_;
 };

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "flag_indices.hpp"
+#include "xyz_columns.hpp"
 
 namespace aabb_body_filter
 {
@@ -217,8 +218,11 @@ std::string leftOutLine(const std::vector<std::string>& parts)
   std::string names;
   for (const std::string& p : parts)
     names += (names.empty() ? "" : ", ") + (p.empty() ? std::string("the whole-robot AABB") : "link '" + p + "'");
+  const bool whole = std::find(parts.begin(), parts.end(), std::string()) != parts.end();
   return "the ray test leaves out the parts that contain the sensor's origin (" + names +
-         "): every return would lie behind them; they still remove what lies inside them";
+         "): every return would lie behind them; they still remove what lies inside them" +
+         (whole ? std::string(", and in an organized cloud the whole-robot AABB also its surface's noise just past its faces")
+                : std::string());
 }
 
 // A part's bounds seen from o (in the part's frame): the cone from o around the direction to their
@@ -250,7 +254,8 @@ RayTest::Cone RayTest::cornerCone(const BoxPart& part, const Eigen::Isometry3d& 
   return cone;
 }
 RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, const std::optional<SweepClock>& clock)
-  : options_(options), clock_(clock)
+  : options_(options), clock_(clock),
+    far_side_(options.origin, options.range_tolerance, options.range_tolerance * kJumpShare)
 {
   first_of_box_.push_back(0);
   if (!options.enabled)
@@ -283,6 +288,8 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       p.part = ray;
       p.part_from_cloud = part.part_from_box * box.box_from_cloud;
       p.origin = p.part_from_cloud * options.origin;
+      if (part.fill == PartFill::RobotBox)
+        far_side_.add(p.part_from_cloud, ray.model.min, ray.model.max);
       if (containsPoint(ray.model, p.origin))
       {
         leaveOut(part.name);
@@ -500,20 +507,6 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   const auto [o, q] = posed(part, next, p, towards_next);
   return aabb_body_filter::meetsBeyond(part.part, o, q, reach);
 }
-
-namespace
-{
-// A point's x, y, z (possibly unaligned, as in the Velodyne layout).
-template <typename Scalar>
-Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
-{
-  Scalar x, y, z;
-  std::memcpy(&x, point + xyz.x, sizeof x);
-  std::memcpy(&y, point + xyz.y, sizeof y);
-  std::memcpy(&z, point + xyz.z, sizeof z);
-  return Eigen::Vector3d(x, y, z);
-}
-}  // namespace
 
 // Whether point i of the chunk lies in front of the scene beside it: in one of the four directions
 // of the grid, something nearer lies on one side (the body, or another mixed pixel: nearer than
@@ -872,6 +865,8 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     markStill<Scalar>(chunk, n, step, xyz, columns, inside, row, scratch);
   if (row && !scratch.in_band.empty())
     markBetweenBody<Scalar>(chunk, n, step, xyz, scratch.in_band, inside);
+  if (row && !far_side_.empty())
+    far_side_.mark<Scalar>(chunk, n, step, xyz, columns, inside, *row);
 }
 
 // mark's parts that do not move during the sweep: the returns that look at them in groups.

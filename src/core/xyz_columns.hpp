@@ -12,6 +12,8 @@
 #include <emmintrin.h>
 #endif
 
+#include <Eigen/Core>
+
 #include "aabb_body_filter/cloud_layout.hpp"
 
 namespace aabb_body_filter
@@ -22,6 +24,13 @@ inline Scalar load(const uint8_t* p)
   Scalar v;
   std::memcpy(&v, p, sizeof(Scalar));  // the Velodyne layout has unaligned floats
   return v;
+}
+
+// A point's x, y, z (possibly unaligned, as in the Velodyne layout), for the tests of one point.
+template <typename Scalar>
+inline Eigen::Vector3d pointAt(const uint8_t* point, const XyzAccess& xyz)
+{
+  return Eigen::Vector3d(load<Scalar>(point + xyz.x), load<Scalar>(point + xyz.y), load<Scalar>(point + xyz.z));
 }
 
 // Whether float x, y, z lie side by side with room for one 16-byte load in each point (Ouster's,

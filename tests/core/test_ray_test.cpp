@@ -2,6 +2,7 @@
 // holding the sensor, and the crop with it.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -285,6 +286,67 @@ TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
   alone.min = robot.min;
   alone.max = robot.max;
   EXPECT_EQ(RayTest({alone}, options(0.05, 2.0)).leftOut(), std::vector<std::string>{""});
+}
+
+namespace
+{
+// Returns at (x, 0.1, 0) for each x: which the crop removes with the whole-robot AABB [-0.5, 0.5] x
+// [-0.5, 0.5] x [-0.2, 0.2] around the sensor at the origin, in a row over a row of no returns; or,
+// unorganized, how many.
+Box robotBoxAroundTheOrigin()
+{
+  Box robot;
+  robot.min = Eigen::Vector3d(-0.5, -0.5, -0.2);
+  robot.max = Eigen::Vector3d(0.5, 0.5, 0.2);
+  return robot;
+}
+
+std::vector<bool> removedBesideTheRobotsBox(const std::vector<double>& xs)
+{
+  const uint32_t n = uint32_t(xs.size());
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, n, 2, 12, 12 * n, false, false};
+  std::vector<float> xyz(6 * n, std::numeric_limits<float>::quiet_NaN());
+  for (uint32_t i = 0; i < n; ++i)
+    std::copy_n(std::array<float, 3>{float(xs[i]), 0.1f, 0.0f}.begin(), 3, xyz.begin() + 3 * i);
+  std::vector<uint8_t> out(xyz.size() * 4);
+  cropCloud(reinterpret_cast<const uint8_t*>(xyz.data()), out.size(), layout, {robotBoxAroundTheOrigin()},
+            CropOptions{false, true, options(0.1, 2.0, Eigen::Vector3d::Zero())}, out.data());
+  std::vector<bool> removed;
+  for (uint32_t i = 0; i < n; ++i)
+  {
+    float x;
+    std::memcpy(&x, out.data() + 12 * i, 4);
+    removed.push_back(std::isnan(x));
+  }
+  return removed;
+}
+
+std::size_t removedOfUnorganized(const std::vector<double>& xs)
+{
+  const uint32_t n = uint32_t(xs.size());
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, n, 1, 12, 12 * n, false, false};
+  std::vector<float> xyz;
+  for (const double x : xs)
+    xyz.insert(xyz.end(), {float(x), 0.1f, 0.0f});
+  std::vector<uint8_t> out(xyz.size() * 4);
+  return cropCloud(reinterpret_cast<const uint8_t*>(xyz.data()), out.size(), layout, {robotBoxAroundTheOrigin()},
+                   CropOptions{false, true, options(0.1, 2.0, Eigen::Vector3d::Zero())}, out.data())
+      .removed_points;
+}
+}  // namespace
+
+TEST(RayTest, ReturnsJustPastTheFacesOfTheRobotsBoxAroundTheSensorAreItsNoise)
+{
+  // a leg inside the box up to its face, its noise 2 cm past it, the wall 3 m away beyond
+  EXPECT_EQ(removedBesideTheRobotsBox({0.44, 0.47, 0.49, 0.52, 3.0, 3.0, 3.0}),
+            (std::vector<bool>{true, true, true, true, false, false, false}));
+  EXPECT_EQ(removedBesideTheRobotsBox({0.44, 0.47, 0.49, 0.65, 3.0, 3.0, 3.0})[3], false)
+      << "15 cm past the face: more than ~range_tolerance";
+  EXPECT_EQ(removedOfUnorganized({0.44, 0.47, 0.49, 0.52, 3.0, 3.0, 3.0}), 3u)
+      << "without the grid it cannot tell the noise from a surface beside the box";
+  // the ground crossing the face: every return past it lies in a line with the next two
+  EXPECT_EQ(removedBesideTheRobotsBox({0.41, 0.44, 0.47, 0.50, 0.53, 0.56, 0.59, 0.62, 0.65, 0.68}),
+            (std::vector<bool>{true, true, true, true, false, false, false, false, false, false}));
 }
 
 TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
