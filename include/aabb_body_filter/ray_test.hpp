@@ -234,6 +234,7 @@ private:
     PartSlabs slabs;             // its bounds at its own pose
     Slabs<float> fast, model_fast, far_fast;  // its slabs, and a near part's: its model's within
                                               // kMaxPaddingAngle, its own beyond (narrowed)
+    Slabs<float> air;  // its model's, shrunk, up to the return: a ray through the robot's AABB
   };
   PartSlabs slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const;
   void meetPart(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,

@@ -21,22 +21,39 @@ constexpr double kSlabSlack = 1e-6;  // m
 // The slabs in float for the vectorized pass over a group's rays (eight at a time with AVX2), widened
 // for float's rounding of the rays' directions and the rooms, so that they let through every ray
 // the double slabs do.
+// float's rounding in the vectorized passes: of a direction's component, a few parts in 1e7 of the
+// ray's length (covered by the spread's growth per metre); of a room, a few parts in 1e7 of a few metres
+constexpr double kFloatRoom = 1e-5, kFloatSpread = 1e-6;  // m, m per m
+
 Slabs<float> narrowed(const PartSlabs& slabs)
 {
-  // float's rounding: of a direction's component, a few parts in 1e7 of the ray's length (covered by
-  // the spread's growth per metre); of a room, a few parts in 1e7 of a few metres
-  constexpr double kRoom = 1e-5, kSpread = 1e-6;  // m, m per m
   Slabs<float> out;
   for (int i = 0; i < 3; ++i)
   {
     for (int j = 0; j < 3; ++j)
       out.r[i][j] = float(slabs.r[i][j]);
-    out.below[i] = float(slabs.below[i] + kRoom);
-    out.above[i] = float(slabs.above[i] + kRoom);
+    out.below[i] = float(slabs.below[i] + kFloatRoom);
+    out.above[i] = float(slabs.above[i] + kFloatRoom);
   }
-  out.spread = float(slabs.spread + kSpread);
-  out.extend = float(slabs.extend + kRoom);
-  out.from = float(std::max(0.0, slabs.from - kRoom));
+  out.spread = float(slabs.spread + kFloatSpread);
+  out.extend = float(slabs.extend + kFloatRoom);
+  out.from = float(std::max(0.0, slabs.from - kFloatRoom));
+  return out;
+}
+
+// The slabs in float shrunk by as much (and by the kSlabSlack slabsOf widens them by): a ray they let
+// through meets the double bounds, and first no later than they say.
+Slabs<float> shrunk(const PartSlabs& slabs)
+{
+  Slabs<float> out = narrowed(slabs);
+  for (int i = 0; i < 3; ++i)
+  {
+    out.below[i] = float(slabs.below[i] - kSlabSlack - kFloatRoom);
+    out.above[i] = float(slabs.above[i] - kSlabSlack - kFloatRoom);
+  }
+  out.spread = float(slabs.spread - kFloatSpread);
+  out.extend = float(slabs.extend - kFloatRoom);
+  out.from = float(slabs.from + kFloatRoom);
   return out;
 }
 
@@ -325,6 +342,9 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     part.fast = narrowed(part.slabs);
     part.model_fast = narrowed(slabsOf(part, part.part.model, options_.spread + tan_angle, 0));
     part.far_fast = narrowed(slabsOf(part, part.part.part, options_.spread, part.part.padding / tan_angle - kSlabSlack));
+    PartSlabs air = slabsOf(part, part.part.model, 0, 0);
+    air.extend = 0;  // to the return
+    part.air = shrunk(air);
   }
   looking_ = lookingCone();
 }
@@ -715,6 +735,30 @@ __attribute__((target_clones("avx2", "default"))) void meetSlabs(const float* __
   }
 }
 
+// Clears meets[k] for the rays that surely enter the bounds (`inside`, shrunk: no later than they
+// say) more than `before` m in front of their return: a box of air says nothing of them.
+__attribute__((target_clones("avx2", "default"))) void clearThroughAir(const float* __restrict__ dx,
+                                                                       const float* __restrict__ dy,
+                                                                       const float* __restrict__ dz,
+                                                                       const float* __restrict__ length, uint32_t n,
+                                                                       const Slabs<float> inside, float before,
+                                                                       uint8_t* __restrict__ meets)
+{
+  for (uint32_t k = 0; k < n; ++k)
+  {
+    float near = inside.from / length[k], far = 1 + inside.extend / length[k];
+    int outside = 0;
+    const float grow = inside.spread * length[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      const float v = inside.r[i][0] * dx[k] + inside.r[i][1] * dy[k] + inside.r[i][2] * dz[k];
+      clipSlab(-(v + grow), inside.below[i], near, far, outside);
+      clipSlab(v - grow, inside.above[i], near, far, outside);
+    }
+    meets[k] &= !((outside == 0) & (near <= far) & (length[k] * (1 - near) >= before));
+  }
+}
+
 // Whether any ray of a group (unit directions within half angle g of `axis`: cos_g, sin_g; the
 // longest `length` m) can meet the slabs: meetSlabs over every direction of the group at once, each
 // bound with the direction that favours it most, so it lets through every ray meetSlabs would.
@@ -761,6 +805,10 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
                        uint32_t count, uint8_t* meets) const
 {
   meetSlabs(dx, dy, dz, length, count, part.fast, meets);
+  // the robot's AABB: what lies more than range_tolerance past where a ray enters it is not its
+  // (shadowBehind); float's rounding kept off that bound
+  if (part.part.part.fill == PartFill::RobotBox)
+    clearThroughAir(dx, dy, dz, length, count, part.air, float(options_.range_tolerance + 1e-4), meets);
   if (!part.part.near || std::find(meets, meets + count, 1) == meets + count)
     return;
   uint8_t model[kGroup], farther[kGroup];
