@@ -18,13 +18,13 @@ constexpr double kLookSlack = 1e-3;
 // How much wider the slabs are than clipPart's: rounding of the rays' directions taken another way.
 constexpr double kSlabSlack = 1e-6;  // m
 
-// The slabs in float for the vectorized pass over a group's rays (eight at a time with AVX2), widened
-// for float's rounding of the rays' directions and the rooms, so that they let through every ray
-// the double slabs do.
 // float's rounding in the vectorized passes: of a direction's component, a few parts in 1e7 of the
 // ray's length (covered by the spread's growth per metre); of a room, a few parts in 1e7 of a few metres
 constexpr double kFloatRoom = 1e-5, kFloatSpread = 1e-6;  // m, m per m
 
+// The slabs in float for the vectorized pass over a group's rays (eight at a time with AVX2), widened
+// for float's rounding of the rays' directions and the rooms, so that they let through every ray
+// the double slabs do.
 Slabs<float> narrowed(const PartSlabs& slabs)
 {
   Slabs<float> out;
@@ -710,10 +710,24 @@ inline void clipSlab(Scalar slope, Scalar room, Scalar& near, Scalar& far, int& 
   outside |= (slope == 0) & (room < 0);
 }
 
-// Sets meets[k] for the rays (d = p - origin, cloud frame, |d| = length) whose segment, from `from`
-// m of the origin out to `extend` past p, can meet the bounds grown by spread per metre: every ray
-// clipPart's slabs let through, a few more. Along s = distance / length, so that no ray is
-// normalized. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU has it).
+// Clips the segment of a ray (d = p - origin, cloud frame, |d| = length), from `from` m of the origin
+// out to `extend` past p, to the slabs' bounds grown by spread per metre: [near, far] along s =
+// distance / length, so that no ray is normalized; `outside` when a slab holds none of it.
+inline void clipToSlabs(const Slabs<float>& t, float dx, float dy, float dz, float length, float& near, float& far,
+                        int& outside)
+{
+  near = t.from / length, far = 1 + t.extend / length;
+  const float grow = t.spread * length;
+  for (int i = 0; i < 3; ++i)
+  {
+    const float v = t.r[i][0] * dx + t.r[i][1] * dy + t.r[i][2] * dz;
+    clipSlab(-(v + grow), t.below[i], near, far, outside);  // its min
+    clipSlab(v - grow, t.above[i], near, far, outside);     // its max
+  }
+}
+
+// Sets meets[k] for the rays whose segment can meet the bounds: every ray clipPart's slabs let
+// through, a few more. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU has it).
 __attribute__((target_clones("avx2", "default"))) void meetSlabs(const float* __restrict__ dx,
                                                                  const float* __restrict__ dy,
                                                                  const float* __restrict__ dz,
@@ -722,15 +736,9 @@ __attribute__((target_clones("avx2", "default"))) void meetSlabs(const float* __
 {
   for (uint32_t k = 0; k < n; ++k)
   {
-    float near = t.from / length[k], far = 1 + t.extend / length[k];
+    float near, far;
     int outside = 0;
-    const float grow = t.spread * length[k];
-    for (int i = 0; i < 3; ++i)
-    {
-      const float v = t.r[i][0] * dx[k] + t.r[i][1] * dy[k] + t.r[i][2] * dz[k];
-      clipSlab(-(v + grow), t.below[i], near, far, outside);  // its min
-      clipSlab(v - grow, t.above[i], near, far, outside);     // its max
-    }
+    clipToSlabs(t, dx[k], dy[k], dz[k], length[k], near, far, outside);
     meets[k] = (outside == 0) & (near <= far);
   }
 }
@@ -746,15 +754,9 @@ __attribute__((target_clones("avx2", "default"))) void clearThroughAir(const flo
 {
   for (uint32_t k = 0; k < n; ++k)
   {
-    float near = inside.from / length[k], far = 1 + inside.extend / length[k];
+    float near, far;
     int outside = 0;
-    const float grow = inside.spread * length[k];
-    for (int i = 0; i < 3; ++i)
-    {
-      const float v = inside.r[i][0] * dx[k] + inside.r[i][1] * dy[k] + inside.r[i][2] * dz[k];
-      clipSlab(-(v + grow), inside.below[i], near, far, outside);
-      clipSlab(v - grow, inside.above[i], near, far, outside);
-    }
+    clipToSlabs(inside, dx[k], dy[k], dz[k], length[k], near, far, outside);
     meets[k] &= !((outside == 0) & (near <= far) & (length[k] * (1 - near) >= before));
   }
 }
