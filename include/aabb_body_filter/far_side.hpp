@@ -17,6 +17,7 @@
 
 #include "aabb_body_filter/chunk_view.hpp"
 #include "aabb_body_filter/cloud_layout.hpp"
+#include "aabb_body_filter/part_shape.hpp"
 
 namespace aabb_body_filter
 {
@@ -39,7 +40,8 @@ private:
   struct Around
   {
     Eigen::Isometry3d box_from_cloud;
-    Eigen::Vector3d min, max, origin;  // origin: the sensor's, in the box's frame
+    BoxPart box;             // its bounds in its frame
+    Eigen::Vector3d origin;  // the sensor's, in the box's frame
   };
   bool holds(const Around& box, const Eigen::Vector3d& p) const;
   double pastExit(const Around& box, const Eigen::Vector3d& p) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "aabb_body_filter/ray_test.hpp"
 #include "box_test.hpp"
 #include "flag_indices.hpp"
 #include "xyz_columns.hpp"
@@ -40,13 +41,12 @@ FarSideTest::FarSideTest(const Eigen::Vector3d& origin, double range_tolerance, 
 void FarSideTest::add(const Eigen::Isometry3d& box_from_cloud, const Eigen::Vector3d& min, const Eigen::Vector3d& max)
 {
   if (range_tolerance_ > 0)
-    boxes_.push_back(Around{box_from_cloud, min, max, box_from_cloud * origin_});
+    boxes_.push_back(Around{box_from_cloud, BoxPart{min, max}, box_from_cloud * origin_});
 }
 
 bool FarSideTest::holds(const Around& box, const Eigen::Vector3d& p) const
 {
-  const Eigen::Vector3d q = box.box_from_cloud * p;
-  return (q.array() >= box.min.array()).all() && (q.array() <= box.max.array()).all();
+  return containsPoint(box.box, box.box_from_cloud * p);
 }
 
 // How far p (cloud frame) lies past where its ray from the origin leaves the box; -infinity when the
@@ -54,21 +54,11 @@ bool FarSideTest::holds(const Around& box, const Eigen::Vector3d& p) const
 double FarSideTest::pastExit(const Around& box, const Eigen::Vector3d& p) const
 {
   const Eigen::Vector3d d = box.box_from_cloud * p - box.origin;
-  const double range = d.norm(), inf = std::numeric_limits<double>::infinity();
-  double enter = -inf, exit = inf;
-  for (int k = 0; k < 3; ++k)
-  {
-    if (d[k] == 0)
-    {
-      if (box.origin[k] < box.min[k] || box.origin[k] > box.max[k])
-        return -inf;
-      continue;
-    }
-    const double a = (box.min[k] - box.origin[k]) * range / d[k], b = (box.max[k] - box.origin[k]) * range / d[k];
-    enter = std::max(enter, std::min(a, b));
-    exit = std::min(exit, std::max(a, b));
-  }
-  return enter <= exit && exit >= 0 ? range - exit : -inf;
+  const double range = d.norm();
+  double enter = 0, exit = std::numeric_limits<double>::infinity();
+  if (!(range > 0) || clipToShape(box.box, box.origin, d / range, 0, enter, exit) == Clip::Missed)
+    return -std::numeric_limits<double>::infinity();
+  return range - exit;
 }
 
 // Whether, in one of the four directions of the grid from return i (`range` m from the origin), the
@@ -106,7 +96,7 @@ void FarSideTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const
   for (const Around& box : boxes_)
   {
     const Eigen::Vector3d grow = Eigen::Vector3d::Constant(range_tolerance_ + kNearSlack);
-    const BoxTest<Scalar> grown = prepareTest<Scalar>(box.box_from_cloud, box.min - grow, box.max + grow);
+    const BoxTest<Scalar> grown = prepareTest<Scalar>(box.box_from_cloud, box.box.min - grow, box.box.max + grow);
     for (uint32_t block = 0; block < n; block += kBlock)
     {
       const uint32_t m = std::min(kBlock, n - block);

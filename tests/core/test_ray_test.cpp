@@ -2,7 +2,6 @@
 // holding the sensor, and the crop with it.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -182,27 +181,15 @@ TEST(RayTest, ThePaddingIsMetricFarAwayAndBoundedInAngleNearby)
 
 namespace
 {
-// One row of returns along rays from the origin in the x-y plane at these slopes (y / x) and these
-// x, under a row of no returns: which the crop removes against a 0.2 m cube at x = 1 m, grown and
-// shrunk by 1 cm (its band: slopes 0.0947 to 0.1222 at its near face).
-std::vector<bool> removedInRow(const std::vector<std::pair<double, double>>& slope_and_x)
+// Which returns of a row (over a row of no returns: an organized cloud) the crop removes with box.
+std::vector<bool> removedOfRow(const std::vector<Eigen::Vector3d>& row, const Box& box, const RayOptions& ray)
 {
-  const uint32_t n = uint32_t(slope_and_x.size());
+  const uint32_t n = uint32_t(row.size());
   CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, n, 2, 12, 12 * n, false, false};
   std::vector<float> xyz(6 * n, std::numeric_limits<float>::quiet_NaN());
   for (uint32_t i = 0; i < n; ++i)
-  {
-    xyz[3 * i] = float(slope_and_x[i].second);
-    xyz[3 * i + 1] = float(slope_and_x[i].first * slope_and_x[i].second);
-    xyz[3 * i + 2] = 0;
-  }
-  Box box;
-  box.min = Eigen::Vector3d(0.9, -0.1, -0.1);
-  box.max = Eigen::Vector3d(1.1, 0.1, 0.1);
-  box.parts = {cube(0.1)};
-  box.parts[0].part_from_box.translation() = Eigen::Vector3d(-1, 0, 0);
-  RayOptions ray = options(0.1, 2.5, Eigen::Vector3d::Zero());
-  ray.padding = 0.01;
+    for (int k = 0; k < 3; ++k)
+      xyz[3 * i + k] = float(row[i][k]);
   std::vector<uint8_t> out(xyz.size() * 4);
   cropCloud(reinterpret_cast<const uint8_t*>(xyz.data()), out.size(), layout, {box}, CropOptions{false, true, ray},
             out.data());
@@ -214,6 +201,24 @@ std::vector<bool> removedInRow(const std::vector<std::pair<double, double>>& slo
     removed.push_back(std::isnan(x));
   }
   return removed;
+}
+
+// One row of returns along rays from the origin in the x-y plane at these slopes (y / x) and these
+// x: which the crop removes against a 0.2 m cube at x = 1 m, grown and shrunk by 1 cm (its band:
+// slopes 0.0947 to 0.1222 at its near face).
+std::vector<bool> removedInRow(const std::vector<std::pair<double, double>>& slope_and_x)
+{
+  std::vector<Eigen::Vector3d> row;
+  for (const auto& [slope, x] : slope_and_x)
+    row.emplace_back(x, slope * x, 0);
+  Box box;
+  box.min = Eigen::Vector3d(0.9, -0.1, -0.1);
+  box.max = Eigen::Vector3d(1.1, 0.1, 0.1);
+  box.parts = {cube(0.1)};
+  box.parts[0].part_from_box.translation() = Eigen::Vector3d(-1, 0, 0);
+  RayOptions ray = options(0.1, 2.5, Eigen::Vector3d::Zero());
+  ray.padding = 0.01;
+  return removedOfRow(row, box, ray);
 }
 }  // namespace
 
@@ -291,8 +296,7 @@ TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
 namespace
 {
 // Returns at (x, 0.1, 0) for each x: which the crop removes with the whole-robot AABB [-0.5, 0.5] x
-// [-0.5, 0.5] x [-0.2, 0.2] around the sensor at the origin, in a row over a row of no returns; or,
-// unorganized, how many.
+// [-0.5, 0.5] x [-0.2, 0.2] around the sensor at the origin, in a row; or, unorganized, how many.
 Box robotBoxAroundTheOrigin()
 {
   Box robot;
@@ -303,22 +307,10 @@ Box robotBoxAroundTheOrigin()
 
 std::vector<bool> removedBesideTheRobotsBox(const std::vector<double>& xs)
 {
-  const uint32_t n = uint32_t(xs.size());
-  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, n, 2, 12, 12 * n, false, false};
-  std::vector<float> xyz(6 * n, std::numeric_limits<float>::quiet_NaN());
-  for (uint32_t i = 0; i < n; ++i)
-    std::copy_n(std::array<float, 3>{float(xs[i]), 0.1f, 0.0f}.begin(), 3, xyz.begin() + 3 * i);
-  std::vector<uint8_t> out(xyz.size() * 4);
-  cropCloud(reinterpret_cast<const uint8_t*>(xyz.data()), out.size(), layout, {robotBoxAroundTheOrigin()},
-            CropOptions{false, true, options(0.1, 2.0, Eigen::Vector3d::Zero())}, out.data());
-  std::vector<bool> removed;
-  for (uint32_t i = 0; i < n; ++i)
-  {
-    float x;
-    std::memcpy(&x, out.data() + 12 * i, 4);
-    removed.push_back(std::isnan(x));
-  }
-  return removed;
+  std::vector<Eigen::Vector3d> row;
+  for (const double x : xs)
+    row.emplace_back(x, 0.1, 0);
+  return removedOfRow(row, robotBoxAroundTheOrigin(), options(0.1, 2.0, Eigen::Vector3d::Zero()));
 }
 
 std::size_t removedOfUnorganized(const std::vector<double>& xs)
@@ -545,6 +537,36 @@ std::vector<uint8_t> markedAsEachPartSays(const Box& body, const RayOptions& o, 
   return inside;
 }
 }  // namespace
+
+TEST(RayTest, TheRaysThroughTheRobotsBoxSkipOnlyWhatItsTestLeaves)
+{
+  // the robot's AABB 5 cm under the sensor; returns along rays into it, within a hair of
+  // range_tolerance past where each enters it (either side), and far behind it: the float pass that
+  // skips the rays entering it far in front of their return leaves each verdict as its own test
+  // gives it. Without padding or footprint the pass's bound is the test's own, to a hair.
+  Box robot;
+  robot.min = Eigen::Vector3d(-0.4, -0.3, -0.45);
+  robot.max = Eigen::Vector3d(0.4, 0.3, -0.05);
+  const RayOptions o = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  const RayPart part = rayParts(robot, o.origin, o)[0];
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int n = 0; n < 2000; ++n)
+  {
+    const Eigen::Vector3d target(robot.min.x() + unit(rng) * 0.8, robot.min.y() + unit(rng) * 0.6, -0.05 - unit(rng) * 0.4);
+    const Eigen::Vector3d u = target.normalized();
+    const double entry = rayEntry(part.model, o.origin, target, 0);
+    ASSERT_GE(entry, 0);
+    const double hair = std::pow(10.0, -6 + 3 * unit(rng)) * (n % 2 ? 1 : -1);  // 1 um to 1 mm
+    for (const double range : {entry + o.range_tolerance + hair, entry + o.range_tolerance * unit(rng), entry + 1.5})
+      points.push_back(range * u);
+  }
+  std::size_t shadowed = 0;
+  markedAsEachPartSays(robot, o, points, shadowed);
+  EXPECT_GT(shadowed, 1000u) << "the returns about its near side";
+  EXPECT_LT(shadowed, points.size() - 2000) << "and not those behind it";
+}
 
 TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
 {
