@@ -85,6 +85,7 @@ struct RayPart
   BoxPart inner;
   std::optional<BoxPart> core;
   double padding = 0;  // m: the options' padding plus its motion allowance
+  bool inner_within_model = false;  // inner lies inside model: a ray that meets inner meets model and part
 };
 
 // A Gaussian beam's width at half maximum over its width at 1/e^2 (~beam_divergence): 1 / 1.699.
@@ -120,9 +121,10 @@ enum class Shadow
 };
 
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame); `entry`, when
-// given, is set to where the ray meets the part as it tests it (m from o) if it does.
+// given, is set to where the ray meets the part as it tests it (m from o) if it casts a Band.
+// `may_meet_inner` false: the caller knows the ray misses the part's inner (its slabs do).
 Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
-                double* entry = nullptr);
+                double* entry = nullptr, bool may_meet_inner = true);
 inline bool shadowedBy(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
 {
   return shadowOf(part, o, p, options) != Shadow::None;
@@ -199,6 +201,7 @@ private:
   };
   static constexpr std::size_t kNone = std::size_t(-1);
   static constexpr double kConeAngleSlack = 1e-6;  // rad: float rounding of a float32 point's direction
+  static constexpr double kConeSlack = 1e-9;  // float rounding of the directions
 
   // Directions from the origin within a half angle of an axis (a part's, or a group of returns').
   struct Cone
@@ -207,7 +210,16 @@ private:
     double cos_half = -1, sin_half = 0;
     bool everywhere = true;
     static Cone of(const Sphere& s);
-    bool meets(const Eigen::Vector3d& other, double cos_other, double sin_other) const;
+    // Whether a direction within the cone of `other` and that half angle can lie within this one:
+    // the angle between the axes at most the sum of the half angles.
+    bool meets(const Eigen::Vector3d& other, double cos_other, double sin_other) const
+    {
+      if (everywhere)
+        return true;
+      const double cos_sum = cos_half * cos_other - sin_half * sin_other;  // cos(a + b)
+      const double sin_sum = sin_half * cos_other + cos_half * sin_other;
+      return sin_sum < 0 || axis.dot(other) >= cos_sum - kConeSlack;  // a + b past pi: every direction
+    }
     // whether direction d (|d|^2 = range2) lies in it
     bool holds(const Eigen::Vector3d& d, double range2) const
     {
@@ -217,7 +229,6 @@ private:
   };
   // Returns tested together against each part's cone first: a run along a row looks at few parts.
   static constexpr uint32_t kGroup = 32;
-  static constexpr double kConeSlack = 1e-9;  // float rounding of the directions
   struct Part
   {
     RayPart part;
@@ -235,10 +246,11 @@ private:
     Slabs<float> fast, model_fast, far_fast;  // its slabs, and a near part's: its model's within
                                               // kMaxPaddingAngle, its own beyond (narrowed)
     Slabs<float> air;  // its model's, shrunk, up to the return: a ray through the robot's AABB
+    Slabs<float> inner_fast;  // its inner's with the half maximum's spread (narrowed)
   };
   PartSlabs slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const;
   void meetPart(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,
-                uint32_t count, uint8_t* meets) const;
+                uint32_t count, uint8_t* meets, uint8_t* meets_inner) const;
   // Where a point's time falls: after box `box`, a fraction `towards_next` of the way to the next.
   struct When
   {
@@ -251,7 +263,7 @@ private:
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
   std::optional<When> whenOf(const uint8_t* point) const;  // none: test every box
   Shadow shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
-                 double towards_next, double* entry) const;
+                 double towards_next, double* entry, bool may_meet_inner) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
   bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next) const;
@@ -274,6 +286,7 @@ private:
   {
     std::vector<std::size_t> candidates;
     std::vector<uint8_t> meets;  // meets[c * kGroup + k]: ray k, part candidates[c]
+    std::vector<uint8_t> meets_inner;  // as meets, for the part's inner
     std::vector<uint32_t> in_band;  // the chunk's returns kept in a band, for markBetweenBody
   };
   struct GroupRay

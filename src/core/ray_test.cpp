@@ -57,32 +57,46 @@ Slabs<float> shrunk(const PartSlabs& slabs)
   return out;
 }
 
-// What the part does to a return `behind` m past where its ray meets it.
+// Whether the ray meets the part's inner: behind it the half maximum of the beam meets the body.
+bool meetsInner(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options)
+{
+  return rayEntry(part.inner, o, p, options.range_tolerance, options.spread * kHalfMaximumShare) >= 0;
+}
+
+// What the part does to a return `behind` m past where its ray meets it; `inner_missed`: the ray
+// is known to miss its inner (and so the core within it).
 Shadow shadowBehind(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
-                    double behind)
+                    double behind, bool inner_missed)
 {
   if (behind <= std::max(options.range_tolerance, kRaySlack))
     return Shadow::Body;  // noise about its surface
   if (options.max_shadow > 0 && behind > options.max_shadow)
     return Shadow::None;
-  switch (part.part.fill)
-  {
-    case PartFill::Body: break;
-    case PartFill::LinkBox:
-      if (part.core && rayEntry(*part.core, o, p, 0, 0) >= 0)
-        return Shadow::None;
-      break;
-    case PartFill::RobotBox: return Shadow::None;
-  }
-  const double core_spread = options.spread * kHalfMaximumShare;
-  return rayEntry(part.inner, o, p, options.range_tolerance, core_spread) >= 0 ? Shadow::Body : Shadow::Band;
+  if (part.part.fill == PartFill::RobotBox)
+    return Shadow::None;
+  if (inner_missed)
+    return Shadow::Band;
+  if (part.part.fill == PartFill::LinkBox && part.core && rayEntry(*part.core, o, p, 0, 0) >= 0)
+    return Shadow::None;
+  return meetsInner(part, o, p, options) ? Shadow::Body : Shadow::Band;
 }
 }  // namespace
 
 Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& p, const RayOptions& options,
-                double* entry_out)
+                double* entry_out, bool may_meet_inner)
 {
   const double range = (p - o).norm();
+  bool inner_missed = !may_meet_inner;
+  // A ray that meets a shape's inner meets the part in front of the return: whether the return
+  // lies about its surface or behind it (within ~max_shadow_distance, as the whole range is), the
+  // body's. Most returns behind a shape need this one exact test.
+  if (!inner_missed && part.part.fill == PartFill::Body && part.inner_within_model &&
+      (options.max_shadow <= 0 || range <= options.max_shadow))
+  {
+    if (meetsInner(part, o, p, options))
+      return Shadow::Body;
+    inner_missed = true;
+  }
   const double within_padding = rayEntry(part.part, o, p, options.range_tolerance, options.spread);
   if (within_padding < 0)
     return Shadow::None;
@@ -95,7 +109,7 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
       return Shadow::None;
     entry = std::max(entry, within_padding);
   }
-  Shadow shadow = shadowBehind(part, o, p, options, range - entry);
+  Shadow shadow = shadowBehind(part, o, p, options, range - entry, inner_missed);
   // A ray that grazes the part enters its padding far in front of its surface: noise about the
   // surface lies within range_tolerance of where the ray meets the model itself (the footprint's
   // width, no padding). Such a return lies that near the model's bounds.
@@ -107,7 +121,7 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
     if (on_model >= 0 && range - on_model <= noise)
       shadow = Shadow::Body;
   }
-  if (entry_out && shadow != Shadow::None)
+  if (entry_out && shadow == Shadow::Band)
     *entry_out = entry;
   return shadow;
 }
@@ -159,7 +173,7 @@ std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
     const bool near = (distance - padding) * std::tan(kMaxPaddingAngle) < padding;
     // the model is as uncertain inside its surface as outside: what lies behind its rim only is a Band
     RayPart ray{grownBy(model, kRaySlack + padding), grownBy(model, kRaySlack), near,
-                grownBy(model, 2 * kRaySlack - growth), std::nullopt, padding};
+                grownBy(model, 2 * kRaySlack - growth), std::nullopt, padding, growth >= 3 * kRaySlack};
     // the core: what the box's own padding (the publisher's margin for the link's motion and
     // shapes), that growth and the footprint there leave of it
     const BoxPart core = grownBy(model, -(part.padding + growth + options.spread * distance));
@@ -345,6 +359,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     PartSlabs air = slabsOf(part, part.part.model, 0, 0);
     air.extend = 0;  // to the return
     part.air = shrunk(air);
+    part.inner_fast = narrowed(slabsOf(part, part.part.inner, options_.spread * kHalfMaximumShare, 0));
   }
   looking_ = lookingCone();
 }
@@ -399,17 +414,6 @@ RayTest::Cone RayTest::Cone::of(const Sphere& s)
     c.sin_half = std::sqrt(std::max(0.0, 1 - c.cos_half * c.cos_half));
   }
   return c;
-}
-
-// Whether a direction within the cone of `axis` and that half angle can lie within this cone: the
-// angle between the axes at most the sum of the half angles.
-bool RayTest::Cone::meets(const Eigen::Vector3d& other, double cos_other, double sin_other) const
-{
-  if (everywhere)
-    return true;
-  const double cos_sum = cos_half * cos_other - sin_half * sin_other;  // cos(a + b)
-  const double sin_sum = sin_half * cos_other + cos_half * sin_other;
-  return sin_sum < 0 || axis.dot(other) >= cos_sum - kConeSlack;  // a + b past pi: every direction
 }
 
 // A box's part i is the next box's part i when both boxes hold the same parts (the same robot
@@ -481,7 +485,7 @@ std::optional<RayTest::When> RayTest::whenOf(const uint8_t* point) const
 // boxes are milliseconds apart: a linear blend of the point and the origin in the part's frame),
 // shadows p (d = p - origin, in the cloud's frame).
 Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
-                        double towards_next, double* entry) const
+                        double towards_next, double* entry, bool may_meet_inner) const
 {
   if (!part.tested)
     return Shadow::None;
@@ -491,7 +495,7 @@ Shadow RayTest::shadows(const Part& part, const Eigen::Vector3d& p, const Eigen:
   if (!inSphere(next ? part.swept : part.sphere, d, range2))
     return Shadow::None;
   const auto [o, q] = posed(part, next, p, towards_next);
-  return shadowOf(part.part, o, q, options_, entry);
+  return shadowOf(part.part, o, q, options_, entry, may_meet_inner);
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> RayTest::posed(const Part& part, const Part* next, const Eigen::Vector3d& p,
@@ -710,36 +714,72 @@ inline void clipSlab(Scalar slope, Scalar room, Scalar& near, Scalar& far, int& 
   outside |= (slope == 0) & (room < 0);
 }
 
-// Clips the segment of a ray (d = p - origin, cloud frame, |d| = length), from `from` m of the origin
+// A ray's direction d (cloud frame) in the part's frame, as the rows of its slabs turn it: every
+// slab of one part shares them.
+inline void turned(const Slabs<float>& t, float dx, float dy, float dz, float (&v)[3])
+{
+  for (int i = 0; i < 3; ++i)
+    v[i] = t.r[i][0] * dx + t.r[i][1] * dy + t.r[i][2] * dz;
+}
+
+// Clips the segment of a ray (v: d = p - origin turned, |d| = length), from `from` m of the origin
 // out to `extend` past p, to the slabs' bounds grown by spread per metre: [near, far] along s =
 // distance / length, so that no ray is normalized; `outside` when a slab holds none of it.
-inline void clipToSlabs(const Slabs<float>& t, float dx, float dy, float dz, float length, float& near, float& far,
+inline void clipToSlabs(const Slabs<float>& t, const float (&v)[3], float length, float& near, float& far,
                         int& outside)
 {
   near = t.from / length, far = 1 + t.extend / length;
   const float grow = t.spread * length;
   for (int i = 0; i < 3; ++i)
   {
-    const float v = t.r[i][0] * dx + t.r[i][1] * dy + t.r[i][2] * dz;
-    clipSlab(-(v + grow), t.below[i], near, far, outside);  // its min
-    clipSlab(v - grow, t.above[i], near, far, outside);     // its max
+    clipSlab(-(v[i] + grow), t.below[i], near, far, outside);  // its min
+    clipSlab(v[i] - grow, t.above[i], near, far, outside);     // its max
   }
 }
 
-// Sets meets[k] for the rays whose segment can meet the bounds: every ray clipPart's slabs let
-// through, a few more. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU has it).
+// Whether the segment can meet the bounds: every ray clipPart's slabs let through, a few more.
+inline bool meetsSlabs(const Slabs<float>& t, const float (&v)[3], float length)
+{
+  float near, far;
+  int outside = 0;
+  clipToSlabs(t, v, length, near, far, outside);
+  return (outside == 0) & (near <= far);
+}
+
+// Sets meets[k] for the rays that can meet the part's slabs, and meets_inner[k] for those that can
+// meet its inner's. Branch-free, so that the compiler vectorizes it (AVX2 where the CPU has it).
 __attribute__((target_clones("avx2", "default"))) void meetSlabs(const float* __restrict__ dx,
                                                                  const float* __restrict__ dy,
                                                                  const float* __restrict__ dz,
                                                                  const float* __restrict__ length, uint32_t n,
-                                                                 const Slabs<float> t, uint8_t* __restrict__ meets)
+                                                                 const Slabs<float> t, const Slabs<float> inner,
+                                                                 uint8_t* __restrict__ meets,
+                                                                 uint8_t* __restrict__ meets_inner)
 {
   for (uint32_t k = 0; k < n; ++k)
   {
-    float near, far;
-    int outside = 0;
-    clipToSlabs(t, dx[k], dy[k], dz[k], length[k], near, far, outside);
-    meets[k] = (outside == 0) & (near <= far);
+    float v[3];
+    turned(t, dx[k], dy[k], dz[k], v);
+    meets[k] = meetsSlabs(t, v, length[k]);
+    meets_inner[k] = meetsSlabs(inner, v, length[k]);
+  }
+}
+
+// Clears meets[k] for a part near the origin where the ray meets neither its model's slabs within
+// kMaxPaddingAngle nor its own beyond them (as shadowOf tests it).
+__attribute__((target_clones("avx2", "default"))) void meetNearSlabs(const float* __restrict__ dx,
+                                                                     const float* __restrict__ dy,
+                                                                     const float* __restrict__ dz,
+                                                                     const float* __restrict__ length, uint32_t n,
+                                                                     const Slabs<float> model,
+                                                                     const Slabs<float> farther,
+                                                                     uint8_t* __restrict__ meets)
+{
+  for (uint32_t k = 0; k < n; ++k)
+  {
+    float v[3];
+    turned(model, dx[k], dy[k], dz[k], v);
+    meets[k] &= meetsSlabs(model, v, length[k]) | meetsSlabs(farther, v, length[k]);
   }
 }
 
@@ -754,9 +794,10 @@ __attribute__((target_clones("avx2", "default"))) void clearThroughAir(const flo
 {
   for (uint32_t k = 0; k < n; ++k)
   {
-    float near, far;
+    float v[3], near, far;
     int outside = 0;
-    clipToSlabs(inside, dx[k], dy[k], dz[k], length[k], near, far, outside);
+    turned(inside, dx[k], dy[k], dz[k], v);
+    clipToSlabs(inside, v, length[k], near, far, outside);
     meets[k] &= !((outside == 0) & (near <= far) & (length[k] * (1 - near) >= before));
   }
 }
@@ -802,22 +843,17 @@ PartSlabs RayTest::slabsOf(const Part& part, const BoxPart& bounds, double sprea
 
 // Whether each ray of a group can meet the part as shadowOf tests it: its padded bounds, and for a
 // part near the origin, where the ray meets them within padding / tan(kMaxPaddingAngle), the
-// model's bounds within that angle as well.
+// model's bounds within that angle as well; and whether it can meet the part's inner.
 void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,
-                       uint32_t count, uint8_t* meets) const
+                       uint32_t count, uint8_t* meets, uint8_t* meets_inner) const
 {
-  meetSlabs(dx, dy, dz, length, count, part.fast, meets);
+  meetSlabs(dx, dy, dz, length, count, part.fast, part.inner_fast, meets, meets_inner);
+  if (part.part.near && std::find(meets, meets + count, 1) != meets + count)
+    meetNearSlabs(dx, dy, dz, length, count, part.model_fast, part.far_fast, meets);
   // the robot's AABB: what lies more than range_tolerance past where a ray enters it is not its
   // (shadowBehind); float's rounding kept off that bound
   if (part.part.part.fill == PartFill::RobotBox)
     clearThroughAir(dx, dy, dz, length, count, part.air, float(options_.range_tolerance + 1e-4), meets);
-  if (!part.part.near || std::find(meets, meets + count, 1) == meets + count)
-    return;
-  uint8_t model[kGroup], farther[kGroup];
-  meetSlabs(dx, dy, dz, length, count, part.model_fast, model);
-  meetSlabs(dx, dy, dz, length, count, part.far_fast, farther);
-  for (uint32_t k = 0; k < count; ++k)
-    meets[k] &= model[k] | farther[k];
 }
 
 // The exact tests of a group of returns (rays[k]: point k, its direction d and squared range; `sum`
@@ -857,14 +893,19 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   if (candidates.empty())
     return;  // most groups: their returns look past every part
   scratch.meets.resize(candidates.size() * kGroup);
+  scratch.meets_inner.resize(candidates.size() * kGroup);
   for (std::size_t c = 0; c < candidates.size(); ++c)
   {
     uint8_t* meets = scratch.meets.data() + c * kGroup;
+    uint8_t* meets_inner = scratch.meets_inner.data() + c * kGroup;
     const Part& part = parts_[candidates[c]];
     if (part.next != kNone)
+    {
       std::fill(meets, meets + count, 1);  // posed between two boxes: its bounds at its own pose say nothing
+      std::fill(meets_inner, meets_inner + count, 1);
+    }
     else
-      meetPart(part, fx, fy, fz, flength, count, meets);
+      meetPart(part, fx, fy, fz, flength, count, meets, meets_inner);
   }
   for (uint32_t k = 0; k < count; ++k)
   {
@@ -886,7 +927,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       if (j < begin || j >= end || !scratch.meets[c * kGroup + k])
         continue;
       double e = 0;
-      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e));
+      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
       entry = std::max(entry, e);
     }
     const auto meets_beyond = [&] {

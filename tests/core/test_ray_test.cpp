@@ -568,6 +568,49 @@ TEST(RayTest, TheRaysThroughTheRobotsBoxSkipOnlyWhatItsTestLeaves)
   EXPECT_LT(shadowed, points.size() - 2000) << "and not those behind it";
 }
 
+TEST(RayTest, TheReturnsBehindAPartsInnerAreTheBodysAsItsTestSays)
+{
+  // a box 0.4-0.6 m from the sensor, padded 1 cm (its inner: the box 1 cm in), no footprint; returns
+  // 30 cm behind its near face along rays aimed within a hair (1 um to 1 mm, either side) of the
+  // inner's near edges. Alone in their row (no scene beside them), a return is the body's only
+  // where its ray meets the inner: the float pass that tells which rays may meet it leaves each
+  // verdict as shadowOf gives it.
+  Box body;
+  body.parts = {cube(0.1)};
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(-0.5, 0, 0);  // part_from_box: at x = 0.5
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions o = options(0.05, 2.0, Eigen::Vector3d::Zero());
+  o.padding = 0.01;
+  const RayPart part = rayParts(body, o.origin, o)[0];
+  const Eigen::Isometry3d& part_from_box = part.part.part_from_box;
+  const Eigen::Vector3d origin = part_from_box * o.origin;
+  const RayTest test({body}, o);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t body_returns = 0;
+  for (int n = 0; n < 1000; ++n)
+  {
+    // a point of the inner's near face, pushed to one of its edges and a hair across it
+    Eigen::Vector3d target(part.inner.min.x(), part.inner.min.y() + unit(rng) * (part.inner.max.y() - part.inner.min.y()),
+                           part.inner.min.z() + unit(rng) * (part.inner.max.z() - part.inner.min.z()));
+    const int axis = 1 + n % 2;
+    const double hair = std::pow(10.0, -6 + 3 * unit(rng)) * (n % 4 < 2 ? 1 : -1);
+    target[axis] = (n % 8 < 4 ? part.inner.max[axis] + hair : part.inner.min[axis] - hair);
+    const Eigen::Vector3d toward = part_from_box.inverse() * target;  // box frame
+    const Eigen::Vector3d p = toward * ((toward.norm() + 0.3) / toward.norm());
+    const float xyz[3] = {float(p.x()), float(p.y()), float(p.z())};
+    uint8_t inside = 0;
+    test.mark<float>(reinterpret_cast<const uint8_t*>(xyz), 1, 12, XyzAccess{0, 4, 8},
+                     XyzColumns<float>{&xyz[0], &xyz[1], &xyz[2]}, &inside, nullptr, RowView{0, 1, 0, 1, 12});
+    const Eigen::Vector3d q(xyz[0], xyz[1], xyz[2]);
+    const bool expected = shadowOf(part, origin, part_from_box * q, o) == Shadow::Body;
+    body_returns += expected;
+    EXPECT_EQ(bool(inside), expected) << "return " << n << " aimed " << hair << " m past the inner's edge";
+  }
+  EXPECT_GT(body_returns, 300u) << "those whose ray meets the inner";
+  EXPECT_LT(body_returns, 700u) << "and not those whose ray passes beside it, in its band";
+}
+
 TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
 {
   // parts around and beside the sensor (a box 2 cm under it: its sphere holds the origin), runs of
