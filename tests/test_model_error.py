@@ -128,6 +128,27 @@ def test_the_robots_noise_just_past_its_aabbs_faces_is_the_robots(far_face_scene
     assert with_ray["veil left (%)"] < containment["veil left (%)"]
 
 
+@pytest.fixture(scope="module")
+def walking_scenes():
+    """Six 1024x64 clouds of the hexapod walking in the demo's room."""
+    urdf = package_text("urdf/hexapod.urdf")
+    room = demo_config("demo_scene")["scene"]
+    return [Scene(urdf, "lidar_link", joint_positions(0.05 + 0.137 * k), room, seed=100 + k, width=1024, height=64)
+            for k in range(6)]
+
+
+def test_the_ramps_of_mixed_pixels_beside_the_robots_aabb_are_the_robots(walking_scenes):
+    """The beam's tails reach past every band: along a row, the returns rising from the body's to a
+    scene farther than them are its mixed pixels. With one AABB, where the ray test has no band past
+    the box's faces, most of the veil is such ramps."""
+    with_ray = total(walking_scenes, "robot")
+    containment = total(walking_scenes, "robot", shadow_test=False)
+    assert containment["veil left (%)"] > 50
+    assert with_ray["veil left (%)"] <= 0.5 * containment["veil left (%)"]
+    assert with_ray["environment removed (%)"] <= containment["environment removed (%)"] + 0.1
+    assert with_ray["robot left"] <= containment["robot left"]
+
+
 QUADRUPED_STANDING = {leg + joint: angle for leg in ("fl", "fr", "rl", "rr")
                       for joint, angle in (("_thigh_joint", 0.6), ("_calf_joint", -1.2))}
 OPEN_GROUND = [{"type": "plane", "point": [0, 0, -0.385], "normal": [0, 0, 1]}] + [

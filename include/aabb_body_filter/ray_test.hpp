@@ -112,6 +112,10 @@ constexpr int kRampSteps = 12;
 // ground, where it meets a wall, lies about as far as the return.
 constexpr double kNearerShare = 0.85;
 
+// A return past a part's band goes on the body's ramp of mixed pixels only when the body's return
+// beside it lies nearer than this share of its range (RayTest::markRampsBesideBody).
+constexpr double kRampNearerShare = 0.9;
+
 // What a part does to a return, in rising order: of several parts, the highest says.
 enum class Shadow
 {
@@ -278,6 +282,16 @@ private:
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
+  // The range of the return (dc, dr) steps of the grid from return i; NaN past the cloud or for none.
+  template <typename Scalar>
+  double rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                     int64_t dc, int64_t dr) const;
+  template <typename Scalar>
+  bool sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                    int dc, int dr, double range, double nearer) const;
+  template <typename Scalar>
+  void markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                           const RowView& row, uint8_t* inside) const;
   template <typename Scalar>
   void markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
                        const std::vector<uint32_t>& in_band, uint8_t* inside) const;

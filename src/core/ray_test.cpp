@@ -543,42 +543,100 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
 // grazing angle, or where it meets a wall) lies on that surface, as does the return beside it, and
 // does not.
 template <typename Scalar>
+double RayTest::rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+                            const RowView& row, int64_t dc, int64_t dr) const
+{
+  const int64_t c = int64_t(row.first) + i + dc, r = int64_t(row.row) + dr;
+  if (c < 0 || c >= int64_t(row.width) || r < 0 || r >= int64_t(row.height))
+    return std::numeric_limits<double>::quiet_NaN();
+  const uint8_t* point = chunk + std::size_t(i) * step;
+  const Eigen::Vector3d q = pointAt<Scalar>(point + dc * int64_t(step) + dr * int64_t(row.row_step), xyz);
+  return (q - options_.origin).norm();  // NaN for a missing return
+}
+
+// Whether, past the ramp of returns rising from return i (at `range`) in the grid's direction (dc,
+// dr), the first returns that are one surface (two as near as jump = range_tolerance *
+// kJumpShare, or three in a line), carried back (to kFootprintLead of a step short of this
+// return), lie farther by more than jump than this return and than `nearer`, the return on its
+// other side: a mixed pixel's ramp, not a surface seen past the body.
+template <typename Scalar>
+bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+                           const RowView& row, int dc, int dr, double range, double nearer) const
+{
+  const double jump = options_.range_tolerance * kJumpShare;
+  const auto rangeAt = [&](int k) { return rangeBeside<Scalar>(chunk, i, step, xyz, row, k * dc, k * dr); };
+  // the returns beyond, read as the climb needs them: most climbs stop at the first step
+  double r[kRampSteps + 2] = {range, rangeAt(1), rangeAt(2)};
+  for (int k = 1; k <= kRampSteps - 1 && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
+  {
+    r[k + 2] = rangeAt(k + 2);
+    const double a = r[k], b = r[k + 1], c = r[k + 2];
+    const bool in_line = std::abs(c - 2 * b + a) <= jump;
+    if (in_line || std::abs(b - a) <= jump)
+    {
+      const double slope = in_line ? (c - a) / 2 : b - a;  // over two steps when it can: half the noise
+      return a - (k - kFootprintLead) * slope - range > jump && a - (k + 1) * slope - nearer > jump;
+    }
+  }
+  return false;  // the nearest surface beyond lies where this one is
+}
+
+template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                              const RowView& row, double range, double band_entry) const
 {
-  const uint8_t* point = chunk + std::size_t(i) * step;
-  const int64_t column = int64_t(row.first) + i;
-  const auto rangeAt = [&](int64_t dc, int64_t dr) {
-    const int64_t c = column + dc, r = int64_t(row.row) + dr;
-    if (c < 0 || c >= int64_t(row.width) || r < 0 || r >= int64_t(row.height))
-      return std::numeric_limits<double>::quiet_NaN();
-    const Eigen::Vector3d q = pointAt<Scalar>(point + dc * int64_t(step) + dr * int64_t(row.row_step), xyz);
-    return (q - options_.origin).norm();  // NaN for a missing return
-  };
   const double jump = options_.range_tolerance * kJumpShare;
   const double body_side = std::max(band_entry + jump, band_entry + kNearerShare * (range - band_entry));
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
-    const double nearer = rangeAt(-dc, -dr);
+    const double nearer = rangeBeside<Scalar>(chunk, i, step, xyz, row, -dc, -dr);
     if (!(nearer < range - jump) || !(nearer < body_side))
       continue;  // no body beside it: nothing nearer, or only what lies about as far as the return (NaN: false)
-    // the returns beyond, read as the climb needs them: most climbs stop at the first step
-    double r[kRampSteps + 2] = {range, rangeAt(dc, dr), rangeAt(2 * dc, 2 * dr)};
-    for (int k = 1; k <= kRampSteps - 1 && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
-    {
-      r[k + 2] = rangeAt((k + 2) * dc, (k + 2) * dr);
-      const double a = r[k], b = r[k + 1], c = r[k + 2];
-      const bool in_line = std::abs(c - 2 * b + a) <= jump;
-      if (in_line || std::abs(b - a) <= jump)
-      {
-        const double slope = in_line ? (c - a) / 2 : b - a;  // over two steps when it can: half the noise
-        if (a - (k - kFootprintLead) * slope - range > jump && a - (k + 1) * slope - nearer > jump)
-          return true;
-        break;  // the nearest surface beyond lies where this one is
-      }
-    }
+    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer))
+      return true;
   }
   return false;
+}
+
+// A mixed pixel's footprint reaches past the band of the part beside it (a Gaussian beam's tails
+// go on past 1/e^2): its ramp of returns rising from the body to the scene along a row goes on
+// outside every band. Each return of an organized chunk next to one of the body's (inside already)
+// in its row, nearer than it by more than jump and than kRampNearerShare of its range (where the
+// ground meets a wall, the return beside it lies about as far), is the body's when the scene past it lies
+// farther (sceneFarther), and then so is the next one out. Along the row only: across rows, the
+// ground at a grazing angle climbs as a ramp would.
+template <typename Scalar>
+void RayTest::markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
+                                  const RowView& row, uint8_t* inside) const
+{
+  const double jump = options_.range_tolerance * kJumpShare;
+  const auto rangeAt = [&](uint32_t i) {
+    return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm();
+  };
+  // whether return i, outside, goes on the ramp rising from the body's return beside it (dc away from it)
+  const auto onRamp = [&](uint32_t i, int dc) {
+    const double range = rangeAt(i), nearer = rangeAt(i - dc);
+    return nearer < range - jump && nearer < kRampNearerShare * range &&
+           sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, 0, range, nearer);
+  };
+  // each run of the body's returns: the ramps on its right first, then (the runs as those leave
+  // them) on its left
+  for (const int dc : {1, -1})
+    for (uint32_t i = 0;;)
+    {
+      const void* body = std::memchr(inside + i, 1, n - i);  // most chunks: none of the body
+      if (!body)
+        break;
+      const uint32_t first = uint32_t(static_cast<const uint8_t*>(body) - inside);
+      for (i = first; i < n && inside[i];)
+        ++i;
+      if (dc > 0)
+        for (; i < n && onRamp(i, 1); ++i)
+          inside[i] = 1;
+      else
+        for (uint32_t k = first; k-- > 0 && !inside[k] && onRamp(k, -1);)
+          inside[k] = 1;
+    }
 }
 
 // Whether a return the parts cast `shadow` on is the body's: behind the band only when it lies in
@@ -958,6 +1016,8 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
     markBetweenBody<Scalar>(chunk, n, step, xyz, scratch.in_band, inside);
   if (row && !far_side_.empty())
     far_side_.mark<Scalar>(chunk, n, step, xyz, columns, inside, *row);
+  if (row && options_.enabled)
+    markRampsBesideBody<Scalar>(chunk, n, step, xyz, *row, inside);
 }
 
 // mark's parts that do not move during the sweep: the returns that look at them in groups.

@@ -239,6 +239,21 @@ TEST(RayTest, BehindThePaddingBandOnlyWhatLiesInFrontOfTheSceneBesideIt)
   EXPECT_FALSE(corner[2]) << "nothing near the body beside it";
 }
 
+TEST(RayTest, AMixedPixelsRampPastTheBandIsTheBodysUpToTheScene)
+{
+  // the cube's face at 0.9 m, a mixed pixel at 1.5 m in its band, then the beam's tails: returns
+  // rising to the wall at 3 m past the band (slopes past 0.1222)
+  const std::vector<bool> ramp = removedInRow({{0.05, 0.9}, {0.08, 0.9}, {0.1, 1.5}, {0.13, 2.2}, {0.145, 2.6},
+                                               {0.16, 3.0}, {0.175, 3.0}, {0.19, 3.0}, {0.205, 3.0}});
+  EXPECT_EQ(ramp, (std::vector<bool>{true, true, true, true, true, false, false, false, false}))
+      << "the ramp goes up to the wall";
+  // past the band, the ground seen at a grazing angle (x rising 0.15 m a column): it stays
+  const std::vector<bool> ground = removedInRow({{0.05, 0.9}, {0.08, 0.9}, {0.1, 1.5}, {0.13, 2.2}, {0.145, 2.35},
+                                                 {0.16, 2.5}, {0.175, 2.65}, {0.19, 2.8}});
+  EXPECT_EQ(ground, (std::vector<bool>{true, true, true, false, false, false, false, false}))
+      << "a surface that goes on past the band is the scene";
+}
+
 TEST(RayTest, AReturnOnTheBodyBetweenTwoOfItsReturnsIsTheBodys)
 {
   // beside the cube's side at 1 m, past its rim: its ray passes 1 cm beside the cube, 11 cm behind where
@@ -332,7 +347,9 @@ TEST(RayTest, ReturnsJustPastTheFacesOfTheRobotsBoxAroundTheSensorAreItsNoise)
   // a leg inside the box up to its face, its noise 2 cm past it, the wall 3 m away beyond
   EXPECT_EQ(removedBesideTheRobotsBox({0.44, 0.47, 0.49, 0.52, 3.0, 3.0, 3.0}),
             (std::vector<bool>{true, true, true, true, false, false, false}));
-  EXPECT_EQ(removedBesideTheRobotsBox({0.44, 0.47, 0.49, 0.65, 3.0, 3.0, 3.0})[3], false)
+  // (with the wall beyond, a return 15 cm past the face would be a mixed pixel's ramp: no return beyond)
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(removedBesideTheRobotsBox({0.44, 0.47, 0.49, 0.65, none, none, none})[3], false)
       << "15 cm past the face: more than ~range_tolerance";
   EXPECT_EQ(removedOfUnorganized({0.44, 0.47, 0.49, 0.52, 3.0, 3.0, 3.0}), 3u)
       << "without the grid it cannot tell the noise from a surface beside the box";
