@@ -6,7 +6,8 @@
 // only what lies behind its outline (its core is air as much as link), the robot's AABB nothing
 // beyond `range_tolerance`. A part that contains the origin (the lidar's mount, an AABB around a
 // robot that carries its lidar) would shadow everything: it is left out of the test (the
-// whole-robot AABB's far side is tested still, as every such box's: far_side.hpp).
+// whole-robot AABB's far side is tested still, as every such box's: far_side.hpp). In an organized
+// cloud a mixed pixel's ramp along its row, past every band, goes too (markRampsBesideBody).
 #pragma once
 
 #include <algorithm>
