@@ -283,7 +283,6 @@ private:
   template <typename Scalar>
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
-  // The range of the return (dc, dr) steps of the grid from return i; NaN past the cloud or for none.
   template <typename Scalar>
   double rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                      int64_t dc, int64_t dr) const;

@@ -532,16 +532,7 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   return aabb_body_filter::meetsBeyond(part.part, o, q, reach);
 }
 
-// Whether point i of the chunk lies in front of the scene beside it: in one of the four directions
-// of the grid, something nearer lies on one side (the body, or another mixed pixel: nearer than
-// kNearerShare of the way from where the ray meets the band, band_entry, to this return), and on the
-// other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
-// grid's step), the first returns that are one surface (two as near as jump = range_tolerance *
-// kJumpShare, or three in a line), carried back (to kFootprintLead of a step short of this return),
-// lie farther by more than jump than this return and than the nearer one. A mixed pixel between the
-// body and what lies behind it does; a return of a surface seen past the body (the ground, even at a
-// grazing angle, or where it meets a wall) lies on that surface, as does the return beside it, and
-// does not.
+// The range of return i's neighbour (dc, dr) steps along the grid; NaN past the cloud or for none.
 template <typename Scalar>
 double RayTest::rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                             const RowView& row, int64_t dc, int64_t dr) const
@@ -581,6 +572,13 @@ bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, c
   return false;  // the nearest surface beyond lies where this one is
 }
 
+// Whether point i of the chunk lies in front of the scene beside it: in one of the four directions
+// of the grid, something nearer lies on one side (the body, or another mixed pixel: nearer than
+// kNearerShare of the way from where the ray meets the band, band_entry, to this return), and on the
+// other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
+// grid's step), the scene lies farther (sceneFarther). A mixed pixel between the body and what lies
+// behind it does; a return of a surface seen past the body (the ground, even at a grazing angle, or
+// where it meets a wall) lies on that surface, as does the return beside it, and does not.
 template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                              const RowView& row, double range, double band_entry) const
@@ -602,9 +600,9 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
 // go on past 1/e^2): its ramp of returns rising from the body to the scene along a row goes on
 // outside every band. Each return of an organized chunk next to one of the body's (inside already)
 // in its row, nearer than it by more than jump and than kRampNearerShare of its range (where the
-// ground meets a wall, the return beside it lies about as far), is the body's when the scene past it lies
-// farther (sceneFarther), and then so is the next one out. Along the row only: across rows, the
-// ground at a grazing angle climbs as a ramp would.
+// ground meets a wall, the return beside it lies about as far), is the body's when the scene past
+// it lies farther (sceneFarther), and then so is the next one out. Along the row only: across
+// rows, the ground at a grazing angle climbs as a ramp would.
 template <typename Scalar>
 void RayTest::markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
                                   const RowView& row, uint8_t* inside) const
@@ -631,7 +629,7 @@ void RayTest::markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t 
       for (i = first; i < n && inside[i];)
         ++i;
       if (dc > 0)
-        for (; i < n && onRamp(i, 1); ++i)
+        for (; i < n && !inside[i] && onRamp(i, 1); ++i)
           inside[i] = 1;
       else
         for (uint32_t k = first; k-- > 0 && !inside[k] && onRamp(k, -1);)
