@@ -1,10 +1,14 @@
 #!/usr/bin/python3
 """filter_bag against a plain copy of the same bag with the same rosbag API (raw read, raw write), in
 the same run: 100 Ouster 2048x128 clouds at 10 Hz (the cloud bench_core wrote, 12.6 MB each) with tf
-and joint states at 100 Hz. Reports each one's time, the ratio, and how much faster than real time
-filter_bag is."""
+and joint states at 100 Hz. Each runs as a process of its own, as a user runs them (interpreter and
+imports included), in turn for ROUNDS rounds. Reports each one's best and median time, the ratio of
+the best, and how much faster than real time filter_bag is."""
 import json
 import os
+import shutil
+import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -16,10 +20,13 @@ import rospy
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
-from aabb_body_filter.filter_bag_cli import main as filter_bag
 from bench_body_filter import load_cloud, static_transform
 
 CLOUDS, CLOUD_RATE, TF_RATE = 100, 10.0, 100.0
+# the disk's write-back makes one run of either take up to twice its best here
+ROUNDS = 3
+HERE = Path(__file__).resolve().parent
+FILTER_BAG = HERE.parent / "scripts" / "filter_bag"
 
 
 def robot_urdf(box):
@@ -57,12 +64,6 @@ def write_bag(path, cloud, box):
             bag.write("/ouster/points", cloud, t)
 
 
-def copy_bag(src, dst):
-    with rosbag.Bag(src) as bag, rosbag.Bag(dst, "w") as out:
-        for topic, raw, t, connection in bag.read_messages(raw=True, return_connection_header=True):
-            out.write(topic, raw, t, raw=True, connection_header=connection)
-
-
 def main(folder):
     cloud, box = load_cloud(Path(folder))
     work = tempfile.mkdtemp(dir=folder)
@@ -71,31 +72,32 @@ def main(folder):
     write_bag(paths["in.bag"], cloud, box)
     Path(paths["robot.urdf"]).write_text(robot_urdf(box))
     Path(paths["params.yaml"]).write_text("tolerance: [0.0, 0.0, 0.0]\n")
-    args = [paths["in.bag"], paths["filtered.bag"], "--urdf", paths["robot.urdf"], "--params", paths["params.yaml"],
-            "--report", paths["report.json"], "--quiet"]
-    times = {"copy": [], "filter_bag": []}
-    for _ in range(2):  # alternating, so that neither has the page cache to itself
-        for name in ("copy.bag", "filtered.bag"):  # both write a new file, as a user's run does
-            if os.path.exists(paths[name]):
-                os.unlink(paths[name])
-        # each starts with no dirty pages: else the one that runs second pays for the first's write-back
-        os.sync()
-        started = time.perf_counter()
-        copy_bag(paths["in.bag"], paths["copy.bag"])
-        times["copy"].append(time.perf_counter() - started)
-        os.sync()
-        started = time.perf_counter()
-        assert filter_bag(args) == 0
-        times["filter_bag"].append(time.perf_counter() - started)
+    runs = {"copy": [sys.executable, str(HERE / "copy_bag.py"), paths["in.bag"], paths["copy.bag"]],
+            "filter_bag": [sys.executable, str(FILTER_BAG), paths["in.bag"], paths["filtered.bag"], "--urdf",
+                           paths["robot.urdf"], "--params", paths["params.yaml"], "--report", paths["report.json"],
+                           "--quiet"]}
+    times = {name: [] for name in runs}
+    for _ in range(ROUNDS):  # in turn, so that neither has the page cache to itself
+        for name, command in runs.items():
+            for out in ("copy.bag", "filtered.bag"):  # each writes a new file, as a user's run does
+                if os.path.exists(paths[out]):
+                    os.unlink(paths[out])
+            # each starts with no dirty pages: else the one that runs second pays for the first's write-back
+            os.sync()
+            started = time.perf_counter()
+            subprocess.run(command, check=True)
+            times[name].append(time.perf_counter() - started)
     copy_s, filter_s = min(times["copy"]), min(times["filter_bag"])
     report = json.loads(Path(paths["report.json"]).read_text())["topics"]["/ouster/points"]
     size_mb = os.path.getsize(paths["in.bag"]) / 1e6
     recording = CLOUDS / CLOUD_RATE
     print("bag: %d Ouster 2048x128 clouds at %.0f Hz + tf and joint states at %.0f Hz, %.0f MB, %.0f s of recording"
           % (CLOUDS, CLOUD_RATE, TF_RATE, size_mb, recording))
-    print("  plain copy (rosbag raw read + raw write): %.2f s" % copy_s)
-    print("  filter_bag                              : %.2f s = %.2fx the copy, %.1fx faster than real time"
-          % (filter_s, filter_s / copy_s, recording / filter_s))
+    print("  plain copy (rosbag raw read + raw write): best %.2f s, median %.2f s of %d"
+          % (copy_s, statistics.median(times["copy"]), ROUNDS))
+    print("  filter_bag                              : best %.2f s, median %.2f s = %.2fx the copy (best over best),"
+          " %.1fx faster than real time" % (filter_s, statistics.median(times["filter_bag"]), filter_s / copy_s,
+                                            recording / filter_s))
     dropped = ", ".join("%s %s" % (k[len("dropped: "):], v) for k, v in report.items()
                         if k.startswith("dropped: ") and v != "0")
     print("  clouds in %s, out %s (dropped: %s); points in %s, out %s"
@@ -103,8 +105,7 @@ def main(folder):
              report["points or beams out"]))
     if dropped == "no_aabb 1":
         print("  (the first cloud, 5 ms into the bag, comes before aabb_publisher's first box, as it would live)")
-    for name in ("in.bag", "copy.bag", "filtered.bag"):
-        os.unlink(paths[name])
+    shutil.rmtree(work)
 
 
 if __name__ == "__main__":
