@@ -1,16 +1,22 @@
 #!/usr/bin/python3
 """rostest node: robot_state_publisher + aabb_publisher follow a moving joint; bad URDFs exit non-zero."""
 import math
+import socket
+import struct
 import subprocess
 import threading
 import unittest
+import xmlrpc.client
 
+import rosgraph
 import rospy
 import rostest
+from rosgraph.network import encode_ros_handshake_header
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import JointState
 
-from aabb_body_filter.msg import AABB
+from aabb_body_filter.msg import AABB, BodyShapes
+from filter_test_helpers import Diagnostics
 
 TOLERANCE = (0.02, 0.04, 0.06)  # as in aabb_publisher.test
 
@@ -21,6 +27,40 @@ def expected_max_x(hip):
     centre_x = 0.2 - 0.15 * math.sin(hip)
     half_x = abs(axis_x) * 0.15 + 0.02 * math.sqrt(1 - axis_x ** 2)
     return max(0.2, centre_x + half_x)
+
+
+def stalled_subscriber(topic, msg_cls, publisher="/aabb_publisher"):
+    """A TCPROS connection to publisher's topic, its handshake done, that then reads nothing: a
+    stopped node. Its receive buffer is small, so the publisher's side fills within seconds."""
+    caller = rospy.get_name() + "_stalled"
+    master, end = rosgraph.Master(caller), rospy.Time.now() + rospy.Duration(20.0)
+    while True:  # the tests may start before the node registered
+        try:
+            uri = master.lookupNode(publisher)
+            break
+        except rosgraph.MasterError:
+            if rospy.Time.now() > end:
+                raise
+            rospy.sleep(0.2)
+    code, why, (_, host, port) = xmlrpc.client.ServerProxy(uri).requestTopic(caller, topic, [["TCPROS"]])
+    assert code == 1, why
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 2048)
+    sock.connect((host, port))
+    sock.sendall(encode_ros_handshake_header({"callerid": caller, "topic": topic, "md5sum": msg_cls._md5sum,
+                                              "type": msg_cls._type, "tcp_nodelay": "0"}))
+    read_exactly(sock, struct.unpack("<I", read_exactly(sock, 4))[0])  # the publisher's header
+    return sock
+
+
+def read_exactly(sock, n):
+    data = b""
+    while len(data) < n:
+        chunk = sock.recv(n - len(data))
+        if not chunk:
+            raise EOFError("the publisher closed the connection")
+        data += chunk
+    return data
 
 
 class AabbPublisherTest(unittest.TestCase):
@@ -69,6 +109,43 @@ class AabbPublisherTest(unittest.TestCase):
             max_x.setdefault(hip, box.aabb_min.x + box.aabb_size.x)
         self.assertEqual(seen, {0.0, -math.pi / 2}, "the box did not follow both leg poses")
         self.assertAlmostEqual(max_x[-math.pi / 2] - max_x[0.0], 0.5 - 0.22, 6)  # grew by the stretched leg
+
+    def test_a_subscriber_that_stops_reading_holds_up_no_box(self):
+        """A stopped subscriber of body_shapes: the other subscribers get every box at ~rate, the
+        boxes it missed are counted, and what it is sent stays whole messages."""
+        diagnostics = Diagnostics("/aabb_publisher", "aabb_publisher")
+        shapes, states = [], []
+        rospy.Subscriber("body_shapes", BodyShapes, shapes.append)
+        rospy.Subscriber("/tf", rospy.AnyMsg, states.append)  # the robot states there are to box
+        stalled = stalled_subscriber("/body_shapes", BodyShapes)
+        rospy.sleep(1.0)
+        with self.lock:
+            before = len(self.boxes)
+        shapes_before, states_before = len(shapes), len(states)
+        self.publish_hip(0.0, 3.0, {})
+        self.publish_hip(0.3, 3.0, {})
+        rospy.sleep(0.2)
+        with self.lock:
+            boxes = len(self.boxes) - before
+        states = len(states) - states_before
+        # 6 s of states at up to 50 Hz: a writer waiting for the stopped subscriber would stop
+        # within the first second, once its socket is full
+        self.assertGreater(states, 100)
+        self.assertGreater(boxes, 0.6 * states, "a stopped subscriber held up the AABBs")
+        self.assertGreater(len(shapes) - shapes_before, 0.6 * states, "a subscriber that reads lost boxes")
+        dropped = diagnostics.wait_until("messages dropped for subscribers reading too slowly", lambda v: v >= 1, 10.0)
+        self.assertGreaterEqual(dropped, 1, "no box counted as dropped for the stopped subscriber")
+        stalled.settimeout(1.0)
+        seqs = []
+        try:
+            while True:
+                size = struct.unpack("<I", read_exactly(stalled, 4))[0]
+                seqs.append(BodyShapes().deserialize(read_exactly(stalled, size)).header.seq)
+        except (socket.timeout, EOFError):
+            pass
+        stalled.close()
+        self.assertGreater(len(seqs), 1, "the stopped subscriber got nothing once it read again")
+        self.assertEqual(seqs, sorted(set(seqs)), "what the stopped subscriber got is not whole messages in order")
 
     def test_missing_transform_warns_naming_links_and_publishes_nothing(self):
         lost, logs = [], []

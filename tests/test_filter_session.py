@@ -233,6 +233,9 @@ def test_transforms_left_out_of_tf_for_being_ahead_are_counted_with_one_warning_
     c = _core.PublisherCounters(rate_hz=20.0)
     c.transforms_ahead(4)
     assert dict(c.report()[2])["transforms stamped beyond ~max_clock_skew"] == "4"
+    c.dropped_for_slow_subscriber()
+    c.dropped_for_slow_subscriber()
+    assert dict(c.report()[2])["messages dropped for subscribers reading too slowly"] == "2"
     assert _core.transforms_ahead_warning("aabb_publisher", 4, 2.0).startswith(
         "aabb_publisher: ignoring 4 transform(s) stamped more than ~max_clock_skew 2.000 s")
 

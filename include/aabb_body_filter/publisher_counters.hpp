@@ -29,6 +29,8 @@ public:
   void timeJumpedBack();
   // Transforms left out for being stamped more than ~max_clock_skew after ROS time now.
   void transformsAhead(std::size_t count);
+  // A message not sent to one subscriber: it had not read the one before.
+  void droppedForSlowSubscriber();
   DiagnosticReport report(Clock::time_point now);
 
 private:
@@ -43,6 +45,7 @@ private:
   bool missing_now_ = false;                 // that turn was the latest
   std::size_t time_jumps_ = 0;
   std::size_t transforms_ahead_ = 0;
+  std::size_t dropped_for_slow_subscribers_ = 0;
   RecentWindow<Totals> window_;
 };
 

@@ -20,6 +20,7 @@ from .robot_boxes import BodyModel, BoxMaker
 from .ros_conversions import (Serialized, aabb_bytes, attached_of_message, body_shapes_writer, link_boxes_writer,
                                rospy_time)
 from .tf_feed import TfFeed
+from .unblocked_publisher import unblocked_publisher
 from .urdf_model import UrdfError
 
 
@@ -32,17 +33,17 @@ class AabbPublisher:
         self.tuning = _core.PublisherTuning(config)
         self.model = model
         self.feed = feed
-        self.pub = rospy.Publisher("aabb", AABB, queue_size=10)
+        self.counters = _core.PublisherCounters(config.rate)
+        self.pub = unblocked_publisher("aabb", AABB, self._dropped)
         geometry = model.shapes is not None  # frame origins (~mode points) have only the AABB
-        self.links_pub = rospy.Publisher("aabb_links", AABBArray, queue_size=10) \
+        self.links_pub = unblocked_publisher("aabb_links", AABBArray, self._dropped) \
             if geometry and config.boxes == _core.Boxes.LINKS else None
-        self.shapes_pub = rospy.Publisher("body_shapes", BodyShapes, queue_size=10) \
+        self.shapes_pub = unblocked_publisher("body_shapes", BodyShapes, self._dropped) \
             if geometry and config.boxes == _core.Boxes.SHAPES else None
         self.shapes_writer = self.links_writer = (None, None)  # (what each was made of, the writer)
         self.seqs = {}  # topic: the last header.seq published
         self.boxes_out, self.waiting_since = False, None  # a box published yet; when the first turn missed links
         self.marker_pub = rospy.Publisher("~marker", Marker, queue_size=1) if config.publish_marker else None
-        self.counters = _core.PublisherCounters(config.rate)
         self.maker = BoxMaker(model)  # swapped whole by use_model and attach: a turn reads it once
         self.base_model, self.attached = model, []  # the URDF's model, and the attached_shapes on it
         self.model_lock = threading.Lock()  # a reload and an attachment may come at once
@@ -85,6 +86,11 @@ class AabbPublisher:
             rospy.logwarn("aabb_publisher: %s" % line)
         self.model = model
         self.maker = BoxMaker(model)
+
+    def _dropped(self):
+        self.counters.dropped_for_slow_subscriber()
+        rospy.logwarn_throttle(5.0, "aabb_publisher: a subscriber has not read the last box: dropped the next "
+                               "one for it (a slow link or a stopped node; counted in the diagnostics)")
 
     def forget(self, _seconds_back):
         self.maker.forget()

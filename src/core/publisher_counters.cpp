@@ -50,6 +50,8 @@ void PublisherCounters::timeJumpedBack() { ++time_jumps_; }
 
 void PublisherCounters::transformsAhead(std::size_t count) { transforms_ahead_ += count; }
 
+void PublisherCounters::droppedForSlowSubscriber() { ++dropped_for_slow_subscribers_; }
+
 DiagnosticReport PublisherCounters::report(Clock::time_point now)
 {
   const auto [then, span] = window_.advance(now, totals_);
@@ -97,6 +99,7 @@ DiagnosticReport PublisherCounters::report(Clock::time_point now)
       {"frames missing", missing_now_ ? joined(missing_frames_, 20) : "none"},
       {"ROS time jumps back", std::to_string(time_jumps_)},
       {"transforms stamped beyond ~max_clock_skew", std::to_string(transforms_ahead_)},
+      {"messages dropped for subscribers reading too slowly", std::to_string(dropped_for_slow_subscribers_)},
   };
   return r;
 }

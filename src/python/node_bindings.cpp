@@ -134,6 +134,7 @@ void bindNodeSupport(py::module& m)
       .def("missing", &PublisherCounters::missing, py::arg("frames"))
       .def("time_jumped_back", &PublisherCounters::timeJumpedBack)
       .def("transforms_ahead", &PublisherCounters::transformsAhead, py::arg("count"))
+      .def("dropped_for_slow_subscriber", &PublisherCounters::droppedForSlowSubscriber)
       .def(
           "report",
           [](PublisherCounters& c, std::optional<double> now_s) { return reportTuple(c.report(steadyTime(now_s))); },
