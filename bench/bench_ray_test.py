@@ -13,7 +13,7 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
-from body_scene import S, Scene, package_text  # noqa: E402
+from body_scene import Scene, package_text  # noqa: E402
 
 from aabb_body_filter import _core  # noqa: E402
 
@@ -38,9 +38,7 @@ def ouster_planned(scene, session):
     points["ring"] = np.arange(h)[:, None]
     points["range"] = (np.nan_to_num(np.linalg.norm(scene.xyz, axis=-1)) * 1000).astype(np.uint32)
     layout = _core.CloudLayout(fields=OUSTER_FIELDS, width=w, height=h, point_step=48, row_step=48 * w)
-    data = points.tobytes()
-    plan = session.plan_cloud(S, "sensor", layout, data)
-    return plan, [scene._transform(q.target_frame, q.source_frame) for q in plan.queries], layout, data
+    return scene.planned_cloud(session, layout, points.tobytes())
 
 
 def filter_time(scene, publisher, layout, **params):

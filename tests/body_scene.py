@@ -97,13 +97,15 @@ class Scene(ScoredScene):
         assert outcome.verdict == _core.Verdict.OK, outcome.warning
         return (np.isnan(out) & np.isfinite(ranges))[None, :]
 
-    def planned_cloud(self, session):
+    def planned_cloud(self, session, layout=None, data=None):
         """The scene's cloud planned by the session: (plan, the transforms it asks for, layout, data),
-        what session.filter_cloud takes."""
-        h, w = self.labels.shape
-        layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=w, height=h,
-                                   point_step=12, row_step=12 * w)
-        data = self.xyz.tobytes()
+        what session.filter_cloud takes. By default its x, y, z alone; or the same points as another
+        layout's bytes."""
+        if layout is None:
+            h, w = self.labels.shape
+            layout = _core.CloudLayout(fields=[("x", 0, 7, 1), ("y", 4, 7, 1), ("z", 8, 7, 1)], width=w, height=h,
+                                       point_step=12, row_step=12 * w)
+            data = self.xyz.tobytes()
         plan = session.plan_cloud(S, "sensor", layout, data)
         assert plan.outcome.verdict == _core.Verdict.OK, plan.outcome.warning
         return plan, [self._transform(q.target_frame, q.source_frame) for q in plan.queries], layout, data

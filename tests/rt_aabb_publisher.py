@@ -111,8 +111,8 @@ class AabbPublisherTest(unittest.TestCase):
         self.assertAlmostEqual(max_x[-math.pi / 2] - max_x[0.0], 0.5 - 0.22, 6)  # grew by the stretched leg
 
     def test_a_subscriber_that_stops_reading_holds_up_no_box(self):
-        """A stopped subscriber of body_shapes: the other subscribers get every box at ~rate, the
-        boxes it missed are counted, and what it is sent stays whole messages."""
+        """A stopped subscriber of body_shapes: the other subscribers still get a box for most robot
+        states, the boxes it missed are counted, and what it is sent stays whole messages."""
         diagnostics = Diagnostics("/aabb_publisher", "aabb_publisher")
         shapes, states = [], []
         rospy.Subscriber("body_shapes", BodyShapes, shapes.append)

@@ -25,6 +25,7 @@ from .urdf_model import UrdfError
 
 
 LATE_WARNING_PERIOD = 10.0  # s of wall time between warnings that a box took longer than 1 / ~rate
+DROP_WARNING_PERIOD = 5.0  # s of wall time between warnings that a subscriber misses boxes
 STARTUP_WAIT = 5.0  # s of wall time robot_state_publisher may take to come up before a missing link is a WARN
 
 
@@ -34,6 +35,7 @@ class AabbPublisher:
         self.model = model
         self.feed = feed
         self.counters = _core.PublisherCounters(config.rate)
+        self.drop_warned = -DROP_WARNING_PERIOD  # monotonic s of the last warning of a dropped box
         self.pub = unblocked_publisher("aabb", AABB, self._dropped)
         geometry = model.shapes is not None  # frame origins (~mode points) have only the AABB
         self.links_pub = unblocked_publisher("aabb_links", AABBArray, self._dropped) \
@@ -88,9 +90,14 @@ class AabbPublisher:
         self.maker = BoxMaker(model)
 
     def _dropped(self):
+        """A box not sent to a subscriber about 10 boxes behind (unblocked_publisher)."""
         self.counters.dropped_for_slow_subscriber()
-        rospy.logwarn_throttle(5.0, "aabb_publisher: a subscriber has not read the last box: dropped the next "
-                               "one for it (a slow link or a stopped node; counted in the diagnostics)")
+        # throttled here: a stopped subscriber misses every box, and rospy's throttle looks up its caller each call
+        now = time.monotonic()
+        if now - self.drop_warned >= DROP_WARNING_PERIOD:
+            self.drop_warned = now
+            rospy.logwarn("aabb_publisher: a subscriber fell about 10 boxes behind: dropping boxes for it alone "
+                          "(a slow link or a stopped node; counted in the diagnostics)")
 
     def forget(self, _seconds_back):
         self.maker.forget()

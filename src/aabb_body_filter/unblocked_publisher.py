@@ -15,7 +15,9 @@ import rospy
 from rospy.exceptions import TransportTerminated
 
 QUEUED_MESSAGES = 10
-MIN_SEND_BUFFER = 32 * 1024  # bytes: the kernel counts each message's own overhead, a few hundred bytes to 1 KB
+# bytes asked for; Linux doubles it (64 KB) for its bookkeeping, which also counts each message's own
+# overhead, a few hundred bytes to 1 KB
+MIN_SEND_BUFFER = 32 * 1024
 
 
 class UnblockedConnection:
@@ -33,10 +35,8 @@ class UnblockedConnection:
         return getattr(self._connection, name)
 
     def write_data(self, data):
-        if len(data) > self._buffer_for and self._connection.socket is not None:
-            self._buffer_for = len(data)
-            self._connection.socket.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF,
-                                               max(MIN_SEND_BUFFER, QUEUED_MESSAGES * len(data)))
+        if len(data) > self._buffer_for:
+            self._size_buffer(len(data))
         if self._unsent is not None:
             self._unsent = self._send(self._unsent)
             if self._unsent is not None:
@@ -44,6 +44,13 @@ class UnblockedConnection:
                 return True
         self._unsent = self._send(memoryview(data))
         return True
+
+    def _size_buffer(self, message_size):
+        """Room for about QUEUED_MESSAGES messages of this size in the socket."""
+        if self._connection.socket is not None:
+            self._buffer_for = message_size
+            self._connection.socket.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF,
+                                               max(MIN_SEND_BUFFER, QUEUED_MESSAGES * message_size))
 
     def _send(self, view):
         """What of view is left unsent (None when all of it went)."""
