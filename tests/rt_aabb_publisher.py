@@ -34,16 +34,17 @@ def stalled_subscriber(topic, msg_cls, publisher="/aabb_publisher"):
     stopped node. Its receive buffer is small, so the publisher's side fills within seconds."""
     caller = rospy.get_name() + "_stalled"
     master, end = rosgraph.Master(caller), rospy.Time.now() + rospy.Duration(20.0)
-    while True:  # the tests may start before the node registered
+    while True:  # the tests may start before the node registered, or before it advertised the topic
         try:
-            uri = master.lookupNode(publisher)
+            code, why, protocol = xmlrpc.client.ServerProxy(master.lookupNode(publisher)).requestTopic(
+                caller, topic, [["TCPROS"]])
+        except rosgraph.MasterError as exc:
+            code, why = 0, str(exc)
+        if code == 1:
             break
-        except rosgraph.MasterError:
-            if rospy.Time.now() > end:
-                raise
-            rospy.sleep(0.2)
-    code, why, (_, host, port) = xmlrpc.client.ServerProxy(uri).requestTopic(caller, topic, [["TCPROS"]])
-    assert code == 1, why
+        assert rospy.Time.now() < end, why
+        rospy.sleep(0.2)
+    _, host, port = protocol
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 2048)
     sock.connect((host, port))
