@@ -148,13 +148,16 @@ def topics_to_filter(bag, wanted, suffix):
     return found
 
 
-def frames_in_tf(bag):
-    """Every frame named by the bag's /tf and /tf_static."""
-    frames = set()
+def frames_missing_from_tf(bag, frames):
+    """Those of `frames` that the bag's /tf and /tf_static never name; read only as far as the last of
+    them first appears (a recording's first messages name every frame it has)."""
+    missing = set(frames)
     for _, msg, _ in bag.read_messages(topics=list(TF_TOPICS)):
         for t in msg.transforms:
-            frames.update((t.header.frame_id.lstrip("/"), t.child_frame_id.lstrip("/")))
-    return frames
+            missing.difference_update((t.header.frame_id.lstrip("/"), t.child_frame_id.lstrip("/")))
+        if not missing:
+            break
+    return sorted(missing)
 
 
 def check_sources(bag, args, publisher_config, extra_shapes):
@@ -168,7 +171,7 @@ def check_sources(bag, args, publisher_config, extra_shapes):
         model = BodyModel(publisher_config, robot_description(args.urdf), rospkg.RosPack().get_path, extra_shapes)
     except UrdfError as exc:
         raise FilterBagError("%s%s" % ("the URDF %s: " % args.urdf if args.urdf else "", exc)) from None
-    missing = sorted(set([publisher_config.base_frame] + list(model.frames)) - frames_in_tf(bag))
+    missing = frames_missing_from_tf(bag, [publisher_config.base_frame] + list(model.frames))
     if missing:
         raise FilterBagError("the bag's /tf and /tf_static never name %s: no box could be made (frames the "
                              "box counts, and ~base_frame)" % ", ".join(missing))
