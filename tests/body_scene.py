@@ -23,8 +23,8 @@ class Poses:
     def __init__(self, poses, stamp_ns):
         self.poses, self.stamp_ns = poses, stamp_ns
 
-    def common_poses(self, base, frames):
-        return np.array([self.poses[f] for f in frames]), self.stamp_ns, {}
+    def posed_body(self, base, frames, poser, padding_scale, tolerance):
+        return poser.pose_body(np.array([self.poses[f] for f in frames]), padding_scale, tolerance), self.stamp_ns, {}
 
 
 class ScoredScene:

@@ -4,7 +4,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from aabb_body_filter.aabb_geometry import ShapeExtent, ShapeSet, apply_tolerance, points_bounds
+from aabb_body_filter.aabb_geometry import ShapeExtent, ShapeSet, apply_tolerance, origins_poser
 from aabb_body_filter.transforms import pose
 from aabb_body_filter.urdf_model import collision_shapes, links_with_collision, parse_urdf
 
@@ -55,12 +55,21 @@ def test_sphere_ignores_rotation():
     np.testing.assert_allclose(hi, centre + 0.3)
 
 
-def test_points_bounds():
-    lo, hi = points_bounds([[0, 1, 2], [-1, 3, 0.5]])
-    np.testing.assert_array_equal(lo, [-1, 1, 0.5])
-    np.testing.assert_array_equal(hi, [0, 3, 2])
+def test_frame_origins_are_bounded_as_points_whatever_the_frames_rotation():
+    frames = [pose(yaw=0.3, translation=(0, 1, 2)), pose(1.0, 0.5, 2.0, translation=(-1, 3, 0.5))]
+    body = origins_poser(2).pose_body(np.array(frames), 1.0, [0.0, 0.0, 0.0])
+    np.testing.assert_allclose(body.aabb_min, [-1, 1, 0.5])
+    np.testing.assert_allclose(body.aabb_size, [1, 2, 1.5])
     with pytest.raises(ValueError):
-        points_bounds([])
+        origins_poser(0)
+
+
+def test_tolerance_applies_row_by_row_and_refuses_mismatched_rows():
+    lo, size = apply_tolerance([[0, 0, 0], [1, 1, 1]], [[1, 1, 1], [3, 3, 3]], [0.2, 0.2, 0.2])
+    np.testing.assert_allclose(lo, [[-0.1] * 3, [0.9] * 3])
+    np.testing.assert_allclose(size, [[1.2] * 3, [2.2] * 3])
+    with pytest.raises(ValueError):
+        apply_tolerance([[0, 0, 0]], [[1, 1, 1], [2, 2, 2]], [0, 0, 0])
 
 
 def one_leg(hip_angle):

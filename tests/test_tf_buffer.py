@@ -36,6 +36,27 @@ def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
     np.testing.assert_allclose(matrices[2][:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-12)
 
 
+def test_posed_body_is_the_common_poses_posed_and_bounded_in_one_call():
+    b = _tf.TransformBuffer(10.0, S)
+    b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True)
+    b.add_message(raw(transform("base", "arm", 10.0, x=-0.2, yaw=0.7)), "rsp", False)
+    poser = _core.ShapePoser(np.array([0, 1, 1]), np.tile(np.eye(4), (3, 1, 1)), [[0.1, 0.2, 0.3]] * 3,
+                             [0.0, 0.05, 0.0], [0.0, 0.0, 0.02], [0.01, 0.0, 0.0])
+    tolerance = [0.02, 0.04, 0.06]
+    body, stamp, missing = b.posed_body("base", ["head", "arm"], poser, 2.0, tolerance)
+    matrices, common, _ = b.common_poses("base", ["head", "arm"])
+    positions, orientations, _, _, lo, hi = poser.pose(matrices, 2.0)
+    assert (stamp, missing) == (common, {}) == (10 * S, {})
+    np.testing.assert_allclose(body.shape_positions, positions)
+    np.testing.assert_allclose(body.shape_orientations, orientations)
+    np.testing.assert_allclose(body.link_positions, matrices[:, :3, 3])
+    np.testing.assert_allclose(body.link_orientations, _core.rotation_quaternions(matrices[:, :3, :3]))
+    np.testing.assert_allclose(body.aabb_min, lo - np.array(tolerance) / 2)
+    np.testing.assert_allclose(body.aabb_size, hi - lo + tolerance)
+    body, _, missing = b.posed_body("base", ["head", "foot"], poser, 1.0, tolerance)
+    assert body is None and list(missing) == ["foot"]
+
+
 def test_static_frames_only_have_no_stamp_and_missing_ones_are_named():
     b = _tf.TransformBuffer(10.0, S)
     b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)

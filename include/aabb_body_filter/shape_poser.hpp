@@ -34,6 +34,24 @@ struct PosedShapes
   Eigen::Vector3d min, max;                   // every shape's bounds together
 };
 
+// The AABB's tolerance rule, `tolerance` the total along each axis (m): the corner min - tolerance / 2
+// and the size (max - min) + tolerance.
+struct ToleratedBox
+{
+  Eigen::Vector3d min, size;
+};
+ToleratedBox withTolerance(const Eigen::Vector3d& min, const Eigen::Vector3d& max, const Eigen::Vector3d& tolerance);
+
+// One robot state as aabb_publisher publishes it: every link's pose in the base frame, every shape
+// posed and bounded, and the AABB of them all with the tolerance.
+struct PosedBody
+{
+  std::vector<Eigen::Vector3d> link_positions;
+  std::vector<Eigen::Vector4d> link_orientations;  // quaternions x, y, z, w (w >= 0)
+  PosedShapes shapes;
+  ToleratedBox aabb;
+};
+
 class ShapePoser
 {
 public:
@@ -44,6 +62,10 @@ public:
   // bounded with their paddings scaled by `padding_scale`; std::invalid_argument for a shape whose
   // link is not among them.
   void pose(const std::vector<Eigen::Isometry3d>& base_from_links, double padding_scale, PosedShapes& out) const;
+
+  // pose, the links' poses and the AABB with `tolerance` (withTolerance) at once: a box's work.
+  void poseBody(const std::vector<Eigen::Isometry3d>& base_from_links, double padding_scale,
+                const Eigen::Vector3d& tolerance, PosedBody& out) const;
 
   std::size_t size() const { return shapes_.size(); }
 

@@ -45,7 +45,7 @@ class ShapeSet:
         index = {name: i for i, name in enumerate(self.links)}
         self.link_index = np.array([index[s.link] for s in shapes], dtype=int)
         self.pad = np.array([s.pad for s in shapes], dtype=float)
-        self._poser = _core.ShapePoser(
+        self.poser = _core.ShapePoser(
             self.link_index, np.array([s.link_from_shape for s in shapes]).reshape(-1, 4, 4),
             np.array([s.half for s in shapes], dtype=float).reshape(-1, 3), [s.disc for s in shapes],
             [s.ball for s in shapes], self.pad) if self.shapes else None
@@ -55,9 +55,9 @@ class ShapeSet:
 
     def posed(self, base_from_links, padding_scale=1.0):
         """PosedShapes of the shapes, base_from_links (len(self.links), 4, 4) in self.links order."""
-        if self._poser is None:
+        if self.poser is None:
             raise ValueError("no collision shapes to bound")
-        return PosedShapes(*self._poser.pose(np.asarray(base_from_links, dtype=float), padding_scale))
+        return PosedShapes(*self.poser.pose(np.asarray(base_from_links, dtype=float), padding_scale))
 
     def bounds(self, base_from_links, padding_scale=1.0):
         """(min, max) corners in the base frame; base_from_links: (len(self.links), 4, 4) in self.links order."""
@@ -80,18 +80,20 @@ class ShapeSet:
         return pads
 
 
-def points_bounds(points):
-    """(min, max) over a set of points, shape (N, 3)."""
-    points = np.asarray(points, dtype=float).reshape(-1, 3)
-    if len(points) == 0:
+def origins_poser(count):
+    """A _core.ShapePoser whose shapes are the origins of `count` frames (~mode points): their bounds
+    are those of the points."""
+    if count == 0:
         raise ValueError("no points to bound")
-    return points.min(axis=0), points.max(axis=0)
+    zeros = np.zeros(count)
+    return _core.ShapePoser(np.arange(count), np.tile(np.eye(4), (count, 1, 1)), np.zeros((count, 3)), zeros, zeros,
+                            zeros)
 
 
 def apply_tolerance(lo, hi, tolerance):
-    """The AABB's padding rule: aabb_min = min - TOLERANCE / 2, aabb_size = (max - min) + TOLERANCE."""
-    tol = np.asarray(tolerance, dtype=float)
-    return np.subtract(lo, tol / 2.0), np.subtract(hi, lo) + tol
+    """The AABB's padding rule: aabb_min = min - TOLERANCE / 2, aabb_size = (max - min) + TOLERANCE
+    (_core.apply_tolerance, as every box aabb_publisher makes)."""
+    return _core.apply_tolerance(lo, hi, tolerance)
 
 
 def tolerance_margin(tolerance):

@@ -9,7 +9,7 @@ import numpy as np
 
 from aabb_body_filter import _core
 
-from .aabb_geometry import ShapeSet, apply_tolerance, points_bounds, tolerance_margin
+from .aabb_geometry import ShapeSet, apply_tolerance, origins_poser, tolerance_margin
 from .attached_shapes import AttachError, attached_extents
 from .body_shapes import PaddedShapes, boxed_shapes
 from .urdf_model import UrdfError, collision_shapes, link_names, links_with_collision, parse_urdf
@@ -26,6 +26,7 @@ class BodyModel:
         if config.mode == _core.Source.POINTS:
             self.shapes, self.boxed = None, []
             self.frames = list(config.frames)
+            self.poser = origins_poser(len(self.frames))
             return
         known = self.known_links
         unknown = [l for l in list(config.links) + list(config.ignore_links) + list(config.padding) if l not in known]
@@ -46,6 +47,7 @@ class BodyModel:
     def _use_shapes(self, shapes):
         self.shapes = ShapeSet(shapes)
         self.frames = self.shapes.links
+        self.poser = self.shapes.poser  # poses self.frames, in their order
         self.boxed = boxed_shapes(self.shapes) if self.hull_planes is not None else []  # lines for the log
 
     def attachment(self, given):
@@ -66,12 +68,6 @@ class BodyModel:
         if self.shapes is not None:
             model._use_shapes(self.urdf_shapes + model.attached)
         return model
-
-    def bounds(self, base_from_frames, padding_scale):
-        """(min, max) in the base frame."""
-        if self.shapes is None:
-            return points_bounds(base_from_frames[:, :3, 3])
-        return self.shapes.bounds(base_from_frames, padding_scale)
 
 
 @dataclass
@@ -109,25 +105,23 @@ class BoxMaker:
     def make(self, config, buffer, now_ns):
         """(RobotBoxes or None when the robot state is the one of the last boxes, {} ) or (None,
         {frame: why} for the frames without a transform)."""
-        matrices, stamp_ns, missing = buffer.common_poses(config.base_frame, self.model.frames)
+        posed, stamp_ns, missing = buffer.posed_body(config.base_frame, self.model.frames, self.model.poser,
+                                                     config.padding_scale, config.tolerance)
         if missing:
             return None, missing
         stamp_ns = now_ns if stamp_ns == 0 else stamp_ns  # every frame static: the box holds now
         if stamp_ns == self.last_stamp_ns:
             return None, {}
         self.last_stamp_ns = stamp_ns
+        boxes = RobotBoxes(stamp_ns, posed.aabb_min, posed.aabb_size)
         if self.model.shapes is None:
-            return RobotBoxes(stamp_ns, *apply_tolerance(*self.model.bounds(matrices, config.padding_scale),
-                                                         config.tolerance)), {}
-        posed = self.model.shapes.posed(matrices, config.padding_scale)
-        boxes = RobotBoxes(stamp_ns, *apply_tolerance(posed.min, posed.max, config.tolerance))
+            return boxes, {}
         if config.boxes == _core.Boxes.LINKS:
             boxes.link_mins, boxes.link_sizes, boxes.link_paddings = self._link_boxes_in_own_frames(config)
-            boxes.link_positions = matrices[:, :3, 3]
-            boxes.link_orientations = _core.rotation_quaternions(matrices[:, :3, :3])
+            boxes.link_positions, boxes.link_orientations = posed.link_positions, posed.link_orientations
         elif config.boxes == _core.Boxes.SHAPES:
             boxes.shapes = self._padded_shapes(config)
-            boxes.shape_positions, boxes.shape_orientations = posed.positions, posed.orientations
+            boxes.shape_positions, boxes.shape_orientations = posed.shape_positions, posed.shape_orientations
         return boxes, {}
 
     def _padded_shapes(self, config):

@@ -49,8 +49,7 @@ class Serialized:
 
 def aabb_bytes(frame_id, stamp_ns, seq, aabb_min, aabb_size):
     """A serialized AABB."""
-    return _body_messages.aabb_bytes(frame_id, stamp_ns, seq, np.asarray(aabb_min, dtype=float).tolist(),
-                                     np.asarray(aabb_size, dtype=float).tolist())
+    return _body_messages.aabb_bytes(frame_id, stamp_ns, seq, aabb_min, aabb_size)
 
 
 def aabb_min_size(msg):

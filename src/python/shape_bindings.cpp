@@ -72,6 +72,36 @@ py::tuple pose(const ShapePoser& poser, const Array& base_from_links, double pad
   return py::make_tuple(rows(out.positions), rows(out.orientations), rows(out.lo), rows(out.hi),
                         Eigen::Vector3d(out.min), Eigen::Vector3d(out.max));
 }
+PosedBody poseBody(const ShapePoser& poser, const Array& base_from_links, double padding_scale,
+                   const Eigen::Vector3d& tolerance)
+{
+  expectShape(base_from_links, {-1, 4, 4}, "base_from_links");
+  std::vector<Eigen::Isometry3d> links(base_from_links.shape(0));
+  for (std::size_t i = 0; i < links.size(); ++i)
+    links[i] = isometryAt(base_from_links, py::ssize_t(i));
+  PosedBody out;
+  poser.poseBody(links, padding_scale, tolerance, out);
+  return out;
+}
+
+// withTolerance row by row: lo and hi (N, 3) or (3,).
+py::tuple applyTolerance(const Array& lo, const Array& hi, const Eigen::Vector3d& tolerance)
+{
+  if (lo.ndim() < 1 || lo.ndim() > 2 || lo.shape(lo.ndim() - 1) != 3)
+    throw py::value_error("lo must be (N, 3) or (3,)");
+  if (hi.ndim() != lo.ndim() || hi.shape(0) != lo.shape(0) || hi.shape(hi.ndim() - 1) != 3)
+    throw py::value_error("hi must have the shape of lo");
+  Array min(std::vector<py::ssize_t>(lo.shape(), lo.shape() + lo.ndim()));
+  Array size(std::vector<py::ssize_t>(lo.shape(), lo.shape() + lo.ndim()));
+  for (py::ssize_t i = 0; i < lo.size() / 3; ++i)
+  {
+    const ToleratedBox box = withTolerance(Eigen::Map<const Eigen::Vector3d>(lo.data() + 3 * i),
+                                           Eigen::Map<const Eigen::Vector3d>(hi.data() + 3 * i), tolerance);
+    Eigen::Map<Eigen::Vector3d>(min.mutable_data() + 3 * i) = box.min;
+    Eigen::Map<Eigen::Vector3d>(size.mutable_data() + 3 * i) = box.size;
+  }
+  return py::make_tuple(min, size);
+}
 }  // namespace
 
 void bindShapePoser(py::module& m)
@@ -88,7 +118,24 @@ void bindShapePoser(py::module& m)
            "(positions (N, 3), orientations (N, 4) x y z w, lo (N, 3), hi (N, 3), min (3,), max (3,)): each\n"
            "shape's pose and bounds in the base frame, and all of theirs together, its links posed by\n"
            "base_from_links (L, 4, 4) and paddings scaled by padding_scale.")
+      .def("pose_body", &poseBody, py::arg("base_from_links"), py::arg("padding_scale"), py::arg("tolerance"),
+           "PosedBody: pose, the links' poses and the AABB with tolerance (3,), in one call.")
       .def("__len__", &ShapePoser::size);
+  // Each array made when asked for: a turn of aabb_publisher reads only what its outputs need.
+  py::class_<PosedBody>(m, "PosedBody", "One robot state: links and shapes posed in the base frame, and the AABB.")
+      .def_property_readonly("aabb_min", [](const PosedBody& b) { return Eigen::Vector3d(b.aabb.min); })
+      .def_property_readonly("aabb_size", [](const PosedBody& b) { return Eigen::Vector3d(b.aabb.size); })
+      .def_property_readonly("link_positions", [](const PosedBody& b) { return rows(b.link_positions); })
+      .def_property_readonly("link_orientations", [](const PosedBody& b) { return rows(b.link_orientations); },
+                             "quaternions x y z w (L, 4)")
+      .def_property_readonly("shape_positions", [](const PosedBody& b) { return rows(b.shapes.positions); })
+      .def_property_readonly("shape_orientations", [](const PosedBody& b) { return rows(b.shapes.orientations); },
+                             "quaternions x y z w (N, 4)")
+      .def_property_readonly("min", [](const PosedBody& b) { return Eigen::Vector3d(b.shapes.min); },
+                             "the shapes' bounds, without the tolerance")
+      .def_property_readonly("max", [](const PosedBody& b) { return Eigen::Vector3d(b.shapes.max); });
+  m.def("apply_tolerance", &applyTolerance, py::arg("lo"), py::arg("hi"), py::arg("tolerance"),
+        "The AABB's tolerance rule, row by row (lo, hi (N, 3) or (3,)): (lo - tolerance / 2, (hi - lo) + tolerance).");
 }
 
 }  // namespace aabb_body_filter::python

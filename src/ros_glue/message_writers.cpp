@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -51,8 +53,8 @@ void setPose(geometry_msgs::Pose& pose, const double* p, const double* q)
   pose.orientation.x = q[0], pose.orientation.y = q[1], pose.orientation.z = q[2], pose.orientation.w = q[3];
 }
 
-py::bytes aabbBytes(const std::string& frame_id, int64_t stamp_ns, uint32_t seq, const std::array<double, 3>& min,
-                    const std::array<double, 3>& size)
+py::bytes aabbBytes(const std::string& frame_id, int64_t stamp_ns, uint32_t seq, const Eigen::Vector3d& min,
+                    const Eigen::Vector3d& size)
 {
   AABB msg;
   setHeader(msg.header, frame_id, stamp_ns, seq);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -16,6 +17,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "aabb_body_filter/rotation.hpp"
+#include "aabb_body_filter/shape_poser.hpp"
 #include "ros_glue/tf_intake.hpp"
 
 namespace py = pybind11;
@@ -31,13 +33,10 @@ ros::Time rosTime(int64_t ns)
   return t;
 }
 
-// Row-major 4x4 of a transform message.
-void writeMatrix(const geometry_msgs::Transform& t, double* m)
+Eigen::Isometry3d poseOfTransform(const geometry_msgs::Transform& t)
 {
-  const Eigen::Isometry3d pose = poseOf({t.translation.x, t.translation.y, t.translation.z},
-                                        {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w});
-  Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> out(m);
-  out = pose.matrix();
+  return poseOf({t.translation.x, t.translation.y, t.translation.z},
+                {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w});
 }
 
 class TransformBuffer
@@ -71,54 +70,39 @@ public:
 
   void clear() { core_.clear(); }
 
-  // target <- each source at one time common to all: every frame's newest transform, then the
-  // frames updated later than the oldest moving one looked up again at its time. Returns
-  // (matrices (N, 4, 4), stamp ns (0: all static), {frame: why missing}).
+  // target <- each source at one common time: (matrices (N, 4, 4), stamp ns (0: all static),
+  // {frame: why missing}).
   py::tuple commonPoses(const std::string& target, const std::vector<std::string>& sources) const
   {
-    py::array_t<double> matrices({py::ssize_t(sources.size()), py::ssize_t(4), py::ssize_t(4)});
-    double* m = matrices.mutable_data();
-    py::dict missing;
-    std::vector<geometry_msgs::TransformStamped> found(sources.size());
-    int64_t common = 0;
-    std::vector<std::pair<std::string, std::string>> failed;
+    std::vector<Eigen::Isometry3d> poses;
+    Failed failed;
+    int64_t common;
     {
       py::gil_scoped_release release;
-      for (std::size_t i = 0; i < sources.size(); ++i)
-      {
-        try
-        {
-          found[i] = core_.lookupTransform(target, sources[i], ros::Time(0));
-          const int64_t stamp = int64_t(found[i].header.stamp.toNSec());
-          if (stamp != 0 && (common == 0 || stamp < common))
-            common = stamp;
-        }
-        catch (const tf2::TransformException& e)
-        {
-          failed.emplace_back(sources[i], e.what());
-        }
-      }
-      for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
-      {
-        const int64_t stamp = int64_t(found[i].header.stamp.toNSec());
-        if (stamp != 0 && stamp != common)
-        {
-          try
-          {
-            found[i] = core_.lookupTransform(target, sources[i], rosTime(common));
-          }
-          catch (const tf2::TransformException& e)
-          {
-            failed.emplace_back(sources[i], e.what());
-          }
-        }
-      }
-      for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
-        writeMatrix(found[i].transform, m + 16 * i);
+      common = lookupCommon(target, sources, poses, failed);
     }
-    for (const auto& f : failed)
-      missing[py::str(f.first)] = f.second;
-    return py::make_tuple(matrices, common, missing);
+    py::array_t<double> matrices({py::ssize_t(sources.size()), py::ssize_t(4), py::ssize_t(4)});
+    for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
+      Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(matrices.mutable_data(i)) = poses[i].matrix();
+    return py::make_tuple(matrices, common, missingOf(failed));
+  }
+
+  // The poser's shapes on the sources (its links, in its order) at one common time: (PosedBody or
+  // None when a frame is missing, stamp ns (0: all static), {frame: why missing}). One call per box.
+  py::tuple posedBody(const std::string& target, const std::vector<std::string>& sources, const ShapePoser& poser,
+                      double padding_scale, const Eigen::Vector3d& tolerance) const
+  {
+    std::vector<Eigen::Isometry3d> poses;
+    Failed failed;
+    int64_t common;
+    PosedBody body;
+    {
+      py::gil_scoped_release release;
+      common = lookupCommon(target, sources, poses, failed);
+      if (failed.empty())
+        poser.poseBody(poses, padding_scale, tolerance, body);
+    }
+    return py::make_tuple(failed.empty() ? py::cast(std::move(body)) : py::none(), common, missingOf(failed));
   }
 
   // target <- source at a time as body_filter takes it: (tx, ty, tz, qx, qy, qz, qw), or tf2's
@@ -141,6 +125,59 @@ public:
   }
 
 private:
+  using Failed = std::vector<std::pair<std::string, std::string>>;  // (frame, why it is missing)
+
+  // target <- each source at one time common to all: every frame's newest transform, then the
+  // frames updated later than the oldest moving one looked up again at its time. Returns that time
+  // (0: all static); `poses` are only valid when nothing failed.
+  int64_t lookupCommon(const std::string& target, const std::vector<std::string>& sources,
+                       std::vector<Eigen::Isometry3d>& poses, Failed& failed) const
+  {
+    std::vector<geometry_msgs::TransformStamped> found(sources.size());
+    int64_t common = 0;
+    for (std::size_t i = 0; i < sources.size(); ++i)
+    {
+      try
+      {
+        found[i] = core_.lookupTransform(target, sources[i], ros::Time(0));
+        const int64_t stamp = int64_t(found[i].header.stamp.toNSec());
+        if (stamp != 0 && (common == 0 || stamp < common))
+          common = stamp;
+      }
+      catch (const tf2::TransformException& e)
+      {
+        failed.emplace_back(sources[i], e.what());
+      }
+    }
+    for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
+    {
+      const int64_t stamp = int64_t(found[i].header.stamp.toNSec());
+      if (stamp != 0 && stamp != common)
+      {
+        try
+        {
+          found[i] = core_.lookupTransform(target, sources[i], rosTime(common));
+        }
+        catch (const tf2::TransformException& e)
+        {
+          failed.emplace_back(sources[i], e.what());
+        }
+      }
+    }
+    poses.resize(sources.size());
+    for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
+      poses[i] = poseOfTransform(found[i].transform);
+    return common;
+  }
+
+  static py::dict missingOf(const Failed& failed)
+  {
+    py::dict missing;
+    for (const auto& f : failed)
+      missing[py::str(f.first)] = f.second;
+    return missing;
+  }
+
   tf2::BufferCore core_;
   TfIntake intake_;
 };
@@ -166,6 +203,10 @@ PYBIND11_MODULE(_tf, m)
       .def("common_poses", &TransformBuffer::commonPoses, py::arg("target"), py::arg("sources"),
            "target <- each source at one common time: (matrices (N, 4, 4), stamp ns, 0 when every one is\n"
            "static, {frame: why it is missing}); the matrices are only valid when nothing is missing.")
+      .def("posed_body", &TransformBuffer::posedBody, py::arg("target"), py::arg("sources"), py::arg("poser"),
+           py::arg("padding_scale"), py::arg("tolerance"),
+           "common_poses and _core.ShapePoser.pose_body in one call, the poser's links being the sources:\n"
+           "(_core.PosedBody or None when a frame is missing, stamp ns, {frame: why it is missing}).")
       .def("lookup", &TransformBuffer::lookup, py::arg("target"), py::arg("source"), py::arg("stamp_ns"),
            "target <- source at stamp_ns (0: the newest) as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw),\n"
            "or tf2's reason why there is none (a str).");

@@ -52,6 +52,21 @@ TEST(ShapePoser, TheBodysBoundsHoldEveryShapes)
   EXPECT_TRUE(out.max.isApprox(Eigen::Vector3d(2.1, 0.2, 1.3)));
 }
 
+TEST(ShapePoser, TheBodyHoldsTheLinksPosesAndTheAabbWithItsTolerance)
+{
+  ShapeExtent box;
+  box.half = {0.1, 0.2, 0.3};
+  const ShapePoser poser({box});
+  PosedBody body;
+  poser.poseBody({turnedAboutY(M_PI / 2, {1, 0, 0})}, 1.0, {0.02, 0.04, 0.06}, body);
+  // turned on its side the box's z half-extent lies along x
+  EXPECT_TRUE(body.aabb.min.isApprox(Eigen::Vector3d(0.69, -0.22, -0.13), 1e-12)) << body.aabb.min.transpose();
+  EXPECT_TRUE(body.aabb.size.isApprox(Eigen::Vector3d(0.62, 0.44, 0.26), 1e-12)) << body.aabb.size.transpose();
+  ASSERT_EQ(body.link_positions.size(), 1u);
+  EXPECT_TRUE(body.link_positions[0].isApprox(Eigen::Vector3d(1, 0, 0)));
+  EXPECT_TRUE(body.link_orientations[0].isApprox(body.shapes.orientations[0]));
+}
+
 TEST(ShapePoser, NoShapeOrALinkNotPosedIsRefused)
 {
   EXPECT_THROW(ShapePoser({}), std::invalid_argument);
