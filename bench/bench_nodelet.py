@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """BodyFilterNodelet against a pcl_ros-style CropBox nodelet and the rospy body_filter, in one run:
 the 2048x128 Ouster cloud (12.6 MB) at 10 Hz, published by pointer inside one nodelet manager, one
-filter at a time. Reports each filter's latency (stamp to arrival at a sink nodelet in the same
+filter at a time, in ROUNDS rounds (the machine's speed swings from one minute to the next: each
+filter sees the same swings). Reports each filter's latency (stamp to arrival at a sink nodelet in the same
 manager) and CPU share of one core (the manager's CPU over that of a phase with no filter). The two
 body filters get the package's default body: the 30 exact shapes of bench_body_filter on body_shapes
 at 20 Hz (and the ray test, on by default); the pcl_ros-style one crops their bounding box."""
 import re
+import statistics
 import sys
 import threading
 import time
@@ -18,7 +20,8 @@ from aabb_body_filter.msg import BodyShapes
 from bench_body_filter import body_shapes, load_cloud, static_transform
 from ros_processes import Processes, cpu_seconds, node_pid
 
-SECONDS = 8.0
+ROUNDS = 4
+SECONDS = 2.5  # per filter and round
 PHASES = {"idle": "/bench/in_idle", "nodelet": "/bench/in_nodelet", "pcl_ros-style": "/bench/in_pcl",
           "rospy node": "/bench/in_rospy"}
 OUTPUTS = {"nodelet": "/bench/out_nodelet", "pcl_ros-style": "/bench/out_pcl", "rospy node": "/bench/out_rospy"}
@@ -44,9 +47,13 @@ class CpuSampler(threading.Thread):
             self.samples.append((time.time(), {k: cpu_seconds(p) for k, p in self.pids.items()}))
             time.sleep(0.25)
 
-    def share(self, name, start, end):
-        inside = [(t, c[name]) for t, c in self.samples if start + 1.0 <= t <= end]  # skip the first second
-        return (inside[-1][1] - inside[0][1]) / (inside[-1][0] - inside[0][0])
+    def share(self, name, spans):
+        """CPU s per s over the spans [(start, end)], each but its first second."""
+        cpu = seconds = 0.0
+        for start, end in spans:
+            inside = [(t, c[name]) for t, c in self.samples if start + 1.0 <= t <= end]
+            cpu, seconds = cpu + inside[-1][1] - inside[0][1], seconds + inside[-1][0] - inside[0][0]
+        return cpu / seconds
 
 
 def main(results, log):
@@ -59,7 +66,7 @@ def main(results, log):
         rospy.init_node("nodelet_bench", disable_signals=True)
         tf = tf2_ros.StaticTransformBroadcaster()
         tf.sendTransform(static_transform(box))
-        rospy.set_param("/source/phases", list(PHASES.values()))
+        rospy.set_param("/source/phases", [topic for _ in range(ROUNDS) for topic in PHASES.values()])
         rospy.set_param("/source/seconds", SECONDS)
         rospy.set_param("/sink/topics", list(OUTPUTS.values()))
         procs.start("rosrun", "nodelet", "nodelet", "manager", "__name:=bench_manager", log=log)
@@ -77,33 +84,40 @@ def main(results, log):
         pids = {"manager": node_pid("bench_manager"), "rospy": node_pid("rospy_filter")}
         sampler = CpuSampler(pids)
         sampler.start()
-        time.sleep(3.0 + SECONDS * len(PHASES) + 4.0)  # the sink reports a phase 2 s after its last cloud
+        time.sleep(3.0 + SECONDS * len(PHASES) * ROUNDS + 4.0)  # the sink reports a phase 2 s after its last cloud
         sampler.running = False
     finally:
         stop.set()
         procs.stop()
     text = Path(log).read_text()  # complete once the manager has exited
-    spans = {}
+    spans = {}  # topic: [(start, end)] of its phases, in order
     for topic, edge, t in re.findall(r"BENCH_PHASE (\S+) (start|end) ([0-9.]+)", text):
-        spans.setdefault(topic, {})[edge] = float(t)
-    latency = {topic: (int(n), float(med), float(p95))
-               for topic, n, med, p95 in re.findall(r"BENCH_LATENCY (\S+) count (\d+) median_ms ([0-9.]+) p95_ms ([0-9.]+)", text)}
+        if edge == "start":
+            spans.setdefault(topic, []).append((float(t), None))
+        else:
+            spans[topic][-1] = (spans[topic][-1][0], float(t))
+    rounds = {}  # topic: [(clouds, median ms, p95 ms)], one per round (the sink reports each once it goes quiet)
+    for topic, n, med, p95 in re.findall(r"BENCH_LATENCY (\S+) count (\d+) median_ms ([0-9.]+) p95_ms ([0-9.]+)", text):
+        rounds.setdefault(topic, []).append((int(n), float(med), float(p95)))
 
     def cpu(name, proc="manager"):
-        span = spans[PHASES[name]]
-        return sampler.share(proc, span["start"], span["end"])
+        return sampler.share(proc, spans[PHASES[name]])
 
     idle = cpu("idle")
-    print("cloud 2048x128 Ouster (12.6 MB) at 10 Hz inside one nodelet manager, %.0f s per filter; the body filters "
-          "with 30 exact shapes and the ray test, pcl_ros-style with their bounding box" % SECONDS)
-    figures = {}
+    print("cloud 2048x128 Ouster (12.6 MB) at 10 Hz inside one nodelet manager, %d rounds of %.1f s per filter; the "
+          "body filters with 30 exact shapes and the ray test, pcl_ros-style with their bounding box" % (ROUNDS, SECONDS))
+    medians = {}
     for name, topic in OUTPUTS.items():
-        n, med, p95 = latency.get(topic, (0, float("nan"), float("nan")))
+        got = rounds.get(topic, [])
         share = cpu(name) - idle + (cpu(name, "rospy") if name == "rospy node" else 0.0)
-        figures[name] = med
-        print("  %-14s: %3d clouds, latency median %6.2f ms, p95 %6.2f ms, CPU %4.1f%% of one core"
-              % (name, n, med, p95, 100 * share))
-    print("  nodelet latency / pcl_ros-style latency = %.2f" % (figures["nodelet"] / figures["pcl_ros-style"]))
+        medians[name] = [med for _, med, _ in got]
+        print("  %-14s: %3d clouds, latency median of the rounds' %6.2f ms (rounds %s), p95 %6.2f ms, CPU %4.1f%% of "
+              "one core" % (name, sum(n for n, _, _ in got), statistics.median(medians[name] or [float("nan")]),
+                            ", ".join("%.1f" % m for m in medians[name]), max((p for _, _, p in got), default=float("nan")),
+                            100 * share))
+    ratios = [a / b for a, b in zip(medians["nodelet"], medians["pcl_ros-style"])]
+    print("  nodelet latency / pcl_ros-style latency, round by round: %s; median %.2f"
+          % (", ".join("%.2f" % r for r in ratios), statistics.median(ratios or [float("nan")])))
 
 
 if __name__ == "__main__":
