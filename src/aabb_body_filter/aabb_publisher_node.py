@@ -192,8 +192,9 @@ class AabbPublisher:
             self.turn()
             took = time.monotonic() - started
             self.counters.turn(took)
-            # throttled here: rospy's throttle finds its caller's frame on every call, a cost each late turn
-            if took > period and started - late_warned >= LATE_WARNING_PERIOD:
+            # throttled here: rospy's throttle finds its caller's frame on every call, a cost each late turn;
+            # none at shutdown, which rospy's signal handler runs inside the turn it interrupts
+            if took > period and started - late_warned >= LATE_WARNING_PERIOD and not rospy.is_shutdown():
                 late_warned = started
                 rospy.logwarn("aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: cannot keep ~rate"
                               % (1e3 * took, 1e3 * period))
