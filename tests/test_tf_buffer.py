@@ -7,6 +7,8 @@ import rospy
 from tf2_msgs.msg import TFMessage
 
 from aabb_body_filter import _core, _tf
+from aabb_body_filter.aabb_geometry import origins_poser
+from aabb_body_filter.transforms import pose
 from transforms_for_tests import transform_stamped
 
 S = 10 ** 9
@@ -22,6 +24,12 @@ def transform(parent, child, t, x=0.0, yaw=0.0):
     return transform_stamped(parent, child, rospy.Time(*divmod(round(t * S), S)), (x, 0.0, 0.0), yaw=yaw)
 
 
+def frame_poses(buffer, frames):
+    """(base <- frame (N, 4, 4) or None, stamp ns, {frame: why missing}) as posed_body gives the frames."""
+    body, stamp, missing = buffer.posed_body("base", frames, origins_poser(len(frames)), 1.0, [0.0, 0.0, 0.0])
+    return (None if body is None else _core.pose_matrices(body.link_positions, body.link_orientations)), stamp, missing
+
+
 def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
     b = _tf.TransformBuffer(10.0, S)
     assert b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True) == (0, 0, 0)
@@ -29,14 +37,14 @@ def test_poses_at_the_oldest_newest_stamp_of_the_moving_frames():
         b.add_message(raw(transform("base", "leg", t, x=t - 10.0)), "rsp", False)
         if t < 10.2:
             b.add_message(raw(transform("base", "arm", t, yaw=np.pi / 2)), "rsp", False)
-    matrices, stamp, missing = b.common_poses("base", ["head", "leg", "arm"])
+    matrices, stamp, missing = frame_poses(b, ["head", "leg", "arm"])
     assert (stamp, missing) == (10_100_000_000, {})
     np.testing.assert_allclose(matrices[0][:3, 3], [0.5, 0, 0])          # static
     np.testing.assert_allclose(matrices[1][:3, 3], [0.1, 0, 0], atol=1e-9)  # looked up again at 10.1
     np.testing.assert_allclose(matrices[2][:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-12)
 
 
-def test_posed_body_is_the_common_poses_posed_and_bounded_in_one_call():
+def test_posed_body_poses_and_bounds_the_shapes_on_the_frames_in_one_call():
     b = _tf.TransformBuffer(10.0, S)
     b.add_message(raw(transform("base", "head", 0.0, x=0.5)), "rsp", True)
     b.add_message(raw(transform("base", "arm", 10.0, x=-0.2, yaw=0.7)), "rsp", False)
@@ -44,9 +52,9 @@ def test_posed_body_is_the_common_poses_posed_and_bounded_in_one_call():
                              [0.0, 0.05, 0.0], [0.0, 0.0, 0.02], [0.01, 0.0, 0.0])
     tolerance = [0.02, 0.04, 0.06]
     body, stamp, missing = b.posed_body("base", ["head", "arm"], poser, 2.0, tolerance)
-    matrices, common, _ = b.common_poses("base", ["head", "arm"])
+    matrices = np.array([pose(translation=(0.5, 0, 0)), pose(yaw=0.7, translation=(-0.2, 0, 0))])
     positions, orientations, _, _, lo, hi = poser.pose(matrices, 2.0)
-    assert (stamp, missing) == (common, {}) == (10 * S, {})
+    assert (stamp, missing) == (10 * S, {})
     np.testing.assert_allclose(body.shape_positions, positions)
     np.testing.assert_allclose(body.shape_orientations, orientations)
     np.testing.assert_allclose(body.link_positions, matrices[:, :3, 3])
@@ -60,8 +68,8 @@ def test_posed_body_is_the_common_poses_posed_and_bounded_in_one_call():
 def test_static_frames_only_have_no_stamp_and_missing_ones_are_named():
     b = _tf.TransformBuffer(10.0, S)
     b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)
-    assert b.common_poses("base", ["head"])[1] == 0
-    _, _, missing = b.common_poses("base", ["head", "foot"])
+    assert frame_poses(b, ["head"])[1] == 0
+    _, _, missing = frame_poses(b, ["head", "foot"])
     assert list(missing) == ["foot"] and "foot" in missing["foot"]
 
 
@@ -70,8 +78,8 @@ def test_clear_keeps_static_transforms_and_bad_bytes_are_a_value_error():
     b.add_message(raw(transform("base", "head", 0.0)), "rsp", True)
     b.add_message(raw(transform("base", "leg", 5.0)), "rsp", False)
     b.clear()
-    assert b.common_poses("base", ["head"])[2] == {}
-    assert list(b.common_poses("base", ["leg"])[2]) == ["leg"]
+    assert frame_poses(b, ["head"])[2] == {}
+    assert list(frame_poses(b, ["leg"])[2]) == ["leg"]
     with pytest.raises(ValueError, match="TFMessage"):
         b.add_message(b"\x05\x00\x00\x00", "rsp", False)
 
@@ -83,11 +91,11 @@ def test_moving_transforms_stamped_beyond_the_skew_are_left_out_and_counted():
     assert b.add_message(raw(transform("base", "leg", 20.0), transform("base", "arm", 11.0)), "rsp", False,
                          now_ns=11 * S) == (0, 0, 1)
     assert b.add_message(raw(transform("base", "leg", 11.0, x=1.0)), "rsp", False, now_ns=11 * S) == (0, 0, 0)
-    matrices, stamp, missing = b.common_poses("base", ["head", "leg", "arm"])
+    matrices, stamp, missing = frame_poses(b, ["head", "leg", "arm"])
     assert (stamp, missing) == (11 * S, {})
     np.testing.assert_allclose(matrices[1][:3, 3], [1.0, 0, 0])
     assert b.add_message(raw(transform("base", "leg", 20.0)), "rsp", False) == (0, 0, 0), "now 0: no checks"
-    assert b.common_poses("base", ["leg"])[1] == 20 * S
+    assert frame_poses(b, ["leg"])[1] == 20 * S
 
 
 def test_a_jump_back_between_messages_clears_all_but_the_static_transforms():
@@ -95,6 +103,6 @@ def test_a_jump_back_between_messages_clears_all_but_the_static_transforms():
     b.add_message(raw(transform("base", "head", 0.0)), "rsp", True, now_ns=100 * S)
     b.add_message(raw(transform("base", "leg", 100.0)), "rsp", False, now_ns=100 * S)
     assert b.add_message(raw(transform("base", "leg", 70.0)), "rsp", False, now_ns=70 * S) == (30 * S, 0, 0)
-    assert b.common_poses("base", ["head", "leg"])[1:] == (70 * S, {}), "the old leg is gone, the head stays"
-    assert b.check_clock(40 * S) == 30 * S and list(b.common_poses("base", ["leg"])[2]) == ["leg"]
+    assert frame_poses(b, ["head", "leg"])[1:] == (70 * S, {}), "the old leg is gone, the head stays"
+    assert b.check_clock(40 * S) == 30 * S and list(frame_poses(b, ["leg"])[2]) == ["leg"]
     assert b.check_clock(40 * S + S // 20) == 0, "threads reading the clock in turn: no jump"

@@ -46,8 +46,7 @@ ToleratedBox withTolerance(const Eigen::Vector3d& min, const Eigen::Vector3d& ma
 // posed and bounded, and the AABB of them all with the tolerance.
 struct PosedBody
 {
-  std::vector<Eigen::Vector3d> link_positions;
-  std::vector<Eigen::Vector4d> link_orientations;  // quaternions x, y, z, w (w >= 0)
+  std::vector<Eigen::Isometry3d> base_from_links;
   PosedShapes shapes;
   ToleratedBox aabb;
 };
@@ -63,8 +62,8 @@ public:
   // link is not among them.
   void pose(const std::vector<Eigen::Isometry3d>& base_from_links, double padding_scale, PosedShapes& out) const;
 
-  // pose, the links' poses and the AABB with `tolerance` (withTolerance) at once: a box's work.
-  void poseBody(const std::vector<Eigen::Isometry3d>& base_from_links, double padding_scale,
+  // pose, kept with the links' poses, and the AABB with `tolerance` (withTolerance): a box's work.
+  void poseBody(std::vector<Eigen::Isometry3d> base_from_links, double padding_scale,
                 const Eigen::Vector3d& tolerance, PosedBody& out) const;
 
   std::size_t size() const { return shapes_.size(); }

@@ -43,17 +43,11 @@ void ShapePoser::pose(const std::vector<Eigen::Isometry3d>& base_from_links, dou
   }
 }
 
-void ShapePoser::poseBody(const std::vector<Eigen::Isometry3d>& base_from_links, double padding_scale,
+void ShapePoser::poseBody(std::vector<Eigen::Isometry3d> base_from_links, double padding_scale,
                           const Eigen::Vector3d& tolerance, PosedBody& out) const
 {
   pose(base_from_links, padding_scale, out.shapes);
-  out.link_positions.resize(base_from_links.size());
-  out.link_orientations.resize(base_from_links.size());
-  for (std::size_t i = 0; i < base_from_links.size(); ++i)
-  {
-    out.link_positions[i] = base_from_links[i].translation();
-    out.link_orientations[i] = quaternionOf(base_from_links[i].linear());
-  }
+  out.base_from_links = std::move(base_from_links);
   out.aabb = withTolerance(out.shapes.min, out.shapes.max, tolerance);
 }
 

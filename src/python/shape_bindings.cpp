@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "aabb_body_filter/rotation.hpp"
 #include "aabb_body_filter/shape_poser.hpp"
 
 namespace py = pybind11;
@@ -29,6 +30,15 @@ Eigen::Isometry3d isometryAt(const Array& m, py::ssize_t i)
   Eigen::Isometry3d pose;
   pose.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m.data(i));
   return pose;
+}
+
+std::vector<Eigen::Isometry3d> isometries(const Array& m)
+{
+  expectShape(m, {-1, 4, 4}, "base_from_links");
+  std::vector<Eigen::Isometry3d> out(m.shape(0));
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = isometryAt(m, py::ssize_t(i));
+  return out;
 }
 
 template <int N>
@@ -63,24 +73,16 @@ ShapePoser makePoser(const py::array_t<int64_t, py::array::c_style | py::array::
 
 py::tuple pose(const ShapePoser& poser, const Array& base_from_links, double padding_scale)
 {
-  expectShape(base_from_links, {-1, 4, 4}, "base_from_links");
-  std::vector<Eigen::Isometry3d> links(base_from_links.shape(0));
-  for (std::size_t i = 0; i < links.size(); ++i)
-    links[i] = isometryAt(base_from_links, py::ssize_t(i));
   PosedShapes out;
-  poser.pose(links, padding_scale, out);
+  poser.pose(isometries(base_from_links), padding_scale, out);
   return py::make_tuple(rows(out.positions), rows(out.orientations), rows(out.lo), rows(out.hi),
                         Eigen::Vector3d(out.min), Eigen::Vector3d(out.max));
 }
 PosedBody poseBody(const ShapePoser& poser, const Array& base_from_links, double padding_scale,
                    const Eigen::Vector3d& tolerance)
 {
-  expectShape(base_from_links, {-1, 4, 4}, "base_from_links");
-  std::vector<Eigen::Isometry3d> links(base_from_links.shape(0));
-  for (std::size_t i = 0; i < links.size(); ++i)
-    links[i] = isometryAt(base_from_links, py::ssize_t(i));
   PosedBody out;
-  poser.poseBody(links, padding_scale, tolerance, out);
+  poser.poseBody(isometries(base_from_links), padding_scale, tolerance, out);
   return out;
 }
 
@@ -125,15 +127,24 @@ void bindShapePoser(py::module& m)
   py::class_<PosedBody>(m, "PosedBody", "One robot state: links and shapes posed in the base frame, and the AABB.")
       .def_property_readonly("aabb_min", [](const PosedBody& b) { return Eigen::Vector3d(b.aabb.min); })
       .def_property_readonly("aabb_size", [](const PosedBody& b) { return Eigen::Vector3d(b.aabb.size); })
-      .def_property_readonly("link_positions", [](const PosedBody& b) { return rows(b.link_positions); })
-      .def_property_readonly("link_orientations", [](const PosedBody& b) { return rows(b.link_orientations); },
+      .def_property_readonly("link_positions",
+                             [](const PosedBody& b) {
+                               std::vector<Eigen::Vector3d> p;
+                               for (const auto& link : b.base_from_links)
+                                 p.push_back(link.translation());
+                               return rows(p);
+                             })
+      .def_property_readonly("link_orientations",
+                             [](const PosedBody& b) {
+                               std::vector<Eigen::Vector4d> q;
+                               for (const auto& link : b.base_from_links)
+                                 q.push_back(quaternionOf(link.linear()));
+                               return rows(q);
+                             },
                              "quaternions x y z w (L, 4)")
       .def_property_readonly("shape_positions", [](const PosedBody& b) { return rows(b.shapes.positions); })
       .def_property_readonly("shape_orientations", [](const PosedBody& b) { return rows(b.shapes.orientations); },
-                             "quaternions x y z w (N, 4)")
-      .def_property_readonly("min", [](const PosedBody& b) { return Eigen::Vector3d(b.shapes.min); },
-                             "the shapes' bounds, without the tolerance")
-      .def_property_readonly("max", [](const PosedBody& b) { return Eigen::Vector3d(b.shapes.max); });
+                             "quaternions x y z w (N, 4)");
   m.def("apply_tolerance", &applyTolerance, py::arg("lo"), py::arg("hi"), py::arg("tolerance"),
         "The AABB's tolerance rule, row by row (lo, hi (N, 3) or (3,)): (lo - tolerance / 2, (hi - lo) + tolerance).");
 }

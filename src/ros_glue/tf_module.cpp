@@ -7,7 +7,6 @@
 
 #include <Eigen/Geometry>
 #include <pybind11/eigen.h>
-#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -70,23 +69,6 @@ public:
 
   void clear() { core_.clear(); }
 
-  // target <- each source at one common time: (matrices (N, 4, 4), stamp ns (0: all static),
-  // {frame: why missing}).
-  py::tuple commonPoses(const std::string& target, const std::vector<std::string>& sources) const
-  {
-    std::vector<Eigen::Isometry3d> poses;
-    Failed failed;
-    int64_t common;
-    {
-      py::gil_scoped_release release;
-      common = lookupCommon(target, sources, poses, failed);
-    }
-    py::array_t<double> matrices({py::ssize_t(sources.size()), py::ssize_t(4), py::ssize_t(4)});
-    for (std::size_t i = 0; failed.empty() && i < sources.size(); ++i)
-      Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(matrices.mutable_data(i)) = poses[i].matrix();
-    return py::make_tuple(matrices, common, missingOf(failed));
-  }
-
   // The poser's shapes on the sources (its links, in its order) at one common time: (PosedBody or
   // None when a frame is missing, stamp ns (0: all static), {frame: why missing}). One call per box.
   py::tuple posedBody(const std::string& target, const std::vector<std::string>& sources, const ShapePoser& poser,
@@ -100,7 +82,7 @@ public:
       py::gil_scoped_release release;
       common = lookupCommon(target, sources, poses, failed);
       if (failed.empty())
-        poser.poseBody(poses, padding_scale, tolerance, body);
+        poser.poseBody(std::move(poses), padding_scale, tolerance, body);
     }
     return py::make_tuple(failed.empty() ? py::cast(std::move(body)) : py::none(), common, missingOf(failed));
   }
@@ -200,13 +182,12 @@ PYBIND11_MODULE(_tf, m)
       .def("check_clock", &TransformBuffer::checkClock, py::arg("now_ns"),
            "Clears the buffer when ROS time jumped back since the last message or check; returns how far (ns) or 0.")
       .def("clear", &TransformBuffer::clear, "Forgets every transform but the static ones (as tf2 does).")
-      .def("common_poses", &TransformBuffer::commonPoses, py::arg("target"), py::arg("sources"),
-           "target <- each source at one common time: (matrices (N, 4, 4), stamp ns, 0 when every one is\n"
-           "static, {frame: why it is missing}); the matrices are only valid when nothing is missing.")
       .def("posed_body", &TransformBuffer::posedBody, py::arg("target"), py::arg("sources"), py::arg("poser"),
            py::arg("padding_scale"), py::arg("tolerance"),
-           "common_poses and _core.ShapePoser.pose_body in one call, the poser's links being the sources:\n"
-           "(_core.PosedBody or None when a frame is missing, stamp ns, {frame: why it is missing}).")
+           "target <- each source at one common time (every frame's newest transform, those newer than the\n"
+           "oldest moving one looked up again at its time), posed by _core.ShapePoser.pose_body, the poser's\n"
+           "links being the sources: (_core.PosedBody or None when a frame is missing, stamp ns, 0 when every\n"
+           "one is static, {frame: why it is missing}).")
       .def("lookup", &TransformBuffer::lookup, py::arg("target"), py::arg("source"), py::arg("stamp_ns"),
            "target <- source at stamp_ns (0: the newest) as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw),\n"
            "or tf2's reason why there is none (a str).");

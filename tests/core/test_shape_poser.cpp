@@ -62,9 +62,9 @@ TEST(ShapePoser, TheBodyHoldsTheLinksPosesAndTheAabbWithItsTolerance)
   // turned on its side the box's z half-extent lies along x
   EXPECT_TRUE(body.aabb.min.isApprox(Eigen::Vector3d(0.69, -0.22, -0.13), 1e-12)) << body.aabb.min.transpose();
   EXPECT_TRUE(body.aabb.size.isApprox(Eigen::Vector3d(0.62, 0.44, 0.26), 1e-12)) << body.aabb.size.transpose();
-  ASSERT_EQ(body.link_positions.size(), 1u);
-  EXPECT_TRUE(body.link_positions[0].isApprox(Eigen::Vector3d(1, 0, 0)));
-  EXPECT_TRUE(body.link_orientations[0].isApprox(body.shapes.orientations[0]));
+  ASSERT_EQ(body.base_from_links.size(), 1u);
+  EXPECT_TRUE(body.base_from_links[0].translation().isApprox(Eigen::Vector3d(1, 0, 0)));
+  EXPECT_TRUE(body.base_from_links[0].linear().isApprox(turnedAboutY(M_PI / 2, {1, 0, 0}).linear()));
 }
 
 TEST(ShapePoser, NoShapeOrALinkNotPosedIsRefused)
