@@ -26,6 +26,7 @@
 #include "aabb_body_filter/cloud_layout.hpp"
 #include "aabb_body_filter/far_side.hpp"
 #include "aabb_body_filter/point_time.hpp"
+#include "aabb_body_filter/sure_hit.hpp"
 
 namespace aabb_body_filter
 {
@@ -252,6 +253,7 @@ private:
                                               // kMaxPaddingAngle, its own beyond (narrowed)
     Slabs<float> air;  // its model's, shrunk, up to the return: a ray through the robot's AABB
     Slabs<float> inner_fast;  // its inner's with the half maximum's spread (narrowed)
+    SureShape sure;           // its inner, when a ray through it makes a return the body's (shadowOf)
   };
   PartSlabs slabsOf(const Part& part, const BoxPart& bounds, double spread, double from) const;
   void meetPart(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,
@@ -309,6 +311,9 @@ private:
     Eigen::Vector3d p, d;  // the point and its direction from the origin, cloud frame
     double range2, range;
   };
+  void markThroughInner(const GroupRay* rays, uint32_t count, const float* fx, const float* fy, const float* fz,
+                        const float* flength, const std::size_t* begin, const std::size_t* end,
+                        const GroupScratch& scratch, uint8_t* through) const;
   template <typename Scalar>
   void markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                  std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,

@@ -9,6 +9,7 @@ add_library(aabb_body_filter_core
   cloud_layout.cpp
   crop.cpp
   stride_boxes.cpp
+  sure_hit.cpp
   far_side.cpp
   field_range.cpp
   hull_clip.cpp

@@ -360,6 +360,9 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     air.extend = 0;  // to the return
     part.air = shrunk(air);
     part.inner_fast = narrowed(slabsOf(part, part.part.inner, options_.spread * kHalfMaximumShare, 0));
+    // a ray through a shape's inner makes its return the body's (shadowOf's first test)
+    if (part.tested && part.next == kNone && part.part.part.fill == PartFill::Body && part.part.inner_within_model)
+      part.sure = sureShapeOf(part.part.inner, part.part_from_cloud, part.origin);
   }
   looking_ = lookingCone();
 }
@@ -912,6 +915,41 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
     clearThroughAir(dx, dy, dz, length, count, part.air, float(options_.range_tolerance + 1e-4), meets);
 }
 
+// Sets through[k] for the rays of a group (within ~max_shadow_distance) that surely pass through
+// the inner of a candidate of their box: shadowOf finds their returns the body's at its first test.
+// Each part tests only the rays its inner's slabs let through and no part before it took.
+void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float* fx, const float* fy,
+                               const float* fz, const float* flength, const std::size_t* begin,
+                               const std::size_t* end, const GroupScratch& scratch, uint8_t* through) const
+{
+  std::fill(through, through + count, 0);
+  uint32_t index[kGroup];
+  float x[kGroup], y[kGroup], z[kGroup], length[kGroup];
+  uint8_t met[kGroup];
+  for (std::size_t c = 0; c < scratch.candidates.size(); ++c)
+  {
+    const std::size_t j = scratch.candidates[c];
+    const SureShape& inner = parts_[j].sure;
+    if (!inner.usable)
+      continue;
+    const uint8_t* meets_inner = scratch.meets_inner.data() + c * kGroup;
+    uint32_t m = 0;
+    for (uint32_t k = 0; k < count; ++k)
+      if (meets_inner[k] && !through[k] && j >= begin[k] && j < end[k] &&
+          (options_.max_shadow <= 0 || rays[k].range <= options_.max_shadow))
+      {
+        index[m] = k;
+        x[m] = fx[k], y[m] = fy[k], z[m] = fz[k], length[m] = flength[k];
+        ++m;
+      }
+    if (m == 0)
+      continue;
+    markSurelyMet(inner, x, y, z, length, m, float(options_.range_tolerance), met);
+    for (uint32_t t = 0; t < m; ++t)
+      through[index[t]] = met[t];
+  }
+}
+
 // The exact tests of a group of returns (rays[k]: point k, its direction d and squared range; `sum`
 // the sum of their unit directions): the parts whose cone meets the group's first, the rays that
 // meet each one's bounds next, then each return against those.
@@ -963,24 +1001,39 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     else
       meetPart(part, fx, fy, fz, flength, count, meets, meets_inner);
   }
+  // each ray's box, at its time: parts_[begin, end) are the parts it is tested against
+  std::size_t begin[kGroup] = {}, end[kGroup] = {};
+  double towards[kGroup];
   for (uint32_t k = 0; k < count; ++k)
   {
+    const std::optional<When> when = whenOf(chunk + rays[k].i * step);
+    begin[k] = when ? first_of_box_[when->box] : 0;
+    end[k] = when ? first_of_box_[when->box + 1] : parts_.size();
+    towards[k] = when ? when->towards_next : 0;
+  }
+  uint8_t through[kGroup];
+  markThroughInner(rays, count, fx, fy, fz, flength, begin, end, scratch, through);
+  for (uint32_t k = 0; k < count; ++k)
+  {
+    const auto& [i, p, d, range2, range] = rays[k];
+    if (through[k])
+    {
+      inside[i] = 1;  // most returns of the body: shadowOf says so at its first test
+      continue;
+    }
     bool meets_any = false;
     for (std::size_t c = 0; c < candidates.size(); ++c)
       meets_any |= scratch.meets[c * kGroup + k] != 0;
     if (!meets_any)
       continue;  // no part's bounds in its way: neither shadowed nor in front of one
-    const auto& [i, p, d, range2, range] = rays[k];
-    const std::optional<When> when = whenOf(chunk + i * step);
-    const std::size_t begin = when ? first_of_box_[when->box] : 0;
-    const std::size_t end = when ? first_of_box_[when->box + 1] : parts_.size();
-    const double towards_next = when ? when->towards_next : 0;
+    const std::size_t begin_k = begin[k], end_k = end[k];
+    const double towards_next = towards[k];
     Shadow most = Shadow::None;
     double entry = 0;  // the farthest band's
     for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
     {
       const std::size_t j = candidates[c];
-      if (j < begin || j >= end || !scratch.meets[c * kGroup + k])
+      if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
         continue;
       double e = 0;
       most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
@@ -990,7 +1043,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       if (range2 > all_.far_side * all_.far_side)
         return false;  // beyond every part: most returns behind the body
       for (const std::size_t j : candidates)
-        if (j >= begin && j < end && meetsBeyond(parts_[j], p, d, towards_next))
+        if (j >= begin_k && j < end_k && meetsBeyond(parts_[j], p, d, towards_next))
           return true;
       return false;
     };

@@ -628,6 +628,72 @@ TEST(RayTest, TheReturnsBehindAPartsInnerAreTheBodysAsItsTestSays)
   EXPECT_LT(body_returns, 700u) << "and not those whose ray passes beside it, in its band";
 }
 
+TEST(RayTest, TheReturnsAlongRaysAHairFromAPartsInnerHaveTheVerdictsItsTestGives)
+{
+  // a turned cylinder, a sphere, a 24-sided prism and a cone 0.3-1.2 m from the sensor, padded 1 cm;
+  // rays aimed a hair (0.1 um to 1 mm) either side of each one's inner's outline, their returns in
+  // front of it, about it and behind it. Alone in their row, a return is the body's where its ray
+  // meets the inner (or it lies about the surface): the float pass that takes the rays surely
+  // through an inner leaves each verdict as shadowOf gives it. No footprint: the inner's own
+  // surface is where both tests turn.
+  BoxPart prism = round(PartShape::Hull, 0.05, 0.08);
+  for (int k = 0; k < 24; ++k)
+    prism.planes.emplace_back(std::cos(k * M_PI / 12), std::sin(k * M_PI / 12), 0, 0.05);
+  prism.planes.emplace_back(0, 0, 1, 0.08);
+  prism.planes.emplace_back(0, 0, -1, 0.08);
+  prism.min.head<2>() *= 1 / std::cos(M_PI / 24), prism.max.head<2>() *= 1 / std::cos(M_PI / 24);
+  std::vector<BoxPart> shapes = {round(PartShape::Cylinder, 0.04, 0.15), round(PartShape::Sphere, 0.06, 0.06), prism,
+                                 round(PartShape::Cone, 0.05, 0.1)};
+  shapes[0].part_from_box = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 0).normalized()) * Eigen::Translation3d(-0.5, 0, 0);
+  shapes[1].part_from_box.translation() = Eigen::Vector3d(0, -0.8, -0.1);
+  shapes[2].part_from_box = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0.3, 0.4, 0);
+  shapes[3].part_from_box.translation() = Eigen::Vector3d(0.6, -0.9, 0.2);
+  RayOptions o = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  o.padding = 0.01;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const BoxPart& shape : shapes)
+  {
+    Box body;
+    body.parts = {shape};
+    std::tie(body.min, body.max) = boundsOfParts(body.parts);
+    const RayPart part = rayParts(body, o.origin, o)[0];
+    const Eigen::Isometry3d& part_from_box = part.part.part_from_box;
+    const RayTest test({body}, o);
+    std::size_t body_returns = 0, others = 0;
+    for (int n = 0; n < 400; ++n)
+    {
+      // the ray that grazes the inner's outline from its centre across the line of sight
+      // (bisection), then turned a hair in or out
+      const Eigen::Vector3d origin = part_from_box * o.origin, centre = (part.inner.min + part.inner.max) / 2;
+      const Eigen::Vector3d sight = (centre - origin).normalized();
+      Eigen::Vector3d out = Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+      out = (out - out.dot(sight) * sight).normalized();
+      const auto meets = [&](double aside) { return rayEntry(part.inner, origin, origin + 3 * (centre + out * aside - origin), 0) >= 0; };
+      double in = 0, beyond = 1;
+      for (int k = 0; k < 60; ++k)
+        (meets((in + beyond) / 2) ? in : beyond) = (in + beyond) / 2;
+      const double hair = std::pow(10.0, -7 + 4 * unit(rng)) * (n % 2 ? 1 : -1);
+      const Eigen::Vector3d target = part_from_box.inverse() * (centre + out * (in + hair));
+      for (const double range : {0.9, 1.0 + 0.05 * unit(rng), 1.0 + 0.3 / target.norm()})
+      {
+        const Eigen::Vector3d p = target * range;
+        const float xyz[3] = {float(p.x()), float(p.y()), float(p.z())};
+        uint8_t inside = 0;
+        test.mark<float>(reinterpret_cast<const uint8_t*>(xyz), 1, 12, XyzAccess{0, 4, 8},
+                         XyzColumns<float>{&xyz[0], &xyz[1], &xyz[2]}, &inside, nullptr, RowView{0, 1, 0, 1, 12});
+        const Eigen::Vector3d q(xyz[0], xyz[1], xyz[2]);
+        const bool expected = shadowOf(part, part_from_box * o.origin, part_from_box * q, o) == Shadow::Body;
+        (expected ? body_returns : others) += 1;
+        EXPECT_EQ(bool(inside), expected) << "kind " << int(shape.shape) << ", return " << n << " aimed " << hair
+                                          << " m past the inner's surface, at " << range << " of its range";
+      }
+    }
+    EXPECT_GT(body_returns, 300u) << "kind " << int(shape.shape) << ": the returns behind its inner";
+    EXPECT_GT(others, 150u) << "kind " << int(shape.shape) << ": and those beside it, in its band";
+  }
+}
+
 TEST(RayTest, TheConesThatSkipPartsForARunOfReturnsSkipNoneThatMeetsOne)
 {
   // parts around and beside the sensor (a box 2 cm under it: its sphere holds the origin), runs of
