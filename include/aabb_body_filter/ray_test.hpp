@@ -269,6 +269,7 @@ private:
                          double spread);
   bool inSphere(const Sphere& s, const Eigen::Vector3d& d, double range2) const;
   std::optional<When> whenOf(const uint8_t* point) const;  // none: test every box
+  std::pair<std::size_t, std::size_t> partsAt(const std::optional<When>& when) const;
   Shadow shadows(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double range2,
                  double towards_next, double* entry, bool may_meet_inner) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
@@ -303,6 +304,7 @@ private:
     std::vector<std::size_t> candidates;
     std::vector<uint8_t> meets;  // meets[c * kGroup + k]: ray k, part candidates[c]
     std::vector<uint8_t> meets_inner;  // as meets, for the part's inner
+    std::vector<std::size_t> beyond;  // the parts a group's returns may lie in front of (meetsBeyond)
     std::vector<uint32_t> in_band;  // the chunk's returns kept in a band, for markBetweenBody
   };
   struct GroupRay
@@ -311,9 +313,10 @@ private:
     Eigen::Vector3d p, d;  // the point and its direction from the origin, cloud frame
     double range2, range;
   };
+  bool mayMeetBeyond(const Part& part, float dx, float dy, float dz, float length) const;
   void markThroughInner(const GroupRay* rays, uint32_t count, const float* fx, const float* fy, const float* fz,
-                        const float* flength, const std::size_t* begin, const std::size_t* end,
-                        const GroupScratch& scratch, uint8_t* through) const;
+                        const float* flength, const uint8_t* chunk, std::size_t step, const GroupScratch& scratch,
+                        uint8_t* through) const;
   template <typename Scalar>
   void markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vector3d& sum, const uint8_t* chunk,
                  std::size_t step, const XyzAccess& xyz, uint8_t* inside, const std::optional<RowView>& row,

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <iterator>
 #include <limits>
+#include <tuple>
 
 #include "flag_indices.hpp"
 #include "xyz_columns.hpp"
@@ -484,6 +485,12 @@ std::optional<RayTest::When> RayTest::whenOf(const uint8_t* point) const
   return When{after - 1, span > 0 ? (t - times[after - 1]) / span : 0};
 }
 
+// The parts a return is tested against, parts_[first, second): its box's at its time, or every box's.
+std::pair<std::size_t, std::size_t> RayTest::partsAt(const std::optional<When>& when) const
+{
+  return when ? std::pair(first_of_box_[when->box], first_of_box_[when->box + 1]) : std::pair(std::size_t(0), parts_.size());
+}
+
 // Whether the part, posed a fraction `towards_next` of the way to its pose in the next box (the
 // boxes are milliseconds apart: a linear blend of the point and the origin in the part's frame),
 // shadows p (d = p - origin, in the cloud's frame).
@@ -781,6 +788,19 @@ inline void turned(const Slabs<float>& t, float dx, float dy, float dz, float (&
     v[i] = t.r[i][0] * dx + t.r[i][1] * dy + t.r[i][2] * dz;
 }
 
+// Clips [near, far] (shares of d = p - origin, turned to v, |d| = length) to the slabs' bounds grown
+// by spread per metre.
+inline void clipBetween(const Slabs<float>& t, const float (&v)[3], float length, float& near, float& far,
+                        int& outside)
+{
+  const float grow = t.spread * length;
+  for (int i = 0; i < 3; ++i)
+  {
+    clipSlab(-(v[i] + grow), t.below[i], near, far, outside);  // its min
+    clipSlab(v[i] - grow, t.above[i], near, far, outside);     // its max
+  }
+}
+
 // Clips the segment of a ray (v: d = p - origin turned, |d| = length), from `from` m of the origin
 // out to `extend` past p, to the slabs' bounds grown by spread per metre: [near, far] along s =
 // distance / length, so that no ray is normalized; `outside` when a slab holds none of it.
@@ -788,12 +808,15 @@ inline void clipToSlabs(const Slabs<float>& t, const float (&v)[3], float length
                         int& outside)
 {
   near = t.from / length, far = 1 + t.extend / length;
-  const float grow = t.spread * length;
-  for (int i = 0; i < 3; ++i)
-  {
-    clipSlab(-(v[i] + grow), t.below[i], near, far, outside);  // its min
-    clipSlab(v[i] - grow, t.above[i], near, far, outside);     // its max
-  }
+  clipBetween(t, v, length, near, far, outside);
+}
+
+// Whether the ray between near and far (shares of d, as clipToSlabs's) can meet the bounds.
+inline bool meetsSlabsBetween(const Slabs<float>& t, const float (&v)[3], float length, float near, float far)
+{
+  int outside = 0;
+  clipBetween(t, v, length, near, far, outside);
+  return (outside == 0) & (near <= far);
 }
 
 // Whether the segment can meet the bounds: every ray clipPart's slabs let through, a few more.
@@ -915,14 +938,30 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
     clearThroughAir(dx, dy, dz, length, count, part.air, float(options_.range_tolerance + 1e-4), meets);
 }
 
+// Whether the ray along d (float, cloud frame), past its return out to the part's far side, can
+// meet the part's bounds as meetsBeyond tests them: the part's slabs in float, wider than its own
+// bounds. A part posed between two boxes always can.
+bool RayTest::mayMeetBeyond(const Part& part, float dx, float dy, float dz, float length) const
+{
+  if (part.next != kNone)
+    return true;
+  float v[3];
+  turned(part.fast, dx, dy, dz, v);
+  constexpr float kRoom = 1e-4f;  // m: float's rounding of the range and the far side, with room to spare
+  return meetsSlabsBetween(part.fast, v, length, 1 - kRoom / length, float(part.sphere.far_side + kRoom) / length);
+}
+
 // Sets through[k] for the rays of a group (within ~max_shadow_distance) that surely pass through
 // the inner of a candidate of their box: shadowOf finds their returns the body's at its first test.
 // Each part tests only the rays its inner's slabs let through and no part before it took.
 void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float* fx, const float* fy,
-                               const float* fz, const float* flength, const std::size_t* begin,
-                               const std::size_t* end, const GroupScratch& scratch, uint8_t* through) const
+                               const float* fz, const float* flength, const uint8_t* chunk, std::size_t step,
+                               const GroupScratch& scratch, uint8_t* through) const
 {
   std::fill(through, through + count, 0);
+  std::size_t first[kGroup], last[kGroup];  // each ray's parts, at its time
+  for (uint32_t k = 0; k < count; ++k)
+    std::tie(first[k], last[k]) = partsAt(whenOf(chunk + rays[k].i * step));
   uint32_t index[kGroup];
   float x[kGroup], y[kGroup], z[kGroup], length[kGroup];
   uint8_t met[kGroup];
@@ -935,7 +974,7 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
     const uint8_t* meets_inner = scratch.meets_inner.data() + c * kGroup;
     uint32_t m = 0;
     for (uint32_t k = 0; k < count; ++k)
-      if (meets_inner[k] && !through[k] && j >= begin[k] && j < end[k] &&
+      if (meets_inner[k] && !through[k] && j >= first[k] && j < last[k] &&
           (options_.max_shadow <= 0 || rays[k].range <= options_.max_shadow))
       {
         index[m] = k;
@@ -986,6 +1025,26 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   }
   if (candidates.empty())
     return;  // most groups: their returns look past every part
+  // The parts a return's ray may meet past it, out to the farthest part (meetsBeyond): found for
+  // the group when a return first needs them. Not the candidates: those lie within the group's
+  // longest ray, and a return's verdict must not hang on the returns beside it.
+  bool beyond_found = false;
+  const auto partsBeyond = [&]() -> const std::vector<std::size_t>& {
+    if (!beyond_found)
+    {
+      scratch.beyond.clear();
+      for (std::size_t j = 0; j < parts_.size(); ++j)
+      {
+        const Part& part = parts_[j];
+        if (part.tested && part.part.part.fill != PartFill::RobotBox && part.cone.meets(axis, cos_spread, sin_spread) &&
+            (part.next != kNone || (part.within.meets(axis, cos_spread, sin_spread) &&
+                                    groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, all_.far_side))))
+          scratch.beyond.push_back(j);
+      }
+      beyond_found = true;
+    }
+    return scratch.beyond;
+  };
   scratch.meets.resize(candidates.size() * kGroup);
   scratch.meets_inner.resize(candidates.size() * kGroup);
   for (std::size_t c = 0; c < candidates.size(); ++c)
@@ -1001,18 +1060,8 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     else
       meetPart(part, fx, fy, fz, flength, count, meets, meets_inner);
   }
-  // each ray's box, at its time: parts_[begin, end) are the parts it is tested against
-  std::size_t begin[kGroup] = {}, end[kGroup] = {};
-  double towards[kGroup];
-  for (uint32_t k = 0; k < count; ++k)
-  {
-    const std::optional<When> when = whenOf(chunk + rays[k].i * step);
-    begin[k] = when ? first_of_box_[when->box] : 0;
-    end[k] = when ? first_of_box_[when->box + 1] : parts_.size();
-    towards[k] = when ? when->towards_next : 0;
-  }
   uint8_t through[kGroup];
-  markThroughInner(rays, count, fx, fy, fz, flength, begin, end, scratch, through);
+  markThroughInner(rays, count, fx, fy, fz, flength, chunk, step, scratch, through);
   for (uint32_t k = 0; k < count; ++k)
   {
     const auto& [i, p, d, range2, range] = rays[k];
@@ -1026,24 +1075,33 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       meets_any |= scratch.meets[c * kGroup + k] != 0;
     if (!meets_any)
       continue;  // no part's bounds in its way: neither shadowed nor in front of one
-    const std::size_t begin_k = begin[k], end_k = end[k];
-    const double towards_next = towards[k];
+    const std::optional<When> when = whenOf(chunk + i * step);
+    const auto [begin_k, end_k] = partsAt(when);
+    const double towards_next = when ? when->towards_next : 0;
     Shadow most = Shadow::None;
     double entry = 0;  // the farthest band's
-    for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
-    {
-      const std::size_t j = candidates[c];
-      if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
-        continue;
-      double e = 0;
-      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
-      entry = std::max(entry, e);
-    }
+    // The parts whose sphere holds the return first: a return about a part's surface is the body's
+    // by that part, most often, and the parts its ray passed on the way need no test then. The
+    // verdict is the same in any order.
+    for (const bool about_return : {true, false})
+      for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
+      {
+        const std::size_t j = candidates[c];
+        if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
+          continue;
+        const Part& part = parts_[j];
+        if (((p - part.centre).squaredNorm() <= part.radius * part.radius) != about_return)
+          continue;
+        double e = 0;
+        most = std::max(most, shadows(part, p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
+        entry = std::max(entry, e);
+      }
     const auto meets_beyond = [&] {
       if (range2 > all_.far_side * all_.far_side)
         return false;  // beyond every part: most returns behind the body
-      for (const std::size_t j : candidates)
-        if (j >= begin_k && j < end_k && meetsBeyond(parts_[j], p, d, towards_next))
+      for (const std::size_t j : partsBeyond())
+        if (j >= begin_k && j < end_k && mayMeetBeyond(parts_[j], fx[k], fy[k], fz[k], flength[k]) &&
+            meetsBeyond(parts_[j], p, d, towards_next))
           return true;
       return false;
     };

@@ -292,6 +292,61 @@ TEST(RayTest, AReturnBetweenTwoPartsAlongItsRayIsTheirMixedPixel)
       << "the robot's AABB is mostly air";
 }
 
+TEST(RayTest, TheReturnsInABandWhoseRaysGrazeAPartBeyondThemHaveTheVerdictsTheirTestsGive)
+{
+  // a rod 2 mm thick 0.3 m in front of the sensor, padded 1 cm (the rays beside it pass its band),
+  // and a turned box 0.9 m out behind it; returns 0.6 m out, between the two, along rays aimed a hair
+  // (0.1 um to 1 mm) either side of an edge of the box's bounds. Alone in its row, a return in the
+  // rod's band is the body's only where its ray goes on into the box (a mixed pixel of the two):
+  // the float pass that skips the parts the ray cannot meet past its return leaves each verdict
+  // as the parts' own tests give it.
+  Box body;
+  body.parts = {round(PartShape::Cylinder, 0.002, 0.5), cube(0.05, "box")};
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(-0.3, 0, 0);
+  body.parts[1].max = Eigen::Vector3d(0.05, 0.02, 0.1), body.parts[1].min = -body.parts[1].max;
+  body.parts[1].part_from_box = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(-0.9, 0, -0.05);
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions o = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  o.padding = 0.01;
+  const std::vector<RayPart> parts = rayParts(body, o.origin, o);
+  const RayTest test({body}, o);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t band = 0, mixed = 0;
+  const RayPart& box = parts[1];
+  const Eigen::Isometry3d box_from_part = box.part.part_from_box.inverse();
+  for (int n = 0; n < 2000; ++n)
+  {
+    // a point of an edge of the box's bounds (its frame), pushed a hair out or in
+    Eigen::Vector3d q;
+    for (int i = 0; i < 3; ++i)
+      q[i] = unit(rng) < 0.5 ? box.part.min[i] : box.part.max[i];
+    q[n % 3] = box.part.min[n % 3] + unit(rng) * (box.part.max[n % 3] - box.part.min[n % 3]);
+    const Eigen::Vector3d out = (q - (box.part.min + box.part.max) / 2).normalized();
+    const double hair = std::pow(10.0, -7 + 4 * unit(rng)) * (n % 2 ? 1 : -1);
+    const Eigen::Vector3d p = (box_from_part * (q + out * hair)).normalized() * 0.6;
+    const float xyz[3] = {float(p.x()), float(p.y()), float(p.z())};
+    uint8_t inside = 0;
+    test.mark<float>(reinterpret_cast<const uint8_t*>(xyz), 1, 12, XyzAccess{0, 4, 8},
+                     XyzColumns<float>{&xyz[0], &xyz[1], &xyz[2]}, &inside, nullptr, RowView{0, 1, 0, 1, 12});
+    const Eigen::Vector3d r(xyz[0], xyz[1], xyz[2]);
+    Shadow most = Shadow::None;
+    bool beyond = false;
+    for (const RayPart& part : parts)
+    {
+      const Eigen::Vector3d origin = part.part.part_from_box * o.origin, at = part.part.part_from_box * r;
+      most = std::max(most, shadowOf(part, origin, at, o));
+      beyond |= meetsBeyond(part, origin, at, kBeyondReach);
+    }
+    band += most == Shadow::Band;
+    mixed += most == Shadow::Band && beyond;
+    EXPECT_EQ(bool(inside), most == Shadow::Body || (most == Shadow::Band && beyond))
+        << "return " << n << " aimed " << hair << " m past the box's edge";
+  }
+  EXPECT_GT(mixed, 200u) << "rays in the rod's band that go on into the box";
+  EXPECT_GT(band - mixed, 200u) << "and those that pass beside it";
+}
+
 TEST(RayTest, PartsHoldingTheSensorAreLeftOutAndNamed)
 {
   Box robot;  // the whole-robot box holds the sensor; a link box in front of it does not
