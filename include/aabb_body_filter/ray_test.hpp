@@ -235,6 +235,7 @@ private:
   };
   // Returns tested together against each part's cone first: a run along a row looks at few parts.
   static constexpr uint32_t kGroup = 32;
+  static constexpr std::size_t kMaxCandidates = 64;  // a ray's parts put off to test after the others (markGroup)
   struct Part
   {
     RayPart part;
@@ -274,7 +275,14 @@ private:
                  double towards_next, double* entry, bool may_meet_inner) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
-  bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next) const;
+  // d = p - origin in float, and its length: for the vectorized passes' slabs
+  struct FloatRay
+  {
+    float dx, dy, dz, length;
+  };
+  bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next,
+                   const FloatRay& ray) const;
+  bool mayMeetBeyond(const Part& part, const FloatRay& ray) const;
   // The part posed a fraction towards_next of the way to its next pose, when it has one: (origin,
   // p) in its frame.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> posed(const Part& part, const Part* next, const Eigen::Vector3d& p,
@@ -313,7 +321,6 @@ private:
     Eigen::Vector3d p, d;  // the point and its direction from the origin, cloud frame
     double range2, range;
   };
-  bool mayMeetBeyond(const Part& part, float dx, float dy, float dz, float length) const;
   void markThroughInner(const GroupRay* rays, uint32_t count, const float* fx, const float* fy, const float* fz,
                         const float* flength, const uint8_t* chunk, std::size_t step, const GroupScratch& scratch,
                         uint8_t* through) const;

@@ -522,8 +522,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> RayTest::posed(const Part& part, con
 
 // Whether the ray through p (d = p - origin, cloud frame), past p, meets the part posed as shadows()
 // poses it.
-bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
-                          double towards_next) const
+bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next,
+                          const FloatRay& ray) const
 {
   if (!part.tested || part.part.part.fill == PartFill::RobotBox)
     return false;
@@ -538,6 +538,8 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   const double reach = s.far_side - std::sqrt(range2);
   if (!(reach > 0))
     return false;  // wholly nearer than the return: most returns behind the body
+  if (!next && !mayMeetBeyond(part, ray))
+    return false;  // off its bounds in float: most rays past a return miss the parts beside it
   const auto [o, q] = posed(part, next, p, towards_next);
   return aabb_body_filter::meetsBeyond(part.part, o, q, reach);
 }
@@ -939,16 +941,15 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
 }
 
 // Whether the ray along d (float, cloud frame), past its return out to the part's far side, can
-// meet the part's bounds as meetsBeyond tests them: the part's slabs in float, wider than its own
-// bounds. A part posed between two boxes always can.
-bool RayTest::mayMeetBeyond(const Part& part, float dx, float dy, float dz, float length) const
+// meet the part's bounds as meetsBeyond tests them (at its own pose): the part's slabs in float,
+// wider than its own bounds.
+bool RayTest::mayMeetBeyond(const Part& part, const FloatRay& ray) const
 {
-  if (part.next != kNone)
-    return true;
   float v[3];
-  turned(part.fast, dx, dy, dz, v);
+  turned(part.fast, ray.dx, ray.dy, ray.dz, v);
   constexpr float kRoom = 1e-4f;  // m: float's rounding of the range and the far side, with room to spare
-  return meetsSlabsBetween(part.fast, v, length, 1 - kRoom / length, float(part.sphere.far_side + kRoom) / length);
+  return meetsSlabsBetween(part.fast, v, ray.length, 1 - kRoom / ray.length,
+                           float(part.sphere.far_side + kRoom) / ray.length);
 }
 
 // Sets through[k] for the rays of a group (within ~max_shadow_distance) that surely pass through
@@ -972,6 +973,8 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
     if (!inner.usable)
       continue;
     const uint8_t* meets_inner = scratch.meets_inner.data() + c * kGroup;
+    if (!std::memchr(meets_inner, 1, count))
+      continue;  // most parts: no ray of the group near their inner
     uint32_t m = 0;
     for (uint32_t k = 0; k < count; ++k)
       if (meets_inner[k] && !through[k] && j >= first[k] && j < last[k] &&
@@ -1083,25 +1086,32 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     // The parts whose sphere holds the return first: a return about a part's surface is the body's
     // by that part, most often, and the parts its ray passed on the way need no test then. The
     // verdict is the same in any order.
-    for (const bool about_return : {true, false})
-      for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
-      {
-        const std::size_t j = candidates[c];
-        if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
-          continue;
-        const Part& part = parts_[j];
-        if (((p - part.centre).squaredNorm() <= part.radius * part.radius) != about_return)
-          continue;
-        double e = 0;
-        most = std::max(most, shadows(part, p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
-        entry = std::max(entry, e);
-      }
+    std::size_t later[kMaxCandidates];
+    std::size_t deferred = 0;
+    const auto test = [&](std::size_t c) {
+      double e = 0;
+      most = std::max(most, shadows(parts_[candidates[c]], p, d, range2, towards_next, &e,
+                                    scratch.meets_inner[c * kGroup + k]));
+      entry = std::max(entry, e);
+    };
+    for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
+    {
+      const std::size_t j = candidates[c];
+      if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
+        continue;
+      const Part& part = parts_[j];
+      if ((p - part.centre).squaredNorm() <= part.radius * part.radius || deferred == kMaxCandidates)
+        test(c);
+      else
+        later[deferred++] = c;
+    }
+    for (std::size_t n = 0; n < deferred && most != Shadow::Body; ++n)
+      test(later[n]);
     const auto meets_beyond = [&] {
       if (range2 > all_.far_side * all_.far_side)
         return false;  // beyond every part: most returns behind the body
       for (const std::size_t j : partsBeyond())
-        if (j >= begin_k && j < end_k && mayMeetBeyond(parts_[j], fx[k], fy[k], fz[k], flength[k]) &&
-            meetsBeyond(parts_[j], p, d, towards_next))
+        if (j >= begin_k && j < end_k && meetsBeyond(parts_[j], p, d, towards_next, {fx[k], fy[k], fz[k], flength[k]}))
           return true;
       return false;
     };
