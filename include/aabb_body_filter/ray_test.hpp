@@ -235,7 +235,6 @@ private:
   };
   // Returns tested together against each part's cone first: a run along a row looks at few parts.
   static constexpr uint32_t kGroup = 32;
-  static constexpr std::size_t kMaxCandidates = 64;  // a ray's parts put off to test after the others (markGroup)
   struct Part
   {
     RayPart part;
@@ -351,6 +350,7 @@ private:
   bool by_time_ = false;
   std::vector<Part> parts_;                // every box's, box by box
   std::vector<std::size_t> first_of_box_;  // parts_[first_of_box_[k], first_of_box_[k + 1]) are box k's
+  std::vector<std::size_t> farthest_first_;  // parts_'s indices, the farthest from the origin first
   bool any_tested_ = false;
   Sphere all_;  // around every part tested
   Cone looking_;  // around every part tested's cone (lookingCone): its half angle may pass 90 degrees

@@ -366,6 +366,13 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
       part.sure = sureShapeOf(part.part.inner, part.part_from_cloud, part.origin);
   }
   looking_ = lookingCone();
+  // Of the parts a ray meets before its return, the farthest is most often the one the return lies
+  // about, the body's by its test: the others it passed on the way then need none.
+  for (std::size_t j = 0; j < parts_.size(); ++j)
+    farthest_first_.push_back(j);
+  std::stable_sort(farthest_first_.begin(), farthest_first_.end(), [&](std::size_t a, std::size_t b) {
+    return parts_[a].sphere.v.norm() > parts_[b].sphere.v.norm();
+  });
 }
 
 // The directions every ray that can meet a part lies in: a cone around all the parts' own (the
@@ -960,9 +967,8 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
                                const GroupScratch& scratch, uint8_t* through) const
 {
   std::fill(through, through + count, 0);
-  std::size_t first[kGroup], last[kGroup];  // each ray's parts, at its time
-  for (uint32_t k = 0; k < count; ++k)
-    std::tie(first[k], last[k]) = partsAt(whenOf(chunk + rays[k].i * step));
+  std::size_t first[kGroup], last[kGroup];  // each ray's parts, at its time: found when a part needs them
+  bool found = false;
   uint32_t index[kGroup];
   float x[kGroup], y[kGroup], z[kGroup], length[kGroup];
   uint8_t met[kGroup];
@@ -975,6 +981,9 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
     const uint8_t* meets_inner = scratch.meets_inner.data() + c * kGroup;
     if (!std::memchr(meets_inner, 1, count))
       continue;  // most parts: no ray of the group near their inner
+    for (uint32_t k = 0; k < count && !found; ++k)
+      std::tie(first[k], last[k]) = partsAt(whenOf(chunk + rays[k].i * step));
+    found = true;
     uint32_t m = 0;
     for (uint32_t k = 0; k < count; ++k)
       if (meets_inner[k] && !through[k] && j >= first[k] && j < last[k] &&
@@ -1015,7 +1024,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   const double longest = *std::max_element(length, length + count);
   std::vector<std::size_t>& candidates = scratch.candidates;
   candidates.clear();
-  for (std::size_t j = 0; j < parts_.size(); ++j)
+  for (const std::size_t j : farthest_first_)
   {
     const Part& part = parts_[j];
     if (!part.tested || !part.cone.meets(axis, cos_spread, sin_spread))
@@ -1083,30 +1092,15 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     const double towards_next = when ? when->towards_next : 0;
     Shadow most = Shadow::None;
     double entry = 0;  // the farthest band's
-    // The parts whose sphere holds the return first: a return about a part's surface is the body's
-    // by that part, most often, and the parts its ray passed on the way need no test then. The
-    // verdict is the same in any order.
-    std::size_t later[kMaxCandidates];
-    std::size_t deferred = 0;
-    const auto test = [&](std::size_t c) {
-      double e = 0;
-      most = std::max(most, shadows(parts_[candidates[c]], p, d, range2, towards_next, &e,
-                                    scratch.meets_inner[c * kGroup + k]));
-      entry = std::max(entry, e);
-    };
     for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
     {
       const std::size_t j = candidates[c];
       if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
         continue;
-      const Part& part = parts_[j];
-      if ((p - part.centre).squaredNorm() <= part.radius * part.radius || deferred == kMaxCandidates)
-        test(c);
-      else
-        later[deferred++] = c;
+      double e = 0;
+      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
+      entry = std::max(entry, e);
     }
-    for (std::size_t n = 0; n < deferred && most != Shadow::Body; ++n)
-      test(later[n]);
     const auto meets_beyond = [&] {
       if (range2 > all_.far_side * all_.far_side)
         return false;  // beyond every part: most returns behind the body
