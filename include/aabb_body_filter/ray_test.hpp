@@ -184,6 +184,11 @@ public:
   RayTest(const std::vector<Box>& boxes, const RayOptions& options, const std::optional<SweepClock>& clock = std::nullopt);
 
   bool active() const { return options_.enabled || options_.min_range > 0; }
+  // The box (cloud frame, about the origin) that holds every return mark may take, when there is
+  // one: a chunk with no point in it, nor in a box, needs no ray test. None with a part posed at
+  // each point's time, the robot's AABB's far side, or no bound on how far behind a part a
+  // return is taken (~max_shadow_distance 0).
+  std::optional<Eigen::AlignedBox3d> reach() const;
   // Sets inside[i] for the points of a chunk (`columns`: their x, y, z) the ray test (or ~min_range) removes. `moving_poses`:
   // the chunk's points' poses of the boxes with a pose at the sweep's end, poses[i * boxes + k], when
   // the caller has them (none: made here).

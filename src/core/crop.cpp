@@ -263,17 +263,23 @@ public:
     // ~crop_engine pcl: pcl::CropBox finds what lies in each box's bounds, over the whole cloud first
     if (options.engine == CropEngine::Pcl && pclUnreadable(layout).empty() && !still_.empty())
       in_bounds_ = pclInBounds(toPclCloud(data, std::size_t(layout.row_step) * layout.height, layout), still_);
-    // Without the ray test or a moving box, the boxes' bounds test the points' bytes themselves
-    // first, the verdicts as bits: they decide for plain boxes (one AABB), and for every chunk with
-    // no point in a bound; the parts' tests read the columns of the others.
+    // Without a moving box, the boxes' bounds (and the box the ray test's returns lie in) test the
+    // points' bytes themselves first, the verdicts as bits: they decide for plain boxes (one AABB),
+    // and for every chunk with no point in a bound; the parts' tests and the ray test read the
+    // columns of the others.
     if constexpr (std::is_same_v<Scalar, float>)
-      if (in_bounds_.empty() && moving_.empty() && !ray_.active() && loadableXyz(xyz, layout.point_step))
+    {
+      const std::optional<Eigen::AlignedBox3d> ray_reach = ray_.active() ? ray_.reach() : std::nullopt;
+      if (in_bounds_.empty() && moving_.empty() && (!ray_.active() || ray_reach) && loadableXyz(xyz, layout.point_step))
       {
         for (const BoxTests<Scalar>& t : tests_)
           bounds_.push_back(t.bound);
-        bounds_decide_ =
-            std::all_of(tests_.begin(), tests_.end(), [](const BoxTests<Scalar>& t) { return t.parts.empty(); });
+        if (ray_reach)
+          bounds_.push_back(prepareTest<float>(Eigen::Isometry3d::Identity(), ray_reach->min(), ray_reach->max()));
+        bounds_decide_ = !ray_.active() && std::all_of(tests_.begin(), tests_.end(),
+                                                       [](const BoxTests<Scalar>& t) { return t.parts.empty(); });
       }
+    }
   }
 
   const RayTest& ray() const { return ray_; }

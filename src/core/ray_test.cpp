@@ -375,6 +375,17 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
   });
 }
 
+std::optional<Eigen::AlignedBox3d> RayTest::reach() const
+{
+  if (!moving_.empty() || !far_side_.empty() || (any_tested_ && !std::isfinite(all_.far2)))
+    return std::nullopt;
+  // markLooking's bounds on a return's squared range, widened as it widens them, and for float
+  const double far = any_tested_ ? std::sqrt(all_.far2 * (1 + kLookSlack) + kLookSlack) : 0.0;
+  const double near = std::sqrt(std::max(0.0, options_.min_range * options_.min_range * (1 + kLookSlack) + kLookSlack));
+  const double half = std::max(far, near) * (1 + kLookSlack) + kLookSlack;
+  return Eigen::AlignedBox3d(options_.origin.array() - half, options_.origin.array() + half);
+}
+
 // The directions every ray that can meet a part lies in: a cone around all the parts' own (the
 // narrower of each one's two when it has no next pose), as wide as 180 degrees. A body below its
 // lidar leaves out every ray above the horizontal, which the bounding sphere around it, holding

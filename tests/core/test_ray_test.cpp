@@ -443,6 +443,76 @@ TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
       << "containment alone";
 }
 
+TEST(RayTest, ChunksWithNoPointTheRayTestCanReachKeepTheirPointsAsTheFullTestWould)
+{
+  // an organized cloud (4 rows of 2048): a few shapes 0.4-1 m from the sensor at the origin, and
+  // returns on them, beside and behind them, and far out; float points, whose chunks with no point
+  // in a box or in the reach of the ray test skip it, against the same points in float64, whose
+  // every chunk is tested
+  Box body;
+  body.parts = {round(PartShape::Cylinder, 0.05, 0.2), cube(0.1, "trunk"), round(PartShape::Sphere, 0.08, 0.08)};
+  body.parts[0].part_from_box.translation() = Eigen::Vector3d(-0.6, 0, 0);
+  body.parts[1].part_from_box.translation() = Eigen::Vector3d(-0.9, -0.2, 0.1);
+  body.parts[2].part_from_box.translation() = Eigen::Vector3d(-0.4, 0.3, -0.1);
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  RayOptions ray = options(0.1, 2.0, Eigen::Vector3d::Zero());
+  ray.padding = 0.01;
+  ray.spread = footprintSpread(0.005);
+  const uint32_t width = 2048, height = 4;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<float> xyz;
+  std::vector<double> xyz64;
+  const double reach = (body.max.norm() + 2.0) * 1.01;  // about where the ray test's box of returns lies
+  for (uint32_t r = 0; r < height; ++r)
+    for (uint32_t c = 0; c < width; ++c)
+    {
+      const double azimuth = 2 * M_PI * c / width, elevation = 0.2 * (r - 1.5);
+      const Eigen::Vector3d u(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                              std::sin(elevation));
+      // chunks of 128 columns (22.5 degrees): near and far returns (0-22.5 degrees); far ones
+      // alone; returns about the faces of the box the ray test's returns lie in; and the shadow
+      // behind the cylinder (at 0 degrees), returns 1.6-2.5 m out alone in the last chunk
+      const uint32_t chunk = c / 128;
+      const double range = chunk == 0   ? (unit(rng) < 0.5 ? 0.3 + 1.5 * unit(rng) : 5 + 25 * unit(rng))
+                           : chunk < 8  ? 5 + 25 * unit(rng)
+                           : chunk < 15 ? reach * (0.8 + 0.4 * unit(rng)) / u.cwiseAbs().maxCoeff()
+                                        : 1.6 + 0.9 * unit(rng);
+      for (int k = 0; k < 4; ++k)  // x, y, z and a float of padding (an intensity): as most drivers lay them out
+      {
+        xyz.push_back(k < 3 ? float(range * u[k]) : 0.0f);
+        if (k < 3)
+          xyz64.push_back(double(xyz.back()));
+      }
+    }
+  const auto crop = [&](const void* points, uint32_t bytes) {
+    const uint8_t type = bytes == 4 ? 7 : 8;
+    const uint32_t step = bytes == 4 ? 16 : 24;
+    CloudLayout layout{{{"x", 0, type, 1}, {"y", bytes, type, 1}, {"z", 2 * bytes, type, 1}}, width, height, step,
+                       step * width, false, true};
+    std::vector<uint8_t> out(std::size_t(layout.row_step) * height);
+    cropCloud(static_cast<const uint8_t*>(points), out.size(), layout, {body}, CropOptions{false, true, ray}, out.data());
+    std::vector<bool> removed;
+    for (std::size_t i = 0; i < std::size_t(width) * height; ++i)
+      removed.push_back(std::isnan(bytes == 4 ? double(reinterpret_cast<const float*>(out.data())[4 * i])
+                                              : reinterpret_cast<const double*>(out.data())[3 * i]));
+    return removed;
+  };
+  const std::vector<bool> as_float = crop(xyz.data(), 4), as_double = crop(xyz64.data(), 8);
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < as_float.size(); ++i)
+  {
+    removed += as_float[i];
+    EXPECT_EQ(as_float[i], as_double[i]) << "point " << i;
+  }
+  EXPECT_GT(removed, 20u) << "the body's returns and its shadow";
+  std::size_t shadow = 0;
+  for (std::size_t i = 0; i < as_float.size(); ++i)
+    shadow += i % width >= 15 * 128 && as_float[i];
+  EXPECT_GT(shadow, 5u) << "in the chunks of the shadow alone";
+  EXPECT_LT(removed, as_float.size() / 4) << "and not the scene";
+}
+
 TEST(RayTest, TheFootprintWidensAlongTheRay)
 {
   // rays along x at height y from x = -2 to 2 past parts of 0.5 m radius or half size at the origin,
