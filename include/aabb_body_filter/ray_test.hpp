@@ -126,6 +126,14 @@ enum class Shadow
   Body,  // the body's: about its surface, or behind where the beam's half maximum meets its model
 };
 
+// Whether a ray through the part's inner makes a return within ~max_shadow_distance the body's,
+// whatever else it meets (shadowOf's first test): a shape's, whose inner lies within its model.
+inline bool innerDecides(const RayPart& part) { return part.part.fill == PartFill::Body && part.inner_within_model; }
+inline bool withinMaxShadow(const RayOptions& options, double range)
+{
+  return options.max_shadow <= 0 || range <= options.max_shadow;
+}
+
 // Whether p is shadowed by the part as the ray test says (o and p in the part's frame); `entry`, when
 // given, is set to where the ray meets the part as it tests it (m from o) if it casts a Band.
 // `may_meet_inner` false: the caller knows the ray misses the part's inner (its slabs do).

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "flag_indices.hpp"
+#include "slab_clip.hpp"
 #include "xyz_columns.hpp"
 
 namespace aabb_body_filter
@@ -91,8 +92,7 @@ Shadow shadowOf(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vect
   // A ray that meets a shape's inner meets the part in front of the return: whether the return
   // lies about its surface or behind it (within ~max_shadow_distance, as the whole range is), the
   // body's. Most returns behind a shape need this one exact test.
-  if (!inner_missed && part.part.fill == PartFill::Body && part.inner_within_model &&
-      (options.max_shadow <= 0 || range <= options.max_shadow))
+  if (!inner_missed && innerDecides(part) && withinMaxShadow(options, range))
   {
     if (meetsInner(part, o, p, options))
       return Shadow::Body;
@@ -362,7 +362,7 @@ RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, c
     part.air = shrunk(air);
     part.inner_fast = narrowed(slabsOf(part, part.part.inner, options_.spread * kHalfMaximumShare, 0));
     // a ray through a shape's inner makes its return the body's (shadowOf's first test)
-    if (part.tested && part.next == kNone && part.part.part.fill == PartFill::Body && part.part.inner_within_model)
+    if (part.tested && part.next == kNone && innerDecides(part.part))
       part.sure = sureShapeOf(part.part.inner, part.part_from_cloud, part.origin);
   }
   looking_ = lookingCone();
@@ -790,16 +790,6 @@ __attribute__((target_clones("avx2", "default"))) void markLooking(const Scalar*
 namespace
 {
 
-// Clips [near, far] to slope * s <= room without a branch; `outside`: no s at all (parallel, beyond).
-template <typename Scalar>
-inline void clipSlab(Scalar slope, Scalar room, Scalar& near, Scalar& far, int& outside)
-{
-  const Scalar s = room / slope;
-  far = slope > 0 ? std::min(far, s) : far;
-  near = slope < 0 ? std::max(near, s) : near;
-  outside |= (slope == 0) & (room < 0);
-}
-
 // A ray's direction d (cloud frame) in the part's frame, as the rows of its slabs turn it: every
 // slab of one part shares them.
 inline void turned(const Slabs<float>& t, float dx, float dy, float dz, float (&v)[3])
@@ -997,8 +987,7 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
     found = true;
     uint32_t m = 0;
     for (uint32_t k = 0; k < count; ++k)
-      if (meets_inner[k] && !through[k] && j >= first[k] && j < last[k] &&
-          (options_.max_shadow <= 0 || rays[k].range <= options_.max_shadow))
+      if (meets_inner[k] && !through[k] && j >= first[k] && j < last[k] && withinMaxShadow(options_, rays[k].range))
       {
         index[m] = k;
         x[m] = fx[k], y[m] = fy[k], z[m] = fz[k], length[m] = flength[k];
@@ -1035,17 +1024,16 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   const double longest = *std::max_element(length, length + count);
   std::vector<std::size_t>& candidates = scratch.candidates;
   candidates.clear();
+  // whether some ray of the group, out to `reach` m, may meet the part (a part posed between two
+  // boxes: its bounds at its own pose say nothing)
+  const auto groupMayMeet = [&](const Part& part, double reach) {
+    return part.tested && part.cone.meets(axis, cos_spread, sin_spread) &&
+           (part.next != kNone || (part.within.meets(axis, cos_spread, sin_spread) &&
+                                   groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, reach)));
+  };
   for (const std::size_t j : farthest_first_)
-  {
-    const Part& part = parts_[j];
-    if (!part.tested || !part.cone.meets(axis, cos_spread, sin_spread))
-      continue;
-    // a part posed between two boxes: its bounds at its own pose say nothing
-    if (part.next != kNone ||
-        (part.within.meets(axis, cos_spread, sin_spread) &&
-         groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, longest)))
+    if (groupMayMeet(parts_[j], longest))
       candidates.push_back(j);
-  }
   if (candidates.empty())
     return;  // most groups: their returns look past every part
   // The parts a return's ray may meet past it, out to the farthest part (meetsBeyond): found for
@@ -1058,10 +1046,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       scratch.beyond.clear();
       for (std::size_t j = 0; j < parts_.size(); ++j)
       {
-        const Part& part = parts_[j];
-        if (part.tested && part.part.part.fill != PartFill::RobotBox && part.cone.meets(axis, cos_spread, sin_spread) &&
-            (part.next != kNone || (part.within.meets(axis, cos_spread, sin_spread) &&
-                                    groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, all_.far_side))))
+        if (parts_[j].part.part.fill != PartFill::RobotBox && groupMayMeet(parts_[j], all_.far_side))
           scratch.beyond.push_back(j);
       }
       beyond_found = true;

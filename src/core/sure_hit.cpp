@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include "slab_clip.hpp"
 
 namespace aabb_body_filter
 {
@@ -33,15 +33,6 @@ SureShape sureShapeOf(const BoxPart& part, const Eigen::Isometry3d& part_from_cl
 namespace
 {
 constexpr uint32_t kMaxRays = 64;  // a group's (RayTest::kGroup) with room
-
-// Clips [near, far] to slope * s <= room without a branch; `outside`: no s at all.
-inline void clipSlab(float slope, float room, float& near, float& far, int& outside)
-{
-  const float s = room / slope;
-  far = slope > 0 ? std::min(far, s) : far;
-  near = slope < 0 ? std::max(near, s) : near;
-  outside |= (slope == 0) & (room < 0);
-}
 
 // The least squared distance from the z axis (xy: false: from the origin) of o + s v over s in
 // [near, far] (near <= far).
