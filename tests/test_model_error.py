@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from aabb_body_filter.demo.gait import joint_positions
-from aabb_body_filter.demo.lidar_sim import Beam
+from aabb_body_filter.demo.lidar_sim import VEIL, Beam
 from aabb_body_filter.demo.sim_robot import REAL_ROBOT, ModelError
 from body_scene import Scene, package_text
 
@@ -99,6 +99,35 @@ def test_the_robots_grazing_returns_and_its_parts_mixed_pixels_are_the_robots(gr
     filtered = total(grazing_scenes, boxes)
     assert filtered["robot"] > 10000
     assert filtered["robot left"] == 0
+    assert filtered["environment removed (%)"] <= environment_removed
+
+
+@pytest.fixture(scope="module")
+def lowest_row_scenes():
+    """The cloud's lowest row grazes the top of the trunk the lidar stands on, 5-8 cm from it: beside
+    the trunk a row of mixed pixels of the trunk and the room, with no row below them to show the
+    trunk nearer."""
+    urdf = package_text("urdf/hexapod.urdf")
+    room = demo_config("demo_scene")["scene"]
+    return [Scene(urdf, "lidar_link", joint_positions(0.1 * k + 0.037), room, seed=100 + k) for k in (75, 178, 149, 166)]
+
+
+@pytest.mark.parametrize("boxes, environment_removed", [("shapes", 0.15), ("links", 0.2)])
+def test_the_mixed_pixels_in_the_lowest_row_beside_the_trunk_are_the_robots(lowest_row_scenes, boxes,
+                                                                          environment_removed):
+    """Past the grid's edge the part whose band the ray is in stands for the nearer return (before
+    this, 83% of the lowest row's veil stayed, 21% of all the veil)."""
+    veil = left = 0
+    for scene in lowest_row_scenes:
+        removed = scene.removed(dict(demo_config("hexapod"), boxes=boxes))
+        lowest = (scene.labels[-1] == VEIL) & np.isfinite(scene.xyz[-1, :, 0])
+        veil += lowest.sum()
+        left += (lowest & ~removed[-1]).sum()
+    assert veil > 200
+    assert left <= 0.1 * veil
+    filtered = total(lowest_row_scenes, boxes)
+    assert filtered["robot left"] == 0
+    assert filtered["veil left (%)"] <= 4.0
     assert filtered["environment removed (%)"] <= environment_removed
 
 

@@ -109,6 +109,13 @@ constexpr double kFootprintLead = 0.25;
 // tails span twelve steps of the grid makes a ramp of mixed pixels that long.
 constexpr int kRampSteps = 12;
 
+// Past the grid's edge (the cloud's first or last row or column) the return on the body's side is
+// unseen: the part whose band the ray is in stands for it, and the scene at the first step on the
+// other side must lie farther than the return, carried back to it, by this share of range_tolerance
+// (7.5 cm of 0.1 m: without the nearer return, the ground's noise seen at a grazing angle must not
+// pass for a mixed pixel).
+constexpr double kUnseenJumpShare = 0.75;
+
 // The return beside a mixed pixel on the body's side lies nearer than this share of the way from
 // the band to it: the body, or a mixed pixel nearer the body. The ground beside a return of the
 // ground, where it meets a wall, lies about as far as the return.
@@ -309,9 +316,18 @@ private:
   template <typename Scalar>
   double rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                      int64_t dc, int64_t dr) const;
+  // How sceneFarther reads the scene past a return: the steps it may climb up a ramp, the share of a
+  // step short of the return the scene is carried back to, and how much farther than the return it lies.
+  struct SceneRead
+  {
+    int climb;
+    double lead;
+    double margin;  // m
+  };
+  SceneRead rampRead() const;
   template <typename Scalar>
   bool sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
-                    int dc, int dr, double range, double nearer) const;
+                    int dc, int dr, double range, double nearer, const SceneRead& read) const;
   template <typename Scalar>
   void markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
                            const RowView& row, uint8_t* inside) const;

@@ -562,33 +562,49 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   return aabb_body_filter::meetsBeyond(part.part, o, q, reach);
 }
 
+namespace
+{
+// Whether return i's neighbour (dc, dr) steps along the grid lies within the cloud.
+bool onGrid(const RowView& row, uint32_t i, int64_t dc, int64_t dr)
+{
+  const int64_t c = int64_t(row.first) + i + dc, r = int64_t(row.row) + dr;
+  return c >= 0 && c < int64_t(row.width) && r >= 0 && r < int64_t(row.height);
+}
+}  // namespace
+
 // The range of return i's neighbour (dc, dr) steps along the grid; NaN past the cloud or for none.
 template <typename Scalar>
 double RayTest::rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                             const RowView& row, int64_t dc, int64_t dr) const
 {
-  const int64_t c = int64_t(row.first) + i + dc, r = int64_t(row.row) + dr;
-  if (c < 0 || c >= int64_t(row.width) || r < 0 || r >= int64_t(row.height))
+  if (!onGrid(row, i, dc, dr))
     return std::numeric_limits<double>::quiet_NaN();
   const uint8_t* point = chunk + std::size_t(i) * step;
   const Eigen::Vector3d q = pointAt<Scalar>(point + dc * int64_t(step) + dr * int64_t(row.row_step), xyz);
   return (q - options_.origin).norm();  // NaN for a missing return
 }
 
+RayTest::SceneRead RayTest::rampRead() const
+{
+  return {kRampSteps - 1, kFootprintLead, options_.range_tolerance * kJumpShare};
+}
+
 // Whether, past the ramp of returns rising from return i (at `range`) in the grid's direction (dc,
-// dr), the first returns that are one surface (two as near as jump = range_tolerance *
-// kJumpShare, or three in a line), carried back (to kFootprintLead of a step short of this
-// return), lie farther by more than jump than this return and than `nearer`, the return on its
-// other side: a mixed pixel's ramp, not a surface seen past the body.
+// dr), climbed at most read.climb steps, the first returns that are one surface (two as near as
+// jump = range_tolerance * kJumpShare, or three in a line), carried back (to read.lead of a step
+// short of this return), lie farther than this return by more than read.margin and than `nearer`,
+// the return on its other side, by more than jump: a mixed pixel's ramp, not a surface seen past
+// the body.
 template <typename Scalar>
 bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
-                           const RowView& row, int dc, int dr, double range, double nearer) const
+                           const RowView& row, int dc, int dr, double range, double nearer,
+                           const SceneRead& read) const
 {
   const double jump = options_.range_tolerance * kJumpShare;
   const auto rangeAt = [&](int k) { return rangeBeside<Scalar>(chunk, i, step, xyz, row, k * dc, k * dr); };
   // the returns beyond, read as the climb needs them: most climbs stop at the first step
   double r[kRampSteps + 2] = {range, rangeAt(1), rangeAt(2)};
-  for (int k = 1; k <= kRampSteps - 1 && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
+  for (int k = 1; k <= read.climb && r[k] > r[k - 1]; ++k)  // up the ramp while it rises
   {
     r[k + 2] = rangeAt(k + 2);
     const double a = r[k], b = r[k + 1], c = r[k + 2];
@@ -596,7 +612,7 @@ bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, c
     if (in_line || std::abs(b - a) <= jump)
     {
       const double slope = in_line ? (c - a) / 2 : b - a;  // over two steps when it can: half the noise
-      return a - (k - kFootprintLead) * slope - range > jump && a - (k + 1) * slope - nearer > jump;
+      return a - (k - read.lead) * slope - range > read.margin && a - (k + 1) * slope - nearer > jump;
     }
   }
   return false;  // the nearest surface beyond lies where this one is
@@ -608,19 +624,24 @@ bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, c
 // other, past a ramp of returns rising from it (the mixed pixels of a footprint wider than the
 // grid's step), the scene lies farther (sceneFarther). A mixed pixel between the body and what lies
 // behind it does; a return of a surface seen past the body (the ground, even at a grazing angle, or
-// where it meets a wall) lies on that surface, as does the return beside it, and does not.
+// where it meets a wall) lies on that surface, as does the return beside it, and does not. At the
+// grid's edge, where the side toward the body is unseen (the lowest row seeing the trunk the lidar
+// stands on), the band's part stands for the nearer return, and the scene must lie farther at the
+// first step, by kUnseenJumpShare of range_tolerance.
 template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                              const RowView& row, double range, double band_entry) const
 {
   const double jump = options_.range_tolerance * kJumpShare;
   const double body_side = std::max(band_entry + jump, band_entry + kNearerShare * (range - band_entry));
+  const SceneRead ramp = rampRead(), unseen{1, 0.0, options_.range_tolerance * kUnseenJumpShare};
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
-    const double nearer = rangeBeside<Scalar>(chunk, i, step, xyz, row, -dc, -dr);
+    const bool seen = onGrid(row, i, -dc, -dr);
+    const double nearer = seen ? rangeBeside<Scalar>(chunk, i, step, xyz, row, -dc, -dr) : band_entry;
     if (!(nearer < range - jump) || !(nearer < body_side))
       continue;  // no body beside it: nothing nearer, or only what lies about as far as the return (NaN: false)
-    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer))
+    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer, seen ? ramp : unseen))
       return true;
   }
   return false;
@@ -638,6 +659,7 @@ void RayTest::markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t 
                                   const RowView& row, uint8_t* inside) const
 {
   const double jump = options_.range_tolerance * kJumpShare;
+  const SceneRead read = rampRead();
   const auto rangeAt = [&](uint32_t i) {
     return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm();
   };
@@ -645,7 +667,7 @@ void RayTest::markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t 
   const auto onRamp = [&](uint32_t i, int dc) {
     const double range = rangeAt(i), nearer = rangeAt(i - dc);
     return nearer < range - jump && nearer < kRampNearerShare * range &&
-           sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, 0, range, nearer);
+           sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, 0, range, nearer, read);
   };
   // each run of the body's returns: the ramps on its right first, then (the runs as those leave
   // them) on its left
