@@ -314,6 +314,9 @@ private:
   bool inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                       double range, double band_entry) const;
   template <typename Scalar>
+  bool unseenSideFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
+                         double range, double band_entry) const;
+  template <typename Scalar>
   double rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                      int64_t dc, int64_t dr) const;
   // How sceneFarther reads the scene past a return: the steps it may climb up a ramp, the share of a

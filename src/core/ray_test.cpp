@@ -634,16 +634,34 @@ bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step,
 {
   const double jump = options_.range_tolerance * kJumpShare;
   const double body_side = std::max(band_entry + jump, band_entry + kNearerShare * (range - band_entry));
-  const SceneRead ramp = rampRead(), unseen{1, 0.0, options_.range_tolerance * kUnseenJumpShare};
+  const SceneRead ramp = rampRead();
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
-    const bool seen = onGrid(row, i, -dc, -dr);
-    const double nearer = seen ? rangeBeside<Scalar>(chunk, i, step, xyz, row, -dc, -dr) : band_entry;
+    const double nearer = rangeBeside<Scalar>(chunk, i, step, xyz, row, -dc, -dr);
     if (!(nearer < range - jump) || !(nearer < body_side))
       continue;  // no body beside it: nothing nearer, or only what lies about as far as the return (NaN: false)
-    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer, seen ? ramp : unseen))
+    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer, ramp))
       return true;
   }
+  return unseenSideFarther<Scalar>(chunk, i, step, xyz, row, range, band_entry);
+}
+
+// inFrontOfScene's test at the grid's edge, where the side toward the body lies past the grid (the
+// lowest row grazing the trunk the lidar stands on): the band's part stands for the nearer return,
+// and the scene at the first step on the other side must lie farther by kUnseenJumpShare of
+// range_tolerance.
+template <typename Scalar>
+bool RayTest::unseenSideFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
+                                const RowView& row, double range, double band_entry) const
+{
+  const int64_t column = int64_t(row.first) + i;
+  const bool on_edge = column == 0 || column + 1 == int64_t(row.width) || row.row == 0 || row.row + 1 == row.height;
+  if (!on_edge || !(band_entry < range - options_.range_tolerance * kJumpShare))
+    return false;  // most returns: every side seen
+  const SceneRead unseen{1, 0.0, options_.range_tolerance * kUnseenJumpShare};
+  for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+    if (!onGrid(row, i, -dc, -dr) && sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, band_entry, unseen))
+      return true;
   return false;
 }
 
