@@ -5,6 +5,7 @@ import socket
 import struct
 import subprocess
 import threading
+import time
 import unittest
 import xmlrpc.client
 
@@ -110,6 +111,33 @@ class AabbPublisherTest(unittest.TestCase):
             max_x.setdefault(hip, box.aabb_min.x + box.aabb_size.x)
         self.assertEqual(seen, {0.0, -math.pi / 2}, "the box did not follow both leg poses")
         self.assertAlmostEqual(max_x[-math.pi / 2] - max_x[0.0], 0.5 - 0.22, 6)  # grew by the stretched leg
+
+    def test_every_robot_state_gets_a_box_when_the_states_come_at_the_rate(self):
+        """Joint states at ~rate (50 Hz) in pairs, the second 0.6 of a period after the first: turns
+        at a fixed rate alone box one of a pair that falls between two turns (a fifth of the states
+        on average), and the turn after a turn that found no new state makes its box."""
+        states = []
+        rospy.Subscriber("/tf", rospy.AnyMsg, states.append)  # the robot states there are to box
+        rospy.sleep(0.5)
+        with self.lock:
+            boxes_before = len(self.boxes)
+        states_before = len(states)
+        period = 1.0 / 50
+        end = time.monotonic() + 4.0
+        k = 0
+        while time.monotonic() < end and not rospy.is_shutdown():
+            for pause in (0.6 * period, 1.4 * period):
+                k += 1
+                js = JointState(name=["hip"], position=[0.2 + 1e-4 * k])
+                js.header.stamp = rospy.Time.now()
+                self.joints.publish(js)
+                time.sleep(pause)
+        rospy.sleep(0.3)
+        with self.lock:
+            boxes = len(self.boxes) - boxes_before
+        states = len(states) - states_before
+        self.assertGreater(states, 150)
+        self.assertGreater(boxes, 0.9 * states, "%d boxes for %d robot states" % (boxes, states))
 
     def test_a_subscriber_that_stops_reading_holds_up_no_box(self):
         """A stopped subscriber of body_shapes: the other subscribers still get a box for most robot

@@ -36,6 +36,9 @@ class AabbPublisher:
         self.feed = feed
         self.counters = _core.PublisherCounters(config.rate)
         self.drop_warned = -DROP_WARNING_PERIOD  # monotonic s of the last warning of a dropped box
+        self.late_warned = -LATE_WARNING_PERIOD  # monotonic s of the last warning of a late turn
+        self.messages_seen = 0  # the tf messages (TfFeed.messages) that had come when the last turn began
+        self.boxes_of = None  # the BoxMaker whose box of the robot state went out last (None: none since)
         self.pub = unblocked_publisher("aabb", AABB, self._dropped)
         geometry = model.shapes is not None  # frame origins (~mode points) have only the AABB
         self.links_pub = unblocked_publisher("aabb_links", AABBArray, self._dropped) \
@@ -101,6 +104,7 @@ class AabbPublisher:
 
     def forget(self, _seconds_back):
         self.maker.forget()
+        self.boxes_of = None
         self.counters.time_jumped_back()
 
     def transforms_ahead(self, count):
@@ -109,19 +113,23 @@ class AabbPublisher:
                                                                    self.tuning.config.max_clock_skew))
 
     def turn(self):
-        """A box when the robot state changed since the last one."""
+        """A box when the robot state changed since the last one; whether it made one."""
+        seen, self.messages_seen = self.messages_seen, self.feed.messages()
         self.feed.check_clock()
+        maker = self.maker
+        if seen == self.messages_seen and maker is self.boxes_of and not maker.all_static:
+            return False  # no tf message since the last box: the robot state is still its
         cpu = time.thread_time()
         config = self.tuning.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
         now = rospy.get_rostime()
-        maker = self.maker
         boxes, missing = maker.make(config, self.feed.buffer, now.to_nsec())
         if missing:
+            self.boxes_of = None
             self.counters.missing(sorted(missing))
             self._tell_missing(config, missing)
-            return
+            return False
         if boxes is None:
-            return  # no new robot state since the last box
+            return False  # no new robot state since the last box
         frame, stamp_ns = config.base_frame, boxes.stamp_ns
         try:
             # the tighter model first: a filter taking both then never mixes in the looser one
@@ -141,7 +149,8 @@ class AabbPublisher:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
         self.counters.published(time.thread_time() - cpu, (now.to_nsec() - stamp_ns) * 1e-9)
-        self.boxes_out = True
+        self.boxes_out, self.boxes_of = True, maker
+        return True
 
     def _tell_missing(self, config, missing):
         """Links without a transform: at start-up, robot_state_publisher not up yet, one INFO line and
@@ -182,28 +191,42 @@ class AabbPublisher:
 
     def run(self):
         """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this
-        loop starts its rate afresh instead."""
+        loop starts its rate afresh instead. A turn that finds no new robot state waits for the next
+        tf message until the next turn is due, and turns once more then: with joint states at ~rate,
+        the states and the turns drift in and out of step, and a state that comes just after a turn
+        would otherwise wait a whole turn, and be replaced by the next one (a tenth to a fifth of
+        the states in some runs)."""
         config = self.tuning.config
         period = 1.0 / config.rate
         rate = rospy.Rate(config.rate)
-        late_warned = -LATE_WARNING_PERIOD
         while not rospy.is_shutdown():
-            started = time.monotonic()
-            self.turn()
-            took = time.monotonic() - started
-            self.counters.turn(took)
-            # throttled here: rospy's throttle finds its caller's frame on every call, a cost each late turn;
-            # none at shutdown, which rospy's signal handler runs inside the turn it interrupts
-            if took > period and started - late_warned >= LATE_WARNING_PERIOD and not rospy.is_shutdown():
-                late_warned = started
-                rospy.logwarn("aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: cannot keep ~rate"
-                              % (1e3 * took, 1e3 * period))
+            if not self._timed_turn(period) and self._state_before_next_turn(rate, period):
+                self._timed_turn(period)
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:
                 rate = rospy.Rate(config.rate)
             except rospy.ROSInterruptException:
                 return
+
+    def _timed_turn(self, period):
+        """turn(), counted and warned about when it takes longer than a period; whether it made a box."""
+        started = time.monotonic()
+        made = self.turn()
+        took = time.monotonic() - started
+        self.counters.turn(took)
+        # throttled here: rospy's throttle finds its caller's frame on every call, a cost each late turn;
+        # none at shutdown, which rospy's signal handler runs inside the turn it interrupts
+        if took > period and started - self.late_warned >= LATE_WARNING_PERIOD and not rospy.is_shutdown():
+            self.late_warned = started
+            rospy.logwarn("aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: cannot keep ~rate"
+                          % (1e3 * took, 1e3 * period))
+        return made
+
+    def _state_before_next_turn(self, rate, period):
+        """Whether a tf message comes after those the last turn saw before the next turn is due."""
+        remaining = min(rate.remaining().to_sec(), period)  # ROS time, waited in wall time
+        return remaining > 0 and self.feed.wait_for_message(self.messages_seen, remaining)
 
 
 def serve_model_reload(node, text, build):

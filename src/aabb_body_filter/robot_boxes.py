@@ -96,6 +96,7 @@ class BoxMaker:
     def __init__(self, model):
         self.model = model
         self.last_stamp_ns = None
+        self.all_static = False  # every frame's transform static at the last make: its box holds now, each turn
         self._link_boxes = (None, None)  # ((padding_scale, tolerance), (mins, sizes, paddings)): they change only with those
         self._padded = (None, None)  # ((padding_scale, shape_padding), PaddedShapes)
 
@@ -109,7 +110,8 @@ class BoxMaker:
                                                      config.padding_scale, config.tolerance)
         if missing:
             return None, missing
-        stamp_ns = now_ns if stamp_ns == 0 else stamp_ns  # every frame static: the box holds now
+        self.all_static = stamp_ns == 0
+        stamp_ns = now_ns if self.all_static else stamp_ns  # every frame static: the box holds now
         if stamp_ns == self.last_stamp_ns:
             return None, {}
         self.last_stamp_ns = stamp_ns

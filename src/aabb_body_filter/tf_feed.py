@@ -15,6 +15,7 @@ class TfFeed:
         self.node = node
         self.buffer = _tf.TransformBuffer(_core.TF_CACHE_SECONDS, max_clock_skew_ns)
         self._added = threading.Condition()  # notified at every message, for the waiting lookups
+        self._messages = 0  # taken in so far, /tf and /tf_static
         self._on_jump = []
         self._on_ahead = []
         # queue_size None: no transform is dropped, as with tf2_ros.TransformListener
@@ -32,6 +33,15 @@ class TfFeed:
     def check_clock(self):
         """Clears the buffer and tells the hooks when ROS time jumped back since the last check."""
         self._tell_jump(self.buffer.check_clock(rospy.get_rostime().to_nsec()))
+
+    def messages(self):
+        """How many tf messages came so far (for wait_for_message)."""
+        return self._messages
+
+    def wait_for_message(self, seen, timeout):
+        """Whether a message comes after the first `seen` (messages()) within timeout s of wall time."""
+        with self._added:
+            return self._added.wait_for(lambda: self._messages != seen, timeout)
 
     def lookup(self, target, source, stamp_ns, timeout_ns):
         """target <- source at stamp_ns as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw), waiting
@@ -63,6 +73,7 @@ class TfFeed:
         except ValueError as exc:
             rospy.logerr_throttle(5.0, "%s: ignoring a tf message: %s" % (self.node, exc))
         with self._added:
+            self._messages += 1
             self._added.notify_all()
         self._tell_jump(back)
         if ahead:
