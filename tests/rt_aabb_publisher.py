@@ -139,6 +139,19 @@ class AabbPublisherTest(unittest.TestCase):
         self.assertGreater(states, 150)
         self.assertGreater(boxes, 0.9 * states, "%d boxes for %d robot states" % (boxes, states))
 
+    def test_a_body_of_static_frames_gets_a_box_at_every_turn(self):
+        """Links on fixed joints alone: tf says nothing after /tf_static, and each turn's box holds
+        then (stamped now), at ~rate (50 Hz)."""
+        boxes = []
+        rospy.Subscriber("/static/aabb", AABB, boxes.append)
+        rospy.sleep(0.5)  # connected; no joint state is sent meanwhile
+        first = len(boxes)
+        rospy.sleep(2.0)
+        got = boxes[first:]
+        self.assertGreater(len(got), 60, "%d boxes in 2 s at ~rate 50 Hz" % len(got))
+        stamps = [b.header.stamp for b in got]
+        self.assertEqual(stamps, sorted(set(stamps)), "a static body's boxes are stamped at each turn")
+
     def test_a_subscriber_that_stops_reading_holds_up_no_box(self):
         """A stopped subscriber of body_shapes: the other subscribers still get a box for most robot
         states, the boxes it missed are counted, and what it is sent stays whole messages."""

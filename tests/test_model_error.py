@@ -25,11 +25,17 @@ def scenes():
     return [Scene(urdf, "lidar_link", joint_positions(t), room, seed=seed) for t, seed in ((0.3, 3), (0.9, 9), (2.1, 7))]
 
 
-def total(scenes, boxes, **params):
-    """The scores of every scene, counts summed and percentages averaged."""
+def removed_in(scenes, boxes, **params):
+    """What the filter removes from each scene, with the demo's publisher settings and `boxes`."""
+    return [scene.removed(dict(demo_config("hexapod"), boxes=boxes), **params) for scene in scenes]
+
+
+def total(scenes, boxes, removed=None, **params):
+    """The scores of every scene (of `removed`, removed_in's, when given), counts summed and
+    percentages averaged."""
     out = {}
-    for scene in scenes:
-        for key, value in scene.score(scene.removed(dict(demo_config("hexapod"), boxes=boxes), **params)).items():
+    for scene, gone in zip(scenes, removed or removed_in(scenes, boxes, **params)):
+        for key, value in scene.score(gone).items():
             out[key] = out.get(key, 0) + (value / len(scenes) if "%" in key else value)
     return out
 
@@ -117,15 +123,15 @@ def test_the_mixed_pixels_in_the_lowest_row_beside_the_trunk_are_the_robots(lowe
                                                                           environment_removed):
     """Past the grid's edge the part whose band the ray is in stands for the nearer return (before
     this, 83% of the lowest row's veil stayed, 21% of all the veil)."""
+    removed = removed_in(lowest_row_scenes, boxes)
     veil = left = 0
-    for scene in lowest_row_scenes:
-        removed = scene.removed(dict(demo_config("hexapod"), boxes=boxes))
+    for scene, gone in zip(lowest_row_scenes, removed):
         lowest = (scene.labels[-1] == VEIL) & np.isfinite(scene.xyz[-1, :, 0])
         veil += lowest.sum()
-        left += (lowest & ~removed[-1]).sum()
+        left += (lowest & ~gone[-1]).sum()
     assert veil > 200
     assert left <= 0.1 * veil
-    filtered = total(lowest_row_scenes, boxes)
+    filtered = total(lowest_row_scenes, boxes, removed)
     assert filtered["robot left"] == 0
     assert filtered["veil left (%)"] <= 4.0
     assert filtered["environment removed (%)"] <= environment_removed

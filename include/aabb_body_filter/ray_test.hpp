@@ -327,7 +327,6 @@ private:
     double lead;
     double margin;  // m
   };
-  SceneRead rampRead() const;
   template <typename Scalar>
   bool sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz, const RowView& row,
                     int dc, int dr, double range, double nearer, const SceneRead& read) const;
@@ -376,6 +375,10 @@ private:
   };
 
   RayOptions options_;
+  // m: how far a mixed pixel lies from the returns beside it (range_tolerance * kJumpShare)
+  double jump_;
+  // the scene beside a return, read where the nearer side is seen (up a ramp), and past the grid's edge
+  SceneRead ramp_read_, unseen_read_;
   std::optional<SweepClock> clock_;
   std::vector<Moving> moving_;
   std::size_t boxes_ = 0;

@@ -286,8 +286,12 @@ RayTest::Cone RayTest::cornerCone(const BoxPart& part, const Eigen::Isometry3d& 
   return cone;
 }
 RayTest::RayTest(const std::vector<Box>& all_boxes, const RayOptions& options, const std::optional<SweepClock>& clock)
-  : options_(options), clock_(clock),
-    far_side_(options.origin, options.range_tolerance, options.range_tolerance * kJumpShare)
+  : options_(options),
+    jump_(options.range_tolerance * kJumpShare),
+    ramp_read_{kRampSteps - 1, kFootprintLead, jump_},
+    unseen_read_{1, 0.0, options.range_tolerance * kUnseenJumpShare},
+    clock_(clock),
+    far_side_(options.origin, options.range_tolerance, jump_)
 {
   first_of_box_.push_back(0);
   if (!options.enabled)
@@ -570,6 +574,13 @@ bool onGrid(const RowView& row, uint32_t i, int64_t dc, int64_t dr)
   const int64_t c = int64_t(row.first) + i + dc, r = int64_t(row.row) + dr;
   return c >= 0 && c < int64_t(row.width) && r >= 0 && r < int64_t(row.height);
 }
+
+// Whether return i lies in the cloud's first or last row or column: a neighbour past the grid.
+bool onGridEdge(const RowView& row, uint32_t i)
+{
+  const uint32_t c = row.first + i;
+  return c == 0 || c + 1 == row.width || row.row == 0 || row.row + 1 == row.height;
+}
 }  // namespace
 
 // The range of return i's neighbour (dc, dr) steps along the grid; NaN past the cloud or for none.
@@ -584,11 +595,6 @@ double RayTest::rangeBeside(const uint8_t* chunk, uint32_t i, std::size_t step, 
   return (q - options_.origin).norm();  // NaN for a missing return
 }
 
-RayTest::SceneRead RayTest::rampRead() const
-{
-  return {kRampSteps - 1, kFootprintLead, options_.range_tolerance * kJumpShare};
-}
-
 // Whether, past the ramp of returns rising from return i (at `range`) in the grid's direction (dc,
 // dr), climbed at most read.climb steps, the first returns that are one surface (two as near as
 // jump = range_tolerance * kJumpShare, or three in a line), carried back (to read.lead of a step
@@ -600,7 +606,6 @@ bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, c
                            const RowView& row, int dc, int dr, double range, double nearer,
                            const SceneRead& read) const
 {
-  const double jump = options_.range_tolerance * kJumpShare;
   const auto rangeAt = [&](int k) { return rangeBeside<Scalar>(chunk, i, step, xyz, row, k * dc, k * dr); };
   // the returns beyond, read as the climb needs them: most climbs stop at the first step
   double r[kRampSteps + 2] = {range, rangeAt(1), rangeAt(2)};
@@ -608,11 +613,11 @@ bool RayTest::sceneFarther(const uint8_t* chunk, uint32_t i, std::size_t step, c
   {
     r[k + 2] = rangeAt(k + 2);
     const double a = r[k], b = r[k + 1], c = r[k + 2];
-    const bool in_line = std::abs(c - 2 * b + a) <= jump;
-    if (in_line || std::abs(b - a) <= jump)
+    const bool in_line = std::abs(c - 2 * b + a) <= jump_;
+    if (in_line || std::abs(b - a) <= jump_)
     {
       const double slope = in_line ? (c - a) / 2 : b - a;  // over two steps when it can: half the noise
-      return a - (k - read.lead) * slope - range > read.margin && a - (k + 1) * slope - nearer > jump;
+      return a - (k - read.lead) * slope - range > read.margin && a - (k + 1) * slope - nearer > jump_;
     }
   }
   return false;  // the nearest surface beyond lies where this one is
@@ -632,15 +637,13 @@ template <typename Scalar>
 bool RayTest::inFrontOfScene(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                              const RowView& row, double range, double band_entry) const
 {
-  const double jump = options_.range_tolerance * kJumpShare;
-  const double body_side = std::max(band_entry + jump, band_entry + kNearerShare * (range - band_entry));
-  const SceneRead ramp = rampRead();
+  const double body_side = std::max(band_entry + jump_, band_entry + kNearerShare * (range - band_entry));
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
   {
     const double nearer = rangeBeside<Scalar>(chunk, i, step, xyz, row, -dc, -dr);
-    if (!(nearer < range - jump) || !(nearer < body_side))
+    if (!(nearer < range - jump_) || !(nearer < body_side))
       continue;  // no body beside it: nothing nearer, or only what lies about as far as the return (NaN: false)
-    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer, ramp))
+    if (sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, nearer, ramp_read_))
       return true;
   }
   return unseenSideFarther<Scalar>(chunk, i, step, xyz, row, range, band_entry);
@@ -654,13 +657,11 @@ template <typename Scalar>
 bool RayTest::unseenSideFarther(const uint8_t* chunk, uint32_t i, std::size_t step, const XyzAccess& xyz,
                                 const RowView& row, double range, double band_entry) const
 {
-  const int64_t column = int64_t(row.first) + i;
-  const bool on_edge = column == 0 || column + 1 == int64_t(row.width) || row.row == 0 || row.row + 1 == row.height;
-  if (!on_edge || !(band_entry < range - options_.range_tolerance * kJumpShare))
+  if (!onGridEdge(row, i) || !(band_entry < range - jump_))
     return false;  // most returns: every side seen
-  const SceneRead unseen{1, 0.0, options_.range_tolerance * kUnseenJumpShare};
   for (const auto& [dc, dr] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
-    if (!onGrid(row, i, -dc, -dr) && sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, band_entry, unseen))
+    if (!onGrid(row, i, -dc, -dr) &&
+        sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, dr, range, band_entry, unseen_read_))
       return true;
   return false;
 }
@@ -676,16 +677,14 @@ template <typename Scalar>
 void RayTest::markRampsBesideBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
                                   const RowView& row, uint8_t* inside) const
 {
-  const double jump = options_.range_tolerance * kJumpShare;
-  const SceneRead read = rampRead();
   const auto rangeAt = [&](uint32_t i) {
     return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm();
   };
   // whether return i, outside, goes on the ramp rising from the body's return beside it (dc away from it)
   const auto onRamp = [&](uint32_t i, int dc) {
     const double range = rangeAt(i), nearer = rangeAt(i - dc);
-    return nearer < range - jump && nearer < kRampNearerShare * range &&
-           sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, 0, range, nearer, read);
+    return nearer < range - jump_ && nearer < kRampNearerShare * range &&
+           sceneFarther<Scalar>(chunk, i, step, xyz, row, dc, 0, range, nearer, ramp_read_);
   };
   // each run of the body's returns: the ramps on its right first, then (the runs as those leave
   // them) on its left
@@ -729,7 +728,6 @@ template <typename Scalar>
 void RayTest::markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step, const XyzAccess& xyz,
                               const std::vector<uint32_t>& in_band, uint8_t* inside) const
 {
-  const double jump = options_.range_tolerance * kJumpShare;
   const auto rangeAt = [&](uint32_t i) {
     return (pointAt<Scalar>(chunk + std::size_t(i) * step, xyz) - options_.origin).norm();
   };
@@ -738,7 +736,7 @@ void RayTest::markBetweenBody(const uint8_t* chunk, uint32_t n, std::size_t step
     if (i == 0 || i + 1 >= n || !inside[i - 1] || !inside[i + 1])
       continue;
     const double range = rangeAt(i);
-    inside[i] |= std::abs(rangeAt(i - 1) - range) <= jump && std::abs(rangeAt(i + 1) - range) <= jump;
+    inside[i] |= std::abs(rangeAt(i - 1) - range) <= jump_ && std::abs(rangeAt(i + 1) - range) <= jump_;
   }
 }
 
