@@ -48,14 +48,22 @@ inline Eigen::AlignedBox3d widened(Eigen::AlignedBox3d box)
   return Eigen::AlignedBox3d(box.min() - by, box.max() + by);
 }
 
-// The part's bounds [min, max] in the cloud's frame: the box around its corners.
+// [min, max] of a frame, in the cloud's frame: the box around its corners, widened.
+Eigen::AlignedBox3d boundsInCloud(const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+                                  const Eigen::Isometry3d& frame_from_cloud)
+{
+  const Eigen::Isometry3d cloud_from_frame = frame_from_cloud.inverse();
+  Eigen::AlignedBox3d bounds;
+  for (int k = 0; k < 8; ++k)
+    bounds.extend(cloud_from_frame * Eigen::Vector3d((k & 1) ? max.x() : min.x(), (k & 2) ? max.y() : min.y(),
+                                                     (k & 4) ? max.z() : min.z()));
+  return widened(bounds);
+}
+
+// The part's bounds in the cloud's frame.
 Eigen::AlignedBox3d reachInCloud(const BoxPart& part, const Box& box)
 {
-  const Eigen::Isometry3d cloud_from_part = (part.part_from_box * box.box_from_cloud).inverse();
-  Eigen::AlignedBox3d reach;
-  for (int k = 0; k < 8; ++k)
-    reach.extend(cloud_from_part * cornerOf(part, k));
-  return widened(reach);
+  return boundsInCloud(part.min, part.max, part.part_from_box * box.box_from_cloud);
 }
 
 template <typename Scalar>
@@ -272,8 +280,10 @@ public:
       const std::optional<Eigen::AlignedBox3d> ray_reach = ray_.active() ? ray_.reach() : std::nullopt;
       if (in_bounds_.empty() && moving_.empty() && (!ray_.active() || ray_reach) && loadableXyz(xyz, layout.point_step))
       {
-        for (const BoxTests<Scalar>& t : tests_)
-          bounds_.push_back(t.bound);
+        // a box within the ray test's reach adds nothing to it: one test a point, in registers
+        for (std::size_t k = 0; k < tests_.size(); ++k)
+          if (!ray_reach || !ray_reach->contains(boundsInCloud(still_[k].min, still_[k].max, still_[k].box_from_cloud)))
+            bounds_.push_back(tests_[k].bound);
         if (ray_reach)
           bounds_.push_back(prepareTest<float>(Eigen::Isometry3d::Identity(), ray_reach->min(), ray_reach->max()));
         bounds_decide_ = !ray_.active() && std::all_of(tests_.begin(), tests_.end(),

@@ -443,6 +443,29 @@ TEST(RayTest, CropRemovesTheShadowAndKeepsTheRest)
       << "containment alone";
 }
 
+TEST(RayTest, APartLeftOutOfTheRayTestKeepsItsPointsPastTheRayTestsReach)
+{
+  // a mast around the sensor 3 m long (left out of the ray test: it holds the origin) and a ball
+  // 0.5 m out: the box the ray test's returns lie in ends about 0.7 m out, and the chunks of the
+  // mast's points past it are tested against the box's bounds still
+  Box body;
+  body.parts = {cube(0.05, "mast"), round(PartShape::Sphere, 0.05, 0.05)};
+  body.parts[0].max.x() = 3.0;
+  body.parts[1].part_from_box.translation() = Eigen::Vector3d(0, 0.5, 0);
+  std::tie(body.min, body.max) = boundsOfParts(body.parts);
+  const RayOptions ray = options(0.05, 0.1, Eigen::Vector3d::Zero());
+  const uint32_t width = 256;
+  std::vector<float> xyz;
+  for (uint32_t c = 0; c < width; ++c)  // along the mast, 1-3 m out; x, y, z and an intensity
+    for (float v : {1.0f + 2.0f * float(c) / width, 0.0f, 0.0f, 0.0f})
+      xyz.push_back(v);
+  CloudLayout layout{{{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}}, width, 1, 16, 16 * width, false, true};
+  std::vector<uint8_t> out(xyz.size() * 4);
+  const auto* data = reinterpret_cast<const uint8_t*>(xyz.data());
+  EXPECT_EQ(cropCloud(data, out.size(), layout, {body}, CropOptions{false, true, ray}, out.data()).removed_points, width)
+      << "the mast's points, past the ray test's reach";
+}
+
 TEST(RayTest, ChunksWithNoPointTheRayTestCanReachKeepTheirPointsAsTheFullTestWould)
 {
   // an organized cloud (4 rows of 2048): a few shapes 0.4-1 m from the sensor at the origin, and
