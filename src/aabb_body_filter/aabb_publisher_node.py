@@ -14,6 +14,7 @@ from aabb_body_filter.cfg import AabbPublisherConfig
 from aabb_body_filter.msg import AABB, AABBArray, BodyShapes
 
 from .attached_shapes import AttachError, extra_shapes_of
+from .box_pace import BoxPace
 from .model_reload import ModelReloader
 from .node_support import exit_on_help, load_config, serve_reconfigure, start_diagnostics
 from .robot_boxes import BodyModel, BoxMaker
@@ -27,6 +28,10 @@ from .urdf_model import UrdfError
 LATE_WARNING_PERIOD = 10.0  # s of wall time between warnings that a box took longer than 1 / ~rate
 DROP_WARNING_PERIOD = 5.0  # s of wall time between warnings that a subscriber misses boxes
 STARTUP_WAIT = 5.0  # s of wall time robot_state_publisher may take to come up before a missing link is a WARN
+LOOP_WAIT = 1.0  # s of wall time the loop sleeps at most while the boxes follow the tf messages
+
+# What a turn did
+MADE, NOTHING_NEW, MISSING = "made", "nothing new", "missing"
 
 
 class AabbPublisher:
@@ -38,6 +43,10 @@ class AabbPublisher:
         self.drop_warned = -DROP_WARNING_PERIOD  # monotonic s of the last warning of a dropped box
         self.late_warned = -LATE_WARNING_PERIOD  # monotonic s of the last warning of a late turn
         self.messages_seen = 0  # the tf messages (TfFeed.messages) that had come when the last turn began
+        self.pace = BoxPace(config.rate)
+        self.turn_lock = threading.Lock()  # a turn runs on the tf thread or the loop's
+        self.wake = threading.Condition()  # the loop's: a state came too soon after a box (pending)
+        self.pending = False
         self.boxes_of = None  # the BoxMaker whose box of the robot state went out last (None: none since)
         self.pub = unblocked_publisher("aabb", AABB, self._dropped)
         geometry = model.shapes is not None  # frame origins (~mode points) have only the AABB
@@ -54,6 +63,7 @@ class AabbPublisher:
         self.model_lock = threading.Lock()  # a reload and an attachment may come at once
         feed.on_jump(self.forget)
         feed.on_ahead(self.transforms_ahead)
+        feed.on_message(self.on_message)
         rospy.Subscriber("attached_shapes", BodyShapes, self.attach, queue_size=10)
 
     def use_model(self, model):
@@ -105,6 +115,7 @@ class AabbPublisher:
     def forget(self, _seconds_back):
         self.maker.forget()
         self.boxes_of = None
+        self.pace.reset()
         self.counters.time_jumped_back()
 
     def transforms_ahead(self, count):
@@ -112,24 +123,24 @@ class AabbPublisher:
         rospy.logwarn_throttle(5.0, _core.transforms_ahead_warning("aabb_publisher", count,
                                                                    self.tuning.config.max_clock_skew))
 
-    def turn(self):
-        """A box when the robot state changed since the last one; whether it made one."""
+    def turn(self, now_ns):
+        """A box when the robot state changed since the last one, at ROS time now_ns: MADE, NOTHING_NEW
+        or MISSING (links without a transform)."""
         seen, self.messages_seen = self.messages_seen, self.feed.messages()
-        self.feed.check_clock()
+        self.feed.check_clock(now_ns)
         maker = self.maker
         if seen == self.messages_seen and maker is self.boxes_of and not maker.all_static:
-            return False  # no tf message since the last box: the robot state is still its
+            return NOTHING_NEW  # no tf message since the last box: the robot state is still its
         cpu = time.thread_time()
         config = self.tuning.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
-        now = rospy.get_rostime()
-        boxes, missing = maker.make(config, self.feed.buffer, now.to_nsec())
+        boxes, missing = maker.make(config, self.feed.buffer, now_ns)
         if missing:
             self.boxes_of = None
             self.counters.missing(sorted(missing))
             self._tell_missing(config, missing)
-            return False
+            return MISSING
         if boxes is None:
-            return False  # no new robot state since the last box
+            return NOTHING_NEW  # no new robot state since the last box
         frame, stamp_ns = config.base_frame, boxes.stamp_ns
         try:
             # the tighter model first: a filter taking both then never mixes in the looser one
@@ -148,9 +159,9 @@ class AabbPublisher:
         except rospy.ROSException as exc:
             if not (rospy.is_shutdown() or "closed" in str(exc)):
                 raise  # topics close during shutdown; anything else is a real fault
-        self.counters.published(time.thread_time() - cpu, (now.to_nsec() - stamp_ns) * 1e-9)
+        self.counters.published(time.thread_time() - cpu, (now_ns - stamp_ns) * 1e-9)
         self.boxes_out, self.boxes_of = True, maker
-        return True
+        return MADE
 
     def _tell_missing(self, config, missing):
         """Links without a transform: at start-up, robot_state_publisher not up yet, one INFO line and
@@ -189,30 +200,66 @@ class AabbPublisher:
     def _publish(pub, msg_cls, data):
         pub.publish(Serialized(msg_cls, data))
 
-    def run(self):
-        """Turns at ~rate of ROS time until shutdown. rospy.Timer dies when ROS time jumps back; this
-        loop starts its rate afresh instead. A turn that finds no new robot state waits for the next
-        tf message until the next turn is due, and turns once more then: with joint states at ~rate,
-        the states and the turns drift in and out of step, and a state that comes just after a turn
-        would otherwise wait a whole turn, and be replaced by the next one (a tenth to a fifth of
-        the states in some runs)."""
-        config = self.tuning.config
-        period = 1.0 / config.rate
-        rate = rospy.Rate(config.rate)
-        while not rospy.is_shutdown():
-            if not self._timed_turn(period) and self._state_before_next_turn(rate, period):
-                self._timed_turn(period)
-            try:
-                rate.sleep()
-            except rospy.ROSTimeMovedBackwardsException:
-                rate = rospy.Rate(config.rate)
-            except rospy.ROSInterruptException:
-                return
+    def on_message(self, now_ns):
+        """A tf message came at ROS time now_ns (on its thread): the new robot state's box now when
+        ~rate allows one, or from the loop as soon as it does. Made on the thread that took the state
+        in, a box costs no wake-up of another thread: most of what a turn costs at 100 Hz."""
+        if self.pace.allows(now_ns):
+            self._paced_turn()
+        else:
+            with self.wake:
+                self.pending = True
+                self.wake.notify()
 
-    def _timed_turn(self, period):
-        """turn(), counted and warned about when it takes longer than a period; whether it made a box."""
+    def run(self):
+        """The loop beside the tf thread's boxes, until shutdown: a state that came too soon after a
+        box is boxed when ~rate allows, and until boxes follow the tf messages (none yet, links
+        missing, or a body of static frames, which tf says nothing of after /tf_static) a turn comes
+        at every period of ROS time (waited in wall time)."""
+        rospy.on_shutdown(self._wake_loop)
+        last_ns = None  # ROS time of the loop's last turn at the period
+        while not rospy.is_shutdown():
+            now_ns = rospy.get_rostime().to_nsec()
+            if last_ns is not None and now_ns < last_ns:
+                last_ns = None  # ROS time jumped back: start afresh
+            at_period = self.boxes_of is not self.maker or self.maker.all_static
+            with self.wake:  # pending is read and waited on under the lock on_message sets it under
+                wait_ns = self._loop_wait_ns(now_ns, last_ns if at_period else None, at_period)
+                if wait_ns is None or wait_ns > 0:
+                    self.wake.wait(LOOP_WAIT if wait_ns is None else min(wait_ns * 1e-9, LOOP_WAIT))
+                    continue
+                self.pending = False
+            self._paced_turn()
+            if at_period:
+                last_ns = now_ns
+
+    def _loop_wait_ns(self, now_ns, last_ns, at_period):
+        """How long the loop waits for its next turn (ns of ROS time; None: until woken)."""
+        waits = []
+        if self.pending:
+            next_ns = self.pace.next_ns()
+            waits.append(0 if next_ns is None else next_ns - now_ns)
+        if at_period:
+            waits.append(0 if last_ns is None else last_ns + self.pace.period_ns - now_ns)
+        return min(waits) if waits else None
+
+    def _wake_loop(self):
+        with self.wake:
+            self.wake.notify()
+
+    def _paced_turn(self):
+        """A turn, counted by the pace when it did the work of one. The time is read under the lock:
+        a body of static frames has its boxes stamped in the order they go out."""
+        with self.turn_lock:
+            now_ns = rospy.get_rostime().to_nsec()
+            if self._timed_turn(now_ns) != NOTHING_NEW:
+                self.pace.made(now_ns)
+
+    def _timed_turn(self, now_ns):
+        """turn(), counted and warned about when it takes longer than a period; what it did."""
+        period = self.pace.period_ns * 1e-9
         started = time.monotonic()
-        made = self.turn()
+        did = self.turn(now_ns)
         took = time.monotonic() - started
         self.counters.turn(took)
         # throttled here: rospy's throttle finds its caller's frame on every call, a cost each late turn;
@@ -221,12 +268,7 @@ class AabbPublisher:
             self.late_warned = started
             rospy.logwarn("aabb_publisher: a box took %.1f ms, more than 1 / ~rate = %.1f ms: cannot keep ~rate"
                           % (1e3 * took, 1e3 * period))
-        return made
-
-    def _state_before_next_turn(self, rate, period):
-        """Whether a tf message comes after those the last turn saw before the next turn is due."""
-        remaining = min(rate.remaining().to_sec(), period)  # ROS time, waited in wall time
-        return remaining > 0 and self.feed.wait_for_message(self.messages_seen, remaining)
+        return did
 
 
 def serve_model_reload(node, text, build):

@@ -18,6 +18,7 @@ class TfFeed:
         self._messages = 0  # taken in so far, /tf and /tf_static
         self._on_jump = []
         self._on_ahead = []
+        self._on_message = []
         # queue_size None: no transform is dropped, as with tf2_ros.TransformListener
         self._subs = [rospy.Subscriber("/tf", rospy.AnyMsg, self._on_tf, callback_args=False),
                       rospy.Subscriber("/tf_static", rospy.AnyMsg, self._on_tf, callback_args=True)]
@@ -30,18 +31,18 @@ class TfFeed:
         """hook(count) runs for the transforms of a message left out for being stamped too far ahead."""
         self._on_ahead.append(hook)
 
-    def check_clock(self):
-        """Clears the buffer and tells the hooks when ROS time jumped back since the last check."""
-        self._tell_jump(self.buffer.check_clock(rospy.get_rostime().to_nsec()))
+    def on_message(self, hook):
+        """hook(now_ns) runs after each message was taken in at ROS time now_ns, on the thread that
+        received it."""
+        self._on_message.append(hook)
+
+    def check_clock(self, now_ns):
+        """Clears the buffer and tells the hooks when ROS time (now_ns) jumped back since the last check."""
+        self._tell_jump(self.buffer.check_clock(now_ns))
 
     def messages(self):
-        """How many tf messages came so far (for wait_for_message)."""
+        """How many tf messages came so far."""
         return self._messages
-
-    def wait_for_message(self, seen, timeout):
-        """Whether a message comes after the first `seen` (messages()) within timeout s of wall time."""
-        with self._added:
-            return self._added.wait_for(lambda: self._messages != seen, timeout)
 
     def lookup(self, target, source, stamp_ns, timeout_ns):
         """target <- source at stamp_ns as FilterSession takes it, (tx, ty, tz, qx, qy, qz, qw), waiting
@@ -67,9 +68,10 @@ class TfFeed:
 
     def _on_tf(self, msg, is_static):
         back = ahead = 0
+        now_ns = rospy.get_rostime().to_nsec()
         try:
             back, _, ahead = self.buffer.add_message(msg._buff, msg._connection_header.get("callerid", ""), is_static,
-                                                     now_ns=rospy.get_rostime().to_nsec())
+                                                     now_ns=now_ns)
         except ValueError as exc:
             rospy.logerr_throttle(5.0, "%s: ignoring a tf message: %s" % (self.node, exc))
         with self._added:
@@ -79,3 +81,5 @@ class TfFeed:
         if ahead:
             for hook in self._on_ahead:
                 hook(ahead)
+        for hook in self._on_message:
+            hook(now_ns)
