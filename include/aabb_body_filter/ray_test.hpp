@@ -294,14 +294,9 @@ private:
                  double towards_next, double* entry, bool may_meet_inner) const;
   void linkToNextBox(const std::vector<std::size_t>& parts_of_box);
   void leaveOut(const std::string& name);
-  // d = p - origin in float, and its length: for the vectorized passes' slabs
-  struct FloatRay
-  {
-    float dx, dy, dz, length;
-  };
-  bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next,
-                   const FloatRay& ray) const;
-  bool mayMeetBeyond(const Part& part, const FloatRay& ray) const;
+  bool meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next) const;
+  void mayMeetBeyond(const Part& part, const float* dx, const float* dy, const float* dz, const float* length,
+                     uint32_t count, uint8_t* meets) const;
   // The part posed a fraction towards_next of the way to its next pose, when it has one: (origin,
   // p) in its frame.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> posed(const Part& part, const Part* next, const Eigen::Vector3d& p,
@@ -343,6 +338,7 @@ private:
     std::vector<uint8_t> meets;  // meets[c * kGroup + k]: ray k, part candidates[c]
     std::vector<uint8_t> meets_inner;  // as meets, for the part's inner
     std::vector<std::size_t> beyond;  // the parts a group's returns may lie in front of (meetsBeyond)
+    std::vector<uint8_t> meets_beyond;  // as meets, for beyond's parts past each return (mayMeetBeyond)
     std::vector<uint32_t> in_band;  // the chunk's returns kept in a band, for markBetweenBody
   };
   struct GroupRay

@@ -543,9 +543,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> RayTest::posed(const Part& part, con
 }
 
 // Whether the ray through p (d = p - origin, cloud frame), past p, meets the part posed as shadows()
-// poses it.
-bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next,
-                          const FloatRay& ray) const
+// poses it; the caller found it may in float (mayMeetBeyond).
+bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double towards_next) const
 {
   if (!part.tested || part.part.part.fill == PartFill::RobotBox)
     return false;
@@ -560,8 +559,6 @@ bool RayTest::meetsBeyond(const Part& part, const Eigen::Vector3d& p, const Eige
   const double reach = s.far_side - std::sqrt(range2);
   if (!(reach > 0))
     return false;  // wholly nearer than the return: most returns behind the body
-  if (!next && !mayMeetBeyond(part, ray))
-    return false;  // off its bounds in float: most rays past a return miss the parts beside it
   const auto [o, q] = posed(part, next, p, towards_next);
   return aabb_body_filter::meetsBeyond(part.part, o, q, reach);
 }
@@ -932,6 +929,23 @@ __attribute__((target_clones("avx2", "default"))) void clearThroughAir(const flo
   }
 }
 
+// Sets meets[k] for the rays that, from `room` m short of their return out to `far` m from the
+// origin, can meet the slabs.
+__attribute__((target_clones("avx2", "default"))) void meetSlabsPast(const float* __restrict__ dx,
+                                                                     const float* __restrict__ dy,
+                                                                     const float* __restrict__ dz,
+                                                                     const float* __restrict__ length, uint32_t n,
+                                                                     const Slabs<float> t, float far, float room,
+                                                                     uint8_t* __restrict__ meets)
+{
+  for (uint32_t k = 0; k < n; ++k)
+  {
+    float v[3];
+    turned(t, dx[k], dy[k], dz[k], v);
+    meets[k] = meetsSlabsBetween(t, v, length[k], 1 - room / length[k], far / length[k]);
+  }
+}
+
 // Whether any ray of a group (unit directions within half angle g of `axis`: cos_g, sin_g; the
 // longest `length` m) can meet the slabs: meetSlabs over every direction of the group at once, each
 // bound with the direction that favours it most, so it lets through every ray meetSlabs would.
@@ -986,16 +1000,19 @@ void RayTest::meetPart(const Part& part, const float* dx, const float* dy, const
     clearThroughAir(dx, dy, dz, length, count, part.air, float(options_.range_tolerance + 1e-4), meets);
 }
 
-// Whether the ray along d (float, cloud frame), past its return out to the part's far side, can
-// meet the part's bounds as meetsBeyond tests them (at its own pose): the part's slabs in float,
-// wider than its own bounds.
-bool RayTest::mayMeetBeyond(const Part& part, const FloatRay& ray) const
+// Sets meets[k] for the rays of a group (float, cloud frame) that, past their return out to the
+// part's far side, can meet its bounds as meetsBeyond tests them: the part's slabs in float, wider
+// than its own bounds. A part posed between two boxes: every ray (its bounds at its own pose say nothing).
+void RayTest::mayMeetBeyond(const Part& part, const float* dx, const float* dy, const float* dz,
+                            const float* length, uint32_t count, uint8_t* meets) const
 {
-  float v[3];
-  turned(part.fast, ray.dx, ray.dy, ray.dz, v);
+  if (part.next != kNone)
+  {
+    std::fill(meets, meets + count, 1);
+    return;
+  }
   constexpr float kRoom = 1e-4f;  // m: float's rounding of the range and the far side, with room to spare
-  return meetsSlabsBetween(part.fast, v, ray.length, 1 - kRoom / ray.length,
-                           float(part.sphere.far_side + kRoom) / ray.length);
+  meetSlabsPast(dx, dy, dz, length, count, part.fast, float(part.sphere.far_side + kRoom), kRoom, meets);
 }
 
 // Sets through[k] for the rays of a group (within ~max_shadow_distance) that surely pass through
@@ -1077,6 +1094,8 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   // The parts a return's ray may meet past it, out to the farthest part (meetsBeyond): found for
   // the group when a return first needs them. Not the candidates: those lie within the group's
   // longest ray, and a return's verdict must not hang on the returns beside it.
+  // Each with the rays of the group that may meet it past their return, in float (most rays past
+  // a return miss the parts beside it).
   bool beyond_found = false;
   const auto partsBeyond = [&]() -> const std::vector<std::size_t>& {
     if (!beyond_found)
@@ -1087,6 +1106,9 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
         if (parts_[j].part.part.fill != PartFill::RobotBox && groupMayMeet(parts_[j], all_.far_side))
           scratch.beyond.push_back(j);
       }
+      scratch.meets_beyond.resize(scratch.beyond.size() * kGroup);
+      for (std::size_t b = 0; b < scratch.beyond.size(); ++b)
+        mayMeetBeyond(parts_[scratch.beyond[b]], fx, fy, fz, flength, count, scratch.meets_beyond.data() + b * kGroup);
       beyond_found = true;
     }
     return scratch.beyond;
@@ -1138,9 +1160,13 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     const auto meets_beyond = [&] {
       if (range2 > all_.far_side * all_.far_side)
         return false;  // beyond every part: most returns behind the body
-      for (const std::size_t j : partsBeyond())
-        if (j >= begin_k && j < end_k && meetsBeyond(parts_[j], p, d, towards_next, {fx[k], fy[k], fz[k], flength[k]}))
+      const std::vector<std::size_t>& beyond = partsBeyond();
+      for (std::size_t b = 0; b < beyond.size(); ++b)
+      {
+        const std::size_t j = beyond[b];
+        if (scratch.meets_beyond[b * kGroup + k] && j >= begin_k && j < end_k && meetsBeyond(parts_[j], p, d, towards_next))
           return true;
+      }
       return false;
     };
     inside[i] = isBody<Scalar>(most, chunk, i, step, xyz, row, length[k], entry, meets_beyond);
