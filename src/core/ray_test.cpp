@@ -1075,6 +1075,10 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     fx[k] = float(rays[k].d.x()), fy[k] = float(rays[k].d.y()), fz[k] = float(rays[k].d.z());
     flength[k] = float(length[k]);
   }
+  // the float passes run over whole vectors of 8 rays, the last ray standing in for the missing ones
+  const uint32_t lanes = std::min(kGroup, (count + 7) / 8 * 8);
+  for (uint32_t k = count; k < lanes; ++k)
+    fx[k] = fx[count - 1], fy[k] = fy[count - 1], fz[k] = fz[count - 1], flength[k] = flength[count - 1];
   const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
   const double longest = *std::max_element(length, length + count);
   std::vector<std::size_t>& candidates = scratch.candidates;
@@ -1108,7 +1112,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       }
       scratch.meets_beyond.resize(scratch.beyond.size() * kGroup);
       for (std::size_t b = 0; b < scratch.beyond.size(); ++b)
-        mayMeetBeyond(parts_[scratch.beyond[b]], fx, fy, fz, flength, count, scratch.meets_beyond.data() + b * kGroup);
+        mayMeetBeyond(parts_[scratch.beyond[b]], fx, fy, fz, flength, lanes, scratch.meets_beyond.data() + b * kGroup);
       beyond_found = true;
     }
     return scratch.beyond;
@@ -1126,7 +1130,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       std::fill(meets_inner, meets_inner + count, 1);
     }
     else
-      meetPart(part, fx, fy, fz, flength, count, meets, meets_inner);
+      meetPart(part, fx, fy, fz, flength, lanes, meets, meets_inner);
   }
   uint8_t through[kGroup];
   markThroughInner(rays, count, fx, fy, fz, flength, chunk, step, scratch, through);
