@@ -335,6 +335,7 @@ private:
   struct GroupScratch
   {
     std::vector<std::size_t> candidates;
+    std::vector<std::size_t> in_cone;  // the parts whose cones meet the group's (the candidates among them)
     std::vector<uint8_t> meets;  // meets[c * kGroup + k]: ray k, part candidates[c]
     std::vector<uint8_t> meets_inner;  // as meets, for the part's inner
     std::vector<std::size_t> beyond;  // the parts a group's returns may lie in front of (meetsBeyond)

@@ -1082,17 +1082,25 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
   const double longest = *std::max_element(length, length + count);
   std::vector<std::size_t>& candidates = scratch.candidates;
+  std::vector<std::size_t>& in_cone = scratch.in_cone;
   candidates.clear();
-  // whether some ray of the group, out to `reach` m, may meet the part (a part posed between two
-  // boxes: its bounds at its own pose say nothing)
-  const auto groupMayMeet = [&](const Part& part, double reach) {
+  in_cone.clear();
+  // whether some ray of the group may meet the part: its cones, then its bounds out to `reach` m
+  // (a part posed between two boxes: its bounds at its own pose say nothing)
+  const auto conesMeet = [&](const Part& part) {
     return part.tested && part.cone.meets(axis, cos_spread, sin_spread) &&
-           (part.next != kNone || (part.within.meets(axis, cos_spread, sin_spread) &&
-                                   groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, reach)));
+           (part.next != kNone || part.within.meets(axis, cos_spread, sin_spread));
+  };
+  const auto boundsMeet = [&](const Part& part, double reach) {
+    return part.next != kNone || groupMeetsSlabs(part.slabs, axis, cos_spread, sin_spread, reach);
   };
   for (const std::size_t j : farthest_first_)
-    if (groupMayMeet(parts_[j], longest))
-      candidates.push_back(j);
+    if (conesMeet(parts_[j]))
+    {
+      in_cone.push_back(j);
+      if (boundsMeet(parts_[j], longest))
+        candidates.push_back(j);
+    }
   if (candidates.empty())
     return;  // most groups: their returns look past every part
   // The parts a return's ray may meet past it, out to the farthest part (meetsBeyond): found for
@@ -1105,11 +1113,9 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     if (!beyond_found)
     {
       scratch.beyond.clear();
-      for (std::size_t j = 0; j < parts_.size(); ++j)
-      {
-        if (parts_[j].part.part.fill != PartFill::RobotBox && groupMayMeet(parts_[j], all_.far_side))
+      for (const std::size_t j : in_cone)
+        if (parts_[j].part.part.fill != PartFill::RobotBox && boundsMeet(parts_[j], all_.far_side))
           scratch.beyond.push_back(j);
-      }
       scratch.meets_beyond.resize(scratch.beyond.size() * kGroup);
       for (std::size_t b = 0; b < scratch.beyond.size(); ++b)
         mayMeetBeyond(parts_[scratch.beyond[b]], fx, fy, fz, flength, lanes, scratch.meets_beyond.data() + b * kGroup);
