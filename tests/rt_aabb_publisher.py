@@ -139,6 +139,30 @@ class AabbPublisherTest(unittest.TestCase):
         self.assertGreater(states, 150)
         self.assertGreater(boxes, 0.9 * states, "%d boxes for %d robot states" % (boxes, states))
 
+    def test_states_faster_than_the_rate_get_the_rate_and_the_last_state_its_box(self):
+        """Joint states at 150 Hz to a node at ~rate 50 Hz: about 50 boxes a second, and the last
+        state, which most often comes too soon after a box, boxed when the rate allows."""
+        states = []
+        rospy.Subscriber("/tf", rospy.AnyMsg, states.append)
+        rospy.sleep(0.5)
+        with self.lock:
+            boxes_before = len(self.boxes)
+        start, k, last = time.monotonic(), 0, None
+        while time.monotonic() < start + 3.0 and not rospy.is_shutdown():
+            k += 1
+            js = JointState(name=["hip"], position=[0.3 + 1e-4 * k])
+            js.header.stamp = last = rospy.Time.now()
+            self.joints.publish(js)
+            time.sleep(1.0 / 150)
+        took = time.monotonic() - start
+        rospy.sleep(0.5)
+        with self.lock:
+            got = self.boxes[boxes_before:]
+        self.assertGreater(len(states), 300, "too few robot states on /tf")
+        self.assertLessEqual(len(got), 50 * took + 3, "%d boxes in %.2f s at ~rate 50 Hz" % (len(got), took))
+        self.assertGreater(len(got), 0.9 * 50 * took, "%d boxes in %.2f s at ~rate 50 Hz" % (len(got), took))
+        self.assertLess(abs((got[-1].header.stamp - last).to_nsec()), 1000, "the last robot state got no box")
+
     def test_a_body_of_static_frames_gets_a_box_at_every_turn(self):
         """Links on fixed joints alone: tf says nothing after /tf_static, and each turn's box holds
         then (stamped now), at ~rate (50 Hz)."""
