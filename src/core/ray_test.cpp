@@ -1050,7 +1050,10 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
       }
     if (m == 0)
       continue;
-    markSurelyMet(inner, x, y, z, length, m, float(options_.range_tolerance), met);
+    const uint32_t lanes = std::min(kGroup, (m + 7) / 8 * 8);  // whole vectors, as markGroup's passes
+    for (uint32_t t = m; t < lanes; ++t)
+      x[t] = x[m - 1], y[t] = y[m - 1], z[t] = z[m - 1], length[t] = length[m - 1];
+    markSurelyMet(inner, x, y, z, length, lanes, float(options_.range_tolerance), met);
     for (uint32_t t = 0; t < m; ++t)
       through[index[t]] = met[t];
   }
