@@ -1143,6 +1143,11 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
   }
   uint8_t through[kGroup];
   markThroughInner(rays, count, fx, fy, fz, flength, chunk, step, scratch, through);
+  // read once: the stores to inside[] below may alias any byte, the vectors' own pointers too
+  const std::size_t n_candidates = candidates.size();
+  const std::size_t* const candidate = candidates.data();
+  const uint8_t* const meets = scratch.meets.data();
+  const uint8_t* const meets_inner = scratch.meets_inner.data();
   for (uint32_t k = 0; k < count; ++k)
   {
     const auto& [i, p, d, range2, range] = rays[k];
@@ -1152,8 +1157,8 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
       continue;
     }
     bool meets_any = false;
-    for (std::size_t c = 0; c < candidates.size(); ++c)
-      meets_any |= scratch.meets[c * kGroup + k] != 0;
+    for (std::size_t c = 0; c < n_candidates; ++c)
+      meets_any |= meets[c * kGroup + k] != 0;
     if (!meets_any)
       continue;  // no part's bounds in its way: neither shadowed nor in front of one
     const std::optional<When> when = whenOf(chunk + i * step);
@@ -1161,13 +1166,13 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     const double towards_next = when ? when->towards_next : 0;
     Shadow most = Shadow::None;
     double entry = 0;  // the farthest band's
-    for (std::size_t c = 0; c < candidates.size() && most != Shadow::Body; ++c)
+    for (std::size_t c = 0; c < n_candidates && most != Shadow::Body; ++c)
     {
-      const std::size_t j = candidates[c];
-      if (j < begin_k || j >= end_k || !scratch.meets[c * kGroup + k])
+      const std::size_t j = candidate[c];
+      if (j < begin_k || j >= end_k || !meets[c * kGroup + k])
         continue;
       double e = 0;
-      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e, scratch.meets_inner[c * kGroup + k]));
+      most = std::max(most, shadows(parts_[j], p, d, range2, towards_next, &e, meets_inner[c * kGroup + k]));
       entry = std::max(entry, e);
     }
     const auto meets_beyond = [&] {
