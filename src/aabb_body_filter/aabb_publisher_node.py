@@ -224,7 +224,7 @@ class AabbPublisher:
                 last_ns = None  # ROS time jumped back: start afresh
             at_period = self.boxes_of is not self.maker or self.maker.all_static
             with self.wake:  # pending is read and waited on under the lock on_message sets it under
-                wait_ns = self._loop_wait_ns(now_ns, last_ns if at_period else None, at_period)
+                wait_ns = self._loop_wait_ns(now_ns, last_ns, at_period)
                 if wait_ns is None or wait_ns > 0:
                     self.wake.wait(LOOP_WAIT if wait_ns is None else min(wait_ns * 1e-9, LOOP_WAIT))
                     continue
@@ -234,14 +234,18 @@ class AabbPublisher:
                 last_ns = now_ns
 
     def _loop_wait_ns(self, now_ns, last_ns, at_period):
-        """How long the loop waits for its next turn (ns of ROS time; None: until woken)."""
-        waits = []
+        """How long the loop waits for its next turn (ns of ROS time; None: until woken): at once for a
+        pending state, a period after its last turn at the period, and never sooner than the pace
+        allows (the tf thread's boxes count too)."""
+        due = []
         if self.pending:
-            next_ns = self.pace.next_ns()
-            waits.append(0 if next_ns is None else next_ns - now_ns)
+            due.append(0)
         if at_period:
-            waits.append(0 if last_ns is None else last_ns + self.pace.period_ns - now_ns)
-        return min(waits) if waits else None
+            due.append(0 if last_ns is None else last_ns + self.pace.period_ns - now_ns)
+        if not due:
+            return None
+        next_ns = self.pace.next_ns()
+        return min(due) if next_ns is None else max(min(due), next_ns - now_ns)
 
     def _wake_loop(self):
         with self.wake:
