@@ -147,14 +147,7 @@ class AabbPublisherTest(unittest.TestCase):
         rospy.sleep(0.5)
         with self.lock:
             boxes_before = len(self.boxes)
-        start, k, last = time.monotonic(), 0, None
-        while time.monotonic() < start + 3.0 and not rospy.is_shutdown():
-            k += 1
-            js = JointState(name=["hip"], position=[0.3 + 1e-4 * k])
-            js.header.stamp = last = rospy.Time.now()
-            self.joints.publish(js)
-            time.sleep(1.0 / 150)
-        took = time.monotonic() - start
+        took, last = self.publish_hips_fast(3.0)
         rospy.sleep(0.5)
         with self.lock:
             got = self.boxes[boxes_before:]
@@ -162,6 +155,29 @@ class AabbPublisherTest(unittest.TestCase):
         self.assertLessEqual(len(got), 50 * took + 3, "%d boxes in %.2f s at ~rate 50 Hz" % (len(got), took))
         self.assertGreater(len(got), 0.9 * 50 * took, "%d boxes in %.2f s at ~rate 50 Hz" % (len(got), took))
         self.assertLess(abs((got[-1].header.stamp - last).to_nsec()), 1000, "the last robot state got no box")
+
+    def publish_hips_fast(self, seconds):
+        """Joint states at 150 Hz for `seconds`: (how long it took, the last state's stamp)."""
+        start, k, last = time.monotonic(), 0, None
+        while time.monotonic() < start + seconds and not rospy.is_shutdown():
+            k += 1
+            js = JointState(name=["hip"], position=[0.3 + 1e-4 * k])
+            js.header.stamp = last = rospy.Time.now()
+            self.joints.publish(js)
+            time.sleep(1.0 / 150)
+        return time.monotonic() - start, last
+
+    def test_a_body_of_static_frames_gets_no_more_than_the_rate_while_other_frames_move(self):
+        """The static body's node hears the moving leg's tf at 150 Hz: its boxes on those messages
+        and its own turns at the period share one pace, ~rate (50 Hz)."""
+        boxes = []
+        rospy.Subscriber("/static/aabb", AABB, boxes.append)
+        rospy.sleep(0.5)
+        first = len(boxes)
+        took, _ = self.publish_hips_fast(3.0)
+        got = len(boxes) - first
+        self.assertGreater(got, 0.9 * 50 * took, "%d boxes in %.2f s at ~rate 50 Hz" % (got, took))
+        self.assertLessEqual(got, 50 * took + 3, "%d boxes in %.2f s at ~rate 50 Hz" % (got, took))
 
     def test_a_body_of_static_frames_gets_a_box_at_every_turn(self):
         """Links on fixed joints alone: tf says nothing after /tf_static, and each turn's box holds

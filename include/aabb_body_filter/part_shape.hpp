@@ -60,12 +60,14 @@ struct BoxPart
   PartFill fill = PartFill::Body;
 };
 
-// Corner k (0-7: bit 0 x, bit 1 y, bit 2 z at max) of the part's bounds, in the part's frame.
-inline Eigen::Vector3d cornerOf(const BoxPart& part, int k)
+// Corner k (0-7: bit 0 x, bit 1 y, bit 2 z at max) of the bounds [min, max].
+inline Eigen::Vector3d cornerOf(const Eigen::Vector3d& min, const Eigen::Vector3d& max, int k)
 {
-  return {(k & 1) ? part.max.x() : part.min.x(), (k & 2) ? part.max.y() : part.min.y(),
-          (k & 4) ? part.max.z() : part.min.z()};
+  return {(k & 1) ? max.x() : min.x(), (k & 2) ? max.y() : min.y(), (k & 4) ? max.z() : min.z()};
 }
+
+// Corner k of the part's bounds, in the part's frame.
+inline Eigen::Vector3d cornerOf(const BoxPart& part, int k) { return cornerOf(part.min, part.max, k); }
 
 // Whether a point q of the part's frame that lies within [min, max] lies in the part's shape
 // (inclusive: the surface is inside). Inline: it runs per point.

@@ -1,4 +1,5 @@
 """aabb_publisher: the robot's AABB from its URDF and tf2, published at a fixed rate."""
+import enum
 import sys
 import threading
 import time
@@ -30,8 +31,12 @@ DROP_WARNING_PERIOD = 5.0  # s of wall time between warnings that a subscriber m
 STARTUP_WAIT = 5.0  # s of wall time robot_state_publisher may take to come up before a missing link is a WARN
 LOOP_WAIT = 1.0  # s of wall time the loop sleeps at most while the boxes follow the tf messages
 
-# What a turn did
-MADE, NOTHING_NEW, MISSING = "made", "nothing new", "missing"
+
+class Turn(enum.Enum):
+    """What a turn did."""
+    MADE = "made a box"
+    NOTHING_NEW = "no new robot state"
+    MISSING = "links without a transform"
 
 
 class AabbPublisher:
@@ -124,13 +129,12 @@ class AabbPublisher:
                                                                    self.tuning.config.max_clock_skew))
 
     def turn(self, now_ns):
-        """A box when the robot state changed since the last one, at ROS time now_ns: MADE, NOTHING_NEW
-        or MISSING (links without a transform)."""
+        """A box when the robot state changed since the last one, at ROS time now_ns: a Turn."""
         seen, self.messages_seen = self.messages_seen, self.feed.messages()
         self.feed.check_clock(now_ns)
         maker = self.maker
         if seen == self.messages_seen and maker is self.boxes_of and not maker.all_static:
-            return NOTHING_NEW  # no tf message since the last box: the robot state is still its
+            return Turn.NOTHING_NEW  # no tf message since the last box: the robot state is still its
         cpu = time.thread_time()
         config = self.tuning.config  # one configuration for the whole box, whatever dynamic_reconfigure does meanwhile
         boxes, missing = maker.make(config, self.feed.buffer, now_ns)
@@ -138,9 +142,9 @@ class AabbPublisher:
             self.boxes_of = None
             self.counters.missing(sorted(missing))
             self._tell_missing(config, missing)
-            return MISSING
+            return Turn.MISSING
         if boxes is None:
-            return NOTHING_NEW  # no new robot state since the last box
+            return Turn.NOTHING_NEW  # no new robot state since the last box
         frame, stamp_ns = config.base_frame, boxes.stamp_ns
         try:
             # the tighter model first: a filter taking both then never mixes in the looser one
@@ -161,7 +165,7 @@ class AabbPublisher:
                 raise  # topics close during shutdown; anything else is a real fault
         self.counters.published(time.thread_time() - cpu, (now_ns - stamp_ns) * 1e-9)
         self.boxes_out, self.boxes_of = True, maker
-        return MADE
+        return Turn.MADE
 
     def _tell_missing(self, config, missing):
         """Links without a transform: at start-up, robot_state_publisher not up yet, one INFO line and
@@ -256,7 +260,7 @@ class AabbPublisher:
         a body of static frames has its boxes stamped in the order they go out."""
         with self.turn_lock:
             now_ns = rospy.get_rostime().to_nsec()
-            if self._timed_turn(now_ns) != NOTHING_NEW:
+            if self._timed_turn(now_ns) != Turn.NOTHING_NEW:
                 self.pace.made(now_ns)
 
     def _timed_turn(self, now_ns):

@@ -14,7 +14,8 @@ class BoxPace:
 
     def allows(self, now_ns):
         """Whether a box may be made at now_ns."""
-        return self._due_ns is None or now_ns >= self._due_ns - self.period_ns
+        next_ns = self.next_ns()
+        return next_ns is None or now_ns >= next_ns
 
     def next_ns(self):
         """When the next box may be made (ROS time ns; None: now)."""

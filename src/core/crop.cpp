@@ -55,8 +55,7 @@ Eigen::AlignedBox3d boundsInCloud(const Eigen::Vector3d& min, const Eigen::Vecto
   const Eigen::Isometry3d cloud_from_frame = frame_from_cloud.inverse();
   Eigen::AlignedBox3d bounds;
   for (int k = 0; k < 8; ++k)
-    bounds.extend(cloud_from_frame * Eigen::Vector3d((k & 1) ? max.x() : min.x(), (k & 2) ? max.y() : min.y(),
-                                                     (k & 4) ? max.z() : min.z()));
+    bounds.extend(cloud_from_frame * cornerOf(min, max, k));
   return widened(bounds);
 }
 

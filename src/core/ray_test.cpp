@@ -929,6 +929,16 @@ __attribute__((target_clones("avx2", "default"))) void clearThroughAir(const flo
   }
 }
 
+// Fills rays [n, the next multiple of 8, at most `room`) of a group's float columns with its last
+// ray, n > 0: the vectorized passes then run no scalar tail. Returns that count.
+uint32_t toWholeVectors(float* x, float* y, float* z, float* length, uint32_t n, uint32_t room)
+{
+  const uint32_t lanes = std::min(room, (n + 7) / 8 * 8);
+  for (uint32_t k = n; k < lanes; ++k)
+    x[k] = x[n - 1], y[k] = y[n - 1], z[k] = z[n - 1], length[k] = length[n - 1];
+  return lanes;
+}
+
 // Sets meets[k] for the rays that, from `room` m short of their return out to `far` m from the
 // origin, can meet the slabs.
 __attribute__((target_clones("avx2", "default"))) void meetSlabsPast(const float* __restrict__ dx,
@@ -1050,9 +1060,7 @@ void RayTest::markThroughInner(const GroupRay* rays, uint32_t count, const float
       }
     if (m == 0)
       continue;
-    const uint32_t lanes = std::min(kGroup, (m + 7) / 8 * 8);  // whole vectors, as markGroup's passes
-    for (uint32_t t = m; t < lanes; ++t)
-      x[t] = x[m - 1], y[t] = y[m - 1], z[t] = z[m - 1], length[t] = length[m - 1];
+    const uint32_t lanes = toWholeVectors(x, y, z, length, m, kGroup);
     markSurelyMet(inner, x, y, z, length, lanes, float(options_.range_tolerance), met);
     for (uint32_t t = 0; t < m; ++t)
       through[index[t]] = met[t];
@@ -1079,9 +1087,7 @@ void RayTest::markGroup(const GroupRay* rays, uint32_t count, const Eigen::Vecto
     flength[k] = float(length[k]);
   }
   // the float passes run over whole vectors of 8 rays, the last ray standing in for the missing ones
-  const uint32_t lanes = std::min(kGroup, (count + 7) / 8 * 8);
-  for (uint32_t k = count; k < lanes; ++k)
-    fx[k] = fx[count - 1], fy[k] = fy[count - 1], fz[k] = fz[count - 1], flength[k] = flength[count - 1];
+  const uint32_t lanes = toWholeVectors(fx, fy, fz, flength, count, kGroup);
   const double sin_spread = std::sqrt(std::max(0.0, 1 - cos_spread * cos_spread));
   const double longest = *std::max_element(length, length + count);
   std::vector<std::size_t>& candidates = scratch.candidates;
