@@ -174,7 +174,7 @@ std::vector<RayPart> rayParts(const Box& box, const Eigen::Vector3d& origin, con
     const bool near = (distance - padding) * std::tan(kMaxPaddingAngle) < padding;
     // the model is as uncertain inside its surface as outside: what lies behind its rim only is a Band
     RayPart ray{grownBy(model, kRaySlack + padding), grownBy(model, kRaySlack), near,
-                grownBy(model, 2 * kRaySlack - growth), std::nullopt, padding, growth >= 3 * kRaySlack};
+                grownBy(model, kRaySlack - padding), std::nullopt, padding, padding >= 2 * kRaySlack};
     // the core: what the box's own padding (the publisher's margin for the link's motion and
     // shapes), that growth and the footprint there leave of it
     const BoxPart core = grownBy(model, -(part.padding + growth + options.spread * distance));

@@ -222,6 +222,35 @@ std::vector<bool> removedInRow(const std::vector<std::pair<double, double>>& slo
 }
 }  // namespace
 
+// A part 3 cm from the sensor whose real surface lies 3 mm inside its model: a ray that crosses the
+// model's far edge 8 cm away, inside the model shrunk by rayPadding at its nearest (2 mm there) but
+// outside the real part, sees the ground 1.3 m away. That ground is not the body's: the inner is
+// the model shrunk by the whole padding, since the real part stands within it of the model
+// everywhere, and the angle bounds only the growth.
+TEST(RayTest, TheGroundPastTheFarEdgeOfAPartBesideTheSensorIsNotItsShadow)
+{
+  // a 10 cm cube, its top 2.5 cm below the sensor, from 2 cm to 12 cm ahead of it
+  Box box;
+  box.min = Eigen::Vector3d(0.02, -0.05, -0.125);
+  box.max = Eigen::Vector3d(0.12, 0.05, -0.025);
+  box.parts = {cube(0.05)};
+  box.parts[0].part_from_box.translation() = Eigen::Vector3d(-0.07, 0, 0.075);
+  RayOptions ray = options(0.1, 2.5, Eigen::Vector3d::Zero());
+  ray.padding = 0.01;
+  // rays down the x-z plane at these slopes (z / x): the real part's top (3 mm below the model's) at
+  // -0.26 and -0.25, the ground at z = -0.3 past it
+  std::vector<Eigen::Vector3d> row;
+  for (const double slope : {-0.26, -0.25, -0.235, -0.22, -0.205, -0.19})
+  {
+    const double x = slope < -0.24 ? 0.028 / -slope : 0.3 / -slope;
+    row.emplace_back(x, 0, slope * x);
+  }
+  const std::vector<bool> removed = removedOfRow(row, box, ray);
+  EXPECT_TRUE(removed[0] && removed[1]) << "the part's own returns";
+  EXPECT_FALSE(removed[2]) << "the ground seen past the real part, through the model's rim";
+  EXPECT_FALSE(removed[3] || removed[4] || removed[5]) << "the ground beyond";
+}
+
 TEST(RayTest, BehindThePaddingBandOnlyWhatLiesInFrontOfTheSceneBesideIt)
 {
   // the cube's face at 0.9 m; a mixed pixel at 2 m in its band; the wall at 3 m
