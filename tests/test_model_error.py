@@ -109,6 +109,27 @@ def test_the_robots_grazing_returns_and_its_parts_mixed_pixels_are_the_robots(gr
 
 
 @pytest.fixture(scope="module")
+def head_corner_scenes():
+    """The cloud's lowest rows pass over the corners of the head 7-8 cm from the lidar, where the
+    rendered head stands up to 3 mm inside its box: the ground 0.5-1.5 m past them."""
+    urdf = package_text("urdf/hexapod.urdf")
+    room = demo_config("demo_scene")["scene"]
+    return [Scene(urdf, "lidar_link", joint_positions(0.1 * k + 0.037), room, seed=100 + k) for k in (3, 8, 17, 37)]
+
+
+@pytest.mark.parametrize("boxes, environment_removed", [("shapes", 0.1), ("links", 0.1)])
+def test_the_ground_past_the_heads_corners_is_not_its_shadow(head_corner_scenes, boxes, environment_removed):
+    """A part's inner is its model shrunk by the whole padding, near the lidar too (shrunk only by
+    the angle's bound there, 1.7 mm, the head's inner shadowed that ground: 0.17-0.45% of each scene
+    removed)."""
+    filtered = total(head_corner_scenes, boxes)
+    assert filtered["robot"] > 5000
+    assert filtered["robot left"] == 0
+    assert filtered["veil left (%)"] <= 4.0
+    assert filtered["environment removed (%)"] <= environment_removed
+
+
+@pytest.fixture(scope="module")
 def lowest_row_scenes():
     """The cloud's lowest row grazes the top of the trunk the lidar stands on, 5-8 cm from it: beside
     the trunk a row of mixed pixels of the trunk and the room, with no row below them to show the
