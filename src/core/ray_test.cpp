@@ -1204,7 +1204,8 @@ void RayTest::mark(const uint8_t* chunk, uint32_t n, std::size_t step, const Xyz
                    const XyzColumns<Scalar>& columns, uint8_t* inside,
                    const Eigen::Isometry3d* moving_poses, const std::optional<RowView>& row) const
 {
-  GroupScratch scratch;
+  GroupScratch& scratch = scratch_;
+  scratch.in_band.clear();
   if (!moving_.empty())
     markMoving<Scalar>(chunk, n, step, xyz, inside, moving_poses, row, scratch.in_band);
   if (any_tested_ || options_.min_range > 0)
