@@ -77,9 +77,9 @@ inline double footprintSpread(double divergence) { return std::tan(divergence / 
 // band is rayPadding wide where the ray passes the part's rim. Beside them the model (what the origin
 // must lie outside of), the model shrunk by the padding (what surely is the body's: the real part
 // stands within the padding of its model, either way; near the origin too, where the angle bounds
-// only the growth, since a part's rim a few centimetres away lies farther), and for a link's box its core: the
-// box shrunk by its padding and that growth (none when nothing is left). A ray through the core sees
-// through the box's air.
+// only the growth, since a part's rim a few centimetres away lies farther), and for a link's box
+// its core: the box shrunk by its padding and that growth (none when nothing is left). A ray
+// through the core sees through the box's air.
 struct RayPart
 {
   BoxPart part;
