@@ -390,8 +390,8 @@ private:
   FarSideTest far_side_;  // the whole-robot AABBs' far sides
   Cone lookingCone() const;
   std::vector<std::string> left_out_;
-  // mark's vectors, kept from chunk to chunk for their memory alone (each group sets what it reads):
-  // a cloud's 300 chunks allocated and freed seven each. A RayTest serves one crop at a time.
+  // mark's vectors, kept from chunk to chunk for their memory alone (each group sets what it reads,
+  // mark empties in_band): allocating them per chunk cost 2% of the ray test. One crop at a time.
   mutable GroupScratch scratch_;
 };
 
